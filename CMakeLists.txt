@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.16)
+project(nidplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(NIDPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(NIDPLAN_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(NIDPLAN_WERROR "Treat warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(NidplanDependencies)
+include(NidplanModule)
+
+# Modules, lowest first (DESIGN.md): each may use only those before it.
+add_subdirectory(src/util)
+add_subdirectory(src/relational)
+add_subdirectory(src/planning)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/motion/CMakeLists.txt)
+  add_subdirectory(src/motion)
+endif()
+add_subdirectory(tools/nidplan)
+
+if(NIDPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(NIDPLAN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

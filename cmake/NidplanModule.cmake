@@ -1,0 +1,29 @@
+# nidplan_module(NAME SOURCES ... DEPENDS ...)
+# One static library per module, nidplan_<NAME>, with the project's warning flags.
+function(nidplan_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+  if(NIDPLAN_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+function(nidplan_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPENDS;PRIVATE_DEPENDS" ${ARGN})
+  add_library(nidplan_${name} STATIC ${M_SOURCES})
+  add_library(nidplan::${name} ALIAS nidplan_${name})
+  target_include_directories(nidplan_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(nidplan_${name} PUBLIC ${M_DEPENDS} PRIVATE ${M_PRIVATE_DEPENDS})
+  nidplan_warnings(nidplan_${name})
+endfunction()
+
+# nidplan_test(NAME SOURCES ... DEPENDS ...): one GoogleTest executable, registered with CTest.
+function(nidplan_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_DEPENDS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    NIDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    NIDPLAN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+  nidplan_warnings(${name})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()

@@ -1,0 +1,65 @@
+#pragma once
+// One interface for every planner (after OMPL's Planner::solve): given a state and a budget,
+// choose an action, or say why not. Planners are seeded and declare their parameters.
+
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nidplan/planning/parameters.h"
+#include "nidplan/planning/task.h"
+#include "nidplan/util/random.h"
+
+namespace nidplan::planning {
+
+/// How much a decision may spend. `samples` = 0 means the planner's own "samples" parameter.
+struct Budget {
+  std::size_t samples = 0;
+  double seconds = std::numeric_limits<double>::infinity();
+};
+
+enum class DecisionStatus {
+  Chosen,              // `action` holds the chosen action
+  GoalReached,         // the goal holds already: nothing to do
+  NoApplicableAction,  // no action is covered by a rule that changes something
+  NoSensibleAction,    // no action sequence found raises the reward (PRADA's threshold)
+  OutOfTime,           // the time budget ran out before any action was evaluated
+};
+const char* toString(DecisionStatus s);
+
+struct Decision {
+  DecisionStatus status = DecisionStatus::NoApplicableAction;
+  std::optional<GroundAction> action;
+  std::vector<GroundAction> plan;  // planners that find sequences (PRADA) give the whole plan
+  double value = 0.0;              // the planner's estimate of the chosen action's value
+  std::size_t samples = 0;         // sequences / episodes / successor samples used
+  std::string reason;              // why nothing was chosen, for people
+};
+
+class Planner {
+ public:
+  explicit Planner(const PlanningTask& task) : task_(&task) {}
+  virtual ~Planner() = default;
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  virtual std::string name() const = 0;
+  virtual Decision decide(const State& state, const Budget& budget) = 0;
+
+  void seed(std::uint64_t s) { rng_.seed(s); }
+  ParameterSet& parameters() { return params_; }
+  const ParameterSet& parameters() const { return params_; }
+  const PlanningTask& task() const { return *task_; }
+
+ protected:
+  /// The sample budget: the call's, else the "samples" parameter.
+  std::size_t sampleBudget(const Budget& b) const;
+
+  const PlanningTask* task_;
+  ParameterSet params_;
+  util::Rng rng_{1234};
+};
+
+}  // namespace nidplan::planning

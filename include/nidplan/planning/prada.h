@@ -1,0 +1,43 @@
+#pragma once
+// PRADA and A-PRADA (Lang & Toussaint, JAIR 2010): sample action sequences in the grounded DBN,
+// weighting each action by the probability that a rule which changes something uniquely
+// covers it; propagate the marginals by the factored frontier; keep the sequence of highest
+// discounted reward, sum_t gamma^t P(goal at t). A-PRADA then drops actions from the best
+// plan while the value rises (reference/nid-rules-and-prada.md, section 3).
+
+#include <memory>
+
+#include "nidplan/planning/planner.h"
+#include "nidplan/planning/prada_model.h"
+
+namespace nidplan::planning {
+
+class PradaPlanner : public Planner {
+ public:
+  /// `adaptive` makes it A-PRADA.
+  explicit PradaPlanner(const PlanningTask& task, bool adaptive = false);
+  std::string name() const override { return adaptive_ ? "aprada" : "prada"; }
+  Decision decide(const State& state, const Budget& budget) override;
+
+  /// Value of a fixed action sequence (indices into task.actions()) by the same inference,
+  /// padded with "do nothing" up to the horizon so that shorter plans compare fairly.
+  double sequenceValue(const State& state, const std::vector<std::size_t>& actions);
+
+  const PradaModel& model(const State& state);
+
+ private:
+  struct Sequence {
+    std::vector<std::size_t> actions;
+    double value = 0.0;
+    bool sensible = false;
+  };
+  Decision prada(const State& state, const Budget& budget);
+  Decision prune(const State& state, Decision d);
+  std::vector<std::size_t> indices(const std::vector<GroundAction>& plan) const;
+
+  bool adaptive_;
+  std::unique_ptr<PradaModel> model_;
+  double model_cutoff_ = -1.0;
+};
+
+}  // namespace nidplan::planning

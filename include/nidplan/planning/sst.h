@@ -1,0 +1,33 @@
+#pragma once
+// Sparse sampling trees (Kearns, Mansour & Ng 2002), as libPRADA runs SST:
+// V(s, d) = max_a mean over b sampled successors s' of [r + gamma V(s', d - 1)], a noise
+// successor's value scaled by the noise scaling factor, goal states absorbing with reward 1.
+// Samples that land on the same outcome are evaluated once and weighted by their count, which
+// gives the same estimate as evaluating each sample, at a cost independent of b.
+
+#include "nidplan/planning/planner.h"
+#include "nidplan/planning/simulator.h"
+#include "nidplan/util/stopwatch.h"
+
+namespace nidplan::planning {
+
+class SstPlanner : public Planner {
+ public:
+  explicit SstPlanner(const PlanningTask& task);
+  std::string name() const override { return "sst"; }
+  Decision decide(const State& state, const Budget& budget) override;
+
+ private:
+  double value(const State& s, int depth);
+  double qValue(const State& s, const GroundAction& a, int depth);
+
+  RuleSimulator sim_;
+  std::size_t branching_ = 3;
+  double gamma_ = 0.95, noise_scaling_ = 0.75;
+  std::size_t samples_used_ = 0;
+  double deadline_ = 0.0;
+  bool out_of_time_ = false;
+  util::Stopwatch clock_;
+};
+
+}  // namespace nidplan::planning

@@ -1,0 +1,35 @@
+#pragma once
+// A planning task over NID rules: the domain, its ground actions, the coverage checker, and the
+// reward: 1 on reaching the goal (goal states are absorbing), plus outcome rewards.
+
+#include <vector>
+
+#include "nidplan/relational/coverage.h"
+#include "nidplan/relational/domain.h"
+
+namespace nidplan::planning {
+
+using relational::GroundAction;
+using relational::State;
+
+class PlanningTask {
+ public:
+  /// `domain` must outlive the task.
+  explicit PlanningTask(const relational::Domain& domain);
+
+  const relational::Domain& domain() const { return *domain_; }
+  const relational::CoverageChecker& coverage() const { return coverage_; }
+  const std::vector<GroundAction>& actions() const { return actions_; }
+
+  bool isGoal(const State& s) const { return domain_->goal.holds(s); }
+  /// Indices into actions() of the actions a non-default rule that changes something covers.
+  std::vector<std::size_t> applicableActions(const State& s) const;
+  std::string actionName(const GroundAction& a) const;
+
+ private:
+  const relational::Domain* domain_;
+  relational::CoverageChecker coverage_;
+  std::vector<GroundAction> actions_;
+};
+
+}  // namespace nidplan::planning

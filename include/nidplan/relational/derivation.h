@@ -1,0 +1,54 @@
+#pragma once
+// Computing derived symbols (conjunction, transitive closure, count, sum, avg, max) from the
+// atoms of a state (reference/nid-rules-and-prada.md, section 1: symbols file).
+
+#include <utility>
+#include <vector>
+
+#include "nidplan/relational/state.h"
+#include "nidplan/relational/symbol.h"
+
+namespace nidplan::relational {
+
+/// Appends to `atoms` every ground atom of binary derived symbol `s` that holds in `state`,
+/// or to `values` every value of function-valued derived symbol `s`. Symbols `s` depends on
+/// must already be derived in `state`.
+void evaluateDerived(const SymbolTable& symbols, SymbolId s, const State& state,
+                     std::vector<GroundAtom>& atoms,
+                     std::vector<std::pair<GroundAtom, double>>& values);
+
+/// Calls f(args) for every injective tuple of `arity` objects out of `n`.
+template <class F>
+void forEachTuple(std::size_t n, int arity, F&& f) {
+  std::array<ObjectIndex, kMaxArity> args{};
+  if (arity == 0) {
+    f(args);
+    return;
+  }
+  int d = 0;
+  args[0] = 0;
+  while (d >= 0) {
+    if (args[d] >= n) {
+      --d;
+      if (d >= 0)
+        ++args[d];
+      continue;
+    }
+    bool taken = false;
+    for (int i = 0; i < d; ++i)
+      taken = taken || args[i] == args[d];
+    if (taken) {
+      ++args[d];
+      continue;
+    }
+    if (d + 1 == arity) {
+      f(static_cast<const std::array<ObjectIndex, kMaxArity>&>(args));
+      ++args[d];
+    } else {
+      ++d;
+      args[d] = 0;
+    }
+  }
+}
+
+}  // namespace nidplan::relational

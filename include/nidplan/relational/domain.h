@@ -1,0 +1,29 @@
+#pragma once
+// A relational planning problem as libPRADA's four files describe it: symbols, rules, a start
+// state and a goal (reward), over one set of objects.
+
+#include <vector>
+
+#include "nidplan/relational/coverage.h"
+#include "nidplan/relational/goal.h"
+#include "nidplan/relational/object.h"
+#include "nidplan/relational/rule.h"
+#include "nidplan/relational/state.h"
+#include "nidplan/relational/symbol.h"
+
+namespace nidplan::relational {
+
+struct Domain {
+  SymbolTable symbols;
+  ObjectTable objects;
+  RuleSet rules;
+  State state;  // the start state, derived symbols computed
+  Goal goal;
+
+  /// Action symbols that some non-default rule is about.
+  std::vector<SymbolId> actionSymbols() const;
+  /// Every injective grounding of those action symbols over the objects.
+  std::vector<GroundAction> groundActions() const;
+};
+
+}  // namespace nidplan::relational

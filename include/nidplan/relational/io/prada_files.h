@@ -1,0 +1,42 @@
+#pragma once
+// libPRADA's four file kinds: symbols, rules, state and reward (goal), read and written
+// exactly as reference/nid-rules-and-prada.md section 1 describes. Readers throw
+// util::InputError with FILE:LINE:COL; writers return text that reads back identically.
+
+#include <string>
+
+#include "nidplan/relational/goal.h"
+#include "nidplan/relational/object.h"
+#include "nidplan/relational/rule.h"
+#include "nidplan/relational/state.h"
+#include "nidplan/relational/symbol.h"
+
+namespace nidplan::relational::io {
+
+/// What to do with an object name not yet in the object table.
+enum class NewObjects { Add, Reject };
+
+/// `file` names the text in error messages.
+SymbolTable readSymbols(const std::string& text, const std::string& file);
+std::string writeSymbols(const SymbolTable& symbols);
+
+RuleSet readRules(const std::string& text, const std::string& file, const SymbolTable& symbols,
+                  ObjectTable& objects, NewObjects policy = NewObjects::Add);
+std::string writeRules(const RuleSet& rules, const SymbolTable& symbols,
+                       const ObjectTable& objects);
+
+/// The state with its derived symbols computed. Objects of an object list `[...]` come first.
+State readState(const std::string& text, const std::string& file, const SymbolTable& symbols,
+                ObjectTable& objects, NewObjects policy = NewObjects::Add);
+/// The object list and the primitive literals that hold (derived ones are recomputed on read).
+std::string writeState(const State& state, const SymbolTable& symbols, const ObjectTable& objects);
+
+Goal readGoal(const std::string& text, const std::string& file, const SymbolTable& symbols,
+              ObjectTable& objects, NewObjects policy = NewObjects::Reject);
+std::string writeGoal(const Goal& goal, const SymbolTable& symbols, const ObjectTable& objects);
+
+/// One literal, formatted as these files write it (for messages and logs).
+std::string format(const Literal& lit, const SymbolTable& symbols, const ObjectTable& objects,
+                   const std::vector<std::string>& variable_names = standardVariableNames());
+
+}  // namespace nidplan::relational::io

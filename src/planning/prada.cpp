@@ -1,0 +1,201 @@
+#include "nidplan/planning/prada.h"
+
+#include <cmath>
+
+#include "nidplan/util/stopwatch.h"
+
+namespace nidplan::planning {
+
+PradaPlanner::PradaPlanner(const PlanningTask& task, bool adaptive)
+    : Planner(task), adaptive_(adaptive) {
+  // libPRADA's demo settings (reference/nid-rules-and-prada.md, section 1)
+  params_.declare("horizon", "length of the sampled action sequences", 4, 1, 1000, true);
+  params_.declare("samples", "number of sampled action sequences per decision", 500, 1, 1e8, true);
+  params_.declare("discount", "discount factor gamma of the reward sum", 0.95, 0, 1);
+  params_.declare("reward_threshold",
+                  "a plan must raise P(goal) above its value at t = 0 by more than this", 0.05, 0,
+                  1);
+  params_.declare("context_cutoff", "rule context and coverage probabilities below this count as 0",
+                  0.03, 0, 1);
+  params_.declare("noop_weight",
+                  "sampling weight of 'do nothing' after the first step (0: never sampled)", 0, 0,
+                  1e6);
+  if (adaptive_)
+    params_.declare("rounds", "A-PRADA: PRADA runs until a plan's first action is covered", 3, 1,
+                    100, true);
+}
+
+const PradaModel& PradaPlanner::model(const State& state) {
+  const double cutoff = params_.get("context_cutoff");
+  if (!model_ || cutoff != model_cutoff_ || !model_->sameStatics(state)) {
+    PradaModel::Settings s;
+    s.context_cutoff = cutoff;
+    model_ = std::make_unique<PradaModel>(*task_, state, s);
+    model_cutoff_ = cutoff;
+  }
+  return *model_;
+}
+
+Decision PradaPlanner::decide(const State& state, const Budget& budget) {
+  if (task_->isGoal(state))
+    return Decision{DecisionStatus::GoalReached, {}, {}, 0, 0, "the goal holds"};
+  if (!adaptive_)
+    return prada(state, budget);
+  Decision last;
+  const int rounds = static_cast<int>(params_.get("rounds"));
+  for (int round = 0; round < rounds; ++round) {
+    Decision d = prada(state, budget);
+    if (d.status != DecisionStatus::Chosen)
+      return d;
+    last = d;
+    Decision pruned = prune(state, d);
+    const relational::Covering c = task_->coverage().cover(state, *pruned.action);
+    if (!c.by_default)
+      return pruned;
+  }
+  return last;
+}
+
+Decision PradaPlanner::prada(const State& state, const Budget& budget) {
+  const PradaModel& m = model(state);
+  const std::size_t horizon = static_cast<std::size_t>(params_.get("horizon"));
+  const std::size_t samples = sampleBudget(budget);
+  const double gamma = params_.get("discount");
+  const double threshold = params_.get("reward_threshold");
+  const double noop = params_.get("noop_weight");
+  util::Stopwatch clock;
+
+  const Marginals m0 = m.initial(state);
+  PradaModel::Slice slice0;
+  m.evaluate(m0, slice0);
+  double total0 = 0.0;
+  for (double w : slice0.action_weight)
+    total0 += w;
+  Decision d;
+  if (total0 <= 0.0) {
+    d.status = DecisionStatus::NoApplicableAction;
+    d.reason = "no action is covered by a rule that changes something";
+    return d;
+  }
+
+  Sequence best;
+  best.value = -INFINITY;
+  Marginals mt;
+  PradaModel::Slice slice;
+  std::vector<double> weights;
+  std::size_t used = 0;
+  for (; used < samples; ++used) {
+    if (used > 0 && clock.seconds() > budget.seconds)
+      break;
+    mt = m0;
+    Sequence seq;
+    const double r0 = slice0.goal_probability;
+    double value = r0, discount = 1.0, best_r = r0, reward_gain = 0.0, r_last = r0;
+    bool stopped = false;
+    for (std::size_t t = 0; t < horizon; ++t) {
+      const PradaModel::Slice& sl = t == 0 ? slice0 : slice;
+      if (t > 0) {
+        m.evaluate(mt, slice);
+        r_last = slice.goal_probability;
+        value += discount * r_last;
+        best_r = std::max(best_r, r_last);
+      }
+      discount *= gamma;
+      if (!stopped) {
+        weights = sl.action_weight;
+        if (t > 0)
+          weights.push_back(noop);
+        double total = 0.0;
+        for (double w : weights)
+          total += w;
+        if (total <= 0.0) {
+          stopped = true;  // nothing applies: the padded steps keep this slice's reward
+        } else {
+          const std::size_t a = rng_.categorical(weights);
+          if (a < sl.action_weight.size()) {
+            seq.actions.push_back(a);
+            const double r = m.advance(mt, sl, a);
+            value += discount / gamma * r;  // reward of the step taken at t
+            reward_gain += r;
+          }
+        }
+      }
+    }
+    m.evaluate(mt, slice);  // the reward of the final slice
+    r_last = slice.goal_probability;
+    value += discount * r_last;
+    best_r = std::max(best_r, r_last);
+    seq.value = value;
+    seq.sensible = !seq.actions.empty() && (best_r - r0 > threshold || reward_gain > threshold);
+    if (seq.sensible && seq.value > best.value)
+      best = std::move(seq);
+  }
+  d.samples = used;
+  if (!best.sensible) {
+    d.status = DecisionStatus::NoSensibleAction;
+    d.reason = "no sampled sequence of " + std::to_string(horizon) +
+               " steps raises P(goal) by more than " + std::to_string(threshold) + " (" +
+               std::to_string(used) + " samples)";
+    return d;
+  }
+  d.status = DecisionStatus::Chosen;
+  d.value = best.value;
+  for (std::size_t a : best.actions)
+    d.plan.push_back(task_->actions()[a]);
+  d.action = d.plan.front();
+  return d;
+}
+
+std::vector<std::size_t> PradaPlanner::indices(const std::vector<GroundAction>& plan) const {
+  std::vector<std::size_t> out;
+  const auto& actions = task_->actions();
+  for (const GroundAction& g : plan)
+    for (std::size_t i = 0; i < actions.size(); ++i)
+      if (actions[i] == g) {
+        out.push_back(i);
+        break;
+      }
+  return out;
+}
+
+double PradaPlanner::sequenceValue(const State& state, const std::vector<std::size_t>& actions) {
+  const PradaModel& m = model(state);
+  const std::size_t horizon =
+      std::max<std::size_t>(static_cast<std::size_t>(params_.get("horizon")), actions.size());
+  const double gamma = params_.get("discount");
+  Marginals mt = m.initial(state);
+  PradaModel::Slice slice;
+  double value = 0.0, discount = 1.0;
+  for (std::size_t t = 0; t <= horizon; ++t) {
+    m.evaluate(mt, slice);
+    value += discount * slice.goal_probability;
+    if (t < actions.size())
+      value += discount * m.advance(mt, slice, actions[t]);
+    discount *= gamma;
+  }
+  return value;
+}
+
+Decision PradaPlanner::prune(const State& state, Decision d) {
+  std::vector<std::size_t> plan = indices(d.plan);
+  double value = sequenceValue(state, plan);
+  for (std::size_t i = 0; i < plan.size() && plan.size() > 1;) {
+    std::vector<std::size_t> shorter = plan;
+    shorter.erase(shorter.begin() + static_cast<std::ptrdiff_t>(i));
+    const double v = sequenceValue(state, shorter);
+    if (v > value) {
+      plan = std::move(shorter);
+      value = v;
+    } else {
+      ++i;
+    }
+  }
+  d.plan.clear();
+  for (std::size_t a : plan)
+    d.plan.push_back(task_->actions()[a]);
+  d.action = d.plan.front();
+  d.value = value;
+  return d;
+}
+
+}  // namespace nidplan::planning

@@ -1,0 +1,102 @@
+#include "nidplan/planning/sst.h"
+
+#include <cmath>
+
+namespace nidplan::planning {
+
+SstPlanner::SstPlanner(const PlanningTask& task) : Planner(task), sim_(task) {
+  params_.declare("horizon", "depth of the sampling tree", 2, 1, 100, true);
+  params_.declare("samples", "branching factor b: successors sampled per action and node", 3, 1,
+                  1e9, true);
+  params_.declare("discount", "discount factor gamma", 0.95, 0, 1);
+  params_.declare("noise_scaling", "factor on the value of a noise successor", 0.75, 0, 1);
+}
+
+double SstPlanner::qValue(const State& s, const GroundAction& a, int depth) {
+  const relational::Covering c = task_->coverage().cover(s, a);
+  const relational::Rule& rule = task_->domain().rules.rules[c.rule];
+  std::vector<double> w;
+  for (const auto& o : rule.outcomes)
+    w.push_back(o.probability);
+  w.push_back(rule.noise_probability);
+  std::vector<std::size_t> counts(w.size(), 0);
+  for (std::size_t i = 0; i < branching_; ++i)
+    ++counts[rng_.categorical(w)];
+  samples_used_ += branching_;
+  double q = 0.0;
+  for (std::size_t k = 0; k < counts.size(); ++k) {
+    if (counts[k] == 0)
+      continue;
+    const int outcome = k + 1 == w.size() ? -1 : static_cast<int>(k);
+    const Transition t = sim_.apply(s, c, outcome);
+    double v = t.reward;
+    if (task_->isGoal(t.next))
+      v += 1.0;  // absorbing goal
+    else
+      v += gamma_ * (t.noise ? noise_scaling_ : 1.0) * value(t.next, depth - 1);
+    q += static_cast<double>(counts[k]) / static_cast<double>(branching_) * v;
+  }
+  return q;
+}
+
+double SstPlanner::value(const State& s, int depth) {
+  if (depth <= 0 || out_of_time_)
+    return 0.0;
+  if (clock_.seconds() > deadline_) {
+    out_of_time_ = true;
+    return 0.0;
+  }
+  double best = 0.0;
+  for (std::size_t i : task_->applicableActions(s))
+    best = std::max(best, qValue(s, task_->actions()[i], depth));
+  return best;
+}
+
+Decision SstPlanner::decide(const State& state, const Budget& budget) {
+  Decision d;
+  if (task_->isGoal(state))
+    return Decision{DecisionStatus::GoalReached, {}, {}, 0, 0, "the goal holds"};
+  const int horizon = static_cast<int>(params_.get("horizon"));
+  branching_ = sampleBudget(budget);
+  gamma_ = params_.get("discount");
+  noise_scaling_ = params_.get("noise_scaling");
+  clock_.restart();
+  deadline_ = budget.seconds;
+  out_of_time_ = false;
+  samples_used_ = 0;
+
+  std::vector<std::size_t> actions = task_->applicableActions(state);
+  if (actions.empty()) {
+    d.status = DecisionStatus::NoApplicableAction;
+    d.reason = "no action is covered by a rule that changes something";
+    return d;
+  }
+  for (std::size_t i = actions.size(); i > 1; --i)
+    std::swap(actions[i - 1], actions[rng_.below(i)]);
+  double best = 0.0;
+  std::size_t evaluated = 0;
+  for (std::size_t i : actions) {
+    const double q = qValue(state, task_->actions()[i], horizon);
+    if (out_of_time_)
+      break;
+    ++evaluated;
+    if (q > best) {
+      best = q;
+      d.action = task_->actions()[i];
+    }
+  }
+  d.samples = samples_used_;
+  d.value = best;
+  if (d.action) {
+    d.status = DecisionStatus::Chosen;
+  } else if (evaluated == 0) {
+    d.status = DecisionStatus::OutOfTime;
+    d.reason = "the time budget ran out before one action was evaluated";
+  } else {
+    d.status = DecisionStatus::NoSensibleAction;
+    d.reason = "no action reaches the goal within " + std::to_string(horizon) + " steps";
+  }
+  return d;
+}
+
+}  // namespace nidplan::planning

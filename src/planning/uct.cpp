@@ -1,0 +1,128 @@
+#include "nidplan/planning/uct.h"
+
+#include <cmath>
+#include <unordered_map>
+
+#include "nidplan/util/stopwatch.h"
+
+namespace nidplan::planning {
+
+UctPlanner::UctPlanner(const PlanningTask& task) : Planner(task), sim_(task) {
+  params_.declare("horizon", "depth of an episode", 4, 1, 1000, true);
+  params_.declare("samples", "number of episodes per decision", 2000, 1, 1e8, true);
+  params_.declare("c", "exploration constant of the UCB1 bonus", 1.0, 0, 1e6);
+  params_.declare("discount", "discount factor gamma", 0.95, 0, 1);
+  params_.declare("noise_scaling", "factor on the value of a noise successor", 0.75, 0, 1);
+}
+
+namespace {
+
+struct Node {
+  std::vector<std::size_t> actions;  // applicable, in the (shuffled) order they are tried
+  std::vector<double> q;
+  std::vector<std::size_t> n;
+  std::size_t visits = 0;
+  std::size_t tried = 0;
+};
+
+}  // namespace
+
+Decision UctPlanner::decide(const State& state, const Budget& budget) {
+  Decision d;
+  if (task_->isGoal(state))
+    return Decision{DecisionStatus::GoalReached, {}, {}, 0, 0, "the goal holds"};
+  const int horizon = static_cast<int>(params_.get("horizon"));
+  const std::size_t episodes = sampleBudget(budget);
+  const double c = params_.get("c"), gamma = params_.get("discount"),
+               noise_scaling = params_.get("noise_scaling");
+  util::Stopwatch clock;
+
+  std::vector<std::unordered_map<State, Node, relational::StateHash>> tree(
+      static_cast<std::size_t>(horizon));
+  auto node = [&](int depth, const State& s) -> Node& {
+    auto& level = tree[static_cast<std::size_t>(depth)];
+    auto it = level.find(s);
+    if (it != level.end())
+      return it->second;
+    Node fresh;
+    fresh.actions = task_->applicableActions(s);
+    for (std::size_t i = fresh.actions.size(); i > 1; --i)
+      std::swap(fresh.actions[i - 1], fresh.actions[rng_.below(i)]);
+    fresh.q.assign(fresh.actions.size(), 0.0);
+    fresh.n.assign(fresh.actions.size(), 0);
+    return level.emplace(s, std::move(fresh)).first->second;
+  };
+
+  Node& root = node(0, state);
+  if (root.actions.empty()) {
+    d.status = DecisionStatus::NoApplicableAction;
+    d.reason = "no action is covered by a rule that changes something";
+    return d;
+  }
+  struct Step {
+    Node* node;
+    std::size_t choice;
+    double reward;
+    bool noise;
+  };
+  std::vector<Step> path;
+  std::size_t used = 0;
+  for (; used < episodes; ++used) {
+    if (used > 0 && clock.seconds() > budget.seconds)
+      break;
+    path.clear();
+    State s = state;
+    for (int depth = 0; depth < horizon; ++depth) {
+      Node& nd = depth == 0 ? root : node(depth, s);
+      if (nd.actions.empty())
+        break;
+      std::size_t choice;
+      if (nd.tried < nd.actions.size()) {
+        choice = nd.tried++;
+      } else {
+        double best = -INFINITY;
+        choice = 0;
+        const double log_n = std::log(static_cast<double>(nd.visits));
+        for (std::size_t i = 0; i < nd.actions.size(); ++i) {
+          const double u = nd.q[i] + c * std::sqrt(log_n / static_cast<double>(nd.n[i]));
+          if (u > best) {
+            best = u;
+            choice = i;
+          }
+        }
+      }
+      Transition t = sim_.sample(s, task_->actions()[nd.actions[choice]], rng_);
+      const bool goal = task_->isGoal(t.next);
+      path.push_back({&nd, choice, t.reward + (goal ? 1.0 : 0.0), t.noise});
+      if (goal)
+        break;
+      s = std::move(t.next);
+    }
+    double g = 0.0;
+    for (std::size_t i = path.size(); i-- > 0;) {
+      const Step& st = path[i];
+      g = st.reward + gamma * (st.noise ? noise_scaling : 1.0) * g;
+      Node& nd = *st.node;
+      ++nd.visits;
+      const std::size_t k = ++nd.n[st.choice];
+      nd.q[st.choice] += (g - nd.q[st.choice]) / static_cast<double>(k);
+    }
+  }
+  d.samples = used;
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < root.actions.size(); ++i)
+    if (root.n[i] > 0 && (root.n[best] == 0 || root.q[i] > root.q[best]))
+      best = i;
+  if (root.n[best] == 0 || root.q[best] <= 0.0) {
+    d.status = DecisionStatus::NoSensibleAction;
+    d.reason = "no episode of " + std::to_string(horizon) + " steps reached the goal (" +
+               std::to_string(used) + " episodes)";
+    return d;
+  }
+  d.status = DecisionStatus::Chosen;
+  d.action = task_->actions()[root.actions[best]];
+  d.value = root.q[best];
+  return d;
+}
+
+}  // namespace nidplan::planning

@@ -1,0 +1,7 @@
+nidplan_module(relational
+  SOURCES
+    symbol.cpp object.cpp literal.cpp state.cpp matching.cpp derivation.cpp rule.cpp
+    coverage.cpp goal.cpp domain.cpp
+    io/prada_syntax.cpp io/symbols_file.cpp io/rules_file.cpp io/state_file.cpp
+    io/domain_folder.cpp
+  DEPENDS nidplan::util)

@@ -1,0 +1,117 @@
+#include "nidplan/relational/coverage.h"
+
+#include <algorithm>
+
+#include "nidplan/relational/object.h"
+#include "nidplan/relational/symbol.h"
+
+namespace nidplan::relational {
+
+bool GroundAction::operator==(const GroundAction& o) const {
+  return symbol == o.symbol && arity == o.arity &&
+         std::equal(args.begin(), args.begin() + arity, o.args.begin());
+}
+
+std::string toString(const GroundAction& a, const SymbolTable& symbols,
+                     const ObjectTable& objects) {
+  std::string s = symbols[a.symbol].name + "(";
+  for (int i = 0; i < a.arity; ++i) {
+    if (i > 0)
+      s += " ";
+    s += objects.name(a.args[i]);
+  }
+  return s + ")";
+}
+
+CoverageChecker::CoverageChecker(const RuleSet& rules) : rules_(&rules) {
+  matchers_.reserve(rules.rules.size());
+  for (const Rule& r : rules.rules)
+    matchers_.emplace_back(r.context, r.actionVariables(), r.deicticVariables());
+}
+
+bool CoverageChecker::bindAction(std::size_t r, const GroundAction& action,
+                                 Substitution& sub) const {
+  const Rule& rule = rules_->rules[r];
+  if (rule.is_default || rule.action.symbol != action.symbol || rule.action.arity != action.arity)
+    return false;
+  for (int i = 0; i < action.arity; ++i) {
+    const Term& t = rule.action.args[i];
+    const ObjectIndex o = action.args[i];
+    if (!t.variable) {
+      if (t.index != o)
+        return false;
+    } else if (sub.bound(t.index)) {
+      if (sub.object[t.index] != o)
+        return false;
+    } else {
+      // distinct variables stand for distinct objects
+      for (ObjectIndex bound : sub.object)
+        if (bound == o)
+          return false;
+      sub.object[t.index] = o;
+    }
+  }
+  return true;
+}
+
+int CoverageChecker::contextMatches(std::size_t r, const State& state,
+                                    const Substitution& action_binding, int limit,
+                                    Substitution* first) const {
+  int n = 0;
+  matchers_[r].forEach(state, action_binding, [&](const Substitution& s) {
+    if (n == 0 && first != nullptr)
+      *first = s;
+    return ++n < limit;
+  });
+  return n;
+}
+
+Covering CoverageChecker::cover(const State& state, const GroundAction& action) const {
+  Covering c;
+  c.rule = rules_->defaultRule();
+  for (std::size_t r : rules_->rulesFor(action.symbol)) {
+    Substitution sub;
+    if (!bindAction(r, action, sub))
+      continue;
+    Substitution full;
+    if (contextMatches(r, state, sub, 2, &full) != 1)
+      continue;
+    if (++c.candidates == 1) {
+      c.rule = r;
+      c.sub = full;
+      c.by_default = false;
+    }
+  }
+  if (c.candidates != 1) {
+    c.rule = rules_->defaultRule();
+    c.sub = Substitution();
+    c.by_default = true;
+  }
+  return c;
+}
+
+State applyOutcome(const State& state, const Outcome& o, const Substitution& sub,
+                   const SymbolTable& symbols) {
+  State next = state;
+  for (const Literal& l : o.changes) {
+    const GroundAtom a = groundAtom(l, sub);
+    switch (l.relation) {
+      case Relation::True:
+        next.set(a, true);
+        break;
+      case Relation::False:
+        next.set(a, false);
+        break;
+      case Relation::Increase:
+        next.setValue(a, next.value(a) + l.value);
+        break;
+      default:  // Equal: set the value (validated at load: outcomes use = or +=)
+        next.setValue(a, l.value);
+        break;
+    }
+  }
+  next.derive(symbols);
+  return next;
+}
+
+}  // namespace nidplan::relational

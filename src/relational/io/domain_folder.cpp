@@ -1,0 +1,25 @@
+#include "nidplan/relational/io/domain_folder.h"
+
+#include "nidplan/relational/io/prada_files.h"
+#include "nidplan/util/atomic_file.h"
+
+namespace nidplan::relational::io {
+
+DomainFiles DomainFiles::inFolder(const std::string& dir) {
+  const std::string d = dir.empty() || dir.back() == '/' ? dir : dir + "/";
+  return {d + "symbols.dat", d + "rules.dat", d + "state.dat", d + "reward.dat"};
+}
+
+Domain loadDomain(const DomainFiles& files) {
+  Domain d;
+  d.symbols = readSymbols(util::readFile(files.symbols), files.symbols);
+  d.state = readState(util::readFile(files.state), files.state, d.symbols, d.objects);
+  d.rules =
+      readRules(util::readFile(files.rules), files.rules, d.symbols, d.objects, NewObjects::Reject);
+  d.rules.ensureDefaultRule();
+  d.goal = readGoal(util::readFile(files.reward), files.reward, d.symbols, d.objects,
+                    NewObjects::Reject);
+  return d;
+}
+
+}  // namespace nidplan::relational::io

@@ -1,0 +1,182 @@
+// The state file: an optional object list `[61 62 63]`, then the literals that hold.
+
+#include <algorithm>
+#include <sstream>
+
+#include "nidplan/relational/io/prada_files.h"
+#include "prada_syntax.h"
+
+namespace nidplan::relational::io {
+
+using util::LineLexer;
+using util::SourceLocation;
+using util::Token;
+
+State readState(const std::string& text, const std::string& file, const SymbolTable& symbols,
+                ObjectTable& objects, NewObjects policy) {
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  bool listed = false;  // an object list was given: every object must be on it
+  bool any_literal = false;
+  struct Pending {
+    Literal lit;
+    SourceLocation where;
+  };
+  std::vector<Pending> literals;
+  ObjectTable& table = objects;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
+    LineLexer lex(line, SourceLocation{file, number, 0});
+    if (lex.atEnd())
+      continue;
+    if (lex.peek().is("[")) {
+      if (listed)
+        lex.fail("a second object list");
+      if (any_literal)
+        lex.fail("the object list comes before the literals");
+      lex.next();
+      while (!lex.accept("]")) {
+        const Token t = lex.peek();
+        if (lex.atEnd())
+          lex.fail("expected ']' to close the object list");
+        if (t.kind != Token::Kind::Word && t.kind != Token::Kind::Number)
+          lex.fail("expected an object name, found " + util::describe(t));
+        if (t.kind == Token::Kind::Word && isVariableName(t.text))
+          lex.failAt(t, "object names start with a lower-case letter or a digit");
+        lex.next();
+        if (!table.find(t.text) && policy == NewObjects::Reject)
+          lex.failAt(t, "unknown object '" + t.text + "'");
+        table.intern(t.text);
+        lex.accept(",");
+      }
+      listed = true;
+    }
+    LiteralSyntax syn{symbols, table, !listed && policy == NewObjects::Add, nullptr};
+    while (!lex.atEnd()) {
+      const SourceLocation where = lex.here();
+      literals.push_back({parseLiteral(lex, syn, LiteralRole::State), where});
+      any_literal = true;
+      lex.accept(",");
+    }
+  }
+  State state(table.size());
+  const Substitution none;
+  for (const Pending& p : literals) {
+    if (symbols[p.lit.symbol].isDerived())
+      continue;  // recomputed below
+    const GroundAtom a = groundAtom(p.lit, none);
+    if (p.lit.isBinary()) {
+      state.set(a, true);
+    } else {
+      if (state.hasValue(a) && state.value(a) != p.lit.value)
+        throw util::InputError(
+            p.where, "a second, different value for " + formatLiteral(p.lit, symbols, table, {}));
+      state.setValue(a, p.lit.value);
+    }
+  }
+  state.derive(symbols);
+  return state;
+}
+
+std::string writeState(const State& state, const SymbolTable& symbols, const ObjectTable& objects) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    out += (i ? " " : "") + objects.name(static_cast<ObjectIndex>(i));
+  out += "]\n";
+  const State p = state.primitivePart(symbols);
+  std::vector<std::string> lits;
+  auto atomLiteral = [&](GroundAtom a) {
+    Literal l;
+    l.symbol = atomSymbol(a);
+    l.arity = static_cast<std::uint8_t>(symbols[l.symbol].arity);
+    for (int i = 0; i < l.arity; ++i)
+      l.args[i] = Term::object(atomArg(a, i));
+    return l;
+  };
+  for (GroundAtom a : p.facts())
+    lits.push_back(formatLiteral(atomLiteral(a), symbols, objects, {}));
+  for (const auto& [a, v] : p.values()) {
+    Literal l = atomLiteral(a);
+    l.relation = Relation::Equal;
+    l.value = v;
+    lits.push_back(formatLiteral(l, symbols, objects, {}));
+  }
+  for (std::size_t i = 0; i < lits.size(); ++i)
+    out += (i ? " " : "") + lits[i];
+  out += "\n";
+  return out;
+}
+
+Goal readGoal(const std::string& text, const std::string& file, const SymbolTable& symbols,
+              ObjectTable& objects, NewObjects policy) {
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  Goal goal;
+  bool have_type = false;
+  bool have_count = false;
+  std::optional<std::pair<int, SourceLocation>> count;
+  SourceLocation type_where{file, 0, 0};
+  LiteralSyntax syn{symbols, objects, policy == NewObjects::Add, nullptr};
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
+    LineLexer lex(line, SourceLocation{file, number, 0});
+    if (lex.atEnd())
+      continue;
+    if (!have_type) {
+      type_where = lex.here();
+      const Token t = lex.peek();
+      const double code =
+          lex.expectNumber("the reward type (0 = one literal, 1 = a list of literals)");
+      if (code == 0)
+        goal.kind = Goal::Kind::Literal;
+      else if (code == 1)
+        goal.kind = Goal::Kind::LiteralList;
+      else
+        lex.failAt(t, "reward type " + formatNumber(code) +
+                          " is not supported (0 = one literal, 1 = a list of literals)");
+      have_type = true;
+      if (lex.atEnd())
+        continue;
+    }
+    if (goal.kind == Goal::Kind::LiteralList && !have_count && goal.literals.empty() &&
+        lex.peek().kind == Token::Kind::Number && lex.peek(1).kind == Token::Kind::End) {
+      // libPRADA's writer puts the number of literals on a line of its own
+      const SourceLocation where = lex.here();
+      count = {{static_cast<int>(lex.expectNumber("a count")), where}};
+      have_count = true;
+      continue;
+    }
+    while (!lex.atEnd()) {
+      goal.literals.push_back(parseLiteral(lex, syn, LiteralRole::Goal));
+      lex.accept(",");
+    }
+  }
+  if (!have_type)
+    throw util::InputError(SourceLocation{file, 1, 0},
+                           "empty reward file: expected the reward type");
+  if (goal.literals.empty())
+    throw util::InputError(type_where, "the reward names no literal");
+  if (goal.kind == Goal::Kind::Literal && goal.literals.size() != 1)
+    throw util::InputError(type_where, "reward type 0 takes exactly one literal, found " +
+                                           std::to_string(goal.literals.size()));
+  if (count && static_cast<std::size_t>(count->first) != goal.literals.size())
+    throw util::InputError(count->second, "the count line says " + std::to_string(count->first) +
+                                              " literals, the file has " +
+                                              std::to_string(goal.literals.size()));
+  return goal;
+}
+
+std::string writeGoal(const Goal& goal, const SymbolTable& symbols, const ObjectTable& objects) {
+  std::string out = std::to_string(static_cast<int>(goal.kind)) + "\n";
+  for (const Literal& l : goal.literals)
+    out += formatLiteral(l, symbols, objects, {}) + "\n";
+  return out;
+}
+
+}  // namespace nidplan::relational::io

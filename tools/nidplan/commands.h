@@ -1,0 +1,18 @@
+#pragma once
+// The subcommands of the nidplan program. Each registers its options on the app and returns
+// the function that runs it, which returns an exit code (exit_codes.h).
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace nidplan::cli {
+
+struct Subcommand {
+  CLI::App* app;
+  std::function<int()> run;
+};
+
+Subcommand addPlanCommand(CLI::App& app);
+Subcommand addPlannersCommand(CLI::App& app);
+
+}  // namespace nidplan::cli

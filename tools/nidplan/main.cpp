@@ -1,0 +1,45 @@
+// nidplan: a symbolic-planner-first task-and-motion planner. See README.md.
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "nidplan/util/error.h"
+
+int main(int argc, char** argv) {
+  using namespace nidplan::cli;
+  CLI::App app{"nidplan: plan with NID rules, execute with motion primitives"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "nidplan 0.1.0");
+  const Subcommand commands[] = {addPlanCommand(app), addPlannersCommand(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "nidplan: " << e.what() << "\n";
+    std::cerr << "Run with --help for more information.\n";
+    return kInputError;
+  }
+  try {
+    for (const Subcommand& c : commands)
+      if (c.app->parsed())
+        return c.run();
+    return kInputError;
+  } catch (const nidplan::util::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kInputError;
+  } catch (const nidplan::util::IoError& e) {
+    std::cerr << "nidplan: " << e.what() << "\n";
+    return kInputError;
+  } catch (const std::exception& e) {
+    std::cerr << "nidplan: internal error: " << e.what() << "\n";
+    return kInternalError;
+  }
+}
