@@ -35,6 +35,20 @@ bool Rule::changesSomething() const {
   return false;
 }
 
+bool operator==(const Outcome& a, const Outcome& b) {
+  return a.probability == b.probability && a.changes == b.changes && a.reward == b.reward;
+}
+
+bool operator==(const Rule& a, const Rule& b) {
+  if (a.is_default != b.is_default)
+    return false;
+  if (!a.is_default && a.action != b.action)
+    return false;
+  return a.context == b.context && a.outcomes == b.outcomes &&
+         a.noise_probability == b.noise_probability && a.variable_names == b.variable_names &&
+         a.comments == b.comments;
+}
+
 void RuleSet::ensureDefaultRule() {
   reindex();
   if (hasDefaultRule())

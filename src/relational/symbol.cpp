@@ -75,6 +75,20 @@ bool Symbol::isEvaluated() const {
   }
 }
 
+bool operator==(const Symbol& a, const Symbol& b) {
+  if (a.name != b.name || a.arity != b.arity || a.kind != b.kind || a.range != b.range ||
+      a.values != b.values || a.definition.size() != b.definition.size())
+    return false;
+  for (std::size_t i = 0; i < a.definition.size(); ++i) {
+    const Definition& x = a.definition[i];
+    const Definition& y = b.definition[i];
+    if (x.quantifier != y.quantifier || x.quantified != y.quantified || x.body != y.body ||
+        x.base != y.base || x.text != y.text || x.variable_names != y.variable_names)
+      return false;
+  }
+  return true;
+}
+
 SymbolId SymbolTable::add(Symbol s) {
   if (find(s.name))
     throw util::InputError(s.where, "symbol '" + s.name + "' is declared twice");

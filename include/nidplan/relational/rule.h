@@ -60,6 +60,13 @@ class RuleSet {
   std::vector<std::size_t> none_;
 };
 
+bool operator==(const Outcome& a, const Outcome& b);
+/// Same action, context, outcomes, noise, variable names and comments (not the source location).
+bool operator==(const Rule& a, const Rule& b);
+inline bool operator!=(const Rule& a, const Rule& b) {
+  return !(a == b);
+}
+
 /// The standard variable names: 0 = X, 1 = Y, 2 = Z, 3 = V, 4 = W, 5 = U.
 const std::vector<std::string>& standardVariableNames();
 

@@ -67,6 +67,9 @@ struct Symbol {
   const Definition& def() const { return definition.front(); }
 };
 
+/// Same declaration and definition (not the source location).
+bool operator==(const Symbol& a, const Symbol& b);
+
 class SymbolTable {
  public:
   /// Adds a symbol; InputError (at symbol.where) if the name is taken.

@@ -188,6 +188,12 @@ std::string formatNumber(double v) {
   return buf;
 }
 
+std::string formatShort(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 std::string formatLiteral(const Literal& lit, const SymbolTable& symbols,
                           const ObjectTable& objects, const std::vector<std::string>& var_names) {
   std::string s;

@@ -45,5 +45,7 @@ std::string formatLiteral(const Literal& lit, const SymbolTable& symbols,
 
 /// Formats a number the shortest way that reads back to the same double.
 std::string formatNumber(double v);
+/// Six significant digits, for messages (0.8, not 0.7999999999999999).
+std::string formatShort(double v);
 
 }  // namespace nidplan::relational::io

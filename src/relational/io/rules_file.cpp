@@ -175,8 +175,10 @@ class RulesReader {
       lex.fail("the default rule has an empty context ('--')");
     if (empty_context_)
       lex.fail("the context was declared empty ('--') above");
-    while (!lex.atEnd())
+    while (!lex.atEnd()) {
       rule_.context.push_back(parseLiteral(lex, syntax(), LiteralRole::Context));
+      lex.accept(",");  // libPRADA may separate literals by commas
+    }
   }
 
   void outcome(LineLexer& lex) {
@@ -226,6 +228,7 @@ class RulesReader {
                                " is neither an action argument nor in the context");
         }
         o.changes.push_back(l);
+        lex.accept(",");
       }
     }
     if (rule_.is_default && !o.changes.empty())
@@ -255,9 +258,9 @@ class RulesReader {
       throw util::InputError(rule_.where, "rule has no outcomes");
     if (sum > 1.0 + kProbabilityTolerance)
       throw util::InputError(rule_.where,
-                             "outcome probabilities sum to " + formatNumber(sum) + " > 1");
+                             "outcome probabilities sum to " + formatShort(sum) + " > 1");
     if (has_noise_ && sum < 1.0 - kProbabilityTolerance)
-      throw util::InputError(rule_.where, "outcome probabilities sum to " + formatNumber(sum) +
+      throw util::InputError(rule_.where, "outcome probabilities sum to " + formatShort(sum) +
                                               " < 1 (with a noise outcome given)");
     if (!has_noise_)
       rule_.noise_probability = std::max(0.0, 1.0 - sum);

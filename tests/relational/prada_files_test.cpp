@@ -1,0 +1,169 @@
+// Round trips of libPRADA's four file kinds, and reading files in the form libPRADA writes.
+
+#include "nidplan/relational/io/prada_files.h"
+
+#include <gtest/gtest.h>
+
+#include "nidplan/relational/io/domain_folder.h"
+#include "nidplan/util/atomic_file.h"
+
+using namespace nidplan::relational;
+using namespace nidplan::relational::io;
+using nidplan::util::readFile;
+
+namespace {
+
+const std::string kData = NIDPLAN_TEST_DATA;
+const std::string kDomains = std::string(NIDPLAN_SOURCE_DIR) + "/domains";
+
+struct Loaded {
+  SymbolTable symbols;
+  ObjectTable objects;
+  RuleSet rules;
+  State state;
+  Goal goal;
+};
+
+Loaded load(const std::string& symbols, const std::string& rules, const std::string& state,
+            const std::string& reward) {
+  Loaded l;
+  l.symbols = readSymbols(readFile(symbols), symbols);
+  l.state = readState(readFile(state), state, l.symbols, l.objects);
+  l.rules = readRules(readFile(rules), rules, l.symbols, l.objects, NewObjects::Reject);
+  l.goal = readGoal(readFile(reward), reward, l.symbols, l.objects);
+  return l;
+}
+
+void expectRoundTrip(const Loaded& a) {
+  // write -> read gives the same objects; write(read(write)) gives the same text
+  const std::string sym_text = writeSymbols(a.symbols);
+  const SymbolTable symbols = readSymbols(sym_text, "written-symbols");
+  ASSERT_EQ(symbols.size(), a.symbols.size());
+  for (std::size_t i = 0; i < symbols.size(); ++i)
+    EXPECT_TRUE(symbols.all()[i] == a.symbols.all()[i]) << a.symbols.all()[i].name;
+  EXPECT_EQ(writeSymbols(symbols), sym_text);
+
+  ObjectTable objects;
+  const std::string state_text = writeState(a.state, a.symbols, a.objects);
+  const State state = readState(state_text, "written-state", symbols, objects);
+  EXPECT_EQ(objects.names(), a.objects.names());
+  EXPECT_TRUE(state == a.state);
+  EXPECT_EQ(writeState(state, symbols, objects), state_text);
+
+  const std::string rules_text = writeRules(a.rules, a.symbols, a.objects);
+  const RuleSet rules =
+      readRules(rules_text, "written-rules", symbols, objects, NewObjects::Reject);
+  ASSERT_EQ(rules.rules.size(), a.rules.rules.size());
+  for (std::size_t i = 0; i < rules.rules.size(); ++i)
+    EXPECT_TRUE(rules.rules[i] == a.rules.rules[i]) << "rule " << i;
+  EXPECT_EQ(rules.trailing_comments, a.rules.trailing_comments);
+  EXPECT_EQ(writeRules(rules, symbols, objects), rules_text);
+
+  const std::string goal_text = writeGoal(a.goal, a.symbols, a.objects);
+  const Goal goal = readGoal(goal_text, "written-reward", symbols, objects);
+  EXPECT_EQ(goal.kind, a.goal.kind);
+  EXPECT_EQ(goal.literals, a.goal.literals);
+  EXPECT_EQ(writeGoal(goal, symbols, objects), goal_text);
+}
+
+}  // namespace
+
+TEST(PradaFiles, DesktopDomainRoundTrips) {
+  const std::string d = kDomains + "/desktop/";
+  expectRoundTrip(
+      load(d + "symbols.dat", d + "rules.dat", d + "p6/state.dat", d + "p6/reward.dat"));
+}
+
+TEST(PradaFiles, RobotTableDomainRoundTrips) {
+  const std::string d = kDomains + "/robot_table/";
+  const Loaded l = load(d + "symbols.dat", d + "rules.dat", d + "state.dat", d + "reward.dat");
+  EXPECT_EQ(l.objects.names(), (std::vector<std::string>{"a", "b", "c", "table", "robot"}));
+  expectRoundTrip(l);
+}
+
+TEST(PradaFiles, LibpradaStyleFilesReadIn) {
+  const std::string d = kData + "/libprada/";
+  const Loaded l = load(d + "symbols.dat", d + "rules.dat", d + "state.dat", d + "reward.dat");
+
+  // symbols: the types block is skipped; kinds and definitions as written
+  ASSERT_EQ(l.symbols.size(), 16u);
+  const Symbol& size = l.symbols[*l.symbols.find("size")];
+  EXPECT_EQ(size.range, RangeKind::IntegerSet);
+  EXPECT_EQ(size.values, (std::vector<int>{1, 2, 3}));
+  const Symbol& clear = l.symbols[*l.symbols.find("clear")];
+  EXPECT_EQ(clear.def().quantifier, Definition::Quantifier::ForAll);
+  EXPECT_EQ(clear.def().quantified, (std::vector<int>{1}));
+  const Symbol& diff = l.symbols[*l.symbols.find("diff")];
+  EXPECT_FALSE(diff.isEvaluated());
+  EXPECT_EQ(diff.def().text, "height");
+
+  // rules: header dropped, comments kept, commas, '--', missing noise line = 1 - sum
+  ASSERT_EQ(l.rules.rules.size(), 4u);
+  EXPECT_TRUE(l.rules.rules[0].is_default);
+  EXPECT_EQ(l.rules.rules[0].comments,
+            (std::vector<std::string>{
+                "# written by a learner: comments like this one stay with the rule below"}));
+  EXPECT_EQ(l.rules.rules[1].comments, (std::vector<std::string>{"# rule 1"}));
+  EXPECT_EQ(l.rules.rules[1].context.size(), 4u);
+  EXPECT_EQ(l.rules.rules[1].outcomes[1].changes.size(), 2u);
+  const Rule& puton = l.rules.rules[2];
+  EXPECT_EQ(puton.context[1].relation, Relation::GreaterEqual);
+  EXPECT_EQ(puton.context[2].relation, Relation::False);
+  ASSERT_TRUE(puton.outcomes[0].reward.has_value());
+  EXPECT_EQ(*puton.outcomes[0].reward, 0.5);
+  EXPECT_TRUE(puton.outcomes[1].changes.empty());  // <no-change>
+  EXPECT_NEAR(puton.noise_probability, 0.1, 1e-12);
+  EXPECT_EQ(l.rules.rules[3].outcomes[0].changes[2].relation, Relation::Increase);
+  EXPECT_EQ(l.rules.trailing_comments, (std::vector<std::string>{"# the end"}));
+
+  // state: derived literals given in the file are recomputed; values kept
+  const ObjectIndex o61 = *l.objects.find("61"), o62 = *l.objects.find("62");
+  const SymbolId sz = *l.symbols.find("size");
+  EXPECT_EQ(l.state.value(makeAtom(sz, &o61, 1)), 2.0);
+  const SymbolId cl = *l.symbols.find("clear");
+  EXPECT_TRUE(l.state.holds(makeAtom(cl, &o62, 1)));
+  EXPECT_FALSE(l.state.holds(makeAtom(cl, &o61, 1)));
+
+  // reward: the count line libPRADA's writer emits
+  EXPECT_EQ(l.goal.literals.size(), 2u);
+  EXPECT_EQ(l.goal.literals[1].relation, Relation::False);
+  expectRoundTrip(l);
+}
+
+TEST(PradaFiles, GoalOfTypeZeroAndWithoutCountLine) {
+  SymbolTable symbols = readSymbols("on 2 primitive binary\n", "s");
+  ObjectTable objects;
+  objects.intern("a");
+  objects.intern("b");
+  const Goal one = readGoal("0\non(a b)\n", "r", symbols, objects);
+  EXPECT_EQ(one.kind, Goal::Kind::Literal);
+  EXPECT_EQ(writeGoal(one, symbols, objects), "0\non(a b)\n");
+  const Goal list = readGoal("1\non(a b) -on(b a)\n", "r", symbols, objects);
+  EXPECT_EQ(list.literals.size(), 2u);
+}
+
+TEST(PradaFiles, MissingDefaultRuleIsGenerated) {
+  SymbolTable symbols = readSymbols("go 0 action binary\nat 0 primitive binary\n", "s");
+  ObjectTable objects;
+  RuleSet rules =
+      readRules("ACTION:\n go()\nCONTEXT:\n --\nOUTCOMES:\n 0.8 at()\n", "r", symbols, objects);
+  EXPECT_FALSE(rules.hasDefaultRule());
+  EXPECT_NEAR(rules.rules[0].noise_probability, 0.2, 1e-12);  // 1 - sum, no noise line
+  rules.ensureDefaultRule();
+  ASSERT_TRUE(rules.hasDefaultRule());
+  EXPECT_EQ(rules.defaultRule(), 0u);
+  EXPECT_EQ(rules.rulesFor(*symbols.find("go")), (std::vector<std::size_t>{1}));
+}
+
+TEST(PradaFiles, LoadDomainRejectsRuleObjectsOutsideTheState) {
+  // the rules name object 60, which this state does not have: refused at its place
+  const std::string d = kData + "/libprada/";
+  const DomainFiles files{d + "symbols.dat", d + "rules.dat", d + "state_without_60.dat",
+                          d + "reward.dat"};
+  try {
+    loadDomain(files);
+    FAIL() << "no error";
+  } catch (const nidplan::util::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), d + "rules.dat:19:21: unknown object '60' (not in the state)");
+  }
+}
