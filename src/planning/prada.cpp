@@ -17,6 +17,10 @@ PradaPlanner::PradaPlanner(const PlanningTask& task, bool adaptive)
                   1);
   params_.declare("context_cutoff", "rule context and coverage probabilities below this count as 0",
                   0.03, 0, 1);
+  params_.declare("context_conditioning",
+                  "1: a changed variable's prior under a rule is what its context says (exact for "
+                  "one uncertain step); 0: libPRADA's marginal prior",
+                  0, 0, 1, true);
   params_.declare("noop_weight",
                   "sampling weight of 'do nothing' after the first step (0: never sampled)", 0, 0,
                   1e6);
@@ -26,12 +30,14 @@ PradaPlanner::PradaPlanner(const PlanningTask& task, bool adaptive)
 }
 
 const PradaModel& PradaPlanner::model(const State& state) {
-  const double cutoff = params_.get("context_cutoff");
-  if (!model_ || cutoff != model_cutoff_ || !model_->sameStatics(state)) {
-    PradaModel::Settings s;
-    s.context_cutoff = cutoff;
+  PradaModel::Settings s;
+  s.context_cutoff = params_.get("context_cutoff");
+  s.condition_on_context = params_.get("context_conditioning") != 0.0;
+  if (!model_ || s.context_cutoff != model_settings_.context_cutoff ||
+      s.condition_on_context != model_settings_.condition_on_context ||
+      !model_->sameStatics(state)) {
     model_ = std::make_unique<PradaModel>(*task_, state, s);
-    model_cutoff_ = cutoff;
+    model_settings_ = s;
   }
   return *model_;
 }

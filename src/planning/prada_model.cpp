@@ -129,7 +129,12 @@ PradaModel::PradaModel(const PlanningTask& task, const State& reference, Setting
           GroundOutcome go{o.probability, o.reward.value_or(0.0), {}};
           for (const Literal& l : o.changes) {
             const GroundLiteral gl = groundLiteral(l, full);
-            go.effects.push_back({gl.slot, gl.symbol, gl.relation, gl.value});
+            double fixed = -1.0;
+            for (const GroundLiteral& c : g.context)
+              if (c.slot == gl.slot &&
+                  (c.relation == Relation::True || c.relation == Relation::False))
+                fixed = c.relation == Relation::True ? 1.0 : 0.0;
+            go.effects.push_back({gl.slot, gl.symbol, gl.relation, gl.value, fixed});
           }
           g.outcomes.push_back(std::move(go));
         }
@@ -414,7 +419,10 @@ double PradaModel::advance(Marginals& m, const Slice& slice, std::size_t a) cons
       for (const Effect& e : o.effects) {
         if (e.relation == Relation::True || e.relation == Relation::False) {
           const double target = e.relation == Relation::True ? 1.0 : 0.0;
-          delta.push_back({e.slot, w * (target - m[e.slot]), true});
+          const double prior = settings_.condition_on_context && e.context_value >= 0.0
+                                   ? e.context_value
+                                   : m[e.slot];
+          delta.push_back({e.slot, w * (target - prior), true});
           continue;
         }
         const Symbol& sym = symbols[e.symbol];

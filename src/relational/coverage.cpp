@@ -1,6 +1,7 @@
 #include "nidplan/relational/coverage.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "nidplan/relational/object.h"
 #include "nidplan/relational/symbol.h"
@@ -90,6 +91,19 @@ Covering CoverageChecker::cover(const State& state, const GroundAction& action) 
   return c;
 }
 
+namespace {
+// An integer-set function stays in its range: a change past an end stops at that end.
+double clampToRange(const Symbol& s, double v) {
+  if (s.range != RangeKind::IntegerSet || s.values.empty())
+    return v;
+  double best = s.values.front();
+  for (int x : s.values)
+    if (std::fabs(x - v) < std::fabs(best - v))
+      best = x;
+  return best;
+}
+}  // namespace
+
 State applyOutcome(const State& state, const Outcome& o, const Substitution& sub,
                    const SymbolTable& symbols) {
   State next = state;
@@ -103,7 +117,7 @@ State applyOutcome(const State& state, const Outcome& o, const Substitution& sub
         next.set(a, false);
         break;
       case Relation::Increase:
-        next.setValue(a, next.value(a) + l.value);
+        next.setValue(a, clampToRange(symbols[l.symbol], next.value(a) + l.value));
         break;
       default:  // Equal: set the value (validated at load: outcomes use = or +=)
         next.setValue(a, l.value);

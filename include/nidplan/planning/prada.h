@@ -37,7 +37,7 @@ class PradaPlanner : public Planner {
 
   bool adaptive_;
   std::unique_ptr<PradaModel> model_;
-  double model_cutoff_ = -1.0;
+  PradaModel::Settings model_settings_;
 };
 
 }  // namespace nidplan::planning

@@ -18,6 +18,10 @@ class PradaModel {
  public:
   struct Settings {
     double context_cutoff = 0.03;  // P(phi) and P(psi) below this count as 0 (libPRADA)
+    /// libPRADA's update takes the prior of a changed variable as its marginal P_t(v), even
+    /// when the rule's context fixes it (inhand(X) before a put-down). With this set, such a
+    /// variable's prior under the rule is the value its context literal gives it; see advance().
+    bool condition_on_context = false;
   };
 
   /// Grounds the rules of `task`. Static atoms (that no outcome changes) are read from
@@ -60,6 +64,7 @@ class PradaModel {
     relational::SymbolId symbol;
     relational::Relation relation;  // True, False, Equal (set), Increase
     double value;
+    double context_value;  // 1 or 0 if a binary context literal of the rule fixes it, else -1
   };
   struct GroundOutcome {
     double probability;

@@ -1,0 +1,154 @@
+// Closed-loop performance of the planners on the desktop world, and their reproducibility.
+
+#include <gtest/gtest.h>
+
+#include "nidplan/planning/prada.h"
+#include "nidplan/planning/registry.h"
+#include "nidplan/planning/trials.h"
+#include "planning_fixtures.h"
+
+using namespace nidplan;
+using namespace nidplan::planning;
+
+namespace {
+
+TrialResults run(const std::string& problem, const std::string& planner_name, std::size_t trials,
+                 std::vector<std::string> settings = {}, std::uint64_t seed = 1234) {
+  static std::map<std::string, relational::Domain> domains;
+  auto it = domains.find(problem);
+  if (it == domains.end())
+    it = domains
+             .emplace(problem, nidplan::testing::loadProblem(nidplan::testing::domainPath(problem)))
+             .first;
+  const PlanningTask task(it->second);
+  auto planner = makePlanner(planner_name, task);
+  for (const std::string& s : settings)
+    planner->parameters().setFromString(s);
+  TrialSettings ts;
+  ts.trials = trials;
+  ts.max_steps = 50;
+  ts.seed = seed;
+  return runTrials(task, *planner, it->second.state, ts);
+}
+
+}  // namespace
+
+TEST(Planners, PradaReachesTheSixObjectTowerInNineOfTenTrials) {
+  // 4 steps among 6 objects: about 1 in 550 sampled sequences hits the goal at the first
+  // decision, so this takes 2000 samples (libPRADA's demo value 500 finds it about half the time).
+  const TrialResults r = run("desktop/p6", "prada", 50, {"samples=2000"});
+  EXPECT_GE(r.summary.success_rate, 0.9) << r.summary.successes << " of 50";
+}
+
+TEST(Planners, AdaptivePradaSolvesTheFourObjectTower) {
+  const TrialResults r = run("desktop/p4", "aprada", 20);
+  EXPECT_GE(r.summary.success_rate, 0.9);
+}
+
+TEST(Planners, UctSolvesTheFourObjectTower) {
+  const TrialResults r = run("desktop/p4", "uct", 20);
+  EXPECT_GE(r.summary.success_rate, 0.9);
+}
+
+TEST(Planners, SstSolvesTheFourObjectTowerWithAHorizonThatReachesIt) {
+  const TrialResults r = run("desktop/p4", "sst", 20, {"horizon=4"});
+  EXPECT_GE(r.summary.success_rate, 0.9);
+  // libPRADA's SST horizon 2 cannot see a goal 4 steps away: it says so instead of guessing
+  const TrialResults short_sighted = run("desktop/p4", "sst", 3);
+  EXPECT_EQ(short_sighted.summary.successes, 0u);
+  EXPECT_EQ(short_sighted.trials[0].end, "no-sensible-action");
+}
+
+TEST(Planners, RandomBaselineDoesMarkedlyWorse) {
+  const TrialResults prada = run("desktop/p6", "prada", 30, {"samples=2000"});
+  const TrialResults random = run("desktop/p6", "random", 30);
+  EXPECT_LE(random.summary.success_rate, prada.summary.success_rate - 0.4);
+  // and where it succeeds, it needs far more steps
+  double prada_steps = 0, random_steps = 0;
+  std::size_t np = 0, nr = 0;
+  for (const auto& t : prada.trials) {
+    if (!t.success)
+      continue;
+    prada_steps += static_cast<double>(t.steps.size());
+    ++np;
+  }
+  for (const auto& t : random.trials) {
+    if (!t.success)
+      continue;
+    random_steps += static_cast<double>(t.steps.size());
+    ++nr;
+  }
+  if (nr > 0) {
+    EXPECT_GT(random_steps / nr, 2.0 * prada_steps / np);
+  }
+}
+
+TEST(Planners, SameSeedSameTrialsDifferentSeedDifferentTrials) {
+  for (const std::string p : {"prada", "uct", "random"}) {
+    const TrialResults a = run("desktop/p4", p, 4, {}, 7);
+    const TrialResults b = run("desktop/p4", p, 4, {}, 7);
+    const TrialResults c = run("desktop/p4", p, 4, {}, 8);
+    bool differs = false;
+    for (std::size_t k = 0; k < a.trials.size(); ++k) {
+      ASSERT_EQ(a.trials[k].steps.size(), b.trials[k].steps.size()) << p;
+      for (std::size_t i = 0; i < a.trials[k].steps.size(); ++i) {
+        EXPECT_EQ(a.trials[k].steps[i].action_name, b.trials[k].steps[i].action_name) << p;
+        EXPECT_EQ(a.trials[k].steps[i].outcome, b.trials[k].steps[i].outcome) << p;
+      }
+      differs = differs || a.trials[k].steps.size() != c.trials[k].steps.size() ||
+                a.trials[k].reward != c.trials[k].reward;
+    }
+    EXPECT_TRUE(differs) << p;
+  }
+}
+
+TEST(Planners, ReportWhyNothingWasChosen) {
+  const relational::Domain d =
+      nidplan::testing::loadProblem(nidplan::testing::domainPath("desktop/p4"));
+  const PlanningTask task(d);
+  // a state where the hand is empty and every object is covered: nothing applies
+  relational::State stuck(d.objects.size());
+  stuck.set(nidplan::testing::atom(d, "table", {"60"}), true);
+  stuck.derive(d.symbols);
+  for (const PlannerEntry& e : plannerRegistry()) {
+    auto p = e.make(task);
+    const Decision dec = p->decide(stuck, Budget{});
+    EXPECT_EQ(dec.status, DecisionStatus::NoApplicableAction) << e.name;
+    EXPECT_FALSE(dec.action.has_value());
+    EXPECT_FALSE(dec.reason.empty());
+  }
+  // the goal already holds
+  relational::State done = d.state;
+  done.set(nidplan::testing::atom(d, "on", {"61", "60"}), false);
+  done.set(nidplan::testing::atom(d, "on", {"62", "60"}), false);
+  done.set(nidplan::testing::atom(d, "on", {"61", "62"}), true);
+  done.set(nidplan::testing::atom(d, "on", {"62", "63"}), true);
+  done.derive(d.symbols);
+  for (const PlannerEntry& e : plannerRegistry())
+    EXPECT_EQ(e.make(task)->decide(done, Budget{}).status, DecisionStatus::GoalReached) << e.name;
+}
+
+TEST(Planners, PradaReturnsItsWholePlan) {
+  const relational::Domain d =
+      nidplan::testing::loadProblem(nidplan::testing::domainPath("desktop/p4"));
+  const PlanningTask task(d);
+  PradaPlanner prada(task);
+  prada.parameters().set("samples", 2000);
+  const Decision dec = prada.decide(d.state, Budget{});
+  ASSERT_EQ(dec.status, DecisionStatus::Chosen);
+  std::vector<std::string> plan;
+  for (const auto& a : dec.plan)
+    plan.push_back(task.actionName(a));
+  EXPECT_EQ(plan, (std::vector<std::string>{"grab(62)", "puton(63)", "grab(61)", "puton(62)"}));
+  EXPECT_EQ(dec.samples, 2000u);
+}
+
+TEST(Planners, RegistryKnowsEveryPlannerAndRejectsOthers) {
+  EXPECT_EQ(plannerNames(), "prada|aprada|uct|sst|random");
+  const relational::Domain d =
+      nidplan::testing::loadProblem(nidplan::testing::domainPath("desktop/p4"));
+  const PlanningTask task(d);
+  EXPECT_THROW(makePlanner("astar", task), util::InputError);
+  for (const PlannerEntry& e : plannerRegistry())
+    EXPECT_EQ(e.make(task)->name(), e.name);
+}

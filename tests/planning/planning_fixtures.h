@@ -1,0 +1,38 @@
+#pragma once
+// Shared by the planning tests: loading the shipped domains and naming actions and atoms.
+
+#include <string>
+#include <vector>
+
+#include "nidplan/planning/task.h"
+#include "nidplan/relational/io/domain_folder.h"
+
+namespace nidplan::testing {
+
+inline relational::Domain loadProblem(const std::string& folder) {
+  return relational::io::loadDomain(relational::io::DomainFiles::inFolder(folder));
+}
+inline std::string domainPath(const std::string& rel) {
+  return std::string(NIDPLAN_SOURCE_DIR) + "/domains/" + rel;
+}
+inline std::string dataPath(const std::string& rel) {
+  return std::string(NIDPLAN_TEST_DATA) + "/" + rel;
+}
+
+/// Index into task.actions() of the action written "name(arg ...)" with object names.
+inline std::size_t actionIndex(const planning::PlanningTask& task, const std::string& text) {
+  for (std::size_t i = 0; i < task.actions().size(); ++i)
+    if (task.actionName(task.actions()[i]) == text)
+      return i;
+  throw std::runtime_error("no action " + text);
+}
+
+inline relational::GroundAtom atom(const relational::Domain& d, const std::string& sym,
+                                   const std::vector<std::string>& args) {
+  std::vector<relational::ObjectIndex> ids;
+  for (const auto& a : args)
+    ids.push_back(*d.objects.find(a));
+  return relational::makeAtom(*d.symbols.find(sym), ids.data(), static_cast<int>(ids.size()));
+}
+
+}  // namespace nidplan::testing
