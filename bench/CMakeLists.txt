@@ -1,1 +1,6 @@
-
+# Benchmarks and side-by-side comparisons. They are built with the project and run by hand
+# (see README, "Benchmarks"); tests never time anything.
+add_executable(planner_decision_time planner_decision_time.cpp)
+target_link_libraries(planner_decision_time PRIVATE nidplan::planning)
+target_compile_definitions(planner_decision_time PRIVATE NIDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+nidplan_warnings(planner_decision_time)

@@ -21,7 +21,7 @@ Subcommand addPlannersCommand(CLI::App& app) {
               const auto planner = e.make(task);
               for (const planning::Parameter& p : planner->parameters().all()) {
                 char line[256];
-                std::snprintf(line, sizeof line, "    %-18s default %-8g range [%g, %g]%s  ",
+                std::snprintf(line, sizeof line, "    %-21s default %-7g range [%g, %g]%s  ",
                               p.name.c_str(), p.value, p.min, p.max, p.integer ? " integer" : "");
                 std::cout << line << p.doc << "\n";
               }

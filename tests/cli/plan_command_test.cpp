@@ -1,0 +1,124 @@
+// The nidplan program as a user runs it: output, JSON, and the documented exit codes.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+struct CommandResult {
+  int code = -1;
+  std::string out, err;
+};
+
+CommandResult nidplan(const std::string& args) {
+  const std::string err_file = ::testing::TempDir() + "nidplan-cli-stderr.txt";
+  const std::string cmd = std::string(NIDPLAN_BINARY) + " " + args + " 2>" + err_file;
+  CommandResult r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
+    r.out.append(buf, n);
+  const int status = ::pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err_file);
+  std::stringstream ss;
+  ss << e.rdbuf();
+  r.err = ss.str();
+  return r;
+}
+
+const std::string kDomains = std::string(NIDPLAN_SOURCE_DIR) + "/domains/";
+const std::string kData = std::string(NIDPLAN_TEST_DATA) + "/";
+
+}  // namespace
+
+TEST(PlanCommand, JsonResultsMatchTheSummaryAndTheExitCode) {
+  const CommandResult r = nidplan("plan " + kDomains + "robot_table --trials 5 --seed 3 --json");
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["planner"], "prada");
+  EXPECT_EQ(j["parameters"]["horizon"], 4);
+  EXPECT_EQ(j["trials"].size(), 5u);
+  std::size_t successes = 0;
+  for (const auto& t : j["trials"]) {
+    successes += t["success"].get<bool>() ? 1 : 0;
+    for (const auto& s : t["steps"]) {
+      const std::string a = s["action"];
+      EXPECT_TRUE(a.rfind("graspCylinder(", 0) == 0 || a.rfind("placeCylinder(", 0) == 0 ||
+                  a == "homing()")
+          << a;
+    }
+  }
+  EXPECT_EQ(j["summary"]["successes"], successes);
+  EXPECT_EQ(r.code, successes == 5 ? 0 : 1);
+}
+
+TEST(PlanCommand, PeopleGetPerTrialLinesAndASummaryTable) {
+  const CommandResult r = nidplan("plan " + kDomains + "desktop/p4 --planner uct --trials 2");
+  EXPECT_NE(r.out.find("trial 1:"), std::string::npos);
+  EXPECT_NE(r.out.find("grab("), std::string::npos);
+  EXPECT_NE(r.out.find("mean reward"), std::string::npos);
+}
+
+TEST(PlanCommand, UnreachableWithinTheHorizonIsNotSolved) {
+  // SST with libPRADA's horizon 2 cannot see a goal 4 steps away
+  const CommandResult r =
+      nidplan("plan " + kDomains + "desktop/p4 --planner sst --trials 2 --json");
+  EXPECT_EQ(r.code, 1);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["trials"][0]["end"], "no-sensible-action");
+}
+
+TEST(PlanCommand, MalformedRulesFileIsAnInputErrorWithItsLocation) {
+  const CommandResult r = nidplan("plan " + kData + "broken_domain");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("broken_domain/rules.dat:1:1: outcome probabilities sum to 1.1 > 1"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(PlanCommand, MissingFolderAndBadOptionsAreInputErrors) {
+  CommandResult r = nidplan("plan /nonexistent/domain");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("cannot read /nonexistent/domain/symbols.dat"), std::string::npos) << r.err;
+  r = nidplan("plan " + kDomains + "desktop/p4 --planner astar");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown planner 'astar' (known: prada, aprada, uct, sst, random)"),
+            std::string::npos)
+      << r.err;
+  r = nidplan("plan " + kDomains + "desktop/p4 --discount 2");
+  EXPECT_EQ(r.code, 2);
+  r = nidplan("plan " + kDomains + "desktop/p4 --planner random --horizon 3");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("planner 'random' has no --horizon setting"), std::string::npos) << r.err;
+  r = nidplan("plan " + kDomains + "desktop/p4 --set c=2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown parameter 'c'"), std::string::npos) << r.err;
+  r = nidplan("frobnicate");
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST(PlanCommand, OptionsReachThePlanner) {
+  const CommandResult r = nidplan("plan " + kDomains +
+                                  "desktop/p4 --planner uct --horizon 5 --samples 300 "
+                                  "--set c=0.5 --trials 1 --json");
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["parameters"]["horizon"], 5);
+  EXPECT_EQ(j["parameters"]["samples"], 300);
+  EXPECT_EQ(j["parameters"]["c"], 0.5);
+}
+
+TEST(PlannersCommand, ListsEveryPlannerWithItsParameters) {
+  const CommandResult r = nidplan("planners");
+  EXPECT_EQ(r.code, 0);
+  for (const char* name :
+       {"prada:", "aprada:", "uct:", "sst:", "random:", "context_cutoff", "noise_scaling"})
+    EXPECT_NE(r.out.find(name), std::string::npos) << name;
+}

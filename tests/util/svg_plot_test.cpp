@@ -1,0 +1,34 @@
+#include "nidplan/util/svg_plot.h"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+
+using namespace nidplan::util;
+
+TEST(SvgPlot, PointsLandWhereTheAxesSay) {
+  PlotOptions o;
+  o.width = 720;
+  o.height = 440;
+  // x from 0 to 10, y from 0 to 100 (the y axis pads 5% above, starts at 0)
+  const std::string svg = renderLinePlot({{"a<b", {0, 10}, {0, 100}, false}}, o);
+  EXPECT_NE(svg.find("a&lt;b"), std::string::npos);  // names are escaped
+  // left = 78, right = 720 - 190 = 530, bottom = 384, top = 40; y max = 105
+  EXPECT_NE(svg.find("points=\"78.0,384.0 530.0,"), std::string::npos) << svg;
+  const double y100 = 384.0 + (100.0 / 105.0) * (40.0 - 384.0);
+  char want[64];
+  std::snprintf(want, sizeof want, "530.0,%.1f", y100);
+  EXPECT_NE(svg.find(want), std::string::npos);
+}
+
+TEST(SvgPlot, LogAxesDropNonPositivePoints) {
+  PlotOptions o;
+  o.log_x = o.log_y = true;
+  const std::string svg = renderLinePlot({{"s", {0, 10, 100, 1000}, {1, 0.1, 0.01, -1}, true}}, o);
+  const std::regex circle("<circle");
+  const auto n =
+      std::distance(std::sregex_iterator(svg.begin(), svg.end(), circle), std::sregex_iterator());
+  EXPECT_EQ(n, 2);  // x = 0 and y = -1 cannot be drawn on log axes
+  EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);
+  EXPECT_NE(svg.find(">100<"), std::string::npos);  // a decade tick
+}
