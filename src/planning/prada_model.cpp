@@ -107,29 +107,32 @@ PradaModel::PradaModel(const PlanningTask& task, const State& reference, Setting
   // ground rules, pruned by their static context literals
   const auto& actions = task.actions();
   rules_of_action_.assign(actions.size(), {});
+  std::vector<Matcher> static_match;
+  std::vector<std::vector<Literal>> dynamic_context(d.rules.rules.size());
   for (std::size_t ri = 0; ri < d.rules.rules.size(); ++ri) {
     const Rule& rule = d.rules.rules[ri];
-    if (rule.is_default)
-      continue;
-    std::vector<Literal> statics, dynamics;
+    std::vector<Literal> statics;
     for (const Literal& l : rule.context)
-      (isStatic(l.symbol) ? statics : dynamics).push_back(l);
-    const Matcher match(statics, rule.actionVariables(), rule.deicticVariables());
-    for (std::size_t a = 0; a < actions.size(); ++a) {
+      (isStatic(l.symbol) ? statics : dynamic_context[ri]).push_back(l);
+    static_match.emplace_back(statics, rule.actionVariables(), rule.deicticVariables());
+  }
+  for (std::size_t a = 0; a < actions.size(); ++a) {
+    for (std::size_t ri : task.coverage().candidateRules(actions[a])) {
+      const Rule& rule = d.rules.rules[ri];
       Substitution sub;
       if (!task.coverage().bindAction(ri, actions[a], sub))
         continue;
-      match.forEach(reference, sub, [&](const Substitution& full) {
+      static_match[ri].forEach(reference, sub, [&](const Substitution& full) {
         GroundRule g;
         g.action = a;
         g.changes = rule.changesSomething();
-        for (const Literal& l : dynamics)
+        for (const Literal& l : dynamic_context[ri])
           g.context.push_back(groundLiteral(l, full));
         for (const Outcome& o : rule.outcomes) {
           GroundOutcome go{o.probability, o.reward.value_or(0.0), {}};
           for (const Literal& l : o.changes) {
             const GroundLiteral gl = groundLiteral(l, full);
-            double fixed = -1.0;
+            double fixed = -1.0;  // what the context says of this variable, if anything
             for (const GroundLiteral& c : g.context)
               if (c.slot == gl.slot &&
                   (c.relation == Relation::True || c.relation == Relation::False))

@@ -24,10 +24,50 @@ std::string toString(const GroundAction& a, const SymbolTable& symbols,
   return s + ")";
 }
 
+std::uint64_t actionKey(const GroundAction& a) {
+  return makeAtom(a.symbol, a.args.data(), a.arity);
+}
+
 CoverageChecker::CoverageChecker(const RuleSet& rules) : rules_(&rules) {
   matchers_.reserve(rules.rules.size());
-  for (const Rule& r : rules.rules)
+  for (std::size_t i = 0; i < rules.rules.size(); ++i) {
+    const Rule& r = rules.rules[i];
     matchers_.emplace_back(r.context, r.actionVariables(), r.deicticVariables());
+    if (r.is_default)
+      continue;
+    if (r.actionVariables().empty() && r.action.arity > 0) {
+      GroundAction g;
+      g.symbol = r.action.symbol;
+      g.arity = r.action.arity;
+      for (int k = 0; k < g.arity; ++k)
+        g.args[k] = r.action.args[k].index;
+      ground_[actionKey(g)].push_back(i);
+    } else {
+      if (lifted_.size() <= r.action.symbol)
+        lifted_.resize(r.action.symbol + 1);
+      lifted_[r.action.symbol].push_back(i);
+    }
+  }
+}
+
+template <class F>
+void CoverageChecker::forEachCandidate(const GroundAction& action, F&& f) const {
+  if (action.symbol < lifted_.size())
+    for (std::size_t r : lifted_[action.symbol])
+      f(r);
+  if (!ground_.empty()) {
+    auto it = ground_.find(actionKey(action));
+    if (it != ground_.end())
+      for (std::size_t r : it->second)
+        f(r);
+  }
+}
+
+std::vector<std::size_t> CoverageChecker::candidateRules(const GroundAction& action) const {
+  std::vector<std::size_t> out;
+  forEachCandidate(action, [&](std::size_t r) { out.push_back(r); });
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 bool CoverageChecker::bindAction(std::size_t r, const GroundAction& action,

@@ -1,5 +1,7 @@
 #include "nidplan/relational/domain.h"
 
+#include <unordered_set>
+
 #include "nidplan/relational/derivation.h"
 
 namespace nidplan::relational {

@@ -3,6 +3,7 @@
 // (reference/nid-rules-and-prada.md, section 2). Matchers are compiled once per rule set.
 
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "nidplan/relational/matching.h"
@@ -42,14 +43,27 @@ class CoverageChecker {
   Covering cover(const State& state, const GroundAction& action) const;
   /// Binds rule `r`'s action literal to `action`; false if they do not unify.
   bool bindAction(std::size_t r, const GroundAction& action, Substitution& sub) const;
+  /// The non-default rules that may cover `action`: those about its symbol with variables in
+  /// the action, and the ground ones (all arguments objects) about exactly this action.
+  std::vector<std::size_t> candidateRules(const GroundAction& action) const;
   /// Number of deictic substitutions under which rule r's context holds (counting to `limit`).
   int contextMatches(std::size_t r, const State& state, const Substitution& action_binding,
                      int limit, Substitution* first = nullptr) const;
 
  private:
+  template <class F>
+  void forEachCandidate(const GroundAction& action, F&& f) const;
+
   const RuleSet* rules_;
   std::vector<Matcher> matchers_;
+  // rules whose action has a variable, by symbol; ground rules by their ground action (a
+  // converted PPDDL problem has thousands of ground rules per symbol)
+  std::vector<std::vector<std::size_t>> lifted_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> ground_;
 };
+
+/// The key of a ground action in hash maps.
+std::uint64_t actionKey(const GroundAction& a);
 
 /// The successor of `state` under outcome `o` of a rule bound by `sub`: its literal changes
 /// applied, derived symbols recomputed.

@@ -22,7 +22,8 @@ struct Domain {
 
   /// Action symbols that some non-default rule is about.
   std::vector<SymbolId> actionSymbols() const;
-  /// Every injective grounding of those action symbols over the objects.
+  /// The actions rules are about: every injective grounding of a symbol that a rule with
+  /// variables is about, and the actions that ground rules name (which may repeat an object).
   std::vector<GroundAction> groundActions() const;
 };
 

@@ -1,0 +1,54 @@
+#pragma once
+// Kinematic AICO (Toussaint 2009, "Robot trajectory optimization using approximate
+// inference"), as in the reference note aico.md: forward and backward sweeps of Gaussian
+// messages, task messages relinearised at the belief (relocation), adaptive damping, a
+// tolerance and an iteration limit.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "nidplan/motion/kinematic_world.h"
+#include "nidplan/motion/motion_problem.h"
+#include "nidplan/motion/parameter.h"
+
+namespace nidplan::motion {
+
+struct AicoOptions {
+  int max_iterations = 100;         // sweeps
+  double tolerance = 1e-2;          // on max_t |b_t - b_t(previous sweep)|, radians / metres
+  double damping = 0.1;             // initial; 0 turns damping (and reverting) off
+  int max_relocations = 5;          // per time step and sweep, after the first sweep
+  double max_step = 0.5;            // clip of one relocation step, per joint
+  double terminal_precision = 1.0;  // V_T^-1 at t = T
+  double start_precision = 1e10;    // S_0^-1: q_0 is fixed
+
+  /// The settings with their ranges, for a tuner or the command line.
+  static std::vector<TunableParameter> declared();
+  /// Sets one by name; std::invalid_argument if unknown or out of its range.
+  void set(const std::string& name, double value);
+};
+
+struct AicoResult {
+  Eigen::MatrixXd trajectory;  // (T + 1) x n, row 0 = q_0
+  int iterations = 0;          // sweeps done
+  bool converged = false;      // the step fell below the tolerance before the limit
+  double cost = 0.0;
+  std::vector<double> costs;  // after each sweep (of the kept trajectory)
+};
+
+class Aico {
+ public:
+  explicit Aico(AicoOptions options = {}) : options_(options) {}
+  const AicoOptions& options() const { return options_; }
+
+  /// Optimises from `initial` ((T + 1) x n), or from q_0 held for all t if it is empty.
+  /// Leaves the world at the last evaluated configuration.
+  AicoResult solve(KinematicWorld& world, const MotionProblem& problem,
+                   const Eigen::MatrixXd& initial = Eigen::MatrixXd()) const;
+
+ private:
+  AicoOptions options_;
+};
+
+}  // namespace nidplan::motion

@@ -1,0 +1,56 @@
+#pragma once
+// The Gaussian messages of kinematic AICO (Toussaint 2009; thesis eqs 2.7-2.13; reference note
+// aico.md), in canonical form, and the exact solve of a problem whose task messages are held
+// fixed: one forward and one backward pass give the MAP trajectory of that linearisation.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "nidplan/motion/kinematic_world.h"
+#include "nidplan/motion/motion_problem.h"
+
+namespace nidplan::motion {
+
+/// A problem with every task replaced by its quadratic message at a linearisation point:
+/// exp(-1/2 q^T R_t q + r_t^T q), plus transitions of precision W from q_0 and, at t = T, a
+/// regulariser of precision `terminal_precision` around `terminal_mean` (AICO's V_T).
+struct LinearisedChain {
+  Eigen::VectorXd start;
+  Eigen::MatrixXd step_metric;
+  std::vector<Eigen::MatrixXd> R;  // t = 0 .. T; R[0] is unused (q_0 is fixed)
+  std::vector<Eigen::VectorXd> r;
+  Eigen::MatrixXd terminal_precision;
+  Eigen::VectorXd terminal_mean;
+
+  int horizon() const { return static_cast<int>(R.size()) - 1; }
+  int dof() const { return static_cast<int>(start.size()); }
+};
+
+/// Task message at q-hat (thesis eqs 2.12-2.13): R = sum_i rho J^T J,
+/// r = sum_i rho J^T (y* - phi(q-hat) + J q-hat). Sets the world to q-hat.
+void taskMessage(KinematicWorld& world, const MotionProblem& problem, int t,
+                 const Eigen::VectorXd& q_hat, Eigen::MatrixXd& R, Eigen::VectorXd& r);
+
+/// The chain of task messages at every row of `trajectory` (rows 0 .. T).
+LinearisedChain linearise(KinematicWorld& world, const MotionProblem& problem,
+                          const Eigen::MatrixXd& trajectory, double terminal_precision);
+
+/// One step of the forward (or, mirrored, backward) message (reference note aico.md):
+/// Sbar = (S_prev^-1 + R_prev)^-1, s = Sbar (S_prev^-1 s_prev + r_prev), S = W^-1 + Sbar.
+/// Takes and returns precisions S^-1.
+void passMessage(const Eigen::MatrixXd& S_prev_inv, const Eigen::VectorXd& s_prev,
+                 const Eigen::MatrixXd& R_prev, const Eigen::VectorXd& r_prev,
+                 const Eigen::MatrixXd& W_inv, Eigen::MatrixXd& S_inv, Eigen::VectorXd& s);
+
+/// The belief mean: B^-1 = S^-1 + V^-1 + R + damping I,
+/// b = B (S^-1 s + V^-1 v + r + damping b_ref), by Cholesky.
+Eigen::VectorXd beliefMean(const Eigen::MatrixXd& S_inv, const Eigen::VectorXd& s,
+                           const Eigen::MatrixXd& V_inv, const Eigen::VectorXd& v,
+                           const Eigen::MatrixXd& R, const Eigen::VectorXd& r, double damping,
+                           const Eigen::VectorXd& b_ref);
+
+/// The MAP trajectory ((T + 1) x n, row 0 = q_0) of a fixed linearisation, by one forward and
+/// one backward pass of messages.
+Eigen::MatrixXd solveByMessages(const LinearisedChain& chain);
+
+}  // namespace nidplan::motion

@@ -1,0 +1,87 @@
+#pragma once
+// FCL collision objects for the robot's links and the scene's objects: distances with witness
+// points and normals, collision checks, and a broad phase. FCL stays inside the .cpp file (its
+// headers are slow to compile).
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "nidplan/motion/kinematics.h"
+#include "nidplan/motion/robot_model.h"
+#include "nidplan/motion/scene.h"
+
+namespace nidplan::motion {
+
+/// One collision shape: of a link (link >= 0) or of a scene object (object >= 0).
+struct Body {
+  std::string name;  // link or object name
+  int link = -1;
+  int object = -1;
+  CollisionShape shape;  // origin: in the link frame, or in the world for objects
+};
+
+/// Two bodies; `a` is always a link body, `b` a link body or an object body.
+struct BodyPair {
+  int a = -1;
+  int b = -1;
+};
+
+/// The result of a distance query between the bodies of a pair, in the world frame.
+struct Proximity {
+  double distance = 0.0;                              // signed: < 0 when they penetrate
+  Eigen::Vector3d point_a = Eigen::Vector3d::Zero();  // witness point on body a
+  Eigen::Vector3d point_b = Eigen::Vector3d::Zero();  // witness point on body b
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  // unit; d grows when a moves along it
+};
+
+class CollisionWorld {
+ public:
+  /// Bodies for every shape of every link and every object; the pairs to check are all
+  /// link-object pairs and the link-link pairs on different links that are not adjacent.
+  /// Adjacent: parent and child, where links without shapes are skipped over and links joined
+  /// by fixed joints count as one.
+  CollisionWorld(const RobotModel& robot, const std::vector<SceneObject>& objects);
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  /// Moves the link bodies to the poses of `kin` (which must be of the same robot).
+  void update(const Kinematics& kin);
+
+  int bodyCount() const { return static_cast<int>(bodies_.size()); }
+  const Body& body(int i) const { return bodies_[i]; }
+  /// Index of the (first) body of a scene object / of a link; -1 if none.
+  int objectBody(const std::string& name) const;
+  int linkBody(const std::string& name) const;
+  /// The current world pose of a body.
+  Eigen::Isometry3d bodyPose(int i) const;
+
+  const std::vector<BodyPair>& linkObjectPairs() const { return link_object_pairs_; }
+  const std::vector<BodyPair>& linkLinkPairs() const { return link_link_pairs_; }
+  /// Removes every pair between a link and an object, e.g. the hand's links and the object it
+  /// grasps, which it must touch. Names that do not exist are ignored.
+  void allowContact(const std::string& link, const std::string& object);
+
+  /// Signed distance with witness points (FCL, GJK/EPA via libccd).
+  Proximity distance(const BodyPair& pair) const;
+  bool inCollision(const BodyPair& pair) const;
+  /// A lower bound of the distance from the bodies' axis-aligned bounding boxes; cheap.
+  double boundDistance(const BodyPair& pair) const;
+  /// Pairs (link-object first, then link-link) whose distance is below `margin`, found by a
+  /// bounding-box broad phase and then FCL's narrow phase.
+  std::vector<std::pair<BodyPair, Proximity>> closePairs(double margin) const;
+  /// Whether any checked pair collides: link bodies against objects through FCL's dynamic
+  /// AABB tree broad phase, then the link-link pairs.
+  bool anyCollision() const;
+
+ private:
+  struct Fcl;
+  std::vector<Body> bodies_;
+  std::vector<BodyPair> link_object_pairs_;
+  std::vector<BodyPair> link_link_pairs_;
+  std::unique_ptr<Fcl> fcl_;
+};
+
+}  // namespace nidplan::motion

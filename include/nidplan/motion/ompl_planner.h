@@ -1,0 +1,52 @@
+#pragma once
+// The sampling-based fallback: OMPL's RRTConnect in joint space within the joint limits, with
+// an FCL validity checker, then shortcutting and resampling to T + 1 states. Seeded (OMPL's
+// sampler and the shortcuts use the given seed); obeys a time limit.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "nidplan/motion/kinematic_world.h"
+#include "nidplan/motion/parameter.h"
+
+namespace nidplan::motion {
+
+struct OmplOptions {
+  double time_limit = 2.0;       // seconds for RRTConnect
+  std::uint64_t seed = 1;
+  int shortcut_attempts = 200;   // random shortcuts tried on the found path
+  double range = 0.0;            // RRTConnect's step in joint space; 0: OMPL's default
+  double thinnest_obstacle = 0.0;  // metres; 0: the thinnest body of the world
+
+  static std::vector<TunableParameter> declared();
+};
+
+struct OmplResult {
+  bool solved = false;         // an exact, collision-free path was found
+  Eigen::MatrixXd trajectory;  // (T + 1) x n, start to goal; empty if not solved
+  int waypoints = 0;           // of the simplified path, before resampling
+  double seconds = 0.0;
+  std::string message;         // why it failed
+};
+
+/// The largest joint-space (L2) step for which no point of the robot moves more than `clearance`
+/// metres: |dx| <= sum_k r_k |dq_k| <= |r|_2 |dq|_2, with r_k the reach of the links beyond joint k
+/// (1 for prismatic joints).
+double jointStepForClearance(const RobotModel& robot, double clearance);
+
+/// The smallest dimension of any body in the world (object or link).
+double thinnestBody(const CollisionWorld& world);
+
+/// Whether the straight joint-space segment a -> b is collision-free, checked at steps no longer
+/// than jointStepForClearance(robot, half the thinnest body).
+bool segmentIsFree(KinematicWorld& world, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                   double max_step);
+
+/// Plans from `start` to `goal` and resamples the path to `horizon` + 1 states, equally spaced
+/// in joint space. Leaves the world at an arbitrary configuration.
+OmplResult planJointPath(KinematicWorld& world, const Eigen::VectorXd& start,
+                         const Eigen::VectorXd& goal, int horizon, const OmplOptions& options);
+
+}  // namespace nidplan::motion

@@ -1,0 +1,58 @@
+#pragma once
+// A scenario: the robot (its URDF file, base pose and start configuration) and the objects on
+// and around the table, read from YAML. Object names are the ones the symbolic domain uses.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "nidplan/motion/robot_model.h"
+
+namespace nidplan::motion {
+
+enum class ObjectRole { Target, Obstacle, Support };
+
+const char* roleName(ObjectRole role);
+
+/// A fixed object of the scene; `shape.origin` is its pose in the world. Cylinders stand along
+/// their local z axis.
+struct SceneObject {
+  std::string name;
+  ObjectRole role = ObjectRole::Obstacle;
+  CollisionShape shape;
+
+  const Eigen::Isometry3d& pose() const { return shape.origin; }
+  /// The unit axis of a cylinder (its local z) in the world.
+  Eigen::Vector3d axis() const { return shape.origin.linear().col(2); }
+};
+
+/// The YAML format (paths are relative to the scenario file):
+///   robot:
+///     file: ../robots/lwr_sdh.urdf
+///     base: {position: [0, 0, 0], rpy: [0, 0, 0]}      # optional
+///     start: {a1: 0.1, a2: -0.3}                        # by joint name; others are 0
+///   table: {size: [0.8, 1.0, 0.05], position: [0.7, 0, 0.675]}   # optional; role support
+///   objects:
+///     - {name: cyl1, shape: cylinder, size: [0.03, 0.15], position: [...], rpy: [...],
+///        role: target}                     # box size: [x, y, z]; sphere size: [r]
+struct Scene {
+  std::string file;
+  std::string robot_file;
+  std::shared_ptr<const RobotModel> robot;
+  Eigen::Isometry3d robot_base = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd start;
+  std::vector<SceneObject> objects;
+
+  /// Reads a scenario and its robot. util::IoError if a file cannot be read; util::InputError
+  /// with FILE:LINE:COL for a bad entry (unknown shape or role, wrong sizes, unknown joint,
+  /// start outside the joint limits, duplicate names).
+  static Scene fromFile(const std::string& path);
+
+  bool hasObject(const std::string& name) const;
+  /// util::InputError if there is no such object.
+  const SceneObject& object(const std::string& name) const;
+};
+
+}  // namespace nidplan::motion

@@ -1,0 +1,186 @@
+#include "nidplan/motion/aico.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "nidplan/motion/aico_messages.h"
+
+namespace nidplan::motion {
+
+std::vector<TunableParameter> AicoOptions::declared() {
+  const AicoOptions d;
+  return {
+      {"max_iterations", "sweeps before giving up", double(d.max_iterations), 1, 1000, true},
+      {"tolerance", "stop when no belief moves more than this in a sweep", d.tolerance, 1e-8, 1.0,
+       false},
+      {"damping", "initial damping of the belief towards the last sweep's", d.damping, 0.0, 1e3,
+       false},
+      {"max_relocations", "relinearisations per step and sweep", double(d.max_relocations), 0, 20,
+       true},
+      {"max_step", "largest joint change of one relocation", d.max_step, 1e-3, 10.0, false},
+      {"terminal_precision", "precision of the regulariser at t = T", d.terminal_precision, 1e-6,
+       1e3, false},
+      {"start_precision", "precision of q_0", d.start_precision, 1e3, 1e12, false},
+  };
+}
+
+void AicoOptions::set(const std::string& name, double value) {
+  for (const TunableParameter& p : declared()) {
+    if (p.name != name)
+      continue;
+    if (!(value >= p.min && value <= p.max) || (p.integer && value != std::floor(value)))
+      throw std::invalid_argument("AICO option " + name + " must be in [" + std::to_string(p.min) +
+                                  ", " + std::to_string(p.max) + "]" +
+                                  (p.integer ? " and whole" : ""));
+    if (name == "max_iterations")
+      max_iterations = static_cast<int>(value);
+    else if (name == "tolerance")
+      tolerance = value;
+    else if (name == "damping")
+      damping = value;
+    else if (name == "max_relocations")
+      max_relocations = static_cast<int>(value);
+    else if (name == "max_step")
+      max_step = value;
+    else if (name == "terminal_precision")
+      terminal_precision = value;
+    else if (name == "start_precision")
+      start_precision = value;
+    return;
+  }
+  throw std::invalid_argument("unknown AICO option '" + name + "'");
+}
+
+namespace {
+
+// The state of one AICO run; t runs over 0 .. T, row 0 stays q_0.
+struct Sweeper {
+  KinematicWorld& world;
+  const MotionProblem& problem;
+  const AicoOptions& options;
+  int n, T;
+  Eigen::MatrixXd W_inv;
+  std::vector<Eigen::MatrixXd> S_inv, V_inv, R;
+  std::vector<Eigen::VectorXd> s, v, r;
+  Eigen::MatrixXd q_hat, b, b_ref;
+  double damping;
+
+  Sweeper(KinematicWorld& w, const MotionProblem& p, const AicoOptions& o)
+      : world(w), problem(p), options(o), n(p.dof()), T(p.horizon), damping(o.damping) {
+    W_inv = p.step_metric.llt().solve(Eigen::MatrixXd::Identity(n, n));
+    S_inv.assign(T + 1, Eigen::MatrixXd::Zero(n, n));
+    V_inv = R = S_inv;
+    s.assign(T + 1, p.start);
+    v = r = s;
+    S_inv[0] = o.start_precision * Eigen::MatrixXd::Identity(n, n);
+    R[0].setZero();
+    r[0].setZero();
+  }
+
+  void relinearise(int t) { taskMessage(world, problem, t, q_hat.row(t).transpose(), R[t], r[t]); }
+
+  void updateBelief(int t) {
+    b.row(t) =
+        beliefMean(S_inv[t], s[t], V_inv[t], v[t], R[t], r[t], damping, b_ref.row(t).transpose())
+            .transpose();
+  }
+
+  // Relocation (reference note aico.md): move the linearisation point to the belief, clipped,
+  // and recompute the task message and the belief, while they differ.
+  void relocate(int t, int max_relocations) {
+    for (int k = 0; k < max_relocations; ++k) {
+      Eigen::VectorXd d = (b.row(t) - q_hat.row(t)).transpose();
+      if (d.cwiseAbs().maxCoeff() <= options.tolerance)
+        break;
+      d = d.cwiseMax(-options.max_step).cwiseMin(options.max_step);
+      q_hat.row(t) += d.transpose();
+      relinearise(t);
+      updateBelief(t);
+    }
+  }
+
+  void terminalMessage() {
+    V_inv[T] = options.terminal_precision * Eigen::MatrixXd::Identity(n, n);
+    v[T] = b.row(T).transpose();
+  }
+
+  void sweep(int iteration) {
+    const int relocations =
+        iteration == 0 ? std::min(1, options.max_relocations) : options.max_relocations;
+    for (int t = 1; t <= T; ++t) {
+      passMessage(S_inv[t - 1], s[t - 1], R[t - 1], r[t - 1], W_inv, S_inv[t], s[t]);
+      if (t == T)
+        terminalMessage();
+      updateBelief(t);
+      relocate(t, relocations);
+    }
+    for (int t = T; t >= 1; --t) {
+      if (t == T)
+        terminalMessage();
+      else
+        passMessage(V_inv[t + 1], v[t + 1], R[t + 1], r[t + 1], W_inv, V_inv[t], v[t]);
+      updateBelief(t);
+      relocate(t, relocations);
+    }
+  }
+
+  void linearisedAt(const Eigen::MatrixXd& trajectory) {
+    q_hat = trajectory;
+    for (int t = 1; t <= T; ++t)
+      relinearise(t);
+  }
+};
+
+}  // namespace
+
+AicoResult Aico::solve(KinematicWorld& world, const MotionProblem& problem,
+                       const Eigen::MatrixXd& initial) const {
+  problem.check();
+  const int n = problem.dof(), T = problem.horizon;
+  Sweeper sw(world, problem, options_);
+  Eigen::MatrixXd start = initial.size() == 0
+                              ? Eigen::MatrixXd(problem.start.transpose().replicate(T + 1, 1))
+                              : initial;
+  if (start.rows() != T + 1 || start.cols() != n)
+    throw std::invalid_argument("AICO: the initial trajectory must be (T + 1) x n");
+  start.row(0) = problem.start.transpose();
+  sw.b = start;
+  sw.b_ref = start;
+  sw.linearisedAt(start);
+
+  AicoResult result;
+  Eigen::MatrixXd best = start;
+  double best_cost = problem.cost(world, best);
+  for (int k = 0; k < options_.max_iterations; ++k) {
+    sw.b_ref = sw.b;
+    sw.sweep(k);
+    const double step = (sw.b - sw.b_ref).cwiseAbs().maxCoeff();
+    const double cost = problem.cost(world, sw.b);
+    result.iterations = k + 1;
+    if (options_.damping > 0 && k > 0 && cost > best_cost) {
+      // Damped AICO: the sweep made things worse; go back and take smaller steps.
+      sw.damping *= 10.0;
+      sw.b = best;
+      sw.linearisedAt(best);
+      result.costs.push_back(best_cost);
+      continue;
+    }
+    if (options_.damping > 0)
+      sw.damping /= 5.0;
+    best = sw.b;
+    best_cost = cost;
+    sw.linearisedAt(sw.b);
+    result.costs.push_back(cost);
+    if (k > 0 && step < options_.tolerance) {
+      result.converged = true;
+      break;
+    }
+  }
+  result.trajectory = best;
+  result.cost = best_cost;
+  return result;
+}
+
+}  // namespace nidplan::motion

@@ -1,0 +1,250 @@
+#include "nidplan/motion/collision_world.h"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cstdint>
+
+namespace nidplan::motion {
+
+struct CollisionWorld::Fcl {
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;  // one per body
+  fcl::DynamicAABBTreeCollisionManagerd link_manager;
+  fcl::DynamicAABBTreeCollisionManagerd object_manager;
+  std::vector<std::vector<char>> checked;  // checked[a][b]: is this pair tested
+};
+
+namespace {
+
+std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const CollisionShape& s) {
+  switch (s.kind) {
+    case CollisionShape::Kind::Box:
+      return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
+    case CollisionShape::Kind::Cylinder:
+      return std::make_shared<fcl::Cylinderd>(s.size.x(), s.size.y());
+    case CollisionShape::Kind::Sphere:
+      return std::make_shared<fcl::Sphered>(s.size.x());
+  }
+  return nullptr;
+}
+
+int bodyOf(const fcl::CollisionObjectd* o) {
+  return static_cast<int>(reinterpret_cast<std::intptr_t>(o->getUserData()));
+}
+
+// The link that carries `link` rigidly: the nearest ancestor reached through fixed joints only.
+int rigidRoot(const RobotModel& robot, int link) {
+  while (robot.link(link).parent_joint >= 0 &&
+         robot.joint(robot.link(link).parent_joint).type == JointType::Fixed)
+    link = robot.link(link).parent_link;
+  return link;
+}
+
+// The nearest rigid group above `link` across one moving joint that has shapes, skipping
+// groups without shapes; -1 if none.
+int shapedParentGroup(const RobotModel& robot, const std::vector<char>& group_has_shapes,
+                      int link) {
+  int g = rigidRoot(robot, link);
+  while (robot.link(g).parent_link >= 0) {
+    g = rigidRoot(robot, robot.link(g).parent_link);
+    if (group_has_shapes[g])
+      return g;
+  }
+  return -1;
+}
+
+}  // namespace
+
+CollisionWorld::CollisionWorld(const RobotModel& robot, const std::vector<SceneObject>& objects)
+    : fcl_(std::make_unique<Fcl>()) {
+  for (int l = 0; l < robot.linkCount(); ++l)
+    for (const CollisionShape& s : robot.link(l).shapes)
+      bodies_.push_back(Body{robot.link(l).name, l, -1, s});
+  const int link_bodies = static_cast<int>(bodies_.size());
+  for (std::size_t o = 0; o < objects.size(); ++o)
+    bodies_.push_back(Body{objects[o].name, -1, static_cast<int>(o), objects[o].shape});
+
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    auto obj = std::make_unique<fcl::CollisionObjectd>(makeGeometry(bodies_[i].shape));
+    obj->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+    if (bodies_[i].object >= 0) {
+      obj->setTransform(bodies_[i].shape.origin);
+      obj->computeAABB();
+    }
+    fcl_->objects.push_back(std::move(obj));
+  }
+
+  // Adjacency between rigid groups of links.
+  std::vector<char> group_has_shapes(robot.linkCount(), 0);
+  for (int l = 0; l < robot.linkCount(); ++l)
+    if (!robot.link(l).shapes.empty())
+      group_has_shapes[rigidRoot(robot, l)] = 1;
+  auto adjacent = [&](int la, int lb) {
+    const int ga = rigidRoot(robot, la), gb = rigidRoot(robot, lb);
+    return ga == gb || shapedParentGroup(robot, group_has_shapes, la) == gb ||
+           shapedParentGroup(robot, group_has_shapes, lb) == ga;
+  };
+
+  fcl_->checked.assign(bodies_.size(), std::vector<char>(bodies_.size(), 0));
+  for (int a = 0; a < link_bodies; ++a) {
+    for (int b = link_bodies; b < bodyCount(); ++b) {
+      link_object_pairs_.push_back({a, b});
+      fcl_->checked[a][b] = fcl_->checked[b][a] = 1;
+    }
+    for (int b = a + 1; b < link_bodies; ++b) {
+      if (adjacent(bodies_[a].link, bodies_[b].link))
+        continue;
+      link_link_pairs_.push_back({a, b});
+      fcl_->checked[a][b] = fcl_->checked[b][a] = 1;
+    }
+  }
+
+  for (int i = 0; i < bodyCount(); ++i)
+    (i < link_bodies ? fcl_->link_manager : fcl_->object_manager)
+        .registerObject(fcl_->objects[i].get());
+  fcl_->object_manager.setup();
+  fcl_->link_manager.setup();
+}
+
+CollisionWorld::~CollisionWorld() = default;
+
+void CollisionWorld::update(const Kinematics& kin) {
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const Body& b = bodies_[i];
+    if (b.link < 0)
+      continue;
+    fcl_->objects[i]->setTransform(kin.linkPose(b.link) * b.shape.origin);
+    fcl_->objects[i]->computeAABB();
+  }
+  fcl_->link_manager.update();
+}
+
+int CollisionWorld::objectBody(const std::string& name) const {
+  for (int i = 0; i < bodyCount(); ++i)
+    if (bodies_[i].object >= 0 && bodies_[i].name == name)
+      return i;
+  return -1;
+}
+
+int CollisionWorld::linkBody(const std::string& name) const {
+  for (int i = 0; i < bodyCount(); ++i)
+    if (bodies_[i].link >= 0 && bodies_[i].name == name)
+      return i;
+  return -1;
+}
+
+Eigen::Isometry3d CollisionWorld::bodyPose(int i) const {
+  return Eigen::Isometry3d(fcl_->objects[i]->getTransform().matrix());
+}
+
+void CollisionWorld::allowContact(const std::string& link, const std::string& object) {
+  auto match = [&](const BodyPair& p) {
+    return bodies_[p.a].name == link && bodies_[p.b].object >= 0 && bodies_[p.b].name == object;
+  };
+  for (const BodyPair& p : link_object_pairs_)
+    if (match(p))
+      fcl_->checked[p.a][p.b] = fcl_->checked[p.b][p.a] = 0;
+  link_object_pairs_.erase(
+      std::remove_if(link_object_pairs_.begin(), link_object_pairs_.end(), match),
+      link_object_pairs_.end());
+}
+
+Proximity CollisionWorld::distance(const BodyPair& pair) const {
+  fcl::CollisionObjectd* oa = fcl_->objects[pair.a].get();
+  fcl::CollisionObjectd* ob = fcl_->objects[pair.b].get();
+  Proximity p;
+  // Separated bodies: GJK distance. FCL's signed distance (its own EPA) is avoided: in Debian's
+  // libfcl 0.7 it aborts on an internal assertion for some penetrating cylinder pairs.
+  fcl::DistanceRequestd request(true);
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  // The default tolerance (1e-6 relative) leaves errors of 1e-4 m between cylinders and boxes.
+  request.distance_tolerance = 1e-9;
+  fcl::DistanceResultd result;
+  fcl::distance(oa, ob, request, result);
+  if (result.min_distance > 0) {
+    p.distance = result.min_distance;
+    p.point_a = result.nearest_points[0];
+    p.point_b = result.nearest_points[1];
+    const Eigen::Vector3d n = p.point_a - p.point_b;
+    p.normal = n.norm() > 1e-12
+                   ? Eigen::Vector3d(n.normalized())
+                   : Eigen::Vector3d((oa->getTranslation() - ob->getTranslation()).normalized());
+    return p;
+  }
+  // Touching or penetrating: the deepest contact from the collision query (libccd's EPA).
+  // Its normal points from a to b; both witness points are taken at the contact position.
+  fcl::CollisionRequestd creq(1, true);
+  creq.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::CollisionResultd cres;
+  fcl::collide(oa, ob, creq, cres);
+  p.distance = 0.0;
+  p.normal = oa->getTranslation() - ob->getTranslation();
+  p.normal =
+      p.normal.norm() > 0 ? Eigen::Vector3d(p.normal.normalized()) : Eigen::Vector3d::UnitZ();
+  p.point_a = p.point_b = 0.5 * (oa->getTranslation() + ob->getTranslation());
+  if (cres.numContacts() > 0) {
+    const fcl::Contactd& c = cres.getContact(0);
+    p.distance = -c.penetration_depth;
+    if (c.normal.norm() > 0)
+      p.normal = -c.normal.normalized();
+    p.point_a = p.point_b = c.pos;
+  }
+  return p;
+}
+
+bool CollisionWorld::inCollision(const BodyPair& pair) const {
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  return fcl::collide(fcl_->objects[pair.a].get(), fcl_->objects[pair.b].get(), request, result) >
+         0;
+}
+
+double CollisionWorld::boundDistance(const BodyPair& pair) const {
+  return fcl_->objects[pair.a]->getAABB().distance(fcl_->objects[pair.b]->getAABB());
+}
+
+std::vector<std::pair<BodyPair, Proximity>> CollisionWorld::closePairs(double margin) const {
+  std::vector<std::pair<BodyPair, Proximity>> close;
+  for (const auto* pairs : {&link_object_pairs_, &link_link_pairs_}) {
+    for (const BodyPair& pair : *pairs) {
+      if (boundDistance(pair) >= margin)
+        continue;
+      Proximity p = distance(pair);
+      if (p.distance < margin)
+        close.emplace_back(pair, p);
+    }
+  }
+  return close;
+}
+
+bool CollisionWorld::anyCollision() const {
+  struct Data {
+    const Fcl* fcl;
+    bool hit = false;
+  } data{fcl_.get()};
+  auto callback = [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* raw) -> bool {
+    auto* d = static_cast<Data*>(raw);
+    if (!d->fcl->checked[bodyOf(o1)][bodyOf(o2)])
+      return false;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    if (fcl::collide(o1, o2, request, result) > 0)
+      d->hit = true;
+    return d->hit;  // true stops the broad phase
+  };
+  fcl_->link_manager.collide(&fcl_->object_manager, &data, callback);
+  if (data.hit)
+    return true;
+  for (const BodyPair& pair : link_link_pairs_)
+    if (boundDistance(pair) <= 0 && inCollision(pair))
+      return true;
+  return false;
+}
+
+}  // namespace nidplan::motion

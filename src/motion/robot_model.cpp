@@ -1,0 +1,340 @@
+#include "nidplan/motion/robot_model.h"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/error.h"
+
+namespace nidplan::motion {
+namespace {
+
+// urdfdom reports why a file is invalid only through console_bridge and then returns null;
+// this handler keeps those messages so they can go into the InputError.
+class CapturingOutputHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      errors.push_back(text);
+  }
+  std::vector<std::string> errors;
+};
+
+// console_bridge's handler is process-wide.
+std::mutex& parseMutex() {
+  static std::mutex m;
+  return m;
+}
+
+int lineOfOffset(const std::string& text, std::size_t offset) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
+}
+
+// The line of the element named `name`, preferring a <joint>, then a <link>; 0 if not found.
+int lineOfName(const std::string& text, const std::string& name) {
+  if (name.empty())
+    return 0;
+  const std::string attr = "name=\"" + name + "\"";
+  for (const char* tag : {"<joint", "<link"}) {
+    std::size_t pos = 0;
+    while ((pos = text.find(attr, pos)) != std::string::npos) {
+      std::size_t open = text.rfind('<', pos);
+      if (open != std::string::npos && text.compare(open, std::string(tag).size(), tag) == 0)
+        return lineOfOffset(text, open);
+      pos += attr.size();
+    }
+  }
+  std::size_t pos = text.find(attr);
+  return pos == std::string::npos ? 0 : lineOfOffset(text, pos);
+}
+
+// Names urdfdom puts in its messages, as [name] or 'name'.
+std::vector<std::string> namesInMessage(const std::string& msg) {
+  std::vector<std::string> names;
+  for (auto [open, close] : {std::pair{'[', ']'}, std::pair{'\'', '\''}}) {
+    std::size_t pos = 0;
+    while ((pos = msg.find(open, pos)) != std::string::npos) {
+      std::size_t end = msg.find(close, pos + 1);
+      if (end == std::string::npos)
+        break;
+      names.push_back(msg.substr(pos + 1, end - pos - 1));
+      pos = end + 1;
+    }
+  }
+  return names;
+}
+
+// The line of a <joint> whose type attribute urdfdom does not know, for its vague message.
+int lineOfUnknownJointType(const std::string& text, std::string* joint_name) {
+  static const char* known[] = {"revolute", "continuous", "prismatic",
+                                "fixed",    "floating",   "planar"};
+  std::size_t pos = 0;
+  while ((pos = text.find("<joint", pos)) != std::string::npos) {
+    std::size_t end = text.find('>', pos);
+    std::string tag = text.substr(pos, end - pos);
+    std::size_t t = tag.find("type=\"");
+    if (t != std::string::npos) {
+      std::string type = tag.substr(t + 6, tag.find('"', t + 6) - t - 6);
+      if (std::find(std::begin(known), std::end(known), type) == std::end(known)) {
+        std::size_t n = tag.find("name=\"");
+        if (n != std::string::npos)
+          *joint_name = tag.substr(n + 6, tag.find('"', n + 6) - n - 6);
+        return lineOfOffset(text, pos);
+      }
+    }
+    pos += 6;
+  }
+  return 0;
+}
+
+Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
+  Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+  x.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  x.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
+  return x;
+}
+
+urdf::ModelInterfaceSharedPtr parseWithMessages(const std::string& text, std::string* message) {
+  std::lock_guard<std::mutex> lock(parseMutex());
+  CapturingOutputHandler handler;
+  console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(text);
+  } catch (const std::exception& e) {
+    handler.errors.push_back(e.what());
+  }
+  console_bridge::useOutputHandler(previous);
+  std::string joined;
+  for (const std::string& e : handler.errors)
+    joined += (joined.empty() ? "" : "; ") + e;
+  *message = joined;
+  return model;
+}
+
+}  // namespace
+
+RobotModel RobotModel::fromFile(const std::string& path) {
+  return fromString(util::readFile(path), path);
+}
+
+RobotModel RobotModel::fromString(const std::string& text, const std::string& file_name) {
+  auto fail = [&](int line, const std::string& msg) -> void {
+    throw util::InputError(util::SourceLocation{file_name, line, 0}, msg);
+  };
+
+  // urdfdom drops tinyxml's error position; ask tinyxml (urdfdom's own parser) for it.
+  {
+    TiXmlDocument doc;
+    doc.Parse(text.c_str());
+    if (doc.Error())
+      throw util::InputError(util::SourceLocation{file_name, doc.ErrorRow(), doc.ErrorCol()},
+                             std::string("unreadable XML: ") + doc.ErrorDesc());
+  }
+
+  std::string message;
+  urdf::ModelInterfaceSharedPtr model = parseWithMessages(text, &message);
+  if (!model) {
+    std::string joint_name;
+    int line = 0;
+    if (message.find("no known type") != std::string::npos ||
+        message.find("unknown type") != std::string::npos)
+      line = lineOfUnknownJointType(text, &joint_name);
+    for (const std::string& n : namesInMessage(message)) {
+      if (line == 0)
+        line = lineOfName(text, n);
+    }
+    fail(line,
+         "invalid robot file: " + (message.empty() ? std::string("urdfdom rejected it") : message));
+  }
+
+  // urdfdom keeps the last of two joints that share a child link: a loop it does not report.
+  {
+    std::map<std::string, std::vector<std::string>> parents_of;
+    for (const auto& [name, joint] : model->joints_)
+      parents_of[joint->child_link_name].push_back(name);
+    for (const auto& [child, joints] : parents_of) {
+      if (joints.size() < 2)
+        continue;
+      std::string later = joints[0];
+      for (const std::string& j : joints)
+        if (lineOfName(text, j) > lineOfName(text, later))
+          later = j;
+      std::string list;
+      for (const std::string& j : joints)
+        list += (list.empty() ? "'" : ", '") + j + "'";
+      fail(lineOfName(text, later), "link '" + child + "' is the child of joints " + list +
+                                        ": the robot is not a tree (a kinematic loop)");
+    }
+  }
+
+  RobotModel robot;
+  robot.name_ = model->getName();
+  robot.file_name_ = file_name;
+
+  // Depth-first from the root, so that every link comes after its parent.
+  std::vector<urdf::LinkConstSharedPtr> stack{model->getRoot()};
+  while (!stack.empty()) {
+    urdf::LinkConstSharedPtr ul = stack.back();
+    stack.pop_back();
+    Link link;
+    link.name = ul->name;
+    const int link_index = static_cast<int>(robot.links_.size());
+    if (ul->parent_joint) {
+      const urdf::Joint& uj = *ul->parent_joint;
+      Joint joint;
+      joint.name = uj.name;
+      joint.child_link = link_index;
+      joint.parent_link = robot.linkIndex(uj.parent_link_name);
+      joint.origin = toIsometry(uj.parent_to_joint_origin_transform);
+      const int line = lineOfName(text, uj.name);
+      switch (uj.type) {
+        case urdf::Joint::REVOLUTE:
+          joint.type = JointType::Revolute;
+          break;
+        case urdf::Joint::CONTINUOUS:
+          joint.type = JointType::Continuous;
+          break;
+        case urdf::Joint::PRISMATIC:
+          joint.type = JointType::Prismatic;
+          break;
+        case urdf::Joint::FIXED:
+          joint.type = JointType::Fixed;
+          break;
+        default:
+          fail(line, "joint '" + uj.name +
+                         "': unsupported joint type (only revolute, continuous, prismatic and "
+                         "fixed are supported)");
+      }
+      if (uj.mimic)
+        fail(line, "joint '" + uj.name + "': mimic joints are not supported");
+      if (joint.type != JointType::Fixed) {
+        Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
+        if (axis.norm() < 1e-9)
+          fail(line, "joint '" + uj.name + "': zero axis");
+        joint.axis = axis.normalized();
+        joint.dof_index = static_cast<int>(robot.dof_joints_.size());
+        robot.dof_joints_.push_back(static_cast<int>(robot.joints_.size()));
+      }
+      if (joint.type == JointType::Continuous) {
+        joint.lower = -std::numeric_limits<double>::infinity();
+        joint.upper = std::numeric_limits<double>::infinity();
+      } else if (joint.type != JointType::Fixed) {
+        if (!uj.limits)
+          fail(line, "joint '" + uj.name + "': missing <limit>");
+        joint.lower = uj.limits->lower;
+        joint.upper = uj.limits->upper;
+        if (!(joint.lower < joint.upper))
+          fail(line, "joint '" + uj.name + "': lower limit " + std::to_string(joint.lower) +
+                         " is not below upper limit " + std::to_string(joint.upper));
+      }
+      link.parent_joint = static_cast<int>(robot.joints_.size());
+      link.parent_link = joint.parent_link;
+      robot.joints_.push_back(joint);
+    }
+    for (const urdf::CollisionSharedPtr& c : ul->collision_array) {
+      if (!c || !c->geometry)
+        continue;
+      CollisionShape s;
+      s.origin = toIsometry(c->origin);
+      switch (c->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& b = static_cast<const urdf::Box&>(*c->geometry);
+          s.kind = CollisionShape::Kind::Box;
+          s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& y = static_cast<const urdf::Cylinder&>(*c->geometry);
+          s.kind = CollisionShape::Kind::Cylinder;
+          s.size = Eigen::Vector3d(y.radius, y.length, 0.0);
+          break;
+        }
+        case urdf::Geometry::SPHERE: {
+          const auto& p = static_cast<const urdf::Sphere&>(*c->geometry);
+          s.kind = CollisionShape::Kind::Sphere;
+          s.size = Eigen::Vector3d(p.radius, 0.0, 0.0);
+          break;
+        }
+        default:
+          fail(lineOfName(text, ul->name),
+               "link '" + ul->name +
+                   "': only box, cylinder and sphere collision shapes are "
+                   "supported");
+      }
+      link.shapes.push_back(s);
+    }
+    robot.links_.push_back(link);
+    // urdfdom orders children by joint name; visit them in file order instead, so that q
+    // follows the file. The stack takes them last first.
+    std::vector<std::pair<int, urdf::LinkConstSharedPtr>> children;
+    for (const urdf::LinkSharedPtr& c : ul->child_links)
+      children.emplace_back(lineOfName(text, c->parent_joint->name), c);
+    std::sort(children.begin(), children.end(),
+              [](const auto& x, const auto& y) { return x.first > y.first; });
+    for (const auto& c : children)
+      stack.push_back(c.second);
+  }
+
+  robot.ancestor_dofs_.resize(robot.links_.size());
+  for (std::size_t i = 0; i < robot.links_.size(); ++i) {
+    const Link& l = robot.links_[i];
+    if (l.parent_link >= 0) {
+      robot.ancestor_dofs_[i] = robot.ancestor_dofs_[l.parent_link];
+      const Joint& j = robot.joints_[l.parent_joint];
+      if (j.dof_index >= 0)
+        robot.ancestor_dofs_[i].push_back(j.dof_index);
+    }
+  }
+  return robot;
+}
+
+std::vector<std::string> RobotModel::dofNames() const {
+  std::vector<std::string> names;
+  for (int j : dof_joints_)
+    names.push_back(joints_[j].name);
+  return names;
+}
+
+bool RobotModel::hasLink(const std::string& name) const {
+  return std::any_of(links_.begin(), links_.end(), [&](const Link& l) { return l.name == name; });
+}
+
+int RobotModel::linkIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < links_.size(); ++i)
+    if (links_[i].name == name)
+      return static_cast<int>(i);
+  throw util::InputError(util::SourceLocation{file_name_, 0, 0},
+                         "robot '" + name_ + "' has no link '" + name + "'");
+}
+
+int RobotModel::dofIndex(const std::string& joint_name) const {
+  for (std::size_t i = 0; i < dof_joints_.size(); ++i)
+    if (joints_[dof_joints_[i]].name == joint_name)
+      return static_cast<int>(i);
+  throw util::InputError(util::SourceLocation{file_name_, 0, 0},
+                         "robot '" + name_ + "' has no moving joint '" + joint_name + "'");
+}
+
+Eigen::VectorXd RobotModel::lowerLimits() const {
+  Eigen::VectorXd v(dof());
+  for (int i = 0; i < dof(); ++i)
+    v[i] = dofJoint(i).lower;
+  return v;
+}
+
+Eigen::VectorXd RobotModel::upperLimits() const {
+  Eigen::VectorXd v(dof());
+  for (int i = 0; i < dof(); ++i)
+    v[i] = dofJoint(i).upper;
+  return v;
+}
+
+}  // namespace nidplan::motion

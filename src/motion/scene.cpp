@@ -1,0 +1,202 @@
+#include "nidplan/motion/scene.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/error.h"
+
+namespace nidplan::motion {
+namespace {
+
+struct Reader {
+  std::string file;
+
+  util::SourceLocation at(const YAML::Node& n) const {
+    const YAML::Mark m = n.Mark();
+    return {file, m.line + 1, m.column + 1};
+  }
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const {
+    throw util::InputError(at(n), msg);
+  }
+  double number(const YAML::Node& n, const std::string& what) const {
+    try {
+      return n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, what + ": expected a number");
+    }
+  }
+  std::string text(const YAML::Node& n, const std::string& what) const {
+    if (!n || !n.IsScalar())
+      fail(n, what + ": expected a string");
+    return n.Scalar();
+  }
+  std::vector<double> numbers(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsSequence())
+      fail(n, what + ": expected a list of numbers");
+    std::vector<double> v;
+    for (const YAML::Node& x : n)
+      v.push_back(number(x, what));
+    return v;
+  }
+  Eigen::Vector3d vector3(const YAML::Node& n, const std::string& what) const {
+    std::vector<double> v = numbers(n, what);
+    if (v.size() != 3)
+      fail(n, what + ": expected 3 numbers");
+    return Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  // position and rpy (roll about x, pitch about y, yaw about z, as URDF) of a map.
+  Eigen::Isometry3d pose(const YAML::Node& n) const {
+    Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+    if (n["position"])
+      x.translation() = vector3(n["position"], "position");
+    if (n["rpy"]) {
+      Eigen::Vector3d r = vector3(n["rpy"], "rpy");
+      x.linear() = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
+                    Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+                    Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
+                       .toRotationMatrix();
+    }
+    return x;
+  }
+  SceneObject object(const YAML::Node& n, const std::string& default_name, ObjectRole default_role,
+                     const std::string& default_shape) const {
+    if (!n.IsMap())
+      fail(n, "an object must be a map");
+    SceneObject o;
+    o.name = n["name"] ? text(n["name"], "name") : default_name;
+    if (o.name.empty())
+      fail(n, "object without a name");
+    o.role = default_role;
+    if (n["role"]) {
+      const std::string r = text(n["role"], "role");
+      if (r == "target")
+        o.role = ObjectRole::Target;
+      else if (r == "obstacle")
+        o.role = ObjectRole::Obstacle;
+      else if (r == "support")
+        o.role = ObjectRole::Support;
+      else
+        fail(n["role"], "unknown role '" + r + "' (target, obstacle or support)");
+    }
+    const std::string shape = n["shape"] ? text(n["shape"], "shape") : default_shape;
+    if (!n["size"])
+      fail(n, "object '" + o.name + "' has no size");
+    std::vector<double> size = numbers(n["size"], "size");
+    std::size_t expected = 0;
+    if (shape == "box") {
+      o.shape.kind = CollisionShape::Kind::Box;
+      expected = 3;
+    } else if (shape == "cylinder") {
+      o.shape.kind = CollisionShape::Kind::Cylinder;
+      expected = 2;
+    } else if (shape == "sphere") {
+      o.shape.kind = CollisionShape::Kind::Sphere;
+      expected = 1;
+    } else {
+      fail(n["shape"] ? n["shape"] : n, "unknown shape '" + shape + "' (box, cylinder, sphere)");
+    }
+    if (size.size() != expected)
+      fail(n["size"], shape + " size needs " + std::to_string(expected) + " numbers");
+    for (std::size_t i = 0; i < size.size(); ++i) {
+      if (!(size[i] > 0))
+        fail(n["size"], "sizes must be positive");
+      o.shape.size[i] = size[i];
+    }
+    o.shape.origin = pose(n);
+    return o;
+  }
+};
+
+std::string folderOf(const std::string& path) {
+  std::size_t slash = path.rfind('/');
+  return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+}
+
+}  // namespace
+
+const char* roleName(ObjectRole role) {
+  switch (role) {
+    case ObjectRole::Target:
+      return "target";
+    case ObjectRole::Obstacle:
+      return "obstacle";
+    case ObjectRole::Support:
+      return "support";
+  }
+  return "?";
+}
+
+Scene Scene::fromFile(const std::string& path) {
+  const std::string text = util::readFile(path);
+  Reader r{path};
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw util::InputError(util::SourceLocation{path, e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+  if (!root.IsMap())
+    throw util::InputError(util::SourceLocation{path, 1, 1}, "a scenario must be a YAML map");
+
+  Scene scene;
+  scene.file = path;
+  const YAML::Node robot = root["robot"];
+  if (!robot || !robot.IsMap() || !robot["file"])
+    r.fail(root, "missing robot: {file: ...}");
+  const std::string robot_file = r.text(robot["file"], "robot file");
+  scene.robot_file =
+      (!robot_file.empty() && robot_file[0] == '/') ? robot_file : folderOf(path) + robot_file;
+  scene.robot = std::make_shared<const RobotModel>(RobotModel::fromFile(scene.robot_file));
+  if (robot["base"])
+    scene.robot_base = r.pose(robot["base"]);
+  scene.start = Eigen::VectorXd::Zero(scene.robot->dof());
+  if (const YAML::Node start = robot["start"]) {
+    if (!start.IsMap())
+      r.fail(start, "start: expected a map from joint names to values");
+    for (const auto& kv : start) {
+      const std::string joint = r.text(kv.first, "joint name");
+      int i = -1;
+      try {
+        i = scene.robot->dofIndex(joint);
+      } catch (const util::InputError&) {
+        r.fail(kv.first, "the robot has no moving joint '" + joint + "'");
+      }
+      const double v = r.number(kv.second, "start value");
+      const Joint& j = scene.robot->dofJoint(i);
+      if (v < j.lower || v > j.upper)
+        r.fail(kv.second, "start value of '" + joint + "' is outside its limits");
+      scene.start[i] = v;
+    }
+  }
+
+  if (const YAML::Node table = root["table"])
+    scene.objects.push_back(r.object(table, "table", ObjectRole::Support, "box"));
+  if (const YAML::Node objects = root["objects"]) {
+    if (!objects.IsSequence())
+      r.fail(objects, "objects: expected a list");
+    for (const YAML::Node& o : objects) {
+      SceneObject obj = r.object(o, "", ObjectRole::Obstacle, "");
+      if (scene.hasObject(obj.name))
+        r.fail(o, "duplicate object name '" + obj.name + "'");
+      scene.objects.push_back(obj);
+    }
+  }
+  return scene;
+}
+
+bool Scene::hasObject(const std::string& name) const {
+  return std::any_of(objects.begin(), objects.end(),
+                     [&](const SceneObject& o) { return o.name == name; });
+}
+
+const SceneObject& Scene::object(const std::string& name) const {
+  for (const SceneObject& o : objects)
+    if (o.name == name)
+      return o;
+  throw util::InputError(util::SourceLocation{file, 0, 0},
+                         "the scene has no object '" + name + "'");
+}
+
+}  // namespace nidplan::motion

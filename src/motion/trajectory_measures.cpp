@@ -1,0 +1,46 @@
+#include "nidplan/motion/trajectory_measures.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace nidplan::motion {
+
+double limitMeasure(const Joint& joint, double q, double margin) {
+  if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper))
+    return 0.0;
+  const double mr = margin * (joint.upper - joint.lower);
+  return std::max({0.0, (joint.lower + mr - q) / mr, (q - joint.upper + mr) / mr});
+}
+
+TrajectoryMeasures measureTrajectory(KinematicWorld& world, const Eigen::MatrixXd& trajectory,
+                                     int iterations, const MeasureSettings& settings) {
+  TrajectoryMeasures out;
+  out.i = iterations;
+  const RobotModel& robot = world.robot();
+  const int T = static_cast<int>(trajectory.rows()) - 1;
+  for (int t = 0; t <= T; ++t) {
+    const Eigen::VectorXd q = trajectory.row(t).transpose();
+    if (t > 0)
+      out.l += (trajectory.row(t) - trajectory.row(t - 1)).norm();
+    for (int j = 0; j < robot.dof(); ++j)
+      out.m = std::max(out.m, limitMeasure(robot.dofJoint(j), q[j], settings.limit_margin));
+    world.setConfiguration(q);
+    const CollisionWorld& cw = world.collisions();
+    for (const auto& [pair, p] : cw.closePairs(settings.collision_margin)) {
+      const double c = 1.0 - p.distance / settings.collision_margin;
+      if (c > out.c) {
+        out.c = c;
+        out.worst_pair = cw.body(pair.a).name + " - " + cw.body(pair.b).name;
+      }
+    }
+    if (t == T && settings.distance_link >= 0)
+      out.d = (world.kinematics().pointPosition(settings.distance_link, settings.distance_point) -
+               settings.target)
+                  .norm();
+  }
+  out.s = out.c < settings.max_collision && out.m < settings.max_limits &&
+          out.d < settings.max_distance && out.i < settings.max_iterations;
+  return out;
+}
+
+}  // namespace nidplan::motion
