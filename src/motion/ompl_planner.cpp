@@ -32,10 +32,10 @@ class SeededSampler : public ob::RealVectorStateSampler {
 
 // The bounding radius of a shape about its link's origin.
 double shapeReach(const CollisionShape& s) {
-  const double r = s.kind == CollisionShape::Kind::Box        ? 0.5 * s.size.norm()
-                   : s.kind == CollisionShape::Kind::Cylinder ? std::hypot(s.size.x(),
-                                                                           0.5 * s.size.y())
-                                                              : s.size.x();
+  const double r = s.kind == CollisionShape::Kind::Box ? 0.5 * s.size.norm()
+                   : s.kind == CollisionShape::Kind::Cylinder
+                       ? std::hypot(s.size.x(), 0.5 * s.size.y())
+                       : s.size.x();
   return s.origin.translation().norm() + r;
 }
 
@@ -63,11 +63,11 @@ bool configurationIsFree(KinematicWorld& world, const Eigen::VectorXd& q) {
 
 std::vector<TunableParameter> OmplOptions::declared() {
   const OmplOptions d;
-  return {{"time_limit", "seconds for RRTConnect", d.time_limit, 0.01, 600, false},
-          {"shortcut_attempts", "random shortcuts on the path", double(d.shortcut_attempts), 0,
-           10000, true},
-          {"range", "RRTConnect step in joint space (0: OMPL's default)", d.range, 0.0, 10.0,
-           false}};
+  return {
+      {"time_limit", "seconds for RRTConnect", d.time_limit, 0.01, 600, false},
+      {"shortcut_attempts", "random shortcuts on the path", double(d.shortcut_attempts), 0, 10000,
+       true},
+      {"range", "RRTConnect step in joint space (0: OMPL's default)", d.range, 0.0, 10.0, false}};
 }
 
 double jointStepForClearance(const RobotModel& robot, double clearance) {
@@ -177,6 +177,8 @@ OmplResult planJointPath(KinematicWorld& world, const Eigen::VectorXd& start,
   std::vector<Eigen::VectorXd> way;
   for (std::size_t i = 0; i < path->getStateCount(); ++i)
     way.push_back(toVector(path->getState(i), n));
+  if (way.size() < 2)
+    way = {start, goal};
 
   // Shortcuts with our own seeded generator (OMPL's simplifier draws from the global one).
   util::Rng rng(util::Rng::derive(options.seed, 1));

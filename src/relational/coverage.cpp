@@ -110,19 +110,17 @@ int CoverageChecker::contextMatches(std::size_t r, const State& state,
 Covering CoverageChecker::cover(const State& state, const GroundAction& action) const {
   Covering c;
   c.rule = rules_->defaultRule();
-  for (std::size_t r : rules_->rulesFor(action.symbol)) {
+  forEachCandidate(action, [&](std::size_t r) {
     Substitution sub;
-    if (!bindAction(r, action, sub))
-      continue;
+    if (!bindAction(r, action, sub)) return;
     Substitution full;
-    if (contextMatches(r, state, sub, 2, &full) != 1)
-      continue;
+    if (contextMatches(r, state, sub, 2, &full) != 1) return;
     if (++c.candidates == 1) {
       c.rule = r;
       c.sub = full;
       c.by_default = false;
     }
-  }
+  });
   if (c.candidates != 1) {
     c.rule = rules_->defaultRule();
     c.sub = Substitution();

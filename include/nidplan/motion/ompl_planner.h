@@ -14,10 +14,10 @@
 namespace nidplan::motion {
 
 struct OmplOptions {
-  double time_limit = 2.0;       // seconds for RRTConnect
+  double time_limit = 2.0;  // seconds for RRTConnect
   std::uint64_t seed = 1;
-  int shortcut_attempts = 200;   // random shortcuts tried on the found path
-  double range = 0.0;            // RRTConnect's step in joint space; 0: OMPL's default
+  int shortcut_attempts = 200;     // random shortcuts tried on the found path
+  double range = 0.0;              // RRTConnect's step in joint space; 0: OMPL's default
   double thinnest_obstacle = 0.0;  // metres; 0: the thinnest body of the world
 
   static std::vector<TunableParameter> declared();
@@ -28,7 +28,7 @@ struct OmplResult {
   Eigen::MatrixXd trajectory;  // (T + 1) x n, start to goal; empty if not solved
   int waypoints = 0;           // of the simplified path, before resampling
   double seconds = 0.0;
-  std::string message;         // why it failed
+  std::string message;  // why it failed
 };
 
 /// The largest joint-space (L2) step for which no point of the robot moves more than `clearance`
