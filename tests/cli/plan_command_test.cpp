@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -16,7 +17,10 @@ struct CommandResult {
 };
 
 CommandResult nidplan(const std::string& args) {
-  const std::string err_file = ::testing::TempDir() + "nidplan-cli-stderr.txt";
+  // one file per process and call: CTest runs the tests of this file in parallel
+  static int calls = 0;
+  const std::string err_file = ::testing::TempDir() + "nidplan-cli-stderr-" +
+                               std::to_string(::getpid()) + "-" + std::to_string(++calls) + ".txt";
   const std::string cmd = std::string(NIDPLAN_BINARY) + " " + args + " 2>" + err_file;
   CommandResult r;
   FILE* p = ::popen(cmd.c_str(), "r");
@@ -30,6 +34,7 @@ CommandResult nidplan(const std::string& args) {
   std::stringstream ss;
   ss << e.rdbuf();
   r.err = ss.str();
+  std::remove(err_file.c_str());
   return r;
 }
 
