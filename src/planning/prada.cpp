@@ -69,6 +69,7 @@ Decision PradaPlanner::prada(const State& state, const Budget& budget) {
   const double gamma = params_.get("discount");
   const double threshold = params_.get("reward_threshold");
   const double noop = params_.get("noop_weight");
+  const double goal_reward = task_->domain().goal.reward;
   util::Stopwatch clock;
 
   const Marginals m0 = m.initial(state);
@@ -95,18 +96,17 @@ Decision PradaPlanner::prada(const State& state, const Budget& budget) {
       break;
     mt = m0;
     Sequence seq;
+    // value = sum_{t=0..T} gamma^t (G P(goal at t) + expected outcome reward of step t)
     const double r0 = slice0.goal_probability;
-    double value = r0, discount = 1.0, best_r = r0, reward_gain = 0.0, r_last = r0;
+    double value = goal_reward * r0, discount = 1.0, best_r = r0, reward_gain = 0.0;
     bool stopped = false;
     for (std::size_t t = 0; t < horizon; ++t) {
       const PradaModel::Slice& sl = t == 0 ? slice0 : slice;
       if (t > 0) {
         m.evaluate(mt, slice);
-        r_last = slice.goal_probability;
-        value += discount * r_last;
-        best_r = std::max(best_r, r_last);
+        value += discount * goal_reward * slice.goal_probability;
+        best_r = std::max(best_r, slice.goal_probability);
       }
-      discount *= gamma;
       if (!stopped) {
         weights = sl.action_weight;
         if (t > 0)
@@ -121,16 +121,16 @@ Decision PradaPlanner::prada(const State& state, const Budget& budget) {
           if (a < sl.action_weight.size()) {
             seq.actions.push_back(a);
             const double r = m.advance(mt, sl, a);
-            value += discount / gamma * r;  // reward of the step taken at t
+            value += discount * r;
             reward_gain += r;
           }
         }
       }
+      discount *= gamma;
     }
-    m.evaluate(mt, slice);  // the reward of the final slice
-    r_last = slice.goal_probability;
-    value += discount * r_last;
-    best_r = std::max(best_r, r_last);
+    m.evaluate(mt, slice);  // the final slice
+    value += discount * goal_reward * slice.goal_probability;
+    best_r = std::max(best_r, slice.goal_probability);
     seq.value = value;
     seq.sensible = !seq.actions.empty() && (best_r - r0 > threshold || reward_gain > threshold);
     if (seq.sensible && seq.value > best.value)
@@ -174,7 +174,7 @@ double PradaPlanner::sequenceValue(const State& state, const std::vector<std::si
   double value = 0.0, discount = 1.0;
   for (std::size_t t = 0; t <= horizon; ++t) {
     m.evaluate(mt, slice);
-    value += discount * slice.goal_probability;
+    value += discount * task_->domain().goal.reward * slice.goal_probability;
     if (t < actions.size())
       value += discount * m.advance(mt, slice, actions[t]);
     discount *= gamma;

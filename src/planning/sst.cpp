@@ -30,10 +30,13 @@ double SstPlanner::qValue(const State& s, const GroundAction& a, int depth) {
     const int outcome = k + 1 == w.size() ? -1 : static_cast<int>(k);
     const Transition t = sim_.apply(s, c, outcome);
     double v = t.reward;
-    if (task_->isGoal(t.next))
-      v += 1.0;  // absorbing goal
-    else
+    reward_seen_ = reward_seen_ || t.reward > 0.0;
+    if (task_->isGoal(t.next)) {
+      v += task_->domain().goal.reward;  // absorbing goal
+      reward_seen_ = true;
+    } else {
       v += gamma_ * (t.noise ? noise_scaling_ : 1.0) * value(t.next, depth - 1);
+    }
     q += static_cast<double>(counts[k]) / static_cast<double>(branching_) * v;
   }
   return q;
@@ -46,10 +49,11 @@ double SstPlanner::value(const State& s, int depth) {
     out_of_time_ = true;
     return 0.0;
   }
-  double best = 0.0;
+  // a state where nothing applies (a dead end) is worth nothing from here on
+  double best = -INFINITY;
   for (std::size_t i : task_->applicableActions(s))
     best = std::max(best, qValue(s, task_->actions()[i], depth));
-  return best;
+  return std::isfinite(best) ? best : 0.0;
 }
 
 Decision SstPlanner::decide(const State& state, const Budget& budget) {
@@ -73,8 +77,9 @@ Decision SstPlanner::decide(const State& state, const Budget& budget) {
   }
   for (std::size_t i = actions.size(); i > 1; --i)
     std::swap(actions[i - 1], actions[rng_.below(i)]);
-  double best = 0.0;
+  double best = -INFINITY;
   std::size_t evaluated = 0;
+  reward_seen_ = false;
   for (std::size_t i : actions) {
     const double q = qValue(state, task_->actions()[i], horizon);
     if (out_of_time_)
@@ -87,14 +92,17 @@ Decision SstPlanner::decide(const State& state, const Budget& budget) {
   }
   d.samples = samples_used_;
   d.value = best;
-  if (d.action) {
-    d.status = DecisionStatus::Chosen;
-  } else if (evaluated == 0) {
+  if (evaluated == 0) {
+    d.action.reset();
     d.status = DecisionStatus::OutOfTime;
     d.reason = "the time budget ran out before one action was evaluated";
-  } else {
+  } else if (!reward_seen_) {
+    d.action.reset();
     d.status = DecisionStatus::NoSensibleAction;
-    d.reason = "no action reaches the goal within " + std::to_string(horizon) + " steps";
+    d.reason = "no sampled successor within " + std::to_string(horizon) +
+               " steps reaches the goal or earns a reward";
+  } else {
+    d.status = DecisionStatus::Chosen;
   }
   return d;
 }

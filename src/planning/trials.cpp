@@ -54,7 +54,7 @@ TrialResults runTrials(const PlanningTask& task, Planner& planner, const State& 
       step.default_rule = t.covering.by_default;
       step.outcome = t.outcome;
       step.noise = t.noise;
-      step.reward = t.reward + (goal ? 1.0 : 0.0);
+      step.reward = t.reward + (goal ? task.domain().goal.reward : 0.0);
       trial.reward += discount * step.reward;
       discount *= settings.discount;
       trial.steps.push_back(std::move(step));

@@ -67,6 +67,8 @@ Decision UctPlanner::decide(const State& state, const Budget& budget) {
   };
   std::vector<Step> path;
   std::size_t used = 0;
+  const double goal_reward = task_->domain().goal.reward;
+  bool reward_seen = false;  // some episode reached the goal or earned a positive reward
   for (; used < episodes; ++used) {
     if (used > 0 && clock.seconds() > budget.seconds)
       break;
@@ -93,7 +95,8 @@ Decision UctPlanner::decide(const State& state, const Budget& budget) {
       }
       Transition t = sim_.sample(s, task_->actions()[nd.actions[choice]], rng_);
       const bool goal = task_->isGoal(t.next);
-      path.push_back({&nd, choice, t.reward + (goal ? 1.0 : 0.0), t.noise});
+      reward_seen = reward_seen || goal || t.reward > 0.0;
+      path.push_back({&nd, choice, t.reward + (goal ? goal_reward : 0.0), t.noise});
       if (goal)
         break;
       s = std::move(t.next);
@@ -113,7 +116,7 @@ Decision UctPlanner::decide(const State& state, const Budget& budget) {
   for (std::size_t i = 1; i < root.actions.size(); ++i)
     if (root.n[i] > 0 && (root.n[best] == 0 || root.q[i] > root.q[best]))
       best = i;
-  if (root.n[best] == 0 || root.q[best] <= 0.0) {
+  if (root.n[best] == 0 || !reward_seen) {
     d.status = DecisionStatus::NoSensibleAction;
     d.reason = "no episode of " + std::to_string(horizon) + " steps reached the goal (" +
                std::to_string(used) + " episodes)";

@@ -112,9 +112,11 @@ Covering CoverageChecker::cover(const State& state, const GroundAction& action) 
   c.rule = rules_->defaultRule();
   forEachCandidate(action, [&](std::size_t r) {
     Substitution sub;
-    if (!bindAction(r, action, sub)) return;
+    if (!bindAction(r, action, sub))
+      return;
     Substitution full;
-    if (contextMatches(r, state, sub, 2, &full) != 1) return;
+    if (contextMatches(r, state, sub, 2, &full) != 1)
+      return;
     if (++c.candidates == 1) {
       c.rule = r;
       c.sub = full;

@@ -120,6 +120,39 @@ TEST(PlanCommand, OptionsReachThePlanner) {
   EXPECT_EQ(j["parameters"]["c"], 0.5);
 }
 
+TEST(ConvertCommand, ConvertedFilesPlanLikeThePpddlFiles) {
+  const std::string ippc = std::string(NIDPLAN_SOURCE_DIR) + "/../shared/benchmarks/ippc/ippc2008/";
+  const std::string out = ::testing::TempDir() + "nidplan-convert-" + std::to_string(::getpid());
+  const CommandResult c = nidplan("convert " + ippc + "triangle-tireworld/p02.pddl -o " + out);
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("ground actions"), std::string::npos);
+  // the same seed gives the same trials on the PPDDL files and on the converted ones
+  const std::string opts = " --planner uct --trials 4 --seed 5 --json";
+  const CommandResult a = nidplan("plan " + ippc + "triangle-tireworld/p02.pddl" + opts);
+  const CommandResult b = nidplan("plan " + out + opts);
+  ASSERT_TRUE(a.code == 0 || a.code == 1) << a.err;
+  auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  for (auto* j : {&ja, &jb})
+    for (auto& t : (*j)["trials"])
+      for (auto& step : t["steps"])
+        step.erase("decision_seconds");  // the only difference
+  EXPECT_EQ(ja["trials"], jb["trials"]);
+  EXPECT_EQ(ja["summary"]["mean_reward"], jb["summary"]["mean_reward"]);
+  // goal reward 100 carries over through the reward file
+  if (ja["summary"]["successes"] > 0) {
+    EXPECT_GT(ja["summary"]["mean_reward"].get<double>(), 1.0);
+  }
+  // a malformed PPDDL file: exit 2 and nothing written
+  const std::string bad =
+      std::string(NIDPLAN_TEST_DATA) + "/malformed_ppddl/unknown_predicate.pddl";
+  const std::string out2 = out + "-bad";
+  const CommandResult e = nidplan("convert " + bad + " -o " + out2);
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.err.find("unknown_predicate.pddl:5:25: unknown predicate 'q'"), std::string::npos)
+      << e.err;
+  EXPECT_FALSE(std::ifstream(out2 + "/rules.dat").good());
+}
+
 TEST(PlannersCommand, ListsEveryPlannerWithItsParameters) {
   const CommandResult r = nidplan("planners");
   EXPECT_EQ(r.code, 0);

@@ -14,5 +14,6 @@ struct Subcommand {
 
 Subcommand addPlanCommand(CLI::App& app);
 Subcommand addPlannersCommand(CLI::App& app);
+Subcommand addConvertCommand(CLI::App& app);
 
 }  // namespace nidplan::cli

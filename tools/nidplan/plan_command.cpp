@@ -1,4 +1,4 @@
-// nidplan plan DOMAIN_DIR: closed-loop trials of a planner on a relational problem.
+// nidplan plan DOMAIN_DIR | domain.pddl [problem.pddl]: closed-loop trials of a planner.
 
 #include <unistd.h>
 
@@ -10,16 +10,15 @@
 #include "exit_codes.h"
 #include "nidplan/planning/registry.h"
 #include "nidplan/planning/trials.h"
-#include "nidplan/relational/io/domain_folder.h"
 #include "nidplan/relational/io/prada_files.h"
+#include "problem_input.h"
 
 namespace nidplan::cli {
 
 namespace {
 
 struct PlanOptions {
-  std::string domain;
-  std::string symbols, rules, state, reward;
+  ProblemInput input;
   std::string planner = "prada";
   int horizon = 0;       // 0: the planner's default
   long samples = 0;      // 0: the planner's default
@@ -63,7 +62,7 @@ nlohmann::json toJson(const planning::TrialResults& r, const planning::Planner& 
                       {"steps", steps}});
   }
   const auto& s = r.summary;
-  return {{"domain", o.domain},
+  return {{"problem", o.input.describe()},
           {"planner", planner.name()},
           {"parameters", params},
           {"seed", o.seed},
@@ -98,16 +97,8 @@ void printTrial(const planning::TrialRecord& t, std::size_t k) {
 
 int run(const PlanOptions& o) {
   using namespace relational;
-  io::DomainFiles files = io::DomainFiles::inFolder(o.domain);
-  if (!o.symbols.empty())
-    files.symbols = o.symbols;
-  if (!o.rules.empty())
-    files.rules = o.rules;
-  if (!o.state.empty())
-    files.state = o.state;
-  if (!o.reward.empty())
-    files.reward = o.reward;
-  const Domain domain = io::loadDomain(files);
+  const LoadedProblem loaded = loadProblem(o.input);
+  const Domain& domain = loaded.domain;
   const planning::PlanningTask task(domain);
   auto planner = planning::makePlanner(o.planner, task);
   planning::ParameterSet& params = planner->parameters();
@@ -136,7 +127,8 @@ int run(const PlanOptions& o) {
     ts.discount = params.get("discount");
 
   if (!o.json) {
-    std::printf("nidplan plan %s: planner %s (", o.domain.c_str(), planner->name().c_str());
+    std::printf("nidplan plan %s: planner %s (", o.input.describe().c_str(),
+                planner->name().c_str());
     bool first = true;
     for (const auto& p : params.all()) {
       std::printf("%s%s %g", first ? "" : ", ", p.name.c_str(), p.value);
@@ -176,13 +168,15 @@ Subcommand addPlanCommand(CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
   CLI::App* sub = app.add_subcommand(
       "plan", "Run closed-loop trials of a planner on a relational problem (libPRADA files)");
-  sub->add_option("DOMAIN_DIR", o->domain,
-                  "folder with symbols.dat, rules.dat, state.dat, reward.dat")
-      ->required();
-  sub->add_option("--symbols", o->symbols, "symbols file (default DOMAIN_DIR/symbols.dat)");
-  sub->add_option("--rules", o->rules, "rules file (default DOMAIN_DIR/rules.dat)");
-  sub->add_option("--state", o->state, "start state file (default DOMAIN_DIR/state.dat)");
-  sub->add_option("--reward", o->reward, "reward (goal) file (default DOMAIN_DIR/reward.dat)");
+  sub->add_option("PROBLEM", o->input.paths,
+                  "a folder with symbols.dat, rules.dat, state.dat, reward.dat; or PPDDL files: "
+                  "domain.pddl [problem.pddl]")
+      ->required()
+      ->expected(1, 2);
+  sub->add_option("--symbols", o->input.symbols, "symbols file (default DIR/symbols.dat)");
+  sub->add_option("--rules", o->input.rules, "rules file (default DIR/rules.dat)");
+  sub->add_option("--state", o->input.state, "start state file (default DIR/state.dat)");
+  sub->add_option("--reward", o->input.reward, "reward (goal) file (default DIR/reward.dat)");
   sub->add_option("--planner", o->planner, "planner: " + planning::plannerNames("|"))
       ->capture_default_str();
   sub->add_option("--horizon", o->horizon, "planning horizon (default: the planner's)")

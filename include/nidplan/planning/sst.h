@@ -27,6 +27,7 @@ class SstPlanner : public Planner {
   std::size_t samples_used_ = 0;
   double deadline_ = 0.0;
   bool out_of_time_ = false;
+  bool reward_seen_ = false;  // some sampled successor reached the goal or earned a reward
   util::Stopwatch clock_;
 };
 

@@ -14,6 +14,8 @@ struct Goal {
   enum class Kind { Literal = 0, LiteralList = 1 };
   Kind kind = Kind::LiteralList;
   std::vector<Literal> literals;  // ground: every argument is an object
+  /// Paid once on reaching the goal (PPDDL's :goal-reward); 1 for libPRADA's rewards.
+  double reward = 1.0;
 
   bool holds(const State& state) const;
   /// How many of the literals hold.

@@ -152,6 +152,17 @@ Goal readGoal(const std::string& text, const std::string& file, const SymbolTabl
       have_count = true;
       continue;
     }
+    if (lex.peek().is("=")) {
+      // nidplan's extension: "= REWARD x", the reward paid on reaching the goal (PPDDL's
+      // :goal-reward); without it the goal is worth 1
+      lex.next();
+      if (lex.peek().kind == Token::Kind::Word && lex.peek().text == "REWARD")
+        lex.next();
+      goal.reward = lex.expectNumber("the goal's reward");
+      if (!lex.atEnd())
+        lex.fail("unexpected " + util::describe(lex.peek()));
+      continue;
+    }
     while (!lex.atEnd()) {
       goal.literals.push_back(parseLiteral(lex, syn, LiteralRole::Goal));
       lex.accept(",");
@@ -176,6 +187,8 @@ std::string writeGoal(const Goal& goal, const SymbolTable& symbols, const Object
   std::string out = std::to_string(static_cast<int>(goal.kind)) + "\n";
   for (const Literal& l : goal.literals)
     out += formatLiteral(l, symbols, objects, {}) + "\n";
+  if (goal.reward != 1.0)
+    out += "= REWARD " + formatNumber(goal.reward) + "\n";
   return out;
 }
 

@@ -1,0 +1,34 @@
+#pragma once
+// Grounding a PPDDL problem and converting it exactly into NID rules: every reachable ground
+// action becomes ground rules with disjoint contexts (the precondition and the conditions of its
+// conditional effects, split by Shannon expansion), whose outcomes are the flattened
+// probabilistic branches (nested probabilities multiplied out, identical branches merged, the
+// missing mass an explicit no-change). The rules define the same transition distribution as the
+// PPDDL semantics; rewards ride on the outcomes and the goal reward on the goal.
+
+#include <string>
+#include <vector>
+
+#include "nidplan/relational/domain.h"
+#include "nidplan/relational/io/ppddl.h"
+
+namespace nidplan::relational::io {
+
+struct ConvertedProblem {
+  Domain domain;
+  std::string name;                       // the problem's name inside its file
+  std::vector<std::string> symbol_names;  // PPDDL name of each symbol (by SymbolId)
+  std::vector<std::string> object_names;  // PPDDL name of each object (by ObjectIndex)
+  std::size_t ground_actions = 0;         // reachable ground actions
+  std::size_t static_facts = 0;           // facts of predicates no action changes (compiled away)
+};
+
+/// Throws util::InputError (with the PPDDL file's location) for goals that are not a
+/// conjunction of literals, and for effects with too many conditions to split (more than 16
+/// distinct conditions in one ground action).
+ConvertedProblem convertToNid(const ppddl::Domain& domain, const ppddl::Problem& problem);
+
+/// A PPDDL name as a libPRADA name: '-' and other characters become '_'.
+std::string nidName(const std::string& ppddl_name);
+
+}  // namespace nidplan::relational::io

@@ -1,0 +1,501 @@
+// Reading PPDDL domain and problem files into the syntax tree of ppddl.h.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <set>
+
+#include "nidplan/relational/io/ppddl.h"
+#include "nidplan/relational/io/sexpr.h"
+#include "nidplan/util/atomic_file.h"
+
+namespace nidplan::relational::io::ppddl {
+
+namespace {
+
+using util::InputError;
+
+// Requirements nidplan reads; anything else is refused by name.
+const std::set<std::string> kSupported = {":strips",
+                                          ":typing",
+                                          ":equality",
+                                          ":negative-preconditions",
+                                          ":disjunctive-preconditions",
+                                          ":existential-preconditions",
+                                          ":universal-preconditions",
+                                          ":quantified-preconditions",
+                                          ":conditional-effects",
+                                          ":probabilistic-effects",
+                                          ":rewards",
+                                          ":adl"};
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const SExpr& e, const std::string& msg) const {
+    throw InputError(at(file_, e), msg);
+  }
+
+  const SExpr& list(const SExpr& e, const char* what) const {
+    if (!e.list)
+      fail(e, std::string("expected ") + what + ", found '" + e.atom + "'");
+    return e;
+  }
+  const std::string& name(const SExpr& e, const char* what) const {
+    if (e.list || e.atom.empty() || e.atom[0] == '?' || e.atom[0] == ':')
+      fail(e, std::string("expected ") + what);
+    return e.atom;
+  }
+
+  /// a b - t ?c - u: names with their types (object if none)
+  std::vector<TypedName> typedList(const SExpr& e, std::size_t from, bool variables) const {
+    std::vector<TypedName> out;
+    std::size_t pending = 0;
+    for (std::size_t i = from; i < e.size(); ++i) {
+      const SExpr& x = e[i];
+      if (x.isAtom("-")) {
+        if (i + 1 >= e.size())
+          fail(x, "expected a type after '-'");
+        const SExpr& t = e[++i];
+        if (t.list)
+          fail(t,
+               t.head() == "either" ? "'either' types are not supported" : "expected a type name");
+        for (std::size_t k = out.size() - pending; k < out.size(); ++k)
+          out[k].type = t.atom;
+        if (pending == 0)
+          fail(x, "'-' with no names before it");
+        pending = 0;
+        continue;
+      }
+      if (x.list)
+        fail(x, variables ? "expected a variable (?name)" : "expected a name");
+      if (variables != (!x.atom.empty() && x.atom[0] == '?'))
+        fail(x, variables ? "expected a variable (?name), found '" + x.atom + "'"
+                          : "expected a name, found variable '" + x.atom + "'");
+      out.push_back({variables ? x.atom.substr(1) : x.atom, "object"});
+      ++pending;
+    }
+    return out;
+  }
+
+  std::string file_;
+};
+
+double parseProbability(const Reader& r, const SExpr& e) {
+  if (e.list)
+    r.fail(e, "expected a probability");
+  const std::string& s = e.atom;
+  char* end = nullptr;
+  double v;
+  const auto slash = s.find('/');
+  if (slash != std::string::npos) {
+    const std::string num = s.substr(0, slash), den = s.substr(slash + 1);
+    const double n = std::strtod(num.c_str(), &end);
+    if (num.empty() || *end != '\0')
+      r.fail(e, "malformed probability '" + s + "'");
+    const double d = std::strtod(den.c_str(), &end);
+    if (den.empty() || *end != '\0' || d == 0.0)
+      r.fail(e, "malformed probability '" + s + "'");
+    v = n / d;
+  } else {
+    v = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0')
+      r.fail(e, "malformed probability '" + s + "'");
+  }
+  if (!(v >= 0.0 && v <= 1.0))
+    r.fail(e, "probability " + s + " is outside [0, 1]");
+  return v;
+}
+
+double parseNumber(const Reader& r, const SExpr& e) {
+  if (e.list)
+    r.fail(e, "expected a number");
+  char* end = nullptr;
+  const double v = std::strtod(e.atom.c_str(), &end);
+  if (e.atom.empty() || *end != '\0' || !std::isfinite(v))
+    r.fail(e, "expected a number, found '" + e.atom + "'");
+  return v;
+}
+
+/// Names in scope while parsing a formula or effect.
+struct Scope {
+  const Domain* domain = nullptr;
+  std::vector<std::string> variables;
+  const std::set<std::string>* objects = nullptr;  // constants (+ objects in a problem)
+};
+
+class BodyReader {
+ public:
+  BodyReader(const Reader& r, const Domain& d, const std::set<std::string>& objects)
+      : r_(r), d_(d), objects_(objects) {}
+
+  Formula formula(const SExpr& e, std::vector<std::string>& vars) const {
+    Formula f;
+    f.where = at(r_.file_, e);
+    r_.list(e, "a formula in parentheses");
+    if (e.size() == 0)
+      return f;  // () is true
+    const std::string& h = e.head();
+    if (h == "and" || h == "or") {
+      f.kind = h == "and" ? Formula::Kind::And : Formula::Kind::Or;
+      for (std::size_t i = 1; i < e.size(); ++i)
+        f.children.push_back(formula(e[i], vars));
+    } else if (h == "not") {
+      if (e.size() != 2)
+        r_.fail(e, "'not' takes one formula");
+      f.kind = Formula::Kind::Not;
+      f.children.push_back(formula(e[1], vars));
+    } else if (h == "imply") {
+      if (e.size() != 3)
+        r_.fail(e, "'imply' takes two formulas");
+      f.kind = Formula::Kind::Imply;
+      f.children.push_back(formula(e[1], vars));
+      f.children.push_back(formula(e[2], vars));
+    } else if (h == "forall" || h == "exists") {
+      if (e.size() != 3)
+        r_.fail(e, "'" + h + "' takes a variable list and a formula");
+      f.kind = h == "forall" ? Formula::Kind::Forall : Formula::Kind::Exists;
+      f.variables = r_.typedList(r_.list(e[1], "a variable list"), 0, true);
+      checkTypes(e[1], f.variables);
+      const std::size_t before = vars.size();
+      for (const auto& v : f.variables)
+        vars.push_back(v.name);
+      f.children.push_back(formula(e[2], vars));
+      vars.resize(before);
+    } else if (h == "=") {
+      if (e.size() != 3)
+        r_.fail(e, "'=' takes two terms");
+      f.kind = Formula::Kind::Equal;
+      f.args = {term(e[1], vars), term(e[2], vars)};
+    } else {
+      f.kind = Formula::Kind::Atom;
+      atom(e, vars, f.predicate, f.args);
+    }
+    return f;
+  }
+
+  Effect effect(const SExpr& e, std::vector<std::string>& vars) const {
+    Effect x;
+    x.where = at(r_.file_, e);
+    r_.list(e, "an effect in parentheses");
+    if (e.size() == 0)
+      return x;  // empty and
+    const std::string& h = e.head();
+    if (h == "and") {
+      for (std::size_t i = 1; i < e.size(); ++i)
+        x.children.push_back(effect(e[i], vars));
+    } else if (h == "not") {
+      if (e.size() != 2 || !e[1].list)
+        r_.fail(e, "'not' in an effect takes one atom");
+      x.kind = Effect::Kind::Delete;
+      atom(e[1], vars, x.predicate, x.args);
+    } else if (h == "forall") {
+      if (e.size() != 3)
+        r_.fail(e, "'forall' takes a variable list and an effect");
+      x.kind = Effect::Kind::Forall;
+      x.variables = r_.typedList(r_.list(e[1], "a variable list"), 0, true);
+      checkTypes(e[1], x.variables);
+      const std::size_t before = vars.size();
+      for (const auto& v : x.variables)
+        vars.push_back(v.name);
+      x.children.push_back(effect(e[2], vars));
+      vars.resize(before);
+    } else if (h == "when") {
+      if (e.size() != 3)
+        r_.fail(e, "'when' takes a condition and an effect");
+      x.kind = Effect::Kind::When;
+      x.condition.push_back(formula(e[1], vars));
+      x.children.push_back(effect(e[2], vars));
+    } else if (h == "probabilistic") {
+      if (e.size() % 2 != 1 || e.size() < 3)
+        r_.fail(e, "'probabilistic' takes pairs of a probability and an effect");
+      x.kind = Effect::Kind::Probabilistic;
+      double sum = 0.0;
+      for (std::size_t i = 1; i + 1 < e.size(); i += 2) {
+        x.probabilities.push_back(parseProbability(r_, e[i]));
+        sum += x.probabilities.back();
+        x.children.push_back(effect(e[i + 1], vars));
+      }
+      if (sum > 1.0 + 1e-9)
+        r_.fail(e, "probabilities sum to " + std::to_string(sum) + " > 1");
+    } else if (h == "increase" || h == "decrease") {
+      if (!d_.rewards)
+        r_.fail(e, "'" + h + "' needs the :rewards requirement");
+      if (e.size() != 3)
+        r_.fail(e, "'" + h + "' takes the fluent (reward) and an amount");
+      const SExpr& fl = e[1];
+      const bool is_reward =
+          fl.isAtom("reward") || (fl.list && fl.size() == 1 && fl[0].isAtom("reward"));
+      if (!is_reward)
+        r_.fail(fl, "only the fluent 'reward' can change (numeric fluents are not supported)");
+      x.kind = Effect::Kind::Reward;
+      x.amount = parseNumber(r_, e[2]) * (h == "increase" ? 1.0 : -1.0);
+    } else if (h == "assign" || h == "scale-up" || h == "scale-down") {
+      r_.fail(e, "'" + h + "' is not supported (numeric fluents)");
+    } else {
+      x.kind = Effect::Kind::Add;
+      atom(e, vars, x.predicate, x.args);
+    }
+    return x;
+  }
+
+  void checkTypes(const SExpr& where, const std::vector<TypedName>& names) const {
+    for (const auto& n : names)
+      if (n.type != "object" && std::none_of(d_.types.begin(), d_.types.end(),
+                                             [&](const TypedName& t) { return t.name == n.type; }))
+        r_.fail(where, "unknown type '" + n.type + "'");
+  }
+
+ private:
+  Term term(const SExpr& e, const std::vector<std::string>& vars) const {
+    if (e.list)
+      r_.fail(e, "expected a term (a variable or an object)");
+    if (!e.atom.empty() && e.atom[0] == '?') {
+      const std::string v = e.atom.substr(1);
+      if (std::find(vars.begin(), vars.end(), v) == vars.end())
+        r_.fail(e, "unbound variable '" + e.atom + "'");
+      return {true, v};
+    }
+    if (!objects_.count(e.atom))
+      r_.fail(e, "unknown object or constant '" + e.atom + "'");
+    return {false, e.atom};
+  }
+
+  void atom(const SExpr& e, const std::vector<std::string>& vars, std::string& pred,
+            std::vector<Term>& args) const {
+    const std::string& h = e.head();
+    if (h.empty())
+      r_.fail(e, "expected an atom (predicate arguments...)");
+    const Predicate* p = d_.predicate(h);
+    if (p == nullptr)
+      r_.fail(e[0], "unknown predicate '" + h + "'");
+    if (e.size() - 1 != p->parameters.size())
+      r_.fail(e, "'" + h + "' takes " + std::to_string(p->parameters.size()) + " argument" +
+                     (p->parameters.size() == 1 ? "" : "s") + ", found " +
+                     std::to_string(e.size() - 1));
+    pred = h;
+    for (std::size_t i = 1; i < e.size(); ++i)
+      args.push_back(term(e[i], vars));
+  }
+
+  const Reader& r_;
+  const Domain& d_;
+  const std::set<std::string>& objects_;
+};
+
+const SExpr& findDefine(const std::vector<SExpr>& top, const char* kind, const std::string& file) {
+  for (const SExpr& e : top)
+    if (e.head() == "define" && e.size() >= 2 && e[1].list && e[1].head() == kind)
+      return e;
+  throw InputError(util::SourceLocation{file, 1, 1},
+                   std::string("no (define (") + kind + " ...)) in the file");
+}
+
+}  // namespace
+
+const Predicate* Domain::predicate(const std::string& n) const {
+  for (const Predicate& p : predicates)
+    if (p.name == n)
+      return &p;
+  return nullptr;
+}
+
+Domain parseDomain(const std::string& text, const std::string& file) {
+  const std::vector<SExpr> top = readSExprs(text, file);
+  const SExpr& def = findDefine(top, "domain", file);
+  Reader r(file);
+  Domain d;
+  d.file = file;
+  if (def[1].size() != 2)
+    r.fail(def[1], "expected (domain NAME)");
+  d.name = r.name(def[1][1], "the domain's name");
+  std::set<std::string> constants;
+  std::vector<const SExpr*> actions;
+  for (std::size_t i = 2; i < def.size(); ++i) {
+    const SExpr& s = r.list(def[i], "a section such as (:predicates ...)");
+    const std::string& h = s.head();
+    if (h == ":requirements") {
+      for (std::size_t k = 1; k < s.size(); ++k) {
+        if (s[k].list)
+          r.fail(s[k], "expected a requirement such as :typing");
+        if (!kSupported.count(s[k].atom))
+          r.fail(s[k], "requirement '" + s[k].atom + "' is not supported");
+        d.requirements.push_back(s[k].atom);
+        if (s[k].atom == ":rewards")
+          d.rewards = true;
+      }
+    } else if (h == ":types") {
+      d.types = r.typedList(s, 1, false);
+    } else if (h == ":constants") {
+      d.constants = r.typedList(s, 1, false);
+      for (const auto& c : d.constants)
+        constants.insert(c.name);
+    } else if (h == ":predicates") {
+      for (std::size_t k = 1; k < s.size(); ++k) {
+        const SExpr& p = r.list(s[k], "a predicate (name ?x - type ...)");
+        Predicate pr;
+        pr.name = r.name(p.size() > 0 ? p[0] : p, "a predicate name");
+        pr.parameters = r.typedList(p, 1, true);
+        pr.where = at(file, p);
+        if (d.predicate(pr.name))
+          r.fail(p, "predicate '" + pr.name + "' is declared twice");
+        d.predicates.push_back(pr);
+      }
+    } else if (h == ":functions") {
+      for (std::size_t k = 1; k < s.size(); ++k)
+        if (!(s[k].list && s[k].size() == 1 && s[k][0].isAtom("reward")))
+          r.fail(s[k], "numeric fluents are not supported (only reward)");
+    } else if (h == ":action") {
+      actions.push_back(&s);
+    } else {
+      r.fail(s, "unknown domain section '" + (h.empty() ? std::string("()") : h) + "'");
+    }
+  }
+  BodyReader body(r, d, constants);
+  for (const Predicate& pr : d.predicates)
+    for (const TypedName& t : pr.parameters)
+      if (t.type != "object" && std::none_of(d.types.begin(), d.types.end(),
+                                             [&](const TypedName& x) { return x.name == t.type; }))
+        throw InputError(pr.where, "unknown type '" + t.type + "'");
+  for (const SExpr* sp : actions) {
+    const SExpr& s = *sp;
+    Action a;
+    a.where = at(file, s);
+    if (s.size() < 2)
+      r.fail(s, "an action needs a name");
+    a.name = r.name(s[1], "the action's name");
+    for (const Action& b : d.actions)
+      if (b.name == a.name)
+        r.fail(s[1], "action '" + a.name + "' is defined twice");
+    bool have_effect = false;
+    for (std::size_t k = 2; k < s.size(); k += 2) {
+      const std::string& key = s[k].atom;
+      if (k + 1 >= s.size())
+        r.fail(s[k], "'" + key + "' has no value");
+      if (key == ":parameters") {
+        a.parameters = r.typedList(r.list(s[k + 1], "a parameter list"), 0, true);
+        body.checkTypes(s[k + 1], a.parameters);
+      } else if (key == ":precondition") {
+        std::vector<std::string> vars;
+        for (const auto& p : a.parameters)
+          vars.push_back(p.name);
+        a.precondition = body.formula(s[k + 1], vars);
+      } else if (key == ":effect") {
+        std::vector<std::string> vars;
+        for (const auto& p : a.parameters)
+          vars.push_back(p.name);
+        a.effect = body.effect(s[k + 1], vars);
+        have_effect = true;
+      } else {
+        r.fail(s[k],
+               "unknown action field '" + key + "' (expected :parameters, :precondition, :effect)");
+      }
+    }
+    if (!have_effect)
+      r.fail(s, "action '" + a.name + "' has no :effect");
+    d.actions.push_back(std::move(a));
+  }
+  return d;
+}
+
+Problem parseProblem(const std::string& text, const std::string& file, const Domain& d) {
+  const std::vector<SExpr> top = readSExprs(text, file);
+  const SExpr& def = findDefine(top, "problem", file);
+  Reader r(file);
+  Problem p;
+  p.file = file;
+  p.where = at(file, def);
+  if (def[1].size() != 2)
+    r.fail(def[1], "expected (problem NAME)");
+  p.name = r.name(def[1][1], "the problem's name");
+  std::set<std::string> objects;
+  for (const auto& c : d.constants)
+    objects.insert(c.name);
+  const SExpr* goal = nullptr;
+  const SExpr* init = nullptr;
+  for (std::size_t i = 2; i < def.size(); ++i) {
+    const SExpr& s = r.list(def[i], "a section such as (:init ...)");
+    const std::string& h = s.head();
+    if (h == ":domain") {
+      if (s.size() != 2)
+        r.fail(s, "expected (:domain NAME)");
+      p.domain = r.name(s[1], "the domain's name");
+      if (p.domain != d.name)
+        r.fail(s[1], "the problem is for domain '" + p.domain + "', not '" + d.name + "'");
+    } else if (h == ":objects") {
+      p.objects = r.typedList(s, 1, false);
+      for (const auto& o : p.objects)
+        objects.insert(o.name);
+    } else if (h == ":init") {
+      init = &s;
+    } else if (h == ":goal") {
+      if (s.size() != 2)
+        r.fail(s, "expected (:goal FORMULA)");
+      goal = &s[1];
+    } else if (h == ":goal-reward") {
+      if (s.size() != 2)
+        r.fail(s, "expected (:goal-reward NUMBER)");
+      p.goal_reward = parseNumber(r, s[1]);
+    } else if (h == ":metric") {
+      for (std::size_t k = 1; k < s.size(); ++k)
+        p.metric += (k > 1 ? " " : "") +
+                    (s[k].list ? "(" + (s[k].size() ? s[k][0].atom : "") + ")" : s[k].atom);
+    } else if (h == ":requirements") {
+      for (std::size_t k = 1; k < s.size(); ++k)
+        if (!kSupported.count(s[k].atom))
+          r.fail(s[k], "requirement '" + s[k].atom + "' is not supported");
+    } else {
+      r.fail(s, "unknown problem section '" + (h.empty() ? std::string("()") : h) + "'");
+    }
+  }
+  if (p.domain.empty())
+    r.fail(def, "the problem names no domain (:domain NAME)");
+  BodyReader body(r, d, objects);
+  body.checkTypes(def, p.objects);
+  if (init != nullptr) {
+    for (std::size_t k = 1; k < init->size(); ++k) {
+      const SExpr& f = r.list((*init)[k], "a fact in parentheses");
+      if (f.head() == "=") {
+        // (= (reward) 0): the reward starts at 0 anyway
+        if (!(f.size() == 3 && f[1].list && f[1].size() == 1 && f[1][0].isAtom("reward")))
+          r.fail(f, "numeric fluents are not supported (only (= (reward) 0))");
+        continue;
+      }
+      const Predicate* pr = d.predicate(f.head());
+      if (pr == nullptr)
+        r.fail(f.size() ? f[0] : f, "unknown predicate '" + f.head() + "'");
+      if (f.size() - 1 != pr->parameters.size())
+        r.fail(f, "'" + pr->name + "' takes " + std::to_string(pr->parameters.size()) +
+                      " arguments, found " + std::to_string(f.size() - 1));
+      GroundFact g;
+      g.predicate = pr->name;
+      g.where = at(file, f);
+      for (std::size_t a = 1; a < f.size(); ++a) {
+        const std::string& o = r.name(f[a], "an object");
+        if (!objects.count(o))
+          r.fail(f[a], "unknown object '" + o + "'");
+        g.args.push_back(o);
+      }
+      p.init.push_back(std::move(g));
+    }
+  }
+  if (goal == nullptr)
+    r.fail(def, "the problem has no (:goal ...)");
+  std::vector<std::string> vars;
+  p.goal = body.formula(*goal, vars);
+  return p;
+}
+
+std::pair<Domain, Problem> readPpddl(const std::string& domain_file,
+                                     const std::string& problem_file) {
+  const std::string dtext = util::readFile(domain_file);
+  Domain d = parseDomain(dtext, domain_file);
+  const std::string pf = problem_file.empty() ? domain_file : problem_file;
+  const std::string ptext = pf == domain_file ? dtext : util::readFile(pf);
+  Problem p = parseProblem(ptext, pf, d);
+  return {std::move(d), std::move(p)};
+}
+
+}  // namespace nidplan::relational::io::ppddl

@@ -1,0 +1,78 @@
+#include "nidplan/relational/io/sexpr.h"
+
+#include <cctype>
+
+namespace nidplan::relational::io {
+
+const std::string& SExpr::head() const {
+  static const std::string none;
+  return list && !items.empty() && items[0].isAtom() ? items[0].atom : none;
+}
+
+std::vector<SExpr> readSExprs(const std::string& text, const std::string& file) {
+  std::vector<SExpr> top;
+  std::vector<SExpr> stack;  // open lists
+  int line = 1, column = 1;
+  std::size_t i = 0;
+  auto emit = [&](SExpr e) {
+    if (stack.empty())
+      top.push_back(std::move(e));
+    else
+      stack.back().items.push_back(std::move(e));
+  };
+  while (i < text.size()) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      column = 1;
+      ++i;
+      continue;
+    }
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      ++column;
+      ++i;
+      continue;
+    }
+    if (c == ';') {
+      while (i < text.size() && text[i] != '\n')
+        ++i;
+      continue;
+    }
+    if (c == '(') {
+      SExpr e;
+      e.list = true;
+      e.line = line;
+      e.column = column;
+      stack.push_back(std::move(e));
+      ++column;
+      ++i;
+      continue;
+    }
+    if (c == ')') {
+      if (stack.empty())
+        throw util::InputError({file, line, column}, "unexpected ')'");
+      SExpr e = std::move(stack.back());
+      stack.pop_back();
+      emit(std::move(e));
+      ++column;
+      ++i;
+      continue;
+    }
+    SExpr e;
+    e.line = line;
+    e.column = column;
+    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])) &&
+           text[i] != '(' && text[i] != ')' && text[i] != ';') {
+      e.atom += static_cast<char>(std::tolower(static_cast<unsigned char>(text[i])));
+      ++i;
+      ++column;
+    }
+    emit(std::move(e));
+  }
+  if (!stack.empty())
+    throw util::InputError({file, stack.back().line, stack.back().column},
+                           "'(' is never closed (the file ends first)");
+  return top;
+}
+
+}  // namespace nidplan::relational::io

@@ -1,0 +1,3 @@
+; expect: 3:21: unexpected ')'
+(define (domain d)
+  (:predicates (p))))

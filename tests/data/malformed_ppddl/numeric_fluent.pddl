@@ -1,0 +1,5 @@
+; expect: 5:22: 'assign' is not supported (numeric fluents)
+(define (domain d)
+  (:requirements :rewards)
+  (:predicates (p))
+  (:action a :effect (assign (reward) 1)))

@@ -1,0 +1,3 @@
+; expect: 2:1: '(' is never closed
+(define (domain d)
+  (:predicates (p))

@@ -1,0 +1,56 @@
+#include "problem_input.h"
+
+#include "nidplan/relational/io/domain_folder.h"
+#include "nidplan/relational/io/ppddl_to_nid.h"
+#include "nidplan/util/error.h"
+
+namespace nidplan::cli {
+
+namespace {
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+}  // namespace
+
+bool ProblemInput::isPpddl() const {
+  return !paths.empty() && (endsWith(paths[0], ".pddl") || endsWith(paths[0], ".ppddl"));
+}
+
+std::string ProblemInput::describe() const {
+  std::string s;
+  for (const std::string& p : paths)
+    s += (s.empty() ? "" : " ") + p;
+  return s;
+}
+
+LoadedProblem loadProblem(const ProblemInput& in) {
+  if (in.paths.empty() || in.paths.size() > 2)
+    throw util::InputError("expected a folder of libPRADA files, or domain.pddl [problem.pddl]");
+  LoadedProblem out;
+  if (in.isPpddl()) {
+    if (!in.symbols.empty() || !in.rules.empty() || !in.state.empty() || !in.reward.empty())
+      throw util::InputError("--symbols, --rules, --state and --reward are for libPRADA folders");
+    const auto [d, p] =
+        relational::io::ppddl::readPpddl(in.paths[0], in.paths.size() > 1 ? in.paths[1] : "");
+    relational::io::ConvertedProblem c = relational::io::convertToNid(d, p);
+    out.domain = std::move(c.domain);
+    out.name = c.name;
+    return out;
+  }
+  if (in.paths.size() != 1)
+    throw util::InputError("a libPRADA problem is one folder");
+  relational::io::DomainFiles files = relational::io::DomainFiles::inFolder(in.paths[0]);
+  if (!in.symbols.empty())
+    files.symbols = in.symbols;
+  if (!in.rules.empty())
+    files.rules = in.rules;
+  if (!in.state.empty())
+    files.state = in.state;
+  if (!in.reward.empty())
+    files.reward = in.reward;
+  out.domain = relational::io::loadDomain(files);
+  out.name = in.paths[0];
+  return out;
+}
+
+}  // namespace nidplan::cli

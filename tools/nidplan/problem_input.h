@@ -1,0 +1,28 @@
+#pragma once
+// The problem a subcommand works on: a folder of libPRADA files, or PPDDL domain and problem
+// files (converted to NID rules on reading).
+
+#include <string>
+#include <vector>
+
+#include "nidplan/relational/domain.h"
+
+namespace nidplan::cli {
+
+struct ProblemInput {
+  std::vector<std::string> paths;             // DOMAIN_DIR, or domain.pddl [problem.pddl]
+  std::string symbols, rules, state, reward;  // overrides for a libPRADA folder
+
+  bool isPpddl() const;
+  std::string describe() const;
+};
+
+struct LoadedProblem {
+  relational::Domain domain;
+  std::string name;  // PPDDL problem name, or the folder
+};
+
+/// Reads the problem; util::InputError / util::IoError on bad input.
+LoadedProblem loadProblem(const ProblemInput& in);
+
+}  // namespace nidplan::cli
