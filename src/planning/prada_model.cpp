@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 
+#include "nidplan/planning/grounding.h"
 #include "nidplan/relational/derivation.h"
 
 namespace nidplan::planning {
@@ -69,16 +70,7 @@ PradaModel::PradaModel(const PlanningTask& task, const State& reference, Setting
     slots_ += count * width_[s];
   }
 
-  // static symbols: primitive ones no outcome changes
-  static_.assign(ns, 0);
-  for (std::size_t s = 0; s < ns; ++s) {
-    const Symbol& sym = symbols[static_cast<SymbolId>(s)];
-    static_[s] = !sym.isAction() && !sym.isDerived();
-  }
-  for (const Rule& r : d.rules.rules)
-    for (const Outcome& o : r.outcomes)
-      for (const Literal& l : o.changes)
-        static_[l.symbol] = 0;
+  static_ = staticSymbols(d);
   for (GroundAtom a : reference.facts())
     if (static_[atomSymbol(a)])
       static_facts_.push_back(a);
@@ -105,29 +97,16 @@ PradaModel::PradaModel(const PlanningTask& task, const State& reference, Setting
       derived_.push_back(s);
 
   // ground rules, pruned by their static context literals
-  const auto& actions = task.actions();
-  rules_of_action_.assign(actions.size(), {});
-  std::vector<Matcher> static_match;
-  std::vector<std::vector<Literal>> dynamic_context(d.rules.rules.size());
-  for (std::size_t ri = 0; ri < d.rules.rules.size(); ++ri) {
-    const Rule& rule = d.rules.rules[ri];
-    std::vector<Literal> statics;
-    for (const Literal& l : rule.context)
-      (isStatic(l.symbol) ? statics : dynamic_context[ri]).push_back(l);
-    static_match.emplace_back(statics, rule.actionVariables(), rule.deicticVariables());
-  }
-  for (std::size_t a = 0; a < actions.size(); ++a) {
-    for (std::size_t ri : task.coverage().candidateRules(actions[a])) {
-      const Rule& rule = d.rules.rules[ri];
-      Substitution sub;
-      if (!task.coverage().bindAction(ri, actions[a], sub))
-        continue;
-      static_match[ri].forEach(reference, sub, [&](const Substitution& full) {
+  rules_of_action_.assign(task.actions().size(), {});
+  forEachGroundRule(
+      task, reference, static_, [&](std::size_t a, std::size_t ri, const Substitution& full) {
+        const Rule& rule = d.rules.rules[ri];
         GroundRule g;
         g.action = a;
         g.changes = rule.changesSomething();
-        for (const Literal& l : dynamic_context[ri])
-          g.context.push_back(groundLiteral(l, full));
+        for (const Literal& l : rule.context)
+          if (!isStatic(l.symbol))
+            g.context.push_back(groundLiteral(l, full));
         for (const Outcome& o : rule.outcomes) {
           GroundOutcome go{o.probability, o.reward.value_or(0.0), {}};
           for (const Literal& l : o.changes) {
@@ -143,10 +122,7 @@ PradaModel::PradaModel(const PlanningTask& task, const State& reference, Setting
         }
         rules_of_action_[a].push_back(rules_.size());
         rules_.push_back(std::move(g));
-        return true;
       });
-    }
-  }
   const Substitution none;
   for (const Literal& l : d.goal.literals)
     goal_.push_back(groundLiteral(l, none));

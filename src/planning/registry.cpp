@@ -2,6 +2,7 @@
 
 #include "nidplan/planning/prada.h"
 #include "nidplan/planning/random_planner.h"
+#include "nidplan/planning/replan.h"
 #include "nidplan/planning/sst.h"
 #include "nidplan/planning/uct.h"
 #include "nidplan/util/error.h"
@@ -20,6 +21,10 @@ const std::vector<PlannerEntry>& plannerRegistry() {
        [](const PlanningTask& t) { return std::make_unique<UctPlanner>(t); }},
       {"sst", "sparse sampling trees (Kearns et al. 2002) over sampled rule outcomes",
        [](const PlanningTask& t) { return std::make_unique<SstPlanner>(t); }},
+      {"replan",
+       "FF-Replan (Yoon et al. 2007): greedy best-first search with h_FF in the all-outcomes "
+       "determinization, replanning when an outcome leaves the plan",
+       [](const PlanningTask& t) { return std::make_unique<ReplanPlanner>(t); }},
       {"random", "baseline: a uniformly random applicable action",
        [](const PlanningTask& t) { return std::make_unique<RandomPlanner>(t); }},
   };

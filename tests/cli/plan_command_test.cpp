@@ -95,7 +95,7 @@ TEST(PlanCommand, MissingFolderAndBadOptionsAreInputErrors) {
   EXPECT_NE(r.err.find("cannot read /nonexistent/domain/symbols.dat"), std::string::npos) << r.err;
   r = nidplan("plan " + kDomains + "desktop/p4 --planner astar");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("unknown planner 'astar' (known: prada, aprada, uct, sst, random)"),
+  EXPECT_NE(r.err.find("unknown planner 'astar' (known: prada, aprada, uct, sst, replan, random)"),
             std::string::npos)
       << r.err;
   r = nidplan("plan " + kDomains + "desktop/p4 --discount 2");

@@ -144,7 +144,7 @@ TEST(Planners, PradaReturnsItsWholePlan) {
 }
 
 TEST(Planners, RegistryKnowsEveryPlannerAndRejectsOthers) {
-  EXPECT_EQ(plannerNames(), "prada|aprada|uct|sst|random");
+  EXPECT_EQ(plannerNames(), "prada|aprada|uct|sst|replan|random");
   const relational::Domain d =
       nidplan::testing::loadProblem(nidplan::testing::domainPath("desktop/p4"));
   const PlanningTask task(d);

@@ -1,0 +1,29 @@
+#pragma once
+// FF-Replan (Yoon, Fern & Givan, ICAPS 2007; the winner of IPPC 2004): plan in the all-outcomes
+// determinization (every outcome of a rule becomes a deterministic action) by greedy best-first
+// search with h_FF or h_add, follow the plan while the world does what the plan expected, and
+// plan again from wherever an unexpected outcome leads.
+
+#include <memory>
+
+#include "nidplan/planning/planner.h"
+#include "nidplan/planning/relaxed_heuristic.h"
+
+namespace nidplan::planning {
+
+class ReplanPlanner : public Planner {
+ public:
+  explicit ReplanPlanner(const PlanningTask& task);
+  std::string name() const override { return "replan"; }
+  Decision decide(const State& state, const Budget& budget) override;
+
+ private:
+  Decision search(const State& state, const Budget& budget);
+
+  std::unique_ptr<RelaxedHeuristic> heuristic_;
+  std::vector<std::size_t> plan_;  // action indices
+  std::vector<State> expected_;    // the state each step of the plan should lead to
+  std::size_t next_ = 0;           // the plan step to take next
+};
+
+}  // namespace nidplan::planning

@@ -1,0 +1,132 @@
+#include "nidplan/planning/relaxed_heuristic.h"
+
+#include <functional>
+#include <queue>
+
+#include "nidplan/planning/grounding.h"
+
+namespace nidplan::planning {
+
+using namespace relational;
+
+std::uint32_t RelaxedHeuristic::atomId(GroundAtom a) {
+  auto it = ids_.find(a);
+  if (it != ids_.end())
+    return it->second;
+  const auto id = static_cast<std::uint32_t>(ids_.size());
+  ids_.emplace(a, id);
+  ops_needing_.emplace_back();
+  return id;
+}
+
+RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& reference) {
+  const Domain& d = task.domain();
+  const std::vector<char> statics = staticSymbols(d);
+  forEachGroundRule(task, reference, statics,
+                    [&](std::size_t, std::size_t r, const Substitution& sub) {
+                      const Rule& rule = d.rules.rules[r];
+                      std::vector<std::uint32_t> pre;
+                      for (const Literal& l : rule.context)
+                        if (l.relation == Relation::True && !statics[l.symbol] &&
+                            !d.symbols[l.symbol].isDerived())
+                          pre.push_back(atomId(groundAtom(l, sub)));
+                      for (const Outcome& o : rule.outcomes) {
+                        if (o.probability <= 0.0)
+                          continue;
+                        Op op;
+                        op.pre = pre;
+                        for (const Literal& l : o.changes)
+                          if (l.relation == Relation::True)
+                            op.add.push_back(atomId(groundAtom(l, sub)));
+                        if (op.add.empty())
+                          continue;  // adds nothing: useless in the relaxation
+                        ops_.push_back(std::move(op));
+                      }
+                    });
+  for (std::size_t i = 0; i < ops_.size(); ++i)
+    for (std::uint32_t p : ops_[i].pre)
+      ops_needing_[p].push_back(static_cast<std::uint32_t>(i));
+  const Substitution none;
+  for (const Literal& l : d.goal.literals)
+    if (l.relation == Relation::True && !d.symbols[l.symbol].isDerived())
+      goal_.push_back(atomId(groundAtom(l, none)));
+}
+
+void RelaxedHeuristic::propagate(const State& s) {
+  const std::size_t n = ids_.size();
+  cost_.assign(n, kInfinity);
+  supporter_.assign(n, -1);
+  remaining_.resize(ops_.size());
+  sum_.assign(ops_.size(), 0.0);
+  using Item = std::pair<double, std::uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (GroundAtom a : s.facts()) {
+    auto it = ids_.find(a);
+    if (it == ids_.end())
+      continue;
+    cost_[it->second] = 0.0;
+    queue.push({0.0, it->second});
+  }
+  auto fire = [&](std::size_t i) {
+    const double c = sum_[i] + 1.0;  // unit cost per operator
+    for (std::uint32_t a : ops_[i].add)
+      if (c < cost_[a]) {
+        cost_[a] = c;
+        supporter_[a] = static_cast<std::int64_t>(i);
+        queue.push({c, a});
+      }
+  };
+  for (std::size_t i = 0; i < ops_.size(); ++i) {
+    remaining_[i] = static_cast<std::uint32_t>(ops_[i].pre.size());
+    if (remaining_[i] == 0)
+      fire(i);
+  }
+  while (!queue.empty()) {
+    const auto [c, a] = queue.top();
+    queue.pop();
+    if (c > cost_[a])
+      continue;  // stale
+    for (std::uint32_t i : ops_needing_[a]) {
+      sum_[i] += c;
+      if (--remaining_[i] == 0)
+        fire(i);
+    }
+  }
+}
+
+double RelaxedHeuristic::hAdd(const State& s) {
+  propagate(s);
+  double h = 0.0;
+  for (std::uint32_t g : goal_)
+    h += cost_[g];
+  return h;
+}
+
+double RelaxedHeuristic::hFF(const State& s) {
+  propagate(s);
+  std::vector<char> used(ops_.size(), 0), seen(ids_.size(), 0);
+  std::vector<std::uint32_t> open;
+  for (std::uint32_t g : goal_) {
+    if (cost_[g] == kInfinity)
+      return kInfinity;
+    open.push_back(g);
+  }
+  double count = 0.0;
+  while (!open.empty()) {
+    const std::uint32_t a = open.back();
+    open.pop_back();
+    if (seen[a] || cost_[a] == 0.0)
+      continue;
+    seen[a] = 1;
+    const std::int64_t op = supporter_[a];
+    if (op < 0 || used[op])
+      continue;
+    used[op] = 1;
+    ++count;
+    for (std::uint32_t p : ops_[op].pre)
+      open.push_back(p);
+  }
+  return count;
+}
+
+}  // namespace nidplan::planning
