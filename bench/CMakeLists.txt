@@ -4,3 +4,8 @@ add_executable(planner_decision_time planner_decision_time.cpp)
 target_link_libraries(planner_decision_time PRIVATE nidplan::planning)
 target_compile_definitions(planner_decision_time PRIVATE NIDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 nidplan_warnings(planner_decision_time)
+
+add_executable(ippc_benchmark ippc_benchmark.cpp)
+target_link_libraries(ippc_benchmark PRIVATE nidplan::planning)
+target_compile_definitions(ippc_benchmark PRIVATE NIDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+nidplan_warnings(ippc_benchmark)

@@ -1,0 +1,148 @@
+// The IPPC 2006/2008 problems under the competition's rules, planners side by side in one run:
+// 30 rounds per problem, a turn limit per round, a dead end (no applicable action) or a planner
+// that gives up ends the round as a failure, and a time budget per problem and planner after
+// which the remaining rounds count as failures (IPPC-2008 allowed 15 minutes per problem).
+//
+//   build/bench/ippc_benchmark [--rounds 30] [--turns 100] [--budget SECONDS] [--decision SECONDS]
+//                              [--only SUBSTRING] [--out DIR]
+//
+// Planners: prada (libPRADA's defaults), uct with horizon 12 (its default 4 sees no goal in most
+// of these problems), replan (FF-Replan), random. Writes a Markdown table to stdout and
+// DIR/ippc.csv (default bench/results).
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "nidplan/planning/registry.h"
+#include "nidplan/planning/trials.h"
+#include "nidplan/relational/io/ppddl_to_nid.h"
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/stopwatch.h"
+
+using namespace nidplan;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Contestant {
+  std::string label, planner;
+  std::vector<std::string> settings;
+};
+
+std::string domainFor(const std::string& problem) {
+  const std::string text = util::readFile(problem);
+  if (text.find("(define (domain") != std::string::npos)
+    return problem;
+  return (fs::path(problem).parent_path() / "domain.pddl").string();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::size_t rounds = 30, turns = 100;
+  double budget = 60.0, decision = 1.0;
+  std::string only, out = std::string(NIDPLAN_SOURCE_DIR) + "/bench/results";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i], v = argv[i + 1];
+    if (a == "--rounds")
+      rounds = std::stoul(v);
+    else if (a == "--turns")
+      turns = std::stoul(v);
+    else if (a == "--budget")
+      budget = std::stod(v);
+    else if (a == "--decision")
+      decision = std::stod(v);
+    else if (a == "--only")
+      only = v;
+    else if (a == "--out")
+      out = v;
+    else {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  const std::string root = std::string(NIDPLAN_SOURCE_DIR) + "/../shared/benchmarks/ippc";
+  std::vector<std::string> problems;
+  for (const auto& e : fs::recursive_directory_iterator(root))
+    if (e.path().extension() == ".pddl" && e.path().filename() != "domain.pddl" &&
+        e.path().string().find(only) != std::string::npos)
+      problems.push_back(e.path().string());
+  std::sort(problems.begin(), problems.end());
+  const std::vector<Contestant> contestants = {{"prada", "prada", {}},
+                                               {"uct (h 12)", "uct", {"horizon=12"}},
+                                               {"replan", "replan", {}},
+                                               {"random", "random", {}}};
+
+  std::string csv =
+      "problem,planner,rounds,successes,success_rate,mean_reward,mean_turns,seconds\n";
+  std::printf("| problem |");
+  for (const auto& c : contestants)
+    std::printf(" %s |", c.label.c_str());
+  std::printf("\n|---|");
+  for (std::size_t i = 0; i < contestants.size(); ++i)
+    std::printf("---|");
+  std::printf("\n");
+  for (const std::string& file : problems) {
+    const std::string name = fs::path(file).parent_path().parent_path().filename().string() + "/" +
+                             fs::path(file).parent_path().filename().string() + "/" +
+                             fs::path(file).stem().string();
+    std::string row = "| " + name + " |";
+    try {
+      const auto [d, p] = relational::io::ppddl::readPpddl(domainFor(file), file);
+      const relational::io::ConvertedProblem conv = relational::io::convertToNid(d, p);
+      const planning::PlanningTask task(conv.domain);
+      for (const Contestant& c : contestants) {
+        auto planner = planning::makePlanner(c.planner, task);
+        for (const auto& s : c.settings)
+          planner->parameters().setFromString(s);
+        planning::TrialSettings ts;
+        ts.trials = 1;
+        ts.max_steps = turns;
+        ts.budget.seconds = decision;
+        ts.discount = 1.0;  // the competition's metric: total reward
+        util::Stopwatch clock;
+        std::size_t done = 0, successes = 0;
+        double reward = 0.0, steps = 0.0;
+        for (std::size_t r = 0; r < rounds; ++r) {
+          if (clock.seconds() > budget)
+            break;  // out of time: the rest are failures
+          ts.seed = util::Rng::derive(1234, r);
+          const planning::TrialResults tr =
+              planning::runTrials(task, *planner, conv.domain.state, ts);
+          ++done;
+          successes += tr.summary.successes;
+          reward += tr.trials[0].reward;
+          steps += static_cast<double>(tr.trials[0].steps.size());
+        }
+        const double secs = clock.seconds();
+        const double rate = static_cast<double>(successes) / static_cast<double>(rounds);
+        char cell[96];
+        std::snprintf(cell, sizeof cell, " %.0f%% / %.1f%s |", 100.0 * rate,
+                      reward / static_cast<double>(rounds), done < rounds ? " (t)" : "");
+        row += cell;
+        char line[256];
+        std::snprintf(line, sizeof line, "%s,%s,%zu,%zu,%.4f,%.4f,%.2f,%.2f\n", name.c_str(),
+                      c.label.c_str(), done, successes, rate, reward / static_cast<double>(rounds),
+                      done ? steps / static_cast<double>(done) : 0.0, secs);
+        csv += line;
+        std::fprintf(stderr, "%s %s: %zu/%zu in %.1f s\n", name.c_str(), c.label.c_str(), successes,
+                     rounds, secs);
+      }
+    } catch (const std::exception& e) {
+      row += std::string(" error: ") + e.what() + " |";
+    }
+    std::printf("%s\n", row.c_str());
+    std::fflush(stdout);
+  }
+  try {
+    util::writeFileAtomically(out + "/ippc.csv", csv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
