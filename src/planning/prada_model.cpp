@@ -6,6 +6,7 @@
 
 #include "nidplan/planning/grounding.h"
 #include "nidplan/relational/derivation.h"
+#include "nidplan/util/error.h"
 
 namespace nidplan::planning {
 
@@ -69,6 +70,12 @@ PradaModel::PradaModel(const PlanningTask& task, const State& reference, Setting
     base_[s] = static_cast<std::uint32_t>(slots_);
     slots_ += count * width_[s];
   }
+  // one marginal per ground atom, copied for every sampled sequence: refuse what cannot fit
+  constexpr std::size_t kMaxSlots = 20'000'000;
+  if (slots_ > kMaxSlots)
+    throw util::InputError("PRADA's network would have " + std::to_string(slots_) +
+                           " variables (at most " + std::to_string(kMaxSlots) +
+                           "): too many objects for the symbols' arities");
 
   static_ = staticSymbols(d);
   for (GroundAtom a : reference.facts())

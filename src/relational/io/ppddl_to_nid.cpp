@@ -550,28 +550,24 @@ ConvertedProblem Converter::run() {
     used.insert(m);
     return m;
   };
-  std::vector<SymbolId> action_symbol(d_.actions.size());
-  for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
+  auto addSymbol = [&](const std::string& ppddl_name, std::size_t arity, SymbolKind kind,
+                       const util::SourceLocation& where) {
     Symbol s;
-    s.name = unique(d_.actions[ai].name);
-    s.arity = static_cast<int>(d_.actions[ai].parameters.size());
-    s.kind = SymbolKind::Action;
-    s.where = d_.actions[ai].where;
-    action_symbol[ai] = dom.symbols.add(s);
-    out.symbol_names.push_back(d_.actions[ai].name);
-  }
+    s.name = unique(ppddl_name);
+    s.arity = static_cast<int>(arity);
+    s.kind = kind;
+    s.where = where;
+    out.symbol_names.push_back(ppddl_name);
+    return dom.symbols.add(s);
+  };
+  std::vector<SymbolId> action_symbol;
+  for (const ppddl::Action& a : d_.actions)
+    action_symbol.push_back(addSymbol(a.name, a.parameters.size(), SymbolKind::Action, a.where));
   std::vector<SymbolId> pred_symbol(d_.predicates.size(), 0xFFFF);
-  for (std::size_t i = 0; i < d_.predicates.size(); ++i) {
-    if (static_[i])
-      continue;
-    Symbol s;
-    s.name = unique(d_.predicates[i].name);
-    s.arity = static_cast<int>(d_.predicates[i].parameters.size());
-    s.kind = SymbolKind::Primitive;
-    s.where = d_.predicates[i].where;
-    pred_symbol[i] = dom.symbols.add(s);
-    out.symbol_names.push_back(d_.predicates[i].name);
-  }
+  for (std::size_t i = 0; i < d_.predicates.size(); ++i)
+    if (!static_[i])
+      pred_symbol[i] = addSymbol(d_.predicates[i].name, d_.predicates[i].parameters.size(),
+                                 SymbolKind::Primitive, d_.predicates[i].where);
   dom.symbols.finalize();
   std::set<std::string> object_names;
   for (std::size_t i = 0; i < objects_.size(); ++i) {
