@@ -1,0 +1,1 @@
+nidplan_test(test_tuning_elitist_cma_es SOURCES elitist_cma_es_test.cpp DEPENDS nidplan::tuning)
