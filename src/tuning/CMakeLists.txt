@@ -1,3 +1,3 @@
 nidplan_module(tuning
-  SOURCES elitist_cma_es.cpp
+  SOURCES elitist_cma_es.cpp measures.cpp gamma.cpp
   DEPENDS nidplan::util Eigen3::Eigen)

@@ -1,1 +1,2 @@
 nidplan_test(test_tuning_elitist_cma_es SOURCES elitist_cma_es_test.cpp DEPENDS nidplan::tuning)
+nidplan_test(test_tuning_gamma SOURCES gamma_test.cpp DEPENDS nidplan::tuning)

@@ -1,0 +1,18 @@
+#pragma once
+// The scalar objective gamma = Psi_{beta -> gamma} (thesis 4.3.2): for grasping
+// f1(s) (f2(d) + f3(c) + f4(m) + f5(l) + f6(i) + f7(g)) (eq. 4.23), for placing and homing the
+// same without f7 (eq. 4.24), with f1..f7 of eqs. 4.25-4.31 and the published constants.
+
+#include "nidplan/tuning/measures.h"
+
+namespace nidplan::tuning {
+
+struct GammaConstants {
+  double n_d = 5, n_c = 3, n_m = 2, n_l = 1.1, n_i = 1.1, n_g = 2;
+  double g_m = 1000, eps_s = 10, eps_offset = 0.2, eta_l = 50, eta_i = 50, eta_g = 200;
+};
+
+/// Minimised by the tuner. `b` is the mean over the scenarios (s the success rate).
+double gamma(const Measures& b, const Thresholds& t, bool grasp, const GammaConstants& k = {});
+
+}  // namespace nidplan::tuning
