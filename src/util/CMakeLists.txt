@@ -1,3 +1,3 @@
 nidplan_module(util
-  SOURCES error.cpp random.cpp atomic_file.cpp line_lexer.cpp svg_plot.cpp
+  SOURCES error.cpp random.cpp atomic_file.cpp line_lexer.cpp svg_plot.cpp thread_pool.cpp
   DEPENDS Threads::Threads)

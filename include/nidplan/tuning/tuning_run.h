@@ -1,0 +1,82 @@
+#pragma once
+// A tuning run (thesis 4.4 and chapter V): independent restarts, each searching log10(alpha) in
+// a box with the elitist CMA-ES (or Monte Carlo) for a budget of evaluations; one evaluation is
+// a candidate run on all K scenarios, its measures averaged (eq. 4.11) and mapped to gamma.
+// The lambda x K scenario runs of a generation go to a thread pool; every random choice is
+// seeded from (seed, restart, evaluation, scenario), so the log is the same for any thread
+// count. After every generation the state is written to a checkpoint, from which an
+// interrupted run resumes to the same result as an uninterrupted one.
+
+#include <Eigen/Dense>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "nidplan/tuning/gamma.h"
+#include "nidplan/tuning/measures.h"
+
+namespace nidplan::tuning {
+
+/// The measures of the primitive with precisions alpha = 10^y on scenario `scenario`.
+using ScenarioEvaluation =
+    std::function<Measures(const Eigen::VectorXd& y, std::size_t scenario, std::uint64_t seed)>;
+
+enum class OptimizerKind { Cma, MonteCarlo };
+
+struct TuningSettings {
+  OptimizerKind optimizer = OptimizerKind::Cma;
+  int lambda = 40;
+  std::size_t evaluations = 2000;  // per restart, the first parent's included
+  std::size_t restarts = 10;
+  std::uint64_t seed = 1;
+  std::size_t threads = 0;  // 0: all cores
+  std::size_t scenarios = 1;
+  Thresholds thresholds;
+  bool grasp = false;
+  GammaConstants constants;
+  double sigma0 = 0.25;      // initial step size, as a fraction of the box's widest side
+  double box_penalty = 1.0;  // gamma penalty per squared decade outside the box
+  std::string checkpoint;    // file written after every generation; empty: none
+  /// Stop (as if interrupted) after this many generations in this call; 0: run to the end.
+  std::size_t stop_after_generations = 0;
+};
+
+struct SearchBox {
+  Eigen::VectorXd lower, upper;  // in log10(alpha), e.g. [-3, 9] (thesis chapter V)
+};
+
+struct LogRow {
+  std::size_t restart = 0;
+  std::size_t evaluation = 0;  // evaluations so far in this restart
+  double best_gamma = 0.0;
+  double best_success = 0.0;
+};
+
+struct BestCandidate {
+  Eigen::VectorXd y;  // log10(alpha), inside the box
+  double gamma = 0.0;
+  Measures measures;
+};
+
+struct TuningResult {
+  std::vector<LogRow> log;
+  std::vector<BestCandidate> restarts;  // the best of each finished restart
+  bool finished = false;
+  /// The best over the finished restarts (lowest gamma).
+  const BestCandidate& best() const;
+};
+
+struct TuningProgress {
+  std::size_t restart, evaluations, total_evaluations;
+  double best_gamma, best_success;
+};
+
+/// Runs (or, with `resume`, continues from settings.checkpoint) a tuning run.
+TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box,
+                  const TuningSettings& settings, bool resume = false,
+                  const std::function<void(const TuningProgress&)>& progress = {});
+
+/// "restart,evaluation,best_gamma,best_success" rows.
+std::string logCsv(const TuningResult& r);
+
+}  // namespace nidplan::tuning

@@ -1,0 +1,240 @@
+#include "nidplan/tuning/tuning_run.h"
+
+#include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "nidplan/tuning/elitist_cma_es.h"
+#include "nidplan/tuning/monte_carlo_search.h"
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/error.h"
+#include "nidplan/util/random.h"
+#include "nidplan/util/thread_pool.h"
+
+namespace nidplan::tuning {
+
+namespace {
+
+using nlohmann::json;
+
+json toJson(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+Eigen::VectorXd vectorFrom(const json& j) {
+  const std::vector<double> v = j.get<std::vector<double>>();
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+json toJson(const Measures& m) {
+  return {m.d, m.c, m.m, m.l, m.i, m.g, m.s};
+}
+Measures measuresFrom(const json& j) {
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>(), j[3].get<double>(),
+          j[4].get<double>(), j[5].get<double>(), j[6].get<double>()};
+}
+json toJson(const BestCandidate& b) {
+  return {{"y", toJson(b.y)}, {"gamma", b.gamma}, {"measures", toJson(b.measures)}};
+}
+BestCandidate bestFrom(const json& j) {
+  return {vectorFrom(j["y"]), j["gamma"].get<double>(), measuresFrom(j["measures"])};
+}
+
+json settingsJson(const TuningSettings& s, const SearchBox& box) {
+  return {{"optimizer", s.optimizer == OptimizerKind::Cma ? "cma" : "mc"},
+          {"lambda", s.lambda},
+          {"evaluations", s.evaluations},
+          {"restarts", s.restarts},
+          {"seed", s.seed},
+          {"scenarios", s.scenarios},
+          {"grasp", s.grasp},
+          {"sigma0", s.sigma0},
+          {"lower", toJson(box.lower)},
+          {"upper", toJson(box.upper)}};
+}
+
+/// The optimiser of one restart, behind one face.
+struct Search {
+  std::unique_ptr<ElitistCmaEs> cma;
+  std::unique_ptr<MonteCarloSearch> mc;
+  const std::vector<Eigen::VectorXd>& ask() { return cma ? cma->ask() : mc->ask(); }
+  void tell(const std::vector<double>& f) { cma ? cma->tell(f) : mc->tell(f); }
+  std::string save() const { return cma ? cma->save() : mc->save(); }
+};
+
+}  // namespace
+
+const BestCandidate& TuningResult::best() const {
+  if (restarts.empty())
+    throw std::logic_error("no finished restart");
+  std::size_t b = 0;
+  for (std::size_t i = 1; i < restarts.size(); ++i)
+    if (restarts[i].gamma < restarts[b].gamma)
+      b = i;
+  return restarts[b];
+}
+
+TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, const TuningSettings& s,
+                  bool resume, const std::function<void(const TuningProgress&)>& progress) {
+  const auto n = box.lower.size();
+  if (n == 0 || box.upper.size() != n || (box.upper - box.lower).minCoeff() <= 0.0)
+    throw util::InputError("the search box is empty");
+  if (s.scenarios == 0)
+    throw util::InputError("tuning needs at least one scenario");
+  util::ThreadPool pool(s.threads);
+  const Box penalty_box{box.lower, box.upper, s.box_penalty};
+
+  TuningResult result;
+  std::size_t restart = 0, evals = 0;
+  Search search;
+  BestCandidate current;  // best of the running restart
+  const json settings = settingsJson(s, box);
+
+  if (resume) {
+    if (s.checkpoint.empty())
+      throw util::InputError("--resume needs a checkpoint file");
+    json cp;
+    try {
+      cp = json::parse(util::readFile(s.checkpoint));
+    } catch (const json::exception& e) {
+      throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
+                             std::string("not a checkpoint: ") + e.what());
+    }
+    if (cp.value("version", 0) != 1 || cp["settings"] != settings)
+      throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
+                             "the checkpoint belongs to a run with other settings");
+    for (const auto& r : cp["log"])
+      result.log.push_back({r[0].get<std::size_t>(), r[1].get<std::size_t>(), r[2].get<double>(),
+                            r[3].get<double>()});
+    for (const auto& b : cp["restarts"])
+      result.restarts.push_back(bestFrom(b));
+    restart = cp["restart"].get<std::size_t>();
+    evals = cp["evaluations"].get<std::size_t>();
+    if (cp.contains("current"))
+      current = bestFrom(cp["current"]);
+    if (cp.contains("search")) {
+      const std::string state = cp["search"].get<std::string>();
+      if (s.optimizer == OptimizerKind::Cma)
+        search.cma = std::make_unique<ElitistCmaEs>(ElitistCmaEs::restore(state));
+      else
+        search.mc = std::make_unique<MonteCarloSearch>(MonteCarloSearch::restore(state));
+    }
+  }
+
+  // gamma of candidates (evaluation numbers first, first + 1, ...), all scenarios in parallel
+  auto evaluateBatch = [&](const std::vector<Eigen::VectorXd>& ys, std::size_t first,
+                           std::vector<double>& gammas, std::vector<Measures>& means) {
+    const std::size_t k = s.scenarios;
+    std::vector<Measures> runs(ys.size() * k);
+    const std::uint64_t stream = util::Rng::derive(s.seed, restart);
+    pool.parallelFor(runs.size(), [&](std::size_t j) {
+      const std::size_t c = j / k, sc = j % k;
+      runs[j] =
+          evaluate(penalty_box.project(ys[c]), sc, util::Rng::derive(stream, (first + c) * k + sc));
+    });
+    gammas.resize(ys.size());
+    means.resize(ys.size());
+    for (std::size_t c = 0; c < ys.size(); ++c) {
+      means[c] =
+          mean(std::vector<Measures>(runs.begin() + static_cast<std::ptrdiff_t>(c * k),
+                                     runs.begin() + static_cast<std::ptrdiff_t>((c + 1) * k)));
+      gammas[c] =
+          gamma(means[c], s.thresholds, s.grasp, s.constants) + penalty_box.penaltyOf(ys[c]);
+    }
+  };
+  auto consider = [&](const std::vector<Eigen::VectorXd>& ys, const std::vector<double>& g,
+                      const std::vector<Measures>& m) {
+    for (std::size_t c = 0; c < ys.size(); ++c)
+      if (current.y.size() == 0 || g[c] < current.gamma)
+        current = {penalty_box.project(ys[c]), g[c], m[c]};
+  };
+  auto checkpoint = [&](bool with_search) {
+    if (s.checkpoint.empty())
+      return;
+    json cp = {
+        {"version", 1}, {"settings", settings}, {"restart", restart}, {"evaluations", evals}};
+    json log = json::array();
+    for (const LogRow& r : result.log)
+      log.push_back({r.restart, r.evaluation, r.best_gamma, r.best_success});
+    cp["log"] = log;
+    json done = json::array();
+    for (const BestCandidate& b : result.restarts)
+      done.push_back(toJson(b));
+    cp["restarts"] = done;
+    if (with_search) {
+      cp["search"] = search.save();
+      cp["current"] = toJson(current);
+    }
+    util::writeFileAtomically(s.checkpoint, cp.dump());
+  };
+
+  std::size_t generations = 0;
+  const double width = (box.upper - box.lower).maxCoeff();
+  while (restart < s.restarts) {
+    if (!search.cma && !search.mc) {
+      // a fresh restart: the first parent uniform in the box (thesis chapter V)
+      util::Rng rng(util::Rng::derive(s.seed ^ 0x5EED, restart));
+      Eigen::VectorXd y0(n);
+      for (Eigen::Index i = 0; i < n; ++i)
+        y0[i] = rng.uniform(box.lower[i], box.upper[i]);
+      std::vector<double> g;
+      std::vector<Measures> m;
+      current = BestCandidate{};
+      if (s.optimizer == OptimizerKind::Cma) {
+        evaluateBatch({y0}, 0, g, m);
+        consider({y0}, g, m);
+        evals = 1;
+        search.cma = std::make_unique<ElitistCmaEs>(y0, g[0], s.sigma0 * width, s.lambda,
+                                                    util::Rng::derive(s.seed, 1000 + restart));
+      } else {
+        search.mc = std::make_unique<MonteCarloSearch>(box.lower, box.upper, s.lambda,
+                                                       util::Rng::derive(s.seed, 1000 + restart));
+        evals = 0;
+      }
+      if (evals > 0)
+        result.log.push_back({restart, evals, current.gamma, current.measures.s});
+    }
+    while (evals < s.evaluations) {
+      if (s.stop_after_generations > 0 && generations >= s.stop_after_generations)
+        return result;
+      std::vector<Eigen::VectorXd> ys = search.ask();
+      if (ys.size() > s.evaluations - evals) {
+        // the last generation: the budget is exact, so the remaining candidates are not run;
+        // the optimiser sees them as no better than its parent
+        ys.resize(s.evaluations - evals);
+      }
+      std::vector<double> g;
+      std::vector<Measures> m;
+      evaluateBatch(ys, evals, g, m);
+      consider(ys, g, m);
+      std::vector<double> all = g;
+      all.resize(static_cast<std::size_t>(s.lambda), INFINITY);
+      search.tell(all);
+      evals += ys.size();
+      ++generations;
+      result.log.push_back({restart, evals, current.gamma, current.measures.s});
+      if (progress)
+        progress({restart, evals, s.evaluations * s.restarts, current.gamma, current.measures.s});
+      checkpoint(true);
+    }
+    result.restarts.push_back(current);
+    search = Search{};
+    ++restart;
+    evals = 0;
+    checkpoint(false);
+  }
+  result.finished = true;
+  return result;
+}
+
+std::string logCsv(const TuningResult& r) {
+  std::string out = "restart,evaluation,best_gamma,best_success\n";
+  char line[128];
+  for (const LogRow& row : r.log) {
+    std::snprintf(line, sizeof line, "%zu,%zu,%.10g,%.6g\n", row.restart, row.evaluation,
+                  row.best_gamma, row.best_success);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace nidplan::tuning

@@ -1,0 +1,104 @@
+// The tuning run on a synthetic primitive: the same log for any thread count, an interrupted and
+// resumed run ending exactly like an uninterrupted one, and CMA-ES ahead of Monte Carlo.
+
+#include "nidplan/tuning/tuning_run.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "nidplan/util/error.h"
+#include "nidplan/util/random.h"
+
+using namespace nidplan;
+using namespace nidplan::tuning;
+
+namespace {
+
+// A stand-in for "run the primitive on scenario k": the grasp centre ends at distance
+// |y - target_k| / 10 from the object, with a little seeded noise; success within 0.05.
+Measures synthetic(const Eigen::VectorXd& y, std::size_t k, std::uint64_t seed) {
+  Eigen::VectorXd target(3);
+  target << 1.0 + 0.2 * static_cast<double>(k), 2.0, -0.5;
+  util::Rng rng(seed);
+  Measures m;
+  m.d = (y - target).norm() / 10.0 + 0.001 * rng.uniform();
+  m.c = 0.3 + 0.1 * rng.uniform();
+  m.l = 20.0;
+  m.i = 10.0;
+  m.s = m.d < 0.05 ? 1.0 : 0.0;
+  return m;
+}
+
+SearchBox box() {
+  return {Eigen::VectorXd::Constant(3, -3.0), Eigen::VectorXd::Constant(3, 9.0)};
+}
+
+TuningSettings settings() {
+  TuningSettings s;
+  s.lambda = 10;
+  s.evaluations = 301;
+  s.restarts = 2;
+  s.scenarios = 3;
+  s.seed = 77;
+  s.thresholds.d = 0.05;
+  return s;
+}
+
+std::string tempFile(const std::string& name) {
+  return ::testing::TempDir() + "nidplan-" + name + "-" + std::to_string(::getpid()) + ".json";
+}
+
+}  // namespace
+
+TEST(TuningRun, OneAndTwoThreadsGiveIdenticalLogs) {
+  TuningSettings a = settings(), b = settings();
+  a.threads = 1;
+  b.threads = 2;
+  const TuningResult ra = tune(synthetic, box(), a), rb = tune(synthetic, box(), b);
+  EXPECT_TRUE(ra.finished);
+  EXPECT_EQ(logCsv(ra), logCsv(rb));
+  EXPECT_EQ(ra.best().y, rb.best().y);
+  EXPECT_EQ(ra.log.size(),
+            2u * (1 + 30));  // per restart: the first parent, then 30 generations of 10
+  EXPECT_EQ(ra.log.back().evaluation, 301u);
+}
+
+TEST(TuningRun, InterruptedAndResumedEndsLikeUninterrupted) {
+  TuningSettings whole = settings();
+  whole.checkpoint = tempFile("whole");
+  const TuningResult uninterrupted = tune(synthetic, box(), whole);
+
+  TuningSettings part = settings();
+  part.checkpoint = tempFile("part");
+  part.stop_after_generations = 7;
+  const TuningResult first = tune(synthetic, box(), part);
+  EXPECT_FALSE(first.finished);
+  part.stop_after_generations = 35;  // into the second restart
+  const TuningResult second = tune(synthetic, box(), part, true);
+  EXPECT_FALSE(second.finished);
+  part.stop_after_generations = 0;
+  const TuningResult resumed = tune(synthetic, box(), part, true);
+  EXPECT_TRUE(resumed.finished);
+  EXPECT_EQ(logCsv(resumed), logCsv(uninterrupted));
+  EXPECT_EQ(resumed.best().y, uninterrupted.best().y);
+  EXPECT_EQ(resumed.best().gamma, uninterrupted.best().gamma);
+  // a checkpoint of a run with other settings is refused
+  TuningSettings other = settings();
+  other.checkpoint = part.checkpoint;
+  other.lambda = 12;
+  EXPECT_THROW(tune(synthetic, box(), other, true), util::InputError);
+  std::remove(whole.checkpoint.c_str());
+  std::remove(part.checkpoint.c_str());
+}
+
+TEST(TuningRun, CmaEsFindsTheSuccessfulRegionAndBeatsMonteCarlo) {
+  TuningSettings cma = settings(), mc = settings();
+  mc.optimizer = OptimizerKind::MonteCarlo;
+  const TuningResult a = tune(synthetic, box(), cma), b = tune(synthetic, box(), mc);
+  EXPECT_EQ(a.best().measures.s, 1.0);  // every scenario within 0.05
+  EXPECT_LT(a.best().gamma, b.best().gamma);
+  for (const auto& r : a.restarts)
+    EXPECT_TRUE(((r.y.array() >= -3.0) && (r.y.array() <= 9.0)).all());
+}
