@@ -1,0 +1,89 @@
+// Writing measured success rates into the robot_table rules: read back with the new
+// probabilities, everything else kept, and a failed write leaves the old file as it was.
+
+#include "nidplan/tuning/success_rate_export.h"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "nidplan/relational/io/prada_files.h"
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/error.h"
+
+namespace fs = std::filesystem;
+using namespace nidplan;
+using namespace nidplan::tuning;
+
+namespace {
+const std::string kDomain = std::string(NIDPLAN_SOURCE_DIR) + "/domains/robot_table/";
+}
+
+TEST(SuccessRateExport, ExportedRulesReadBackWithTheMeasuredRates) {
+  const std::string out =
+      ::testing::TempDir() + "nidplan-export-" + std::to_string(::getpid()) + ".dat";
+  exportSuccessRates(
+      kDomain + "symbols.dat", kDomain + "rules.dat",
+      {{"graspCylinder", "inhand(X) -on(X Y) -home(R)", 0.92}, {"homing", "home(R)", 0.89}}, out);
+  const relational::SymbolTable symbols =
+      relational::io::readSymbols(util::readFile(kDomain + "symbols.dat"), "symbols");
+  relational::ObjectTable objects;
+  const relational::RuleSet before =
+      relational::io::readRules(util::readFile(kDomain + "rules.dat"), "before", symbols, objects);
+  const relational::RuleSet after =
+      relational::io::readRules(util::readFile(out), "after", symbols, objects);
+  ASSERT_EQ(after.rules.size(), before.rules.size());
+  EXPECT_EQ(after.rules[1].outcomes[0].probability, 0.92);
+  EXPECT_NEAR(after.rules[1].noise_probability, 0.08, 1e-12);
+  EXPECT_EQ(after.rules[3].outcomes[0].probability, 0.89);
+  EXPECT_TRUE(after.rules[2] == before.rules[2]);  // placing: untouched
+  EXPECT_TRUE(after.rules[0] == before.rules[0]);
+  EXPECT_EQ(after.rules[1].comments, before.rules[1].comments);
+  std::remove(out.c_str());
+}
+
+TEST(SuccessRateExport, FailedWriteLeavesTheOldFileIntact) {
+  // the output's folder is read-only: the temporary file cannot be made, the old file stays
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("nidplan-ro-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string file = (dir / "rules.dat").string();
+  fs::copy_file(kDomain + "rules.dat", file, fs::copy_options::overwrite_existing);
+  const std::string old = util::readFile(file);
+  ::chmod(dir.c_str(), 0555);
+  const bool root_bypasses = ::access(dir.c_str(), W_OK) == 0;  // root may write anyway
+  if (!root_bypasses) {
+    EXPECT_THROW(
+        exportSuccessRates(kDomain + "symbols.dat", file, {{"homing", "home(R)", 0.5}}, file),
+        util::IoError);
+    EXPECT_EQ(util::readFile(file), old);
+  }
+  ::chmod(dir.c_str(), 0755);
+  // and where the rename itself fails (the target is a non-empty folder), nothing changes
+  const std::string busy = (dir / "busy").string();
+  fs::create_directories(busy + "/x");
+  EXPECT_THROW(
+      exportSuccessRates(kDomain + "symbols.dat", file, {{"homing", "home(R)", 0.5}}, busy),
+      util::IoError);
+  EXPECT_EQ(util::readFile(file), old);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()),
+            2);  // no temporary left
+  fs::remove_all(dir);
+}
+
+TEST(SuccessRateExport, UnknownActionOrOutcomeIsAnError) {
+  const relational::SymbolTable symbols =
+      relational::io::readSymbols(util::readFile(kDomain + "symbols.dat"), "symbols");
+  relational::ObjectTable objects;
+  relational::RuleSet rules =
+      relational::io::readRules(util::readFile(kDomain + "rules.dat"), "r", symbols, objects);
+  EXPECT_THROW(applySuccessRates(rules, symbols, {{"fly", "home(R)", 0.5}}), util::InputError);
+  EXPECT_THROW(applySuccessRates(rules, symbols, {{"homing", "inhand(R)", 0.5}}), util::InputError);
+  EXPECT_THROW(applySuccessRates(rules, symbols, {{"homing", "home(R)", 1.5}}), util::InputError);
+  EXPECT_EQ(
+      applySuccessRates(rules, symbols, {{"placeCylinder", "on(X Y) -inhand(X) -home(R)", 0.68}}),
+      (std::vector<std::size_t>{2}));
+  EXPECT_EQ(rules.rules[2].outcomes[0].probability, 0.68);
+}
