@@ -126,10 +126,17 @@ struct Sweeper {
     }
   }
 
-  void linearisedAt(const Eigen::MatrixXd& trajectory) {
+  // Relinearises every step at `trajectory` and returns its cost (reference note aico.md:
+  // after a sweep, recompute all task messages and the cost), evaluating each task once.
+  double linearisedAt(const Eigen::MatrixXd& trajectory) {
     q_hat = trajectory;
-    for (int t = 1; t <= T; ++t)
-      relinearise(t);
+    double cost = 0.0;
+    for (int t = 1; t <= T; ++t) {
+      const Eigen::VectorXd dq = (trajectory.row(t) - trajectory.row(t - 1)).transpose();
+      cost += dq.dot(problem.step_metric * dq);
+      cost += taskMessage(world, problem, t, q_hat.row(t).transpose(), R[t], r[t]);
+    }
+    return cost;
   }
 };
 
@@ -148,22 +155,24 @@ AicoResult Aico::solve(KinematicWorld& world, const MotionProblem& problem,
   start.row(0) = problem.start.transpose();
   sw.b = start;
   sw.b_ref = start;
-  sw.linearisedAt(start);
-
   AicoResult result;
   Eigen::MatrixXd best = start;
-  double best_cost = problem.cost(world, best);
+  double best_cost = sw.linearisedAt(start);
+  std::vector<Eigen::MatrixXd> best_R = sw.R;
+  std::vector<Eigen::VectorXd> best_r = sw.r;
   for (int k = 0; k < options_.max_iterations; ++k) {
     sw.b_ref = sw.b;
     sw.sweep(k);
     const double step = (sw.b - sw.b_ref).cwiseAbs().maxCoeff();
-    const double cost = problem.cost(world, sw.b);
+    const double cost = sw.linearisedAt(sw.b);
     result.iterations = k + 1;
     if (options_.damping > 0 && k > 0 && cost > best_cost) {
       // Damped AICO: the sweep made things worse; go back and take smaller steps.
       sw.damping *= 10.0;
       sw.b = best;
-      sw.linearisedAt(best);
+      sw.q_hat = best;
+      sw.R = best_R;
+      sw.r = best_r;
       result.costs.push_back(best_cost);
       continue;
     }
@@ -171,7 +180,8 @@ AicoResult Aico::solve(KinematicWorld& world, const MotionProblem& problem,
       sw.damping /= 5.0;
     best = sw.b;
     best_cost = cost;
-    sw.linearisedAt(sw.b);
+    best_R = sw.R;
+    best_r = sw.r;
     result.costs.push_back(cost);
     if (k > 0 && step < options_.tolerance) {
       result.converged = true;

@@ -5,12 +5,13 @@
 
 namespace nidplan::motion {
 
-void taskMessage(KinematicWorld& world, const MotionProblem& problem, int t,
-                 const Eigen::VectorXd& q_hat, Eigen::MatrixXd& R, Eigen::VectorXd& r) {
+double taskMessage(KinematicWorld& world, const MotionProblem& problem, int t,
+                   const Eigen::VectorXd& q_hat, Eigen::MatrixXd& R, Eigen::VectorXd& r) {
   const int n = problem.dof();
   R = Eigen::MatrixXd::Zero(n, n);
   r = Eigen::VectorXd::Zero(n);
   world.setConfiguration(q_hat);
+  double cost = 0.0;
   Eigen::VectorXd y;
   Eigen::MatrixXd J;
   for (const Task& task : problem.tasks) {
@@ -18,9 +19,12 @@ void taskMessage(KinematicWorld& world, const MotionProblem& problem, int t,
     if (rho <= 0)
       continue;
     task.map->evaluate(world, y, J);
+    const Eigen::VectorXd error = task.targets.row(t).transpose() - y;
     R.noalias() += rho * J.transpose() * J;
-    r.noalias() += rho * J.transpose() * (task.targets.row(t).transpose() - y + J * q_hat);
+    r.noalias() += rho * J.transpose() * (error + J * q_hat);
+    cost += rho * error.squaredNorm();
   }
+  return cost;
 }
 
 LinearisedChain linearise(KinematicWorld& world, const MotionProblem& problem,

@@ -18,6 +18,7 @@ struct CollisionWorld::Fcl {
   fcl::DynamicAABBTreeCollisionManagerd link_manager;
   fcl::DynamicAABBTreeCollisionManagerd object_manager;
   std::vector<std::vector<char>> checked;  // checked[a][b]: is this pair tested
+  bool manager_stale = false;  // the broad phase is refreshed only when a check needs it
 };
 
 namespace {
@@ -57,6 +58,58 @@ int shapedParentGroup(const RobotModel& robot, const std::vector<char>& group_ha
       return g;
   }
   return -1;
+}
+
+// The distance between segments p0-p1 and q0-q1 (Ericson, Real-Time Collision Detection,
+// section 5.1.9, clamped closest points).
+double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                       const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
+  const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0.0, t = 0.0;
+  if (a <= 1e-18 && e <= 1e-18)
+    return r.norm();
+  if (a <= 1e-18) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 1e-18) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > 1e-18 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return ((p0 + d1 * s) - (q0 + d2 * t)).norm();
+}
+
+// A capsule that holds the shape: a segment (in the world) and a radius.
+struct Capsule {
+  Eigen::Vector3d a, b;
+  double radius;
+};
+
+Capsule boundingCapsule(const CollisionShape& shape, const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d c = pose.translation();
+  switch (shape.kind) {
+    case CollisionShape::Kind::Cylinder: {
+      const Eigen::Vector3d half = pose.linear().col(2) * (0.5 * shape.size.y());
+      return {c - half, c + half, shape.size.x()};
+    }
+    case CollisionShape::Kind::Sphere:
+      return {c, c, shape.size.x()};
+    case CollisionShape::Kind::Box:
+      break;
+  }
+  return {c, c, 0.5 * shape.size.norm()};
 }
 
 }  // namespace
@@ -122,7 +175,7 @@ void CollisionWorld::update(const Kinematics& kin) {
     fcl_->objects[i]->setTransform(kin.linkPose(b.link) * b.shape.origin);
     fcl_->objects[i]->computeAABB();
   }
-  fcl_->link_manager.update();
+  fcl_->manager_stale = true;
 }
 
 int CollisionWorld::objectBody(const std::string& name) const {
@@ -163,8 +216,7 @@ Proximity CollisionWorld::distance(const BodyPair& pair) const {
   // libfcl 0.7 it aborts on an internal assertion for some penetrating cylinder pairs.
   fcl::DistanceRequestd request(true);
   request.gjk_solver_type = fcl::GST_LIBCCD;
-  // The default tolerance (1e-6 relative) leaves errors of 1e-4 m between cylinders and boxes.
-  request.distance_tolerance = 1e-9;
+  request.distance_tolerance = distance_tolerance_;
   fcl::DistanceResultd result;
   fcl::distance(oa, ob, request, result);
   if (result.min_distance > 0) {
@@ -206,7 +258,12 @@ bool CollisionWorld::inCollision(const BodyPair& pair) const {
 }
 
 double CollisionWorld::boundDistance(const BodyPair& pair) const {
-  return fcl_->objects[pair.a]->getAABB().distance(fcl_->objects[pair.b]->getAABB());
+  const double aabb = fcl_->objects[pair.a]->getAABB().distance(fcl_->objects[pair.b]->getAABB());
+  // The AABBs of tilted cylinders are loose; their bounding capsules are tight.
+  const Capsule ca = boundingCapsule(bodies_[pair.a].shape, fcl_->objects[pair.a]->getTransform());
+  const Capsule cb = boundingCapsule(bodies_[pair.b].shape, fcl_->objects[pair.b]->getTransform());
+  const double capsule = segmentDistance(ca.a, ca.b, cb.a, cb.b) - ca.radius - cb.radius;
+  return std::max(aabb, capsule);
 }
 
 std::vector<std::pair<BodyPair, Proximity>> CollisionWorld::closePairs(double margin) const {
@@ -228,6 +285,10 @@ bool CollisionWorld::anyCollision() const {
     const Fcl* fcl;
     bool hit = false;
   } data{fcl_.get()};
+  if (fcl_->manager_stale) {
+    fcl_->link_manager.update();
+    fcl_->manager_stale = false;
+  }
   auto callback = [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* raw) -> bool {
     auto* d = static_cast<Data*>(raw);
     if (!d->fcl->checked[bodyOf(o1)][bodyOf(o2)])

@@ -4,6 +4,7 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
@@ -113,6 +114,14 @@ bool segmentIsFree(KinematicWorld& world, const Eigen::VectorXd& a, const Eigen:
   return true;
 }
 
+bool trajectoryIsFree(KinematicWorld& world, const Eigen::MatrixXd& trajectory, double max_step) {
+  for (int t = 1; t < trajectory.rows(); ++t)
+    if (!segmentIsFree(world, trajectory.row(t - 1).transpose(), trajectory.row(t).transpose(),
+                       max_step))
+      return false;
+  return true;
+}
+
 OmplResult planJointPath(KinematicWorld& world, const Eigen::VectorXd& start,
                          const Eigen::VectorXd& goal, int horizon, const OmplOptions& options) {
   util::Stopwatch clock;
@@ -162,6 +171,9 @@ OmplResult planJointPath(KinematicWorld& world, const Eigen::VectorXd& start,
   }
   pdef->setStartAndGoalStates(s0, s1);
   auto planner = std::make_shared<og::RRTConnect>(si);
+  // OMPL's default nearest-neighbour structure (GNAT) picks pivots with a generator seeded
+  // from the process-wide one: a linear scan keeps the result a function of our seed alone.
+  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
   if (options.range > 0)
     planner->setRange(options.range);
   planner->setProblemDefinition(pdef);

@@ -6,60 +6,12 @@
 
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
+#include "yaml_reader.h"
 
 namespace nidplan::motion {
 namespace {
 
-struct Reader {
-  std::string file;
-
-  util::SourceLocation at(const YAML::Node& n) const {
-    const YAML::Mark m = n.Mark();
-    return {file, m.line + 1, m.column + 1};
-  }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const {
-    throw util::InputError(at(n), msg);
-  }
-  double number(const YAML::Node& n, const std::string& what) const {
-    try {
-      return n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, what + ": expected a number");
-    }
-  }
-  std::string text(const YAML::Node& n, const std::string& what) const {
-    if (!n || !n.IsScalar())
-      fail(n, what + ": expected a string");
-    return n.Scalar();
-  }
-  std::vector<double> numbers(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsSequence())
-      fail(n, what + ": expected a list of numbers");
-    std::vector<double> v;
-    for (const YAML::Node& x : n)
-      v.push_back(number(x, what));
-    return v;
-  }
-  Eigen::Vector3d vector3(const YAML::Node& n, const std::string& what) const {
-    std::vector<double> v = numbers(n, what);
-    if (v.size() != 3)
-      fail(n, what + ": expected 3 numbers");
-    return Eigen::Vector3d(v[0], v[1], v[2]);
-  }
-  // position and rpy (roll about x, pitch about y, yaw about z, as URDF) of a map.
-  Eigen::Isometry3d pose(const YAML::Node& n) const {
-    Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
-    if (n["position"])
-      x.translation() = vector3(n["position"], "position");
-    if (n["rpy"]) {
-      Eigen::Vector3d r = vector3(n["rpy"], "rpy");
-      x.linear() = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
-                    Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
-                    Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
-                       .toRotationMatrix();
-    }
-    return x;
-  }
+struct SceneReader : YamlReader {
   SceneObject object(const YAML::Node& n, const std::string& default_name, ObjectRole default_role,
                      const std::string& default_shape) const {
     if (!n.IsMap())
@@ -130,7 +82,8 @@ const char* roleName(ObjectRole role) {
 
 Scene Scene::fromFile(const std::string& path) {
   const std::string text = util::readFile(path);
-  Reader r{path};
+  SceneReader r;
+  r.file = path;
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -15,5 +15,6 @@ struct Subcommand {
 Subcommand addPlanCommand(CLI::App& app);
 Subcommand addPlannersCommand(CLI::App& app);
 Subcommand addConvertCommand(CLI::App& app);
+Subcommand addIppcClientCommand(CLI::App& app);
 
 }  // namespace nidplan::cli

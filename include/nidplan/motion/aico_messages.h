@@ -27,9 +27,10 @@ struct LinearisedChain {
 };
 
 /// Task message at q-hat (thesis eqs 2.12-2.13): R = sum_i rho J^T J,
-/// r = sum_i rho J^T (y* - phi(q-hat) + J q-hat). Sets the world to q-hat.
-void taskMessage(KinematicWorld& world, const MotionProblem& problem, int t,
-                 const Eigen::VectorXd& q_hat, Eigen::MatrixXd& R, Eigen::VectorXd& r);
+/// r = sum_i rho J^T (y* - phi(q-hat) + J q-hat). Sets the world to q-hat. Returns the task
+/// cost there, sum_i rho |phi_i(q-hat) - y*|^2, which comes for free.
+double taskMessage(KinematicWorld& world, const MotionProblem& problem, int t,
+                   const Eigen::VectorXd& q_hat, Eigen::MatrixXd& R, Eigen::VectorXd& r);
 
 /// The chain of task messages at every row of `trajectory` (rows 0 .. T).
 LinearisedChain linearise(KinematicWorld& world, const MotionProblem& problem,

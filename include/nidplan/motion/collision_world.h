@@ -64,10 +64,17 @@ class CollisionWorld {
   /// grasps, which it must touch. Names that do not exist are ignored.
   void allowContact(const std::string& link, const std::string& object);
 
+  /// GJK's stopping tolerance. FCL's default, 1e-6, leaves errors of about 2e-4 m between a
+  /// cylinder and a box, enough to spoil AICO's collision gradients on the grasp scenarios;
+  /// 1e-9 makes them about 1e-9 m at about 1.6 times the cost of 1e-7, the default here.
+  void setDistanceTolerance(double tolerance) { distance_tolerance_ = tolerance; }
+  double distanceTolerance() const { return distance_tolerance_; }
+
   /// Signed distance with witness points (FCL, GJK/EPA via libccd).
   Proximity distance(const BodyPair& pair) const;
   bool inCollision(const BodyPair& pair) const;
-  /// A lower bound of the distance from the bodies' axis-aligned bounding boxes; cheap.
+  /// A lower bound of the distance from the bodies' axis-aligned bounding boxes and bounding
+  /// capsules; cheap.
   double boundDistance(const BodyPair& pair) const;
   /// Pairs (link-object first, then link-link) whose distance is below `margin`, found by a
   /// bounding-box broad phase and then FCL's narrow phase.
@@ -82,6 +89,7 @@ class CollisionWorld {
   std::vector<BodyPair> link_object_pairs_;
   std::vector<BodyPair> link_link_pairs_;
   std::unique_ptr<Fcl> fcl_;
+  double distance_tolerance_ = 1e-7;
 };
 
 }  // namespace nidplan::motion

@@ -44,6 +44,11 @@ double thinnestBody(const CollisionWorld& world);
 bool segmentIsFree(KinematicWorld& world, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                    double max_step);
 
+/// Whether every segment between consecutive rows of a trajectory is free, checked at steps of
+/// at most `max_step`. AICO's costs see only the states: its plans can cross a thin obstacle
+/// between two of them, which this finds.
+bool trajectoryIsFree(KinematicWorld& world, const Eigen::MatrixXd& trajectory, double max_step);
+
 /// Plans from `start` to `goal` and resamples the path to `horizon` + 1 states, equally spaced
 /// in joint space. Leaves the world at an arbitrary configuration.
 OmplResult planJointPath(KinematicWorld& world, const Eigen::VectorXd& start,

@@ -1,0 +1,59 @@
+# Grasping a standing cylinder from the side (thesis 5.1): the grasp centre to the cylinder's
+# centre, the hand's y axis along the cylinder (fingers close across it), the palm's axis level,
+# the fingers open, away from obstacles and joint limits. Expert precisions from the values of
+# Toussaint's group (reference note aico.md); the tunable ones are alpha.
+action: grasp
+arguments: [X]
+outcome: "inhand(X)"
+horizon: 100
+# W: [.1 .1 .2 .2 .2 1 1] for the arm, .1 for each hand joint, scaled by 10.
+step_metric: {diagonal: [0.1, 0.1, 0.2, 0.2, 0.2, 1, 1], default: 0.1, scale: 10}
+allow_contact:
+  object: X
+  links: [finger1_proximal, finger1_distal, finger2_proximal, finger2_distal, finger3_proximal,
+          finger3_distal]
+tasks:
+  - name: reach
+    map: {type: position, link: grasp_center}
+    target: {object: X}
+    interpolate: true
+    precision: {mid: 1e-2, end: 1e3}
+    tunable: {mid: [1e-5, 1e1], end: [1e0, 1e5]}
+  - name: align
+    map: {type: alignment, link: palm, axis: [0, 1, 0], world_axis: {object: X}}
+    target: 1
+    precision: {final: 1e1, fraction: 0.2}
+    tunable: {final: [1e-2, 1e4]}
+  - name: level
+    map: {type: alignment, link: palm, axis: [0, 0, 1], world_axis: [0, 0, 1]}
+    target: 0
+    precision: {final: 1e1, fraction: 0.2}
+    tunable: {final: [1e-2, 1e4]}
+  - name: open_hand
+    map: {type: posture, joints: [knuckle, finger1_proximal_joint, finger1_distal_joint,
+                                  finger2_proximal_joint, finger2_distal_joint,
+                                  finger3_proximal_joint, finger3_distal_joint]}
+    target: [0, -0.4, 0.4, -0.4, 0.4, -0.4, 0.4]
+    precision: {constant: 1e0}
+    tunable: {constant: [1e-3, 1e3]}
+  - name: collision
+    map: {type: proximity, margin: 0.03}
+    precision: {constant: 1e-1}
+    tunable: {constant: [1e-4, 1e3]}
+  - name: limits
+    map: {type: limits, margin: 0.1}
+    precision: {constant: 1e1}
+    tunable: {constant: [1e-2, 1e4]}
+  - name: posture
+    map: {type: posture}
+    target: start
+    precision: {constant: 1e-5}
+measures:
+  link: grasp_center
+  object: X
+  collision_margin: 0.01
+  limit_margin: 0.01
+  max_distance: 0.05
+  max_collision: 1
+  max_limits: 1
+  max_iterations: 100

@@ -1,0 +1,49 @@
+# Placing the cylinder held in the hand on top of an object Y (thesis 5.2): the grasp centre to
+# a point above Y's centre, the palm level, the hand kept closed, away from obstacles and
+# limits. The held cylinder is not part of the scene: the hand's links stand for it.
+action: puton
+arguments: [Y]
+outcome: "on(X, Y)"
+horizon: 100
+step_metric: {diagonal: [0.1, 0.1, 0.2, 0.2, 0.2, 1, 1], default: 0.1, scale: 10}
+tasks:
+  - name: reach
+    map: {type: position, link: grasp_center}
+    target: {object: Y, offset: [0, 0, 0.15]}
+    interpolate: true
+    precision: {mid: 1e-2, end: 1e3}
+    tunable: {mid: [1e-5, 1e1], end: [1e0, 1e5]}
+  - name: level
+    map: {type: alignment, link: palm, axis: [0, 0, 1], world_axis: [0, 0, 1]}
+    target: 0
+    precision: {constant: 1e0}
+    tunable: {constant: [1e-3, 1e4]}
+  - name: closed_hand
+    map: {type: posture, joints: [finger1_proximal_joint, finger1_distal_joint,
+                                  finger2_proximal_joint, finger2_distal_joint,
+                                  finger3_proximal_joint, finger3_distal_joint]}
+    target: [0.1, 0, 0.1, 0, 0.1, 0]
+    precision: {constant: 1e0}
+    tunable: {constant: [1e-3, 1e3]}
+  - name: collision
+    map: {type: proximity, margin: 0.03}
+    precision: {constant: 1e-1}
+    tunable: {constant: [1e-4, 1e3]}
+  - name: limits
+    map: {type: limits, margin: 0.1}
+    precision: {constant: 1e1}
+    tunable: {constant: [1e-2, 1e4]}
+  - name: posture
+    map: {type: posture}
+    target: start
+    precision: {constant: 1e-5}
+measures:
+  link: grasp_center
+  object: Y
+  offset: [0, 0, 0.15]
+  collision_margin: 0.01
+  limit_margin: 0.01
+  max_distance: 0.05
+  max_collision: 1
+  max_limits: 1
+  max_iterations: 100

@@ -1,0 +1,9 @@
+# Grasping: the target to the left, an obstacle 8 cm in front of it.
+robot:
+  file: ../robots/lwr_sdh.urdf
+  start: {a2: 0.3, a4: 1.6, a6: -0.6}
+table: {size: [0.6, 0.9, 0.05], position: [0.75, 0, 0.275]}
+objects:
+  - {name: cyl1, shape: cylinder, size: [0.03, 0.15], position: [0.7, 0.15, 0.375], role: target}
+  - {name: cyl2, shape: cylinder, size: [0.03, 0.15], position: [0.62, 0.13, 0.375], role: obstacle}
+  - {name: cyl3, shape: cylinder, size: [0.03, 0.15], position: [0.85, -0.15, 0.375], role: obstacle}

@@ -1,0 +1,8 @@
+# Grasping: the target far to the right, a tall obstacle next to it.
+robot:
+  file: ../robots/lwr_sdh.urdf
+  start: {a2: 0.3, a4: 1.6, a6: -0.6}
+table: {size: [0.6, 0.9, 0.05], position: [0.75, 0, 0.275]}
+objects:
+  - {name: cyl1, shape: cylinder, size: [0.03, 0.15], position: [0.6, -0.3, 0.375], role: target}
+  - {name: cyl2, shape: cylinder, size: [0.04, 0.25], position: [0.55, -0.2, 0.425], role: obstacle}

@@ -1,0 +1,413 @@
+#include "nidplan/motion/motion_primitive.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "nidplan/motion/alignment_task.h"
+#include "nidplan/motion/joint_limit_task.h"
+#include "nidplan/motion/position_task.h"
+#include "nidplan/motion/posture_task.h"
+#include "nidplan/motion/proximity_task.h"
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/error.h"
+#include "yaml_reader.h"
+
+namespace nidplan::motion {
+
+Eigen::VectorXd PrecisionSchedule::values(int horizon) const {
+  switch (kind) {
+    case Kind::MidEnd:
+      return schedule::midEnd(horizon, mid, end);
+    case Kind::Constant:
+      return schedule::constant(horizon, mid);
+    case Kind::Final:
+      return schedule::finalWindow(horizon, mid, fraction);
+  }
+  return {};
+}
+
+namespace {
+
+const char* kTaskTypes[] = {"position", "alignment", "posture", "proximity", "limits"};
+
+struct PrimitiveReader : YamlReader {
+  PrecisionSchedule precision(const YAML::Node& n) const {
+    if (!n || !n.IsMap())
+      fail(n, "precision: expected {mid, end}, {constant} or {final, fraction}");
+    PrecisionSchedule p;
+    if (n["mid"] || n["end"]) {
+      if (!n["mid"] || !n["end"])
+        fail(n, "precision needs both mid and end");
+      p.kind = PrecisionSchedule::Kind::MidEnd;
+      p.mid = number(n["mid"], "mid");
+      p.end = number(n["end"], "end");
+    } else if (n["constant"]) {
+      p.kind = PrecisionSchedule::Kind::Constant;
+      p.mid = number(n["constant"], "constant");
+    } else if (n["final"]) {
+      p.kind = PrecisionSchedule::Kind::Final;
+      p.mid = number(n["final"], "final");
+      if (n["fraction"])
+        p.fraction = number(n["fraction"], "fraction");
+      if (!(p.fraction > 0 && p.fraction <= 1))
+        fail(n, "fraction must be in (0, 1]");
+    } else {
+      fail(n, "precision: expected {mid, end}, {constant} or {final, fraction}");
+    }
+    if (p.mid < 0 || p.end < 0)
+      fail(n, "precisions must not be negative");
+    return p;
+  }
+
+  TaskSpec task(const YAML::Node& n) const {
+    if (!n.IsMap())
+      fail(n, "a task must be a map");
+    TaskSpec t;
+    t.line = at(n).line;
+    t.name = text(n["name"], "task name");
+    const YAML::Node map = n["map"];
+    if (!map || !map.IsMap())
+      fail(n, "task '" + t.name + "' has no map: {type: ...}");
+    t.type = text(map["type"], "map type");
+    if (std::find(std::begin(kTaskTypes), std::end(kTaskTypes), t.type) == std::end(kTaskTypes))
+      fail(map["type"], "unknown task map type '" + t.type +
+                            "' (position, alignment, posture, proximity, limits)");
+    if (map["link"])
+      t.link = text(map["link"], "link");
+    if ((t.type == "position" || t.type == "alignment") && t.link.empty())
+      fail(map, t.type + " needs a link");
+    if (map["point"])
+      t.point = vector3(map["point"], "point");
+    if (map["axis"])
+      t.axis = vector3(map["axis"], "axis");
+    if (const YAML::Node w = map["world_axis"]) {
+      if (w.IsMap())
+        t.world_axis_object = text(w["object"], "world_axis object");
+      else
+        t.world_axis = vector3(w, "world_axis");
+    }
+    if (map["joints"]) {
+      if (!map["joints"].IsSequence())
+        fail(map["joints"], "joints: expected a list of joint names");
+      for (const YAML::Node& j : map["joints"])
+        t.joints.push_back(text(j, "joint"));
+    }
+    if (t.type == "proximity" || t.type == "limits") {
+      if (!map["margin"])
+        fail(map, t.type + " needs a margin");
+      t.margin = number(map["margin"], "margin");
+      if (!(t.margin > 0))
+        fail(map["margin"], "margin must be positive");
+    }
+    if (const YAML::Node target = n["target"]) {
+      if (target.IsMap()) {
+        t.target_object = text(target["object"], "target object");
+        if (target["offset"])
+          t.target_offset = vector3(target["offset"], "offset");
+      } else if (target.IsScalar() && target.Scalar() == "start") {
+        t.target_is_start = true;
+      } else if (target.IsScalar()) {
+        t.target_values = {number(target, "target")};
+      } else {
+        t.target_values = numbers(target, "target");
+      }
+    }
+    if (n["interpolate"])
+      t.interpolate = n["interpolate"].as<bool>();
+    t.precision = precision(n["precision"]);
+    if (const YAML::Node tun = n["tunable"]) {
+      if (!tun.IsMap())
+        fail(tun, "tunable: expected {field: [min, max]}");
+      for (const auto& kv : tun) {
+        const std::string field = text(kv.first, "tunable field");
+        const bool ok =
+            (t.precision.kind == PrecisionSchedule::Kind::MidEnd &&
+             (field == "mid" || field == "end")) ||
+            (t.precision.kind == PrecisionSchedule::Kind::Constant && field == "constant") ||
+            (t.precision.kind == PrecisionSchedule::Kind::Final && field == "final");
+        if (!ok)
+          fail(kv.first, "'" + field + "' is not a field of this task's precision schedule");
+        std::vector<double> b = numbers(kv.second, "bounds");
+        if (b.size() != 2 || !(b[0] > 0) || !(b[0] <= b[1]))
+          fail(kv.second, "bounds: expected [min, max] with 0 < min <= max");
+        t.tunable[field] = {b[0], b[1]};
+      }
+    }
+    return t;
+  }
+};
+
+double& scheduleField(PrecisionSchedule& p, const std::string& field) {
+  return field == "end" ? p.end : p.mid;
+}
+
+}  // namespace
+
+MotionPrimitive MotionPrimitive::fromFile(const std::string& path) {
+  const std::string text = util::readFile(path);
+  PrimitiveReader r;
+  r.file = path;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw util::InputError(util::SourceLocation{path, e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+  if (!root.IsMap())
+    throw util::InputError(util::SourceLocation{path, 1, 1}, "a primitive must be a YAML map");
+  MotionPrimitive p;
+  p.file_ = path;
+  p.action_ = r.text(root["action"], "action");
+  if (root["arguments"]) {
+    if (!root["arguments"].IsSequence())
+      r.fail(root["arguments"], "arguments: expected a list");
+    for (const YAML::Node& a : root["arguments"])
+      p.arguments_.push_back(r.text(a, "argument"));
+  }
+  if (root["outcome"])
+    p.outcome_ = r.text(root["outcome"], "outcome");
+  if (root["horizon"]) {
+    const double T = r.number(root["horizon"], "horizon");
+    if (!(T >= 1 && T <= 10000) || T != static_cast<int>(T))
+      r.fail(root["horizon"], "horizon must be a whole number from 1 to 10000");
+    p.horizon_ = static_cast<int>(T);
+  }
+  if (const YAML::Node w = root["step_metric"]) {
+    if (!w.IsMap())
+      r.fail(w, "step_metric: expected {diagonal: [...]} or {default: v, joints: {...}}");
+    if (w["diagonal"])
+      p.step_diagonal_ = r.numbers(w["diagonal"], "diagonal");
+    if (w["default"])
+      p.step_default_ = r.number(w["default"], "default");
+    if (w["scale"])
+      p.step_scale_ = r.number(w["scale"], "scale");
+    if (const YAML::Node j = w["joints"])
+      for (const auto& kv : j)
+        p.step_joints_[r.text(kv.first, "joint")] = r.number(kv.second, "step weight");
+  }
+  if (const YAML::Node ac = root["allow_contact"]) {
+    const std::string object = r.text(ac["object"], "allow_contact object");
+    if (!ac["links"] || !ac["links"].IsSequence())
+      r.fail(ac, "allow_contact: expected links: [...]");
+    for (const YAML::Node& l : ac["links"])
+      p.allow_contact_.emplace_back(r.text(l, "link"), object);
+  }
+  const YAML::Node tasks = root["tasks"];
+  if (!tasks || !tasks.IsSequence() || tasks.size() == 0)
+    r.fail(root, "a primitive needs a list of tasks");
+  for (const YAML::Node& t : tasks) {
+    TaskSpec spec = r.task(t);
+    for (const TaskSpec& other : p.tasks_)
+      if (other.name == spec.name)
+        r.fail(t, "duplicate task name '" + spec.name + "'");
+    p.tasks_.push_back(spec);
+  }
+  if (const YAML::Node m = root["measures"]) {
+    if (m["link"])
+      p.measure_link_ = r.text(m["link"], "measures link");
+    if (m["object"])
+      p.measure_object_ = r.text(m["object"], "measures object");
+    if (m["offset"])
+      p.measure_offset_ = r.vector3(m["offset"], "offset");
+    if (m["target"]) {
+      if (m["object"])
+        r.fail(m["target"], "measures: give an object or a target point, not both");
+      p.measure_offset_ = r.vector3(m["target"], "target");  // a world point: no object
+    }
+    if (m["configuration"])
+      p.measure_configuration_ = r.numbers(m["configuration"], "configuration");
+    auto num = [&](const char* key, double& out) {
+      if (m[key])
+        out = r.number(m[key], key);
+    };
+    num("collision_margin", p.measures_.collision_margin);
+    num("limit_margin", p.measures_.limit_margin);
+    num("max_distance", p.measures_.max_distance);
+    num("max_collision", p.measures_.max_collision);
+    num("max_limits", p.measures_.max_limits);
+    double it = p.measures_.max_iterations;
+    num("max_iterations", it);
+    p.measures_.max_iterations = static_cast<int>(it);
+  }
+  return p;
+}
+
+std::vector<TunableParameter> MotionPrimitive::tunables() const {
+  std::vector<TunableParameter> out;
+  for (const TaskSpec& t : tasks_) {
+    for (const auto& [field, bounds] : t.tunable) {
+      PrecisionSchedule p = t.precision;
+      out.push_back({t.name + "." + field, "precision of task " + t.name, scheduleField(p, field),
+                     bounds.first, bounds.second, false});
+    }
+  }
+  return out;
+}
+
+void MotionPrimitive::setPrecision(const std::string& name, double value) {
+  for (TaskSpec& t : tasks_) {
+    for (const auto& [field, bounds] : t.tunable) {
+      if (t.name + "." + field != name)
+        continue;
+      if (!(value >= bounds.first && value <= bounds.second))
+        throw util::InputError(util::SourceLocation{file_, t.line, 0},
+                               "precision " + name + " = " + std::to_string(value) +
+                                   " is outside [" + std::to_string(bounds.first) + ", " +
+                                   std::to_string(bounds.second) + "]");
+      scheduleField(t.precision, field) = value;
+      return;
+    }
+  }
+  throw util::InputError(util::SourceLocation{file_, 0, 0},
+                         "the primitive has no tunable precision '" + name + "'");
+}
+
+std::map<std::string, std::string> MotionPrimitive::defaultBindings(const Scene& scene) const {
+  std::vector<std::string> candidates;
+  for (ObjectRole role : {ObjectRole::Target, ObjectRole::Obstacle, ObjectRole::Support})
+    for (const SceneObject& o : scene.objects)
+      if (o.role == role)
+        candidates.push_back(o.name);
+  std::map<std::string, std::string> b;
+  for (std::size_t i = 0; i < arguments_.size() && i < candidates.size(); ++i)
+    b[arguments_[i]] = candidates[i];
+  return b;
+}
+
+PrimitiveInstance MotionPrimitive::instantiate(
+    const Scene& scene, const std::map<std::string, std::string>& bindings) const {
+  const RobotModel& robot = *scene.robot;
+  const int n = robot.dof(), T = horizon_;
+  const std::vector<std::string> dof_names = robot.dofNames();
+  auto isJoint = [&](const std::string& j) {
+    return std::find(dof_names.begin(), dof_names.end(), j) != dof_names.end();
+  };
+  auto fail = [&](int line, const std::string& msg) -> void {
+    throw util::InputError(util::SourceLocation{file_, line, 0}, msg);
+  };
+  // An argument name resolves through the bindings; anything else is an object name.
+  auto object = [&](const std::string& ref, int line) -> const SceneObject& {
+    std::string name = ref;
+    if (std::find(arguments_.begin(), arguments_.end(), ref) != arguments_.end()) {
+      auto it = bindings.find(ref);
+      if (it == bindings.end())
+        fail(line, "argument " + ref + " of action " + action_ + " is not bound to an object");
+      name = it->second;
+    }
+    if (!scene.hasObject(name))
+      fail(line, "scenario " + scene.file + " has no object '" + name + "'");
+    return scene.object(name);
+  };
+  auto link = [&](const std::string& name, int line) {
+    if (!robot.hasLink(name))
+      fail(line, "robot " + robot.fileName() + " has no link '" + name + "'");
+    return robot.linkIndex(name);
+  };
+
+  PrimitiveInstance inst;
+  MotionProblem& p = inst.problem;
+  p.horizon = T;
+  p.start = scene.start;
+  Eigen::VectorXd w = Eigen::VectorXd::Constant(n, step_default_);
+  if (!step_diagonal_.empty()) {
+    if (static_cast<int>(step_diagonal_.size()) > n)
+      fail(0, "step_metric diagonal has more entries than the robot has joints");
+    for (std::size_t i = 0; i < step_diagonal_.size(); ++i)
+      w[static_cast<int>(i)] = step_diagonal_[i];
+  }
+  for (const auto& [joint, value] : step_joints_) {
+    if (!isJoint(joint))
+      fail(0, "step_metric: the robot has no moving joint '" + joint + "'");
+    w[robot.dofIndex(joint)] = value;
+  }
+  p.step_metric = (step_scale_ * w).asDiagonal();
+
+  KinematicWorld world(scene);
+  for (const TaskSpec& spec : tasks_) {
+    Task task;
+    task.name = spec.name;
+    Eigen::VectorXd target;
+    if (spec.type == "position") {
+      task.map = std::make_shared<PositionTask>(link(spec.link, spec.line), spec.point);
+      if (!spec.target_object.empty())
+        target = object(spec.target_object, spec.line).pose().translation() + spec.target_offset;
+      else if (spec.target_values.size() == 3)
+        target = Eigen::Map<const Eigen::Vector3d>(spec.target_values.data());
+      else
+        fail(spec.line, "position task '" + spec.name + "' needs a target object or 3 numbers");
+    } else if (spec.type == "alignment") {
+      const Eigen::Vector3d axis = spec.world_axis_object.empty()
+                                       ? spec.world_axis
+                                       : object(spec.world_axis_object, spec.line).axis();
+      task.map = std::make_shared<AlignmentTask>(link(spec.link, spec.line), spec.axis, axis);
+      target =
+          Eigen::VectorXd::Constant(1, spec.target_values.empty() ? 1.0 : spec.target_values[0]);
+    } else if (spec.type == "posture") {
+      std::vector<int> idx;
+      for (const std::string& j : spec.joints) {
+        if (!isJoint(j))
+          fail(spec.line, "the robot has no moving joint '" + j + "'");
+        idx.push_back(robot.dofIndex(j));
+      }
+      if (idx.empty())
+        for (int i = 0; i < n; ++i)
+          idx.push_back(i);
+      task.map = std::make_shared<PostureTask>(idx, n);
+      target.resize(static_cast<int>(idx.size()));
+      if (spec.target_is_start) {
+        for (std::size_t k = 0; k < idx.size(); ++k)
+          target[static_cast<int>(k)] = scene.start[idx[k]];
+      } else if (spec.target_values.size() == idx.size()) {
+        for (std::size_t k = 0; k < idx.size(); ++k)
+          target[static_cast<int>(k)] = spec.target_values[k];
+      } else if (spec.target_values.size() == 1) {
+        target.setConstant(spec.target_values[0]);
+      } else {
+        fail(spec.line, "posture task '" + spec.name + "' needs 'start', one number or " +
+                            std::to_string(idx.size()) + " numbers");
+      }
+    } else if (spec.type == "proximity") {
+      task.map = std::make_shared<ProximityTask>(spec.margin);
+      target = Eigen::VectorXd::Zero(1);
+    } else {
+      task.map = std::make_shared<JointLimitTask>(spec.margin);
+      target = Eigen::VectorXd::Zero(1);
+    }
+    if (spec.interpolate) {
+      Eigen::VectorXd from;
+      Eigen::MatrixXd J;
+      task.map->evaluate(world, from, J);
+      task.targets = schedule::interpolatedTarget(T, from, target);
+    } else {
+      task.targets = schedule::fixedTarget(T, target);
+    }
+    task.precisions = spec.precision.values(T);
+    p.tasks.push_back(task);
+  }
+
+  for (const auto& [l, o] : allow_contact_)
+    inst.allowed_contacts.emplace_back(l, object(o, 0).name);
+  inst.measures = measures_;
+  if (!measure_link_.empty())
+    inst.measures.distance_link = link(measure_link_, 0);
+  inst.measures.target = measure_offset_;
+  if (!measure_object_.empty())
+    inst.measures.target = object(measure_object_, 0).pose().translation() + measure_offset_;
+  if (!measure_configuration_.empty()) {
+    if (static_cast<int>(measure_configuration_.size()) != n || inst.measures.distance_link < 0)
+      fail(0, "measures: configuration needs a link and one value per joint");
+    world.setConfiguration(Eigen::Map<const Eigen::VectorXd>(measure_configuration_.data(), n));
+    inst.measures.target =
+        world.kinematics().pointPosition(inst.measures.distance_link, inst.measures.distance_point);
+  }
+  return inst;
+}
+
+void applyAllowedContacts(KinematicWorld& world, const PrimitiveInstance& instance) {
+  for (const auto& [link, object] : instance.allowed_contacts)
+    world.collisions().allowContact(link, object);
+}
+
+}  // namespace nidplan::motion

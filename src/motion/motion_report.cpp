@@ -1,0 +1,93 @@
+#include "nidplan/motion/motion_report.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <sstream>
+
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/error.h"
+
+namespace nidplan::motion {
+namespace {
+
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\')
+      out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string trajectoryCsv(const RobotModel& robot, const Eigen::MatrixXd& trajectory) {
+  std::ostringstream out;
+  out << "t";
+  for (const std::string& name : robot.dofNames())
+    out << "," << name;
+  out << "\n";
+  for (int t = 0; t < trajectory.rows(); ++t) {
+    out << t;
+    for (int j = 0; j < trajectory.cols(); ++j)
+      out << "," << number(trajectory(t, j));
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string measuresJson(const MotionPlan& plan) {
+  const TrajectoryMeasures& m = plan.measures;
+  std::ostringstream out;
+  out << "{\"planner\": " << jsonString(plan.planner)
+      << ", \"success\": " << (m.s ? "true" : "false") << ", \"d\": " << number(m.d)
+      << ", \"c\": " << number(m.c) << ", \"m\": " << number(m.m) << ", \"l\": " << number(m.l)
+      << ", \"i\": " << m.i << ", \"converged\": " << (plan.aico.converged ? "true" : "false")
+      << ", \"collision_free\": " << (plan.collision_free ? "true" : "false")
+      << ", \"seconds\": " << number(plan.seconds)
+      << ", \"worst_pair\": " << jsonString(m.worst_pair) << "}\n";
+  return out.str();
+}
+
+void applyPrecisionsFile(MotionPrimitive& primitive, const std::string& path) {
+  const std::string text = util::readFile(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw util::InputError(util::SourceLocation{path, e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+  if (!root.IsMap())
+    throw util::InputError(util::SourceLocation{path, 1, 1},
+                           "a precisions file is a map from TASK.FIELD to a value");
+  for (const auto& kv : root) {
+    const util::SourceLocation at{path, kv.first.Mark().line + 1, kv.first.Mark().column + 1};
+    double value = 0;
+    try {
+      value = kv.second.as<double>();
+    } catch (const YAML::Exception&) {
+      throw util::InputError(at, "expected a number");
+    }
+    try {
+      primitive.setPrecision(kv.first.Scalar(), value);
+    } catch (const util::InputError& e) {
+      throw util::InputError(at, e.message());
+    }
+  }
+}
+
+}  // namespace nidplan::motion

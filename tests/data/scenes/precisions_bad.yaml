@@ -1,0 +1,2 @@
+reach.end: 2000
+reach.middle: 0.5

@@ -1,0 +1,2 @@
+reach.end: 2000
+collision.constant: 0.5

@@ -1,0 +1,67 @@
+// Planning a primitive with AICO, OMPL, or AICO with the OMPL fallback.
+
+#include "nidplan/motion/motion_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "nidplan/util/error.h"
+
+namespace nidplan::motion {
+namespace {
+
+const std::string kScenes = std::string(NIDPLAN_TEST_DATA) + "/scenes/";
+const std::string kPrimitives = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
+
+struct PlanarReach : ::testing::Test {
+  MotionPrimitive reach = MotionPrimitive::fromFile(kScenes + "planar_reach.yaml");
+  Scene wall = Scene::fromFile(kScenes + "planar_wall.yaml");
+  OmplOptions ompl;
+  void SetUp() override { ompl.seed = 5; }
+};
+
+TEST_F(PlanarReach, AicoAloneCrossesTheWall) {
+  MotionPlan plan = planPrimitive(reach, wall, {}, PlannerChoice::Aico, {}, ompl);
+  EXPECT_EQ(plan.planner, "aico");
+  EXPECT_FALSE(plan.collision_free);
+  EXPECT_GT(plan.aico.iterations, 0);
+}
+
+TEST_F(PlanarReach, FallbackProducesAFreePathToTheTarget) {
+  MotionPlan plan = planPrimitive(reach, wall, {}, PlannerChoice::AicoThenOmpl, {}, ompl);
+  // OMPL's path, possibly smoothed by AICO seeded with it.
+  EXPECT_TRUE(plan.planner == "ompl" || plan.planner == "ompl+aico") << plan.planner;
+  ASSERT_TRUE(plan.ompl.solved) << plan.ompl.message;
+  EXPECT_TRUE(plan.collision_free);
+  EXPECT_TRUE(plan.measures.s) << "d " << plan.measures.d << " c " << plan.measures.c;
+  EXPECT_EQ(plan.trajectory.rows(), 41);
+  EXPECT_GT(plan.aico.iterations, 0);  // AICO ran first
+}
+
+TEST_F(PlanarReach, OmplAlonePlansToAnEndConfiguration) {
+  MotionPlan plan = planPrimitive(reach, wall, {}, PlannerChoice::Ompl, {}, ompl);
+  EXPECT_EQ(plan.planner, "ompl");
+  EXPECT_EQ(plan.aico.iterations, 0);  // AICO did not run
+  EXPECT_TRUE(plan.collision_free);
+  EXPECT_LT(plan.measures.d, 0.05);
+}
+
+TEST(MotionPlanner, AicoKeepsItsPlanWhenItIsGood) {
+  MotionPrimitive grasp = MotionPrimitive::fromFile(kPrimitives + "grasp_cylinder.yaml");
+  Scene scene = Scene::fromFile(kPrimitives + "scenarios/grasp_1.yaml");
+  MotionPlan plan = planPrimitive(grasp, scene, grasp.defaultBindings(scene),
+                                  PlannerChoice::AicoThenOmpl, {}, {});
+  EXPECT_EQ(plan.planner, "aico");
+  EXPECT_TRUE(plan.collision_free);
+  EXPECT_TRUE(plan.measures.s);
+}
+
+TEST(MotionPlanner, PlannerNames) {
+  EXPECT_EQ(plannerChoiceFromName("aico+ompl"), PlannerChoice::AicoThenOmpl);
+  EXPECT_EQ(plannerChoiceFromName("ompl"), PlannerChoice::Ompl);
+  EXPECT_THROW(plannerChoiceFromName("chomp"), util::InputError);
+}
+
+}  // namespace
+}  // namespace nidplan::motion

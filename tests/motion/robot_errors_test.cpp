@@ -1,0 +1,77 @@
+// A broken robot file gets an InputError naming the file and, where it can be found, the line.
+
+#include <gtest/gtest.h>
+
+#include <ostream>
+#include <string>
+
+#include "nidplan/motion/robot_model.h"
+#include "nidplan/util/error.h"
+
+namespace nidplan::motion {
+namespace {
+
+const std::string kData = std::string(NIDPLAN_TEST_DATA) + "/robots/";
+
+struct BrokenRobot {
+  std::string file;
+  int line;  // 0: no line expected
+  std::string words;
+};
+
+void PrintTo(const BrokenRobot& c, std::ostream* os) {
+  *os << c.file;
+}
+
+class BrokenRobotFile : public ::testing::TestWithParam<BrokenRobot> {};
+
+TEST_P(BrokenRobotFile, GivesFileLineAndReason) {
+  const BrokenRobot& c = GetParam();
+  try {
+    RobotModel::fromFile(kData + c.file);
+    FAIL() << "no error for " << c.file;
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.where().file, kData + c.file);
+    EXPECT_EQ(e.where().line, c.line) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.words), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, BrokenRobotFile,
+                         ::testing::Values(BrokenRobot{"missing_parent.urdf", 12, "nowhere"},
+                                           BrokenRobot{"unknown_joint_type.urdf", 12, "hinge"},
+                                           BrokenRobot{"missing_limits.urdf", 12, "j_nolimit"},
+                                           BrokenRobot{"loop.urdf", 20, "loop"},
+                                           BrokenRobot{"cycle.urdf", 0, "root"},
+                                           BrokenRobot{"unreadable.urdf", 12, "XML"}));
+
+TEST(RobotModel, MissingFileIsAnIoError) {
+  EXPECT_THROW(RobotModel::fromFile(kData + "no_such_robot.urdf"), util::IoError);
+}
+
+TEST(RobotModel, NonTextIsAnInputError) {
+  EXPECT_THROW(RobotModel::fromString("not xml at all", "x.urdf"), util::InputError);
+}
+
+TEST(RobotModel, UnsupportedJointTypeIsAnInputError) {
+  const std::string text =
+      "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\"/>\n"
+      "<joint name=\"free\" type=\"floating\">\n<parent link=\"a\"/>\n<child link=\"b\"/>\n"
+      "</joint>\n</robot>\n";
+  try {
+    RobotModel::fromString(text, "float.urdf");
+    FAIL();
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.where().line, 4) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unsupported"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotModel, UnknownLinkNameIsAnInputError) {
+  RobotModel robot = RobotModel::fromFile(kData + "mixed_joints.urdf");
+  EXPECT_THROW(robot.linkIndex("nope"), util::InputError);
+  EXPECT_THROW(robot.dofIndex("j_fix"), util::InputError);
+}
+
+}  // namespace
+}  // namespace nidplan::motion

@@ -1,0 +1,68 @@
+// Scenario files: what they hold, and a FILE:LINE:COL error for each kind of bad entry.
+
+#include "nidplan/motion/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "nidplan/util/error.h"
+
+namespace nidplan::motion {
+namespace {
+
+const std::string kScenes = std::string(NIDPLAN_TEST_DATA) + "/scenes/";
+
+TEST(Scene, ReadsRobotStartTableAndObjects) {
+  Scene s = Scene::fromFile(kScenes + "table_scene.yaml");
+  ASSERT_TRUE(s.robot);
+  EXPECT_EQ(s.robot->dof(), 14);
+  EXPECT_DOUBLE_EQ(s.start[s.robot->dofIndex("a2")], 0.3);
+  EXPECT_DOUBLE_EQ(s.start[s.robot->dofIndex("knuckle")], 0.5);
+  EXPECT_DOUBLE_EQ(s.start[s.robot->dofIndex("a1")], 0.0);
+  ASSERT_EQ(s.objects.size(), 4u);
+  EXPECT_EQ(s.objects[0].name, "table");
+  EXPECT_EQ(s.objects[0].role, ObjectRole::Support);
+  const SceneObject& cyl = s.object("cyl1");
+  EXPECT_EQ(cyl.role, ObjectRole::Target);
+  EXPECT_EQ(cyl.shape.kind, CollisionShape::Kind::Cylinder);
+  EXPECT_DOUBLE_EQ(cyl.shape.size.x(), 0.03);
+  EXPECT_DOUBLE_EQ(cyl.shape.size.y(), 0.15);
+  EXPECT_TRUE(cyl.pose().translation().isApprox(Eigen::Vector3d(0.6, 0.1, 0.575)));
+  EXPECT_TRUE(cyl.axis().isApprox(Eigen::Vector3d::UnitZ()));
+  EXPECT_EQ(s.object("box1").role, ObjectRole::Obstacle);  // the default role
+  EXPECT_NEAR(Eigen::AngleAxisd(s.object("box1").pose().linear()).angle(), 0.3, 1e-12);
+  EXPECT_THROW(s.object("nothing"), util::InputError);
+}
+
+struct BadScene {
+  std::string file;
+  int line;
+  std::string words;
+};
+void PrintTo(const BadScene& c, std::ostream* os) {
+  *os << c.file;
+}
+
+class BadSceneFile : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(BadSceneFile, GivesFileLineAndReason) {
+  const BadScene& c = GetParam();
+  try {
+    Scene::fromFile(kScenes + c.file);
+    FAIL() << "no error for " << c.file;
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.where().file, kScenes + c.file);
+    EXPECT_EQ(e.where().line, c.line) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.words), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, BadSceneFile,
+                         ::testing::Values(BadScene{"bad_role.yaml", 8, "enemy"},
+                                           BadScene{"bad_start.yaml", 5, "elbow"},
+                                           BadScene{"bad_size.yaml", 3, "3 numbers"},
+                                           BadScene{"bad_yaml.yaml", 4, ""}));
+
+}  // namespace
+}  // namespace nidplan::motion
