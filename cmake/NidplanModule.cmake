@@ -21,9 +21,12 @@ function(nidplan_test name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPENDS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     NIDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     NIDPLAN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
   nidplan_warnings(${name})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # test names start with the executable's, so `ctest -R test_motion` selects a module
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       TEST_PREFIX "${name}.")
 endfunction()

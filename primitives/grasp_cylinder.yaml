@@ -2,9 +2,9 @@
 # centre, the hand's y axis along the cylinder (fingers close across it), the palm's axis level,
 # the fingers open, away from obstacles and joint limits. Expert precisions from the values of
 # Toussaint's group (reference note aico.md); the tunable ones are alpha.
-action: grasp
+action: graspCylinder  # the robot_table action this primitive executes
 arguments: [X]
-outcome: "inhand(X)"
+outcome: "inhand(X) -on(X Y) -home(R)"  # its desired outcome, as in domains/robot_table/rules.dat
 horizon: 100
 # W: [.1 .1 .2 .2 .2 1 1] for the arm, .1 for each hand joint, scaled by 10.
 step_metric: {diagonal: [0.1, 0.1, 0.2, 0.2, 0.2, 1, 1], default: 0.1, scale: 10}

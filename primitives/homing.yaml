@@ -1,8 +1,8 @@
 # Homing (thesis 5.3): back to the home posture, mid precision 1e-1 and end precision 1e1 as in
 # the reference note, away from obstacles and limits.
-action: home
+action: homing  # the robot_table action this primitive executes
 arguments: []
-outcome: "athome()"
+outcome: "home(R)"  # its desired outcome, as in domains/robot_table/rules.dat
 horizon: 100
 step_metric: {diagonal: [0.1, 0.1, 0.2, 0.2, 0.2, 1, 1], default: 0.1, scale: 10}
 tasks:

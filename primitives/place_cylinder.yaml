@@ -1,9 +1,9 @@
 # Placing the cylinder held in the hand on top of an object Y (thesis 5.2): the grasp centre to
 # a point above Y's centre, the palm level, the hand kept closed, away from obstacles and
 # limits. The held cylinder is not part of the scene: the hand's links stand for it.
-action: puton
+action: placeCylinder  # the robot_table action this primitive executes
 arguments: [Y]
-outcome: "on(X, Y)"
+outcome: "on(X Y) -inhand(X) -home(R)"  # its desired outcome, as in domains/robot_table/rules.dat
 horizon: 100
 step_metric: {diagonal: [0.1, 0.1, 0.2, 0.2, 0.2, 1, 1], default: 0.1, scale: 10}
 tasks:

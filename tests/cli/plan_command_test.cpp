@@ -1,7 +1,6 @@
 // The nidplan program as a user runs it: output, JSON, and the documented exit codes.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,34 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/run_nidplan.h"
+
 namespace {
 
-struct CommandResult {
-  int code = -1;
-  std::string out, err;
-};
-
-CommandResult nidplan(const std::string& args) {
-  // one file per process and call: CTest runs the tests of this file in parallel
-  static int calls = 0;
-  const std::string err_file = ::testing::TempDir() + "nidplan-cli-stderr-" +
-                               std::to_string(::getpid()) + "-" + std::to_string(++calls) + ".txt";
-  const std::string cmd = std::string(NIDPLAN_BINARY) + " " + args + " 2>" + err_file;
-  CommandResult r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
-    r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_file);
-  std::stringstream ss;
-  ss << e.rdbuf();
-  r.err = ss.str();
-  std::remove(err_file.c_str());
-  return r;
-}
+using nidplan::testing::CommandResult;
+const auto run = nidplan::testing::runNidplan;
 
 const std::string kDomains = std::string(NIDPLAN_SOURCE_DIR) + "/domains/";
 const std::string kData = std::string(NIDPLAN_TEST_DATA) + "/";
@@ -44,7 +21,7 @@ const std::string kData = std::string(NIDPLAN_TEST_DATA) + "/";
 }  // namespace
 
 TEST(PlanCommand, JsonResultsMatchTheSummaryAndTheExitCode) {
-  const CommandResult r = nidplan("plan " + kDomains + "robot_table --trials 5 --seed 3 --json");
+  const CommandResult r = run("plan " + kDomains + "robot_table --trials 5 --seed 3 --json");
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["planner"], "prada");
@@ -65,7 +42,7 @@ TEST(PlanCommand, JsonResultsMatchTheSummaryAndTheExitCode) {
 }
 
 TEST(PlanCommand, PeopleGetPerTrialLinesAndASummaryTable) {
-  const CommandResult r = nidplan("plan " + kDomains + "desktop/p4 --planner uct --trials 2");
+  const CommandResult r = run("plan " + kDomains + "desktop/p4 --planner uct --trials 2");
   EXPECT_NE(r.out.find("trial 1:"), std::string::npos);
   EXPECT_NE(r.out.find("grab("), std::string::npos);
   EXPECT_NE(r.out.find("mean reward"), std::string::npos);
@@ -73,15 +50,14 @@ TEST(PlanCommand, PeopleGetPerTrialLinesAndASummaryTable) {
 
 TEST(PlanCommand, UnreachableWithinTheHorizonIsNotSolved) {
   // SST with libPRADA's horizon 2 cannot see a goal 4 steps away
-  const CommandResult r =
-      nidplan("plan " + kDomains + "desktop/p4 --planner sst --trials 2 --json");
+  const CommandResult r = run("plan " + kDomains + "desktop/p4 --planner sst --trials 2 --json");
   EXPECT_EQ(r.code, 1);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["trials"][0]["end"], "no-sensible-action");
 }
 
 TEST(PlanCommand, MalformedRulesFileIsAnInputErrorWithItsLocation) {
-  const CommandResult r = nidplan("plan " + kData + "broken_domain");
+  const CommandResult r = run("plan " + kData + "broken_domain");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("broken_domain/rules.dat:1:1: outcome probabilities sum to 1.1 > 1"),
             std::string::npos)
@@ -90,30 +66,30 @@ TEST(PlanCommand, MalformedRulesFileIsAnInputErrorWithItsLocation) {
 }
 
 TEST(PlanCommand, MissingFolderAndBadOptionsAreInputErrors) {
-  CommandResult r = nidplan("plan /nonexistent/domain");
+  CommandResult r = run("plan /nonexistent/domain");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("cannot read /nonexistent/domain/symbols.dat"), std::string::npos) << r.err;
-  r = nidplan("plan " + kDomains + "desktop/p4 --planner astar");
+  r = run("plan " + kDomains + "desktop/p4 --planner astar");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("unknown planner 'astar' (known: prada, aprada, uct, sst, replan, random)"),
             std::string::npos)
       << r.err;
-  r = nidplan("plan " + kDomains + "desktop/p4 --discount 2");
+  r = run("plan " + kDomains + "desktop/p4 --discount 2");
   EXPECT_EQ(r.code, 2);
-  r = nidplan("plan " + kDomains + "desktop/p4 --planner random --horizon 3");
+  r = run("plan " + kDomains + "desktop/p4 --planner random --horizon 3");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("planner 'random' has no --horizon setting"), std::string::npos) << r.err;
-  r = nidplan("plan " + kDomains + "desktop/p4 --set c=2");
+  r = run("plan " + kDomains + "desktop/p4 --set c=2");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("unknown parameter 'c'"), std::string::npos) << r.err;
-  r = nidplan("frobnicate");
+  r = run("frobnicate");
   EXPECT_EQ(r.code, 2);
 }
 
 TEST(PlanCommand, OptionsReachThePlanner) {
-  const CommandResult r = nidplan("plan " + kDomains +
-                                  "desktop/p4 --planner uct --horizon 5 --samples 300 "
-                                  "--set c=0.5 --trials 1 --json");
+  const CommandResult r = run("plan " + kDomains +
+                              "desktop/p4 --planner uct --horizon 5 --samples 300 "
+                              "--set c=0.5 --trials 1 --json");
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["parameters"]["horizon"], 5);
   EXPECT_EQ(j["parameters"]["samples"], 300);
@@ -123,13 +99,13 @@ TEST(PlanCommand, OptionsReachThePlanner) {
 TEST(ConvertCommand, ConvertedFilesPlanLikeThePpddlFiles) {
   const std::string ippc = std::string(NIDPLAN_SOURCE_DIR) + "/../shared/benchmarks/ippc/ippc2008/";
   const std::string out = ::testing::TempDir() + "nidplan-convert-" + std::to_string(::getpid());
-  const CommandResult c = nidplan("convert " + ippc + "triangle-tireworld/p02.pddl -o " + out);
+  const CommandResult c = run("convert " + ippc + "triangle-tireworld/p02.pddl -o " + out);
   ASSERT_EQ(c.code, 0) << c.err;
   EXPECT_NE(c.out.find("ground actions"), std::string::npos);
   // the same seed gives the same trials on the PPDDL files and on the converted ones
   const std::string opts = " --planner uct --trials 4 --seed 5 --json";
-  const CommandResult a = nidplan("plan " + ippc + "triangle-tireworld/p02.pddl" + opts);
-  const CommandResult b = nidplan("plan " + out + opts);
+  const CommandResult a = run("plan " + ippc + "triangle-tireworld/p02.pddl" + opts);
+  const CommandResult b = run("plan " + out + opts);
   ASSERT_TRUE(a.code == 0 || a.code == 1) << a.err;
   auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
   for (auto* j : {&ja, &jb})
@@ -146,7 +122,7 @@ TEST(ConvertCommand, ConvertedFilesPlanLikeThePpddlFiles) {
   const std::string bad =
       std::string(NIDPLAN_TEST_DATA) + "/malformed_ppddl/unknown_predicate.pddl";
   const std::string out2 = out + "-bad";
-  const CommandResult e = nidplan("convert " + bad + " -o " + out2);
+  const CommandResult e = run("convert " + bad + " -o " + out2);
   EXPECT_EQ(e.code, 2);
   EXPECT_NE(e.err.find("unknown_predicate.pddl:5:25: unknown predicate 'q'"), std::string::npos)
       << e.err;
@@ -154,7 +130,7 @@ TEST(ConvertCommand, ConvertedFilesPlanLikeThePpddlFiles) {
 }
 
 TEST(PlannersCommand, ListsEveryPlannerWithItsParameters) {
-  const CommandResult r = nidplan("planners");
+  const CommandResult r = run("planners");
   EXPECT_EQ(r.code, 0);
   for (const char* name :
        {"prada:", "aprada:", "uct:", "sst:", "random:", "context_cutoff", "noise_scaling"})

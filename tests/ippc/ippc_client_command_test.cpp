@@ -12,6 +12,7 @@
 
 #include "nidplan/relational/io/ppddl.h"
 #include "nidplan/relational/io/ppddl_to_nid.h"
+#include "support/run_nidplan.h"
 #include "test_server.h"
 
 namespace {
@@ -21,33 +22,9 @@ using namespace nidplan;
 const std::string kP01 = std::string(NIDPLAN_SOURCE_DIR) +
                          "/../shared/benchmarks/ippc/ippc2008/triangle-tireworld/p01.pddl";
 
-struct CommandResult {
-  int code = -1;
-  std::string out, err;
-};
-
+using nidplan::testing::CommandResult;
 CommandResult nidplanRun(const std::string& args) {
-  // one file per process and call: CTest runs the tests of this file in parallel
-  static int calls = 0;
-  const std::string err_file = ::testing::TempDir() + "nidplan-ippc-stderr-" +
-                               std::to_string(::getpid()) + "-" + std::to_string(++calls) + ".txt";
-  const std::string cmd = std::string(NIDPLAN_BINARY) + " " + args + " 2>" + err_file;
-  CommandResult r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr)
-    return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
-    r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_file);
-  std::stringstream ss;
-  ss << e.rdbuf();
-  r.err = ss.str();
-  std::remove(err_file.c_str());
-  return r;
+  return nidplan::testing::runNidplan(args);
 }
 
 const relational::io::ConvertedProblem& p01() {

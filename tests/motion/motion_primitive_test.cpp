@@ -19,9 +19,9 @@ const std::string kData = std::string(NIDPLAN_TEST_DATA) + "/scenes/bad_primitiv
 
 TEST(MotionPrimitive, GraspFileHoldsTheSymbolTasksAndTunables) {
   MotionPrimitive p = MotionPrimitive::fromFile(kPrimitives + "grasp_cylinder.yaml");
-  EXPECT_EQ(p.action(), "grasp");
+  EXPECT_EQ(p.action(), "graspCylinder");
   EXPECT_EQ(p.arguments(), std::vector<std::string>{"X"});
-  EXPECT_EQ(p.outcome(), "inhand(X)");
+  EXPECT_EQ(p.outcome(), "inhand(X) -on(X Y) -home(R)");
   EXPECT_EQ(p.horizon(), 100);
   ASSERT_EQ(p.tasks().size(), 7u);
   EXPECT_EQ(p.tasks()[0].type, "position");

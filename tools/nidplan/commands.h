@@ -15,6 +15,7 @@ struct Subcommand {
 Subcommand addPlanCommand(CLI::App& app);
 Subcommand addPlannersCommand(CLI::App& app);
 Subcommand addConvertCommand(CLI::App& app);
+Subcommand addMotionCommand(CLI::App& app);
 Subcommand addIppcClientCommand(CLI::App& app);
 
 }  // namespace nidplan::cli

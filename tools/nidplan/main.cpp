@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "nidplan 0.1.0");
   const Subcommand commands[] = {addPlanCommand(app), addConvertCommand(app),
-                                 addPlannersCommand(app), addIppcClientCommand(app)};
+                                 addPlannersCommand(app), addIppcClientCommand(app),
+                                 addMotionCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,57 @@
+// `nidplan motion` as a user runs it: measures, the files it writes, and its exit codes.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "support/run_nidplan.h"
+
+namespace {
+const std::string kPrimitives = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
+std::string slurp(const std::string& f) {
+  std::ifstream in(f);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+TEST(MotionCommand, PlansWritesTrajectoryAndMeasures) {
+  const std::string out = ::testing::TempDir() + "nidplan-motion-" + std::to_string(::getpid());
+  const auto r =
+      nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
+                                   "scenarios/grasp_1.yaml --planner aico -o " + out + ".csv");
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  EXPECT_NE(r.out.find("success"), std::string::npos);
+  const auto j = nlohmann::json::parse(slurp(out + ".json"));
+  EXPECT_EQ(j["planner"], "aico");
+  EXPECT_EQ(r.code, j["success"].get<bool>() ? 0 : 1);
+  // the trajectory: a header and one row per time step, T = 100
+  std::istringstream csv(slurp(out + ".csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("t,a1,a2,", 0), 0u) << line;
+  int rows = 0;
+  while (std::getline(csv, line))
+    ++rows;
+  EXPECT_EQ(rows, 101);
+  std::remove((out + ".csv").c_str());
+  std::remove((out + ".json").c_str());
+}
+
+TEST(MotionCommand, BadFilesAreInputErrors) {
+  auto r = nidplan::testing::runNidplan("motion " + kPrimitives + "no_such.yaml " + kPrimitives +
+                                        "scenarios/grasp_1.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no_such.yaml"), std::string::npos) << r.err;
+  r = nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
+                                   "scenarios/grasp_1.yaml --planner rrt");
+  EXPECT_EQ(r.code, 2);
+  r = nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
+                                   "scenarios/grasp_1.yaml --bind X=nothing");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("nothing"), std::string::npos) << r.err;
+}
