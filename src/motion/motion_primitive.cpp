@@ -146,17 +146,9 @@ double& scheduleField(PrecisionSchedule& p, const std::string& field) {
 }  // namespace
 
 MotionPrimitive MotionPrimitive::fromFile(const std::string& path) {
-  const std::string text = util::readFile(path);
   PrimitiveReader r;
   r.file = path;
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw util::InputError(util::SourceLocation{path, e.mark.line + 1, e.mark.column + 1}, e.msg);
-  }
-  if (!root.IsMap())
-    throw util::InputError(util::SourceLocation{path, 1, 1}, "a primitive must be a YAML map");
+  const YAML::Node root = loadYamlMap(path, "a primitive");
   MotionPrimitive p;
   p.file_ = path;
   p.action_ = r.text(root["action"], "action");

@@ -64,16 +64,7 @@ std::string measuresJson(const MotionPlan& plan) {
 }
 
 void applyPrecisionsFile(MotionPrimitive& primitive, const std::string& path) {
-  const std::string text = util::readFile(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw util::InputError(util::SourceLocation{path, e.mark.line + 1, e.mark.column + 1}, e.msg);
-  }
-  if (!root.IsMap())
-    throw util::InputError(util::SourceLocation{path, 1, 1},
-                           "a precisions file is a map from TASK.FIELD to a value");
+  const YAML::Node root = loadYamlMap(path, "a precisions file (TASK.FIELD: value)");
   for (const auto& kv : root) {
     const util::SourceLocation at{path, kv.first.Mark().line + 1, kv.first.Mark().column + 1};
     double value = 0;

@@ -81,17 +81,9 @@ const char* roleName(ObjectRole role) {
 }
 
 Scene Scene::fromFile(const std::string& path) {
-  const std::string text = util::readFile(path);
   SceneReader r;
   r.file = path;
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw util::InputError(util::SourceLocation{path, e.mark.line + 1, e.mark.column + 1}, e.msg);
-  }
-  if (!root.IsMap())
-    throw util::InputError(util::SourceLocation{path, 1, 1}, "a scenario must be a YAML map");
+  const YAML::Node root = loadYamlMap(path, "a scenario");
 
   Scene scene;
   scene.file = path;

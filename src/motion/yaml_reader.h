@@ -11,6 +11,11 @@
 
 namespace nidplan::motion {
 
+/// Reads a YAML file whose top level must be a map; `what` completes "... must be a YAML map"
+/// style messages ("a primitive"). util::IoError if unreadable, util::InputError at the place
+/// of a syntax error.
+YAML::Node loadYamlMap(const std::string& path, const std::string& what);
+
 struct YamlReader {
   std::string file;
 

@@ -11,6 +11,7 @@
 #include "nidplan/planning/registry.h"
 #include "nidplan/relational/io/ppddl.h"
 #include "nidplan/relational/io/ppddl_to_nid.h"
+#include "planner_options.h"
 
 namespace nidplan::cli {
 
@@ -21,10 +22,7 @@ struct IppcClientOptions {
   int port = 0;
   std::string problem;  // empty: the name inside the problem file
   std::vector<std::string> files;
-  std::string planner = "prada";
-  int horizon = 0;
-  long samples = 0;
-  std::vector<std::string> sets;
+  PlannerOptions planner;
   std::uint64_t seed = 1234;
   double time_limit = 0;  // seconds per decision, 0: none
   double io_timeout = 60;
@@ -110,20 +108,7 @@ int run(const IppcClientOptions& o) {
       relational::io::ppddl::readPpddl(o.files[0], o.files.size() > 1 ? o.files[1] : "");
   const relational::io::ConvertedProblem converted = relational::io::convertToNid(pd, pp);
   const planning::PlanningTask task(converted.domain);
-  auto planner = planning::makePlanner(o.planner, task);
-  planning::ParameterSet& params = planner->parameters();
-  auto setIf = [&](const char* name, double v, const char* option) {
-    if (!params.has(name))
-      throw util::InputError(std::string("planner '") + o.planner + "' has no " + option +
-                             " setting");
-    params.set(name, v);
-  };
-  if (o.horizon > 0)
-    setIf("horizon", o.horizon, "--horizon");
-  if (o.samples > 0)
-    setIf("samples", static_cast<double>(o.samples), "--samples");
-  for (const std::string& s : o.sets)
-    params.setFromString(s);
+  auto planner = o.planner.make(task);
 
   const ippc::StateMapping mapping(converted, ippc::staticPredicates(pd, converted));
   ippc::ClientSettings settings;
@@ -181,14 +166,7 @@ Subcommand addIppcClientCommand(CLI::App& app) {
       ->check(CLI::Range(1, 65535));
   sub->add_option("--problem", o->problem,
                   "the problem's name on the server (default: the name inside the file)");
-  sub->add_option("--planner", o->planner, "planner: " + planning::plannerNames("|"))
-      ->capture_default_str();
-  sub->add_option("--horizon", o->horizon, "planning horizon (default: the planner's)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--samples", o->samples,
-                  "PRADA: sampled sequences; UCT: episodes; SST: branching factor")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--set", o->sets, "any planner parameter, NAME=VALUE (see `nidplan planners`)");
+  o->planner.addTo(sub);
   sub->add_option("--seed", o->seed, "random seed (round k seeds the planner with derive(seed, k))")
       ->capture_default_str();
   sub->add_option("--time-limit", o->time_limit, "seconds per decision (default: no limit)")

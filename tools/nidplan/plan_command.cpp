@@ -11,6 +11,7 @@
 #include "nidplan/planning/registry.h"
 #include "nidplan/planning/trials.h"
 #include "nidplan/relational/io/prada_files.h"
+#include "planner_options.h"
 #include "problem_input.h"
 
 namespace nidplan::cli {
@@ -19,11 +20,7 @@ namespace {
 
 struct PlanOptions {
   ProblemInput input;
-  std::string planner = "prada";
-  int horizon = 0;       // 0: the planner's default
-  long samples = 0;      // 0: the planner's default
-  double discount = -1;  // <0: the planner's default
-  std::vector<std::string> sets;
+  PlannerOptions planner;
   double time_limit = 0;  // seconds per decision, 0: none
   std::size_t trials = 10;
   std::size_t max_steps = 50;
@@ -100,22 +97,8 @@ int run(const PlanOptions& o) {
   const LoadedProblem loaded = loadProblem(o.input);
   const Domain& domain = loaded.domain;
   const planning::PlanningTask task(domain);
-  auto planner = planning::makePlanner(o.planner, task);
+  auto planner = o.planner.make(task);
   planning::ParameterSet& params = planner->parameters();
-  auto setIf = [&](const char* name, double v, const char* option) {
-    if (!params.has(name))
-      throw util::InputError(std::string("planner '") + o.planner + "' has no " + option +
-                             " setting");
-    params.set(name, v);
-  };
-  if (o.horizon > 0)
-    setIf("horizon", o.horizon, "--horizon");
-  if (o.samples > 0)
-    setIf("samples", static_cast<double>(o.samples), "--samples");
-  if (o.discount >= 0)
-    setIf("discount", o.discount, "--discount");
-  for (const std::string& s : o.sets)
-    params.setFromString(s);
 
   planning::TrialSettings ts;
   ts.trials = o.trials;
@@ -177,16 +160,7 @@ Subcommand addPlanCommand(CLI::App& app) {
   sub->add_option("--rules", o->input.rules, "rules file (default DIR/rules.dat)");
   sub->add_option("--state", o->input.state, "start state file (default DIR/state.dat)");
   sub->add_option("--reward", o->input.reward, "reward (goal) file (default DIR/reward.dat)");
-  sub->add_option("--planner", o->planner, "planner: " + planning::plannerNames("|"))
-      ->capture_default_str();
-  sub->add_option("--horizon", o->horizon, "planning horizon (default: the planner's)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--samples", o->samples,
-                  "PRADA: sampled sequences; UCT: episodes; SST: branching factor")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--discount", o->discount, "discount factor in [0, 1]")
-      ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--set", o->sets, "any planner parameter, NAME=VALUE (see `nidplan planners`)");
+  o->planner.addTo(sub);
   sub->add_option("--time-limit", o->time_limit, "seconds per decision (default: no limit)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--trials", o->trials, "number of trials")

@@ -1,0 +1,40 @@
+#include "planner_options.h"
+
+#include "nidplan/planning/registry.h"
+#include "nidplan/util/error.h"
+
+namespace nidplan::cli {
+
+void PlannerOptions::addTo(CLI::App* sub) {
+  sub->add_option("--planner", planner, "planner: " + planning::plannerNames("|"))
+      ->capture_default_str();
+  sub->add_option("--horizon", horizon, "planning horizon (default: the planner's)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option(
+         "--samples", samples,
+         "PRADA: sampled sequences; UCT: episodes; SST: branching factor; replan: expansions")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--discount", discount, "discount factor in [0, 1]")->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--set", sets, "any planner parameter, NAME=VALUE (see `nidplan planners`)");
+}
+
+std::unique_ptr<planning::Planner> PlannerOptions::make(const planning::PlanningTask& task) const {
+  auto p = planning::makePlanner(planner, task);
+  planning::ParameterSet& params = p->parameters();
+  auto setIf = [&](const char* name, double v, const char* option) {
+    if (!params.has(name))
+      throw util::InputError("planner '" + planner + "' has no " + option + " setting");
+    params.set(name, v);
+  };
+  if (horizon > 0)
+    setIf("horizon", horizon, "--horizon");
+  if (samples > 0)
+    setIf("samples", static_cast<double>(samples), "--samples");
+  if (discount >= 0)
+    setIf("discount", discount, "--discount");
+  for (const std::string& s : sets)
+    params.setFromString(s);
+  return p;
+}
+
+}  // namespace nidplan::cli

@@ -1,0 +1,28 @@
+#pragma once
+// The options that choose and configure a planner, shared by the subcommands that plan
+// (plan, ippc-client): --planner, --horizon, --samples, --discount, --set.
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "nidplan/planning/planner.h"
+
+namespace nidplan::cli {
+
+struct PlannerOptions {
+  std::string planner = "prada";
+  int horizon = 0;       // 0: the planner's default
+  long samples = 0;      // 0: the planner's default
+  double discount = -1;  // < 0: the planner's default
+  std::vector<std::string> sets;
+
+  /// Registers the options on a subcommand.
+  void addTo(CLI::App* sub);
+  /// The planner with the options applied; util::InputError for an unknown planner, a setting
+  /// the planner does not have, or a value outside its range.
+  std::unique_ptr<planning::Planner> make(const planning::PlanningTask& task) const;
+};
+
+}  // namespace nidplan::cli
