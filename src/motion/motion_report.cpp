@@ -7,6 +7,7 @@
 
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
+#include "yaml_reader.h"
 
 namespace nidplan::motion {
 namespace {
