@@ -13,6 +13,7 @@
 #include "nidplan/relational/io/ppddl.h"
 #include "nidplan/relational/io/ppddl_to_nid.h"
 #include "test_server.h"
+#include "tireworld_fixture.h"
 
 namespace {
 
@@ -20,23 +21,9 @@ using namespace nidplan;
 using ippc_test::ServerConfig;
 using ippc_test::TestServer;
 
-const std::string kP01 = std::string(NIDPLAN_SOURCE_DIR) +
-                         "/../shared/benchmarks/ippc/ippc2008/triangle-tireworld/p01.pddl";
-
-struct Tireworld {
-  relational::io::ppddl::Domain ppddl;
-  relational::io::ConvertedProblem problem;
-  Tireworld() {
-    auto [d, p] = relational::io::ppddl::readPpddl(kP01, "");
-    ppddl = d;
-    problem = relational::io::convertToNid(d, p);
-  }
-};
-
-const Tireworld& tireworld() {
-  static const Tireworld t;
-  return t;
-}
+using nidplan::ippc_test::kP01;
+using nidplan::ippc_test::tireworld;
+using nidplan::ippc_test::Tireworld;
 
 // Chooses the actions of a fixed script in turn ("" = choose nothing), whatever the state.
 class ScriptedPlanner : public planning::Planner {

@@ -9,6 +9,7 @@
 
 #include "nidplan/relational/io/ppddl.h"
 #include "nidplan/relational/io/ppddl_to_nid.h"
+#include "tireworld_fixture.h"
 
 namespace {
 
@@ -16,39 +17,9 @@ using namespace nidplan;
 using ippc::xml::parse;
 using ippc::xml::write;
 
-const std::string kP01 = std::string(NIDPLAN_SOURCE_DIR) +
-                         "/../shared/benchmarks/ippc/ippc2008/triangle-tireworld/p01.pddl";
-
-struct Tireworld {
-  relational::io::ppddl::Domain ppddl;
-  relational::io::ConvertedProblem problem;
-  Tireworld() {
-    auto [d, p] = relational::io::ppddl::readPpddl(kP01, "");
-    ppddl = d;
-    problem = relational::io::convertToNid(d, p);
-  }
-  relational::GroundAtom atom(const std::string& sym, const std::string& arg = "") const {
-    const auto& dom = problem.domain;
-    std::vector<relational::ObjectIndex> args;
-    if (!arg.empty())
-      args.push_back(*dom.objects.find(arg));
-    return relational::makeAtom(*dom.symbols.find(sym), args.data(), static_cast<int>(args.size()));
-  }
-  relational::GroundAction action(const std::string& sym,
-                                  const std::vector<std::string>& args) const {
-    relational::GroundAction a;
-    a.symbol = *problem.domain.symbols.find(sym);
-    a.arity = static_cast<std::uint8_t>(args.size());
-    for (std::size_t k = 0; k < args.size(); ++k)
-      a.args[k] = *problem.domain.objects.find(args[k]);
-    return a;
-  }
-};
-
-const Tireworld& tireworld() {
-  static const Tireworld t;
-  return t;
-}
+using nidplan::ippc_test::kP01;
+using nidplan::ippc_test::tireworld;
+using nidplan::ippc_test::Tireworld;
 
 std::string stateError(const ippc::StateMapping& m, const std::string& xml) {
   try {
