@@ -73,6 +73,12 @@ Decision ReplanPlanner::search(const State& start, const Budget& budget) {
       break;
     const std::size_t id = open.top().second;
     open.pop();
+    // deferred evaluation (as in Fast Downward's lazy search): a node waits in the queue with
+    // its parent's h and gets its own when it is expanded, so h runs once per expansion rather
+    // than once per successor
+    const double hs = id == 0 ? h0 : h(nodes[id].state);
+    if (hs == RelaxedHeuristic::kInfinity)
+      continue;  // a dead end, even relaxed
     ++expanded;
     const State s = nodes[id].state;  // copy: nodes may grow
     for (std::size_t a : task_->applicableActions(s)) {
@@ -85,16 +91,13 @@ Decision ReplanPlanner::search(const State& start, const Budget& budget) {
         if (seen.count(next))
           continue;
         const bool is_goal = task_->isGoal(next);
-        const double hv = is_goal ? 0.0 : h(next);
-        if (hv == RelaxedHeuristic::kInfinity)
-          continue;  // a dead end
         nodes.push_back({next, static_cast<std::int64_t>(id), a});
         seen.emplace(std::move(next), nodes.size() - 1);
         if (is_goal) {
           goal = static_cast<std::int64_t>(nodes.size() - 1);
           break;
         }
-        open.push({hv, nodes.size() - 1});
+        open.push({hs, nodes.size() - 1});
       }
       if (goal >= 0)
         break;

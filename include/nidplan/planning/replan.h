@@ -1,8 +1,8 @@
 #pragma once
 // FF-Replan (Yoon, Fern & Givan, ICAPS 2007; the winner of IPPC 2004): plan in the all-outcomes
 // determinization (every outcome of a rule becomes a deterministic action) by greedy best-first
-// search with h_FF or h_add, follow the plan while the world does what the plan expected, and
-// plan again from wherever an unexpected outcome leads.
+// search with h_FF or h_add (lazy: a node is evaluated when expanded), follow the plan while the
+// world does what the plan expected, and plan again from wherever an unexpected outcome leads.
 
 #include <memory>
 
