@@ -344,7 +344,8 @@ void PradaModel::deriveSymbol(SymbolId s, Marginals& m) const {
 
 void PradaModel::evaluate(const Marginals& m, Slice& slice) const {
   const double cut = settings_.context_cutoff;
-  std::vector<double> phi(rules_.size());
+  std::vector<double>& phi = slice.phi;
+  phi.resize(rules_.size());
   for (std::size_t r = 0; r < rules_.size(); ++r) {
     double p = 1.0;
     for (const GroundLiteral& l : rules_[r].context) {
@@ -356,7 +357,7 @@ void PradaModel::evaluate(const Marginals& m, Slice& slice) const {
   }
   slice.psi.assign(rules_.size(), 0.0);
   slice.action_weight.assign(rules_of_action_.size(), 0.0);
-  std::vector<double> suffix;
+  std::vector<double>& suffix = slice.suffix;
   for (std::size_t a = 0; a < rules_of_action_.size(); ++a) {
     const auto& rs = rules_of_action_[a];
     // P(psi_r) = P(phi_r) * prod over the action's other rules of (1 - P(phi_r'))

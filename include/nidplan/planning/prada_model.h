@@ -36,6 +36,7 @@ class PradaModel {
     std::vector<double> action_weight;  // sum of P(psi_r) over a's rules that change something
     std::vector<double> psi;            // P(psi_r) per ground rule
     double goal_probability = 0.0;      // product of the goal literals' marginals
+    std::vector<double> phi, suffix;    // scratch: P(phi_r) per ground rule, kept to reuse memory
   };
   void evaluate(const Marginals& m, Slice& slice) const;
   /// Factored-frontier update of `m` for action `a` (index into task.actions()) given the
