@@ -16,6 +16,7 @@ Subcommand addPlanCommand(CLI::App& app);
 Subcommand addPlannersCommand(CLI::App& app);
 Subcommand addConvertCommand(CLI::App& app);
 Subcommand addMotionCommand(CLI::App& app);
+Subcommand addTuneCommand(CLI::App& app);
 Subcommand addIppcClientCommand(CLI::App& app);
 
 }  // namespace nidplan::cli

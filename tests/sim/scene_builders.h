@@ -1,0 +1,55 @@
+#pragma once
+// Hand-built scenes for the sim tests: the lwr_sdh arm with objects put where a test needs them.
+
+#include <Eigen/Geometry>
+#include <string>
+
+#include "nidplan/motion/kinematics.h"
+#include "nidplan/motion/scene.h"
+
+namespace nidplan::sim::testing {
+
+inline motion::Scene robotOnlyScene() {
+  return motion::Scene::fromFile(NIDPLAN_TEST_DATA "/sim/robot_only.yaml");
+}
+
+inline motion::SceneObject cylinder(const std::string& name, const Eigen::Isometry3d& pose,
+                                    double radius = 0.03, double height = 0.15) {
+  motion::SceneObject o;
+  o.name = name;
+  o.role = motion::ObjectRole::Obstacle;
+  o.shape.kind = motion::CollisionShape::Kind::Cylinder;
+  o.shape.size = Eigen::Vector3d(radius, height, 0.0);
+  o.shape.origin = pose;
+  return o;
+}
+
+/// A standing cylinder with its centre at `centre`.
+inline motion::SceneObject standingCylinder(const std::string& name, const Eigen::Vector3d& centre,
+                                            double radius = 0.03, double height = 0.15) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = centre;
+  return cylinder(name, pose, radius, height);
+}
+
+/// A static table 0.05 m thick whose top is at height `top`, centred at (x, y).
+inline motion::SceneObject table(double top, double x = 0.75, double y = 0.0) {
+  motion::SceneObject o;
+  o.name = "table";
+  o.role = motion::ObjectRole::Support;
+  o.shape.kind = motion::CollisionShape::Kind::Box;
+  o.shape.size = Eigen::Vector3d(0.6, 0.9, 0.05);
+  o.shape.origin = Eigen::Isometry3d::Identity();
+  o.shape.origin.translation() = Eigen::Vector3d(x, y, top - 0.025);
+  return o;
+}
+
+/// The world pose of a link of the scene's robot at q.
+inline Eigen::Isometry3d linkPoseAt(const motion::Scene& scene, const Eigen::VectorXd& q,
+                                    const std::string& link) {
+  motion::Kinematics kin(*scene.robot, scene.robot_base);
+  kin.update(q);
+  return kin.linkPose(scene.robot->linkIndex(link));
+}
+
+}  // namespace nidplan::sim::testing
