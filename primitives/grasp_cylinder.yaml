@@ -5,6 +5,7 @@
 action: graspCylinder  # the robot_table action this primitive executes
 arguments: [X]
 outcome: "inhand(X) -on(X Y) -home(R)"  # its desired outcome, as in domains/robot_table/rules.dat
+scenarios: "scenarios/grasp_*.yaml"  # where its success rate is measured (nidplan export-rules)
 horizon: 100
 # W: [.1 .1 .2 .2 .2 1 1] for the arm, .1 for each hand joint, scaled by 10.
 step_metric: {diagonal: [0.1, 0.1, 0.2, 0.2, 0.2, 1, 1], default: 0.1, scale: 10}

@@ -1,6 +1,13 @@
+set(NIDPLAN_TUNING_SOURCES
+  elitist_cma_es.cpp monte_carlo_search.cpp measures.cpp gamma.cpp tuning_run.cpp
+  success_rate_export.cpp)
+set(NIDPLAN_TUNING_DEPENDS nidplan::relational Eigen3::Eigen)
+if(TARGET nidplan_motion)
+  # what needs scenes: the generalisation experiment's noise
+  list(APPEND NIDPLAN_TUNING_SOURCES scenario_noise.cpp)
+  list(APPEND NIDPLAN_TUNING_DEPENDS nidplan::motion)
+endif()
 nidplan_module(tuning
-  SOURCES
-    elitist_cma_es.cpp monte_carlo_search.cpp measures.cpp gamma.cpp tuning_run.cpp
-    success_rate_export.cpp
-  DEPENDS nidplan::relational Eigen3::Eigen
+  SOURCES ${NIDPLAN_TUNING_SOURCES}
+  DEPENDS ${NIDPLAN_TUNING_DEPENDS}
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)

@@ -6,3 +6,6 @@ if(TARGET nidplan_motion)
   nidplan_test(test_tuning_primitive_rule_link SOURCES primitive_rule_link_test.cpp
     DEPENDS nidplan::tuning nidplan::motion)
 endif()
+if(TARGET nidplan_motion)
+  nidplan_test(test_tuning_scenario_noise SOURCES scenario_noise_test.cpp DEPENDS nidplan::tuning)
+endif()

@@ -17,6 +17,7 @@ Subcommand addPlannersCommand(CLI::App& app);
 Subcommand addConvertCommand(CLI::App& app);
 Subcommand addMotionCommand(CLI::App& app);
 Subcommand addTuneCommand(CLI::App& app);
+Subcommand addExportRulesCommand(CLI::App& app);
 Subcommand addIppcClientCommand(CLI::App& app);
 
 }  // namespace nidplan::cli

@@ -1,0 +1,67 @@
+#include "nidplan/tuning/scenario_noise.h"
+
+#include <cmath>
+
+#include "nidplan/util/error.h"
+#include "nidplan/util/random.h"
+
+namespace nidplan::tuning {
+
+namespace {
+
+// The radius of the object's footprint on the table (a box's circumscribed circle).
+double footprint(const motion::SceneObject& o) {
+  const Eigen::Vector3d& s = o.shape.size;
+  switch (o.shape.kind) {
+    case motion::CollisionShape::Kind::Cylinder:
+      return s.x();
+    case motion::CollisionShape::Kind::Sphere:
+      return s.x();
+    case motion::CollisionShape::Kind::Box:
+      return 0.5 * std::hypot(s.x(), s.y());
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+motion::Scene perturbScene(const motion::Scene& scene, double delta, std::uint64_t seed,
+                           int attempts) {
+  if (delta <= 0.0)
+    return scene;
+  const motion::SceneObject* table = nullptr;
+  for (const auto& o : scene.objects)
+    if (o.role == motion::ObjectRole::Support)
+      table = &o;
+  util::Rng rng(seed);
+  for (int attempt = 0; attempt < attempts; ++attempt) {
+    motion::Scene s = scene;
+    bool ok = true;
+    for (auto& o : s.objects) {
+      if (o.role == motion::ObjectRole::Support)
+        continue;
+      o.shape.origin.translation().x() += rng.uniform(-delta, delta);
+      o.shape.origin.translation().y() += rng.uniform(-delta, delta);
+      if (table != nullptr) {
+        const Eigen::Vector3d c = table->pose().inverse() * o.pose().translation();
+        const double r = footprint(o);
+        ok = ok && std::fabs(c.x()) + r <= 0.5 * table->shape.size.x() &&
+             std::fabs(c.y()) + r <= 0.5 * table->shape.size.y();
+      }
+    }
+    for (std::size_t i = 0; ok && i < s.objects.size(); ++i)
+      for (std::size_t j = i + 1; ok && j < s.objects.size(); ++j) {
+        const auto &a = s.objects[i], &b = s.objects[j];
+        if (a.role == motion::ObjectRole::Support || b.role == motion::ObjectRole::Support)
+          continue;
+        const Eigen::Vector2d d = (a.pose().translation() - b.pose().translation()).head<2>();
+        ok = d.norm() > footprint(a) + footprint(b);
+      }
+    if (ok)
+      return s;
+  }
+  throw util::InputError(scene.file + ": no arrangement with noise " + std::to_string(delta) +
+                         " keeps the objects apart and on the table");
+}
+
+}  // namespace nidplan::tuning
