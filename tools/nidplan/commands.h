@@ -18,6 +18,7 @@ Subcommand addConvertCommand(CLI::App& app);
 Subcommand addMotionCommand(CLI::App& app);
 Subcommand addTuneCommand(CLI::App& app);
 Subcommand addExportRulesCommand(CLI::App& app);
+Subcommand addEvaluateCommand(CLI::App& app);
 Subcommand addIppcClientCommand(CLI::App& app);
 
 }  // namespace nidplan::cli

@@ -1,0 +1,42 @@
+// `nidplan evaluate`: the success rate per noise level, written as CSV and SVG.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "support/run_nidplan.h"
+
+namespace {
+const std::string kPrimitives = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
+}
+
+TEST(EvaluateCommand, OneRowPerNoiseLevel) {
+  const std::string out = ::testing::TempDir() + "nidplan-evaluate-" + std::to_string(::getpid());
+  const auto r = nidplan::testing::runNidplan(
+      "evaluate " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+      "scenarios/home_1.yaml --noise 0:0.1:0.05 --samples 2 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(out + "/success_by_noise.csv");
+  std::string line;
+  std::vector<std::string> rows;
+  while (std::getline(in, line))
+    rows.push_back(line);
+  ASSERT_EQ(rows.size(), 4u);  // header, 0, 0.05, 0.1
+  EXPECT_EQ(rows[0], "noise,runs,expert_success,tuned_success");
+  EXPECT_EQ(rows[1].rfind("0,2,", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[3].rfind("0.1,2,", 0), 0u) << rows[3];
+  std::ifstream svg(out + "/success_by_noise.svg");
+  std::stringstream ss;
+  ss << svg.rdbuf();
+  EXPECT_NE(ss.str().find("<polyline"), std::string::npos);
+}
+
+TEST(EvaluateCommand, BadNoiseSpecIsAnInputError) {
+  const auto r =
+      nidplan::testing::runNidplan("evaluate " + kPrimitives + "homing.yaml --scenarios " +
+                                   kPrimitives + "scenarios/home_1.yaml --noise 0.5:0.1:0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--noise takes FROM:TO:STEP"), std::string::npos) << r.err;
+}

@@ -1,0 +1,163 @@
+// nidplan evaluate PRIMITIVE --scenarios FILES --noise FROM:TO:STEP: the generalisation
+// experiment of thesis chapter V. For each noise level delta, every scenario is perturbed
+// (uniform noise U(-delta, delta) on each object's x and y, redrawn until no objects touch and
+// all stay on the table) and planned with the expert and the tuned precisions: the success rate
+// per level, as CSV, an SVG plot (thesis figure 5.5) and the rule with the measured
+// probabilities at chosen levels (thesis table 5.3).
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "nidplan/motion/motion_planner.h"
+#include "nidplan/motion/motion_report.h"
+#include "nidplan/tuning/scenario_noise.h"
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/error.h"
+#include "nidplan/util/random.h"
+#include "nidplan/util/svg_plot.h"
+#include "nidplan/util/thread_pool.h"
+
+namespace nidplan::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct EvaluateOptions {
+  std::string primitive;
+  std::vector<std::string> scenarios;
+  std::string noise = "0:0.2:0.05";
+  int samples = 1;
+  std::string tuned;
+  std::string planner = "aico";
+  std::uint64_t seed = 1;
+  std::size_t threads = 0;
+  std::vector<double> rules_at;
+  std::string out;
+};
+
+std::vector<double> noiseLevels(const std::string& spec) {
+  double from = 0, to = 0, step = 0;
+  char c1 = 0, c2 = 0;
+  std::istringstream in(spec);
+  if (!(in >> from >> c1 >> to >> c2 >> step) || c1 != ':' || c2 != ':' || step <= 0 || to < from ||
+      from < 0)
+    throw util::InputError("--noise takes FROM:TO:STEP with 0 <= FROM <= TO and STEP > 0, got '" +
+                           spec + "'");
+  std::vector<double> out;
+  for (int k = 0; from + k * step <= to + 1e-9; ++k)
+    out.push_back(from + k * step);
+  return out;
+}
+
+int run(const EvaluateOptions& o) {
+  const motion::MotionPrimitive expert = motion::MotionPrimitive::fromFile(o.primitive);
+  motion::MotionPrimitive tuned = expert;
+  if (!o.tuned.empty())
+    motion::applyPrecisionsFile(tuned, o.tuned);
+  std::vector<motion::Scene> scenes;
+  for (const std::string& p : o.scenarios) {
+    if (fs::is_directory(p)) {
+      std::vector<std::string> files;
+      for (const auto& e : fs::directory_iterator(p))
+        if (e.path().extension() == ".yaml")
+          files.push_back(e.path().string());
+      std::sort(files.begin(), files.end());
+      for (const auto& f : files)
+        scenes.push_back(motion::Scene::fromFile(f));
+    } else {
+      scenes.push_back(motion::Scene::fromFile(p));
+    }
+  }
+  if (scenes.empty())
+    throw util::InputError("--scenarios names no scenario");
+  if (o.samples < 1)
+    throw util::InputError("--samples must be at least 1");
+  const std::vector<double> levels = noiseLevels(o.noise);
+  const motion::PlannerChoice choice = motion::plannerChoiceFromName(o.planner);
+  const std::string out =
+      o.out.empty() ? "evaluate-" + fs::path(o.primitive).stem().string() : o.out;
+  fs::create_directories(out);
+
+  // every (level, scenario, sample) run for both precisions, on a thread pool, seeded by index
+  const std::size_t per_level = scenes.size() * static_cast<std::size_t>(o.samples);
+  std::vector<char> ok_expert(levels.size() * per_level), ok_tuned(levels.size() * per_level);
+  util::ThreadPool pool(o.threads);
+  pool.parallelFor(ok_expert.size(), [&](std::size_t j) {
+    const std::size_t level = j / per_level,
+                      k = (j % per_level) / static_cast<std::size_t>(o.samples);
+    const motion::Scene s =
+        tuning::perturbScene(scenes[k], levels[level], util::Rng::derive(o.seed, j));
+    motion::OmplOptions ompl;
+    ompl.seed = util::Rng::derive(o.seed + 1, j);
+    ok_expert[j] =
+        motion::planPrimitive(expert, s, expert.defaultBindings(s), choice, {}, ompl).measures.s;
+    ok_tuned[j] =
+        motion::planPrimitive(tuned, s, tuned.defaultBindings(s), choice, {}, ompl).measures.s;
+  });
+  std::string csv = "noise,runs,expert_success,tuned_success\n";
+  util::PlotSeries se{"expert", {}, {}, true},
+      st{o.tuned.empty() ? "tuned (= expert)" : "tuned", {}, {}, false};
+  std::printf("%8s %6s %8s %8s\n", "noise", "runs", "expert", "tuned");
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    int e = 0, t = 0;
+    for (std::size_t j = l * per_level; j < (l + 1) * per_level; ++j) {
+      e += ok_expert[j];
+      t += ok_tuned[j];
+    }
+    const double re = static_cast<double>(e) / per_level, rt = static_cast<double>(t) / per_level;
+    char line[128];
+    std::snprintf(line, sizeof line, "%g,%zu,%.6g,%.6g\n", levels[l], per_level, re, rt);
+    csv += line;
+    std::printf("%8.3f %6zu %8.3f %8.3f\n", levels[l], per_level, re, rt);
+    se.x.push_back(levels[l]);
+    se.y.push_back(re);
+    st.x.push_back(levels[l]);
+    st.y.push_back(rt);
+    for (double at : o.rules_at)
+      if (std::fabs(at - levels[l]) < 1e-9)
+        std::printf("  rule at noise %g: %s: %s  -> expert %.2f / tuned %.2f, noise %.2f / %.2f\n",
+                    levels[l], expert.action().c_str(), expert.outcome().c_str(), re, rt, 1 - re,
+                    1 - rt);
+  }
+  util::writeFileAtomically(out + "/success_by_noise.csv", csv);
+  util::PlotOptions po;
+  po.title = expert.action() + ": success rate under noise";
+  po.x_label = "noise delta [m]";
+  po.y_label = "success rate";
+  util::writeFileAtomically(out + "/success_by_noise.svg", util::renderLinePlot({se, st}, po));
+  std::printf(
+      "wrote %s/success_by_noise.{csv,svg} (success from the trajectory's measures: no grasp test "
+      "yet)\n",
+      out.c_str());
+  return kSolved;
+}
+
+}  // namespace
+
+Subcommand addEvaluateCommand(CLI::App& app) {
+  auto o = std::make_shared<EvaluateOptions>();
+  CLI::App* sub =
+      app.add_subcommand("evaluate", "Success rate of a primitive under noise on its scenarios");
+  sub->add_option("PRIMITIVE", o->primitive, "primitive file (YAML)")->required();
+  sub->add_option("--scenarios", o->scenarios, "scenario files, or folders of them")->required();
+  sub->add_option("--noise", o->noise, "noise levels FROM:TO:STEP in metres")
+      ->capture_default_str();
+  sub->add_option("--samples", o->samples, "perturbed runs per scenario and level")
+      ->capture_default_str();
+  sub->add_option("--tuned", o->tuned,
+                  "tuned precisions (from nidplan tune) to compare with the expert's");
+  sub->add_option("--planner", o->planner, "aico or aico+ompl")->capture_default_str();
+  sub->add_option("--seed", o->seed, "random seed")->capture_default_str();
+  sub->add_option("--threads", o->threads, "threads (0: all cores)")->capture_default_str();
+  sub->add_option("--rules-at", o->rules_at,
+                  "print the rule's probabilities at these noise levels");
+  sub->add_option("--out", o->out, "output folder (default evaluate-PRIMITIVE)");
+  return {sub, [o]() { return run(*o); }};
+}
+
+}  // namespace nidplan::cli
