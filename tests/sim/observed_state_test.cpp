@@ -4,6 +4,7 @@
 
 #include "nidplan/relational/io/domain_folder.h"
 #include "nidplan/relational/io/prada_files.h"
+#include "nidplan/sim/finger_closing.h"
 #include "nidplan/util/error.h"
 #include "sim/scene_builders.h"
 
@@ -124,6 +125,26 @@ TEST(ObservedState, HomeFromTheConfigurationNearTheHomePosture) {
   EXPECT_TRUE(isHome());
   s.home_posture = Eigen::VectorXd();
   EXPECT_FALSE(isHome());
+}
+
+TEST(ObservedState, InhandFromFingersOnOppositeSides) {
+  const relational::Domain domain = robotTable();
+  motion::Scene scene = testing::openHandAroundCylinder();
+  // a table right under the cylinder: held, it must not count as standing on it
+  const double bottom = scene.objects[0].pose().translation().z() - 0.075;
+  scene.objects.push_back(table(bottom, scene.objects[0].pose().translation().x(), 0.0));
+  PhysicsWorld world(scene);
+  EXPECT_EQ(observeState(world, domain, ObservationSettings{}).state,
+            expected(domain, "cylinder(a) table(table) robot(robot)"));
+  closeFingers(world, "a");
+  world.refreshContacts();  // the fingers moved without a step
+  EXPECT_TRUE(heldByFingers(world, world.objectIndex("a"), ObservationSettings{}));
+  EXPECT_EQ(observeState(world, domain, ObservationSettings{}).state,
+            expected(domain, "cylinder(a) table(table) robot(robot) inhand(a)"));
+  // one finger alone does not hold it
+  ObservationSettings thumb_only;
+  thumb_only.fingers = {{"finger3_proximal", "finger3_distal"}};
+  EXPECT_FALSE(heldByFingers(world, world.objectIndex("a"), thumb_only));
 }
 
 TEST(ObservedState, RejectsBadSettings) {

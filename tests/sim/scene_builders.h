@@ -52,4 +52,31 @@ inline Eigen::Isometry3d linkPoseAt(const motion::Scene& scene, const Eigen::Vec
   return kin.linkPose(scene.robot->linkIndex(link));
 }
 
+/// The arm reaching forward and down (a2 = a4 = 1, a6, a7 as given), the hand open (proximal
+/// -0.4, distal 0.4), and a cylinder of radius 0.02 m at the grasp centre with its axis along
+/// the palm's y axis: what a grasp trajectory leaves before the fingers close. No table.
+inline motion::Scene openHandAroundCylinder(double a6 = 0.0, double a7 = 0.0) {
+  motion::Scene scene = robotOnlyScene();
+  const motion::RobotModel& r = *scene.robot;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(r.dof());
+  q[r.dofIndex("a2")] = 1.0;
+  q[r.dofIndex("a4")] = 1.0;
+  q[r.dofIndex("a6")] = a6;
+  q[r.dofIndex("a7")] = a7;
+  for (const char* f : {"finger1", "finger2", "finger3"}) {
+    q[r.dofIndex(std::string(f) + "_proximal_joint")] = -0.4;
+    q[r.dofIndex(std::string(f) + "_distal_joint")] = 0.4;
+  }
+  scene.start = q;
+  const Eigen::Isometry3d centre = linkPoseAt(scene, q, "grasp_center");
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = centre.translation();
+  // the cylinder's z along the palm's y; its x along the palm's z
+  pose.linear().col(2) = centre.linear().col(1);
+  pose.linear().col(0) = centre.linear().col(2);
+  pose.linear().col(1) = centre.linear().col(0);
+  scene.objects.push_back(cylinder("a", pose, 0.02, 0.15));
+  return scene;
+}
+
 }  // namespace nidplan::sim::testing

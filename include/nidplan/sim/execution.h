@@ -1,0 +1,68 @@
+#pragma once
+// Executing a planned trajectory in the physics world (issue 5, thesis 3.1): the robot follows
+// the (T + 1) x n trajectory, linearly interpolated over fixed physics steps, while every
+// contact of a link with an object is recorded, and objects that moved or were knocked over
+// on the way are reported: the symbolic level alone would not see them.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "nidplan/sim/physics_world.h"
+
+namespace nidplan::sim {
+
+struct ExecutionSettings {
+  double duration = 4.0;          // s for the whole trajectory, spread evenly over its segments
+  int settle_steps = 50;          // steps at the final configuration, for objects to come to rest
+  double move_tolerance = 0.01;   // m: an object displaced farther than this has moved
+  double tilt_threshold = 0.5;    // rad: an object tilted farther than this is knocked over
+  double contact_distance = 0.0;  // m: closer than this counts as contact (0: touching)
+};
+
+/// Everything that happened between one link and one object.
+struct ContactRecord {
+  std::string link;
+  std::string object;
+  double max_depth = 0.0;    // m, the deepest penetration
+  double max_impulse = 0.0;  // N s, the largest normal impulse of one step
+  int first_step = 0;        // the first step (1-based) in contact
+  int steps = 0;             // the number of steps in contact
+};
+
+struct ObjectOutcome {
+  std::string name;
+  Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d final = Eigen::Isometry3d::Identity();
+  double max_displacement = 0.0;  // m, of the centre, over the run
+  double max_tilt = 0.0;          // rad, of the local z axis from its start direction
+  bool moved = false;             // max_displacement > move_tolerance
+  bool knocked_over = false;      // max_tilt > tilt_threshold
+};
+
+struct ExecutionResult {
+  int steps = 0;                        // physics steps taken, settling included
+  std::vector<ContactRecord> contacts;  // sorted by link, then object
+  std::vector<ObjectOutcome> objects;   // the dynamic objects, in world order
+  Eigen::VectorXd final_configuration;
+
+  bool anyMoved() const;
+  bool anyKnockedOver() const;
+  /// util::InputError if no such dynamic object.
+  const ObjectOutcome& object(const std::string& name) const;
+  /// One line per contact and per disturbed object, for reports.
+  std::vector<std::string> reportLines() const;
+};
+
+/// Jumps the robot to the first row (no velocity), then drives it along the trajectory for
+/// `duration` (at least one step per segment), then settles. util::InputError for a trajectory
+/// that is empty, of the wrong width, not finite, or for bad settings (bounded: at most 10^6
+/// steps).
+ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& trajectory,
+                                  const ExecutionSettings& settings = {});
+
+/// The configuration at parameter u in [0, T] of a (T + 1) x n trajectory, linear between rows.
+Eigen::VectorXd interpolateTrajectory(const Eigen::MatrixXd& trajectory, double u);
+
+}  // namespace nidplan::sim

@@ -1,0 +1,163 @@
+#include "nidplan/sim/execution.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include "nidplan/util/error.h"
+
+namespace nidplan::sim {
+namespace {
+
+constexpr long kMaxSteps = 1000000;
+
+double tiltAngle(const Eigen::Isometry3d& start, const Eigen::Isometry3d& now) {
+  const double c = start.linear().col(2).dot(now.linear().col(2));
+  return std::acos(std::clamp(c, -1.0, 1.0));
+}
+
+void checkInput(const PhysicsWorld& world, const Eigen::MatrixXd& trajectory,
+                const ExecutionSettings& s) {
+  if (trajectory.rows() < 1 || trajectory.cols() != world.robot().dof())
+    throw util::InputError("a trajectory needs at least one row of " +
+                           std::to_string(world.robot().dof()) + " values, got " +
+                           std::to_string(trajectory.rows()) + " x " +
+                           std::to_string(trajectory.cols()));
+  if (!trajectory.allFinite())
+    throw util::InputError("the trajectory has values that are not finite");
+  if (!std::isfinite(s.duration) || s.duration < 0.0 || !std::isfinite(s.move_tolerance) ||
+      s.move_tolerance < 0.0 || !std::isfinite(s.tilt_threshold) || s.tilt_threshold < 0.0 ||
+      !std::isfinite(s.contact_distance) || s.settle_steps < 0)
+    throw util::InputError("bad execution settings");
+  const double steps = s.duration / world.settings().time_step;
+  if (steps + s.settle_steps + static_cast<double>(trajectory.rows()) > kMaxSteps)
+    throw util::InputError("the execution would take more than 10^6 physics steps");
+}
+
+}  // namespace
+
+Eigen::VectorXd interpolateTrajectory(const Eigen::MatrixXd& trajectory, double u) {
+  const int last = static_cast<int>(trajectory.rows()) - 1;
+  if (last < 0)
+    throw util::InputError("an empty trajectory has no configuration");
+  u = std::clamp(u, 0.0, static_cast<double>(last));
+  const int i = std::min(static_cast<int>(std::floor(u)), std::max(last - 1, 0));
+  if (last == 0)
+    return trajectory.row(0).transpose();
+  const double f = u - i;
+  return ((1.0 - f) * trajectory.row(i) + f * trajectory.row(i + 1)).transpose();
+}
+
+ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& trajectory,
+                                  const ExecutionSettings& settings) {
+  checkInput(world, trajectory, settings);
+  const int segments = static_cast<int>(trajectory.rows()) - 1;
+  const int motion_steps = std::max(
+      segments, static_cast<int>(std::lround(settings.duration / world.settings().time_step)));
+
+  ExecutionResult result;
+  std::vector<int> dynamic;
+  for (int o = 0; o < world.objectCount(); ++o) {
+    if (world.isStatic(o))
+      continue;
+    dynamic.push_back(o);
+    ObjectOutcome out;
+    out.name = world.object(o).name;
+    out.start = world.objectPose(o);
+    result.objects.push_back(out);
+  }
+  std::map<std::pair<int, int>, ContactRecord> records;
+  auto observe = [&](int step) {
+    std::map<std::pair<int, int>, std::pair<double, double>> now;  // depth, impulse
+    for (const LinkObjectContact& c : world.linkObjectContacts(settings.contact_distance)) {
+      auto& v = now[{c.link, c.object}];
+      v.first = std::max(v.first, c.depth);
+      v.second = std::max(v.second, c.impulse);
+    }
+    for (const auto& [pair, v] : now) {
+      ContactRecord& r = records[pair];
+      if (r.steps == 0) {
+        r.link = world.robot().link(pair.first).name;
+        r.object = world.object(pair.second).name;
+        r.first_step = step;
+      }
+      ++r.steps;
+      r.max_depth = std::max(r.max_depth, v.first);
+      r.max_impulse = std::max(r.max_impulse, v.second);
+    }
+    for (std::size_t k = 0; k < dynamic.size(); ++k) {
+      ObjectOutcome& out = result.objects[k];
+      const Eigen::Isometry3d pose = world.objectPose(dynamic[k]);
+      out.max_displacement =
+          std::max(out.max_displacement, (pose.translation() - out.start.translation()).norm());
+      out.max_tilt = std::max(out.max_tilt, tiltAngle(out.start, pose));
+    }
+  };
+
+  world.resetConfiguration(trajectory.row(0).transpose());
+  int step = 0;
+  for (int k = 1; k <= motion_steps; ++k) {
+    const double u = static_cast<double>(k) * segments / motion_steps;
+    world.setConfiguration(interpolateTrajectory(trajectory, u));
+    world.step();
+    observe(++step);
+  }
+  for (int k = 0; k < settings.settle_steps; ++k) {
+    world.step();
+    observe(++step);
+  }
+
+  result.steps = step;
+  result.final_configuration = world.configuration();
+  for (auto& [pair, r] : records)
+    result.contacts.push_back(r);
+  std::sort(result.contacts.begin(), result.contacts.end(),
+            [](const ContactRecord& a, const ContactRecord& b) {
+              return std::tie(a.link, a.object) < std::tie(b.link, b.object);
+            });
+  for (std::size_t k = 0; k < dynamic.size(); ++k) {
+    ObjectOutcome& out = result.objects[k];
+    out.final = world.objectPose(dynamic[k]);
+    out.moved = out.max_displacement > settings.move_tolerance;
+    out.knocked_over = out.max_tilt > settings.tilt_threshold;
+  }
+  return result;
+}
+
+bool ExecutionResult::anyMoved() const {
+  return std::any_of(objects.begin(), objects.end(), [](const auto& o) { return o.moved; });
+}
+
+bool ExecutionResult::anyKnockedOver() const {
+  return std::any_of(objects.begin(), objects.end(), [](const auto& o) { return o.knocked_over; });
+}
+
+const ObjectOutcome& ExecutionResult::object(const std::string& name) const {
+  for (const ObjectOutcome& o : objects)
+    if (o.name == name)
+      return o;
+  throw util::InputError("the execution has no dynamic object '" + name + "'");
+}
+
+std::vector<std::string> ExecutionResult::reportLines() const {
+  std::vector<std::string> lines;
+  for (const ContactRecord& c : contacts) {
+    std::ostringstream s;
+    s << "contact " << c.link << " - " << c.object << ": depth " << c.max_depth << " m, impulse "
+      << c.max_impulse << " N s, " << c.steps << " steps from step " << c.first_step;
+    lines.push_back(s.str());
+  }
+  for (const ObjectOutcome& o : objects) {
+    if (!o.moved && !o.knocked_over)
+      continue;
+    std::ostringstream s;
+    s << (o.knocked_over ? "knocked over " : "moved ") << o.name << ": displaced "
+      << o.max_displacement << " m, tilted " << o.max_tilt << " rad";
+    lines.push_back(s.str());
+  }
+  return lines;
+}
+
+}  // namespace nidplan::sim
