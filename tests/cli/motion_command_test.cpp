@@ -55,3 +55,19 @@ TEST(MotionCommand, BadFilesAreInputErrors) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("nothing"), std::string::npos) << r.err;
 }
+
+TEST(MotionCommand, ExecuteReportsContactsTheGraspTestAndTheObservedState) {
+  const auto r =
+      nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
+                                   "scenarios/grasp_1.yaml --planner aico --execute --domain " +
+                                   std::string(NIDPLAN_SOURCE_DIR) + "/domains/robot_table");
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  EXPECT_NE(r.out.find("executed in Bullet: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("grasp test on cyl1: g = "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("observed state: [a b c table robot]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("robot(robot)"), std::string::npos) << r.out;
+  const auto j =
+      nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
+                                   "scenarios/grasp_1.yaml --execute --json");
+  EXPECT_EQ(j.code, 2);
+}

@@ -3,5 +3,5 @@ add_executable(nidplan
   ippc_client_command.cpp motion_command.cpp planner_options.cpp tune_command.cpp
   export_rules_command.cpp evaluate_command.cpp)
 target_link_libraries(nidplan PRIVATE
-  nidplan::planning nidplan::ippc nidplan::motion nidplan::tuning CLI11::CLI11 nlohmann_json::nlohmann_json)
+  nidplan::planning nidplan::ippc nidplan::motion nidplan::sim nidplan::tuning CLI11::CLI11 nlohmann_json::nlohmann_json)
 nidplan_warnings(nidplan)

@@ -9,6 +9,12 @@
 #include "exit_codes.h"
 #include "nidplan/motion/motion_planner.h"
 #include "nidplan/motion/motion_report.h"
+#include "nidplan/relational/io/domain_folder.h"
+#include "nidplan/relational/io/prada_files.h"
+#include "nidplan/sim/execution.h"
+#include "nidplan/sim/grasp_test.h"
+#include "nidplan/sim/observed_state.h"
+#include "nidplan/sim/physics_world.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 
@@ -25,9 +31,46 @@ struct MotionOptions {
   std::vector<std::string> binds;
   std::string out;
   bool json = false;
+  bool execute = false;
+  std::string domain;  // for the observed state
 };
 
+// Runs the plan in Bullet: contacts, disturbed objects, the grasp test for a primitive whose
+// desired outcome holds something in the hand, and the state read off the geometry.
+void execute(const MotionOptions& o, const motion::MotionPrimitive& primitive,
+             const motion::Scene& scene, const std::map<std::string, std::string>& bindings,
+             const motion::MotionPlan& plan) {
+  if (plan.trajectory.rows() == 0) {
+    std::printf("execute: no trajectory to execute\n");
+    return;
+  }
+  sim::PhysicsWorld world(scene);
+  const sim::ExecutionResult r = sim::executeTrajectory(world, plan.trajectory);
+  std::printf("executed in Bullet: %d steps of 10 ms\n", r.steps);
+  for (const std::string& line : r.reportLines())
+    std::printf("  %s\n", line.c_str());
+  if (r.reportLines().empty())
+    std::printf("  no contact, nothing moved\n");
+  if (primitive.outcome().find("inhand(") != std::string::npos && !primitive.arguments().empty()) {
+    const std::string target = bindings.at(primitive.arguments().front());
+    const sim::GraspTestResult g = sim::GraspTest().run(world, target);
+    std::printf("grasp test on %s: g = %d of %d steps%s\n", target.c_str(), g.g, 1000,
+                g.held ? " (held)" : "");
+  }
+  if (!o.domain.empty()) {
+    const relational::Domain d =
+        relational::io::loadDomain(relational::io::DomainFiles::inFolder(o.domain));
+    const sim::ObservedState obs = sim::observeState(world, d, sim::ObservationSettings{});
+    std::printf("observed state: %s",
+                relational::io::writeState(obs.state, d.symbols, d.objects).c_str());
+    for (const std::string& u : obs.unmapped_objects)
+      std::printf("  (scene object %s is not in the domain)\n", u.c_str());
+  }
+}
+
 int run(const MotionOptions& o) {
+  if (o.execute && o.json)
+    throw util::InputError("--execute prints a report for people: leave out --json");
   motion::MotionPrimitive primitive = motion::MotionPrimitive::fromFile(o.primitive);
   if (!o.precisions.empty())
     motion::applyPrecisionsFile(primitive, o.precisions);
@@ -70,6 +113,8 @@ int run(const MotionOptions& o) {
     if (!o.out.empty())
       std::printf("wrote the trajectory and the measures beside %s\n", o.out.c_str());
   }
+  if (o.execute)
+    execute(o, primitive, scene, bindings, plan);
   return plan.measures.s ? kSolved : kNotSolved;
 }
 
@@ -95,6 +140,11 @@ Subcommand addMotionCommand(CLI::App& app) {
   sub->add_option("-o,--out", o->out,
                   "write FILE.csv (trajectory, a row per time step) and FILE.json (measures)");
   sub->add_flag("--json", o->json, "print the measures as JSON");
+  sub->add_flag(
+      "--execute", o->execute,
+      "run the trajectory in Bullet: contacts, moved objects, the grasp test, the observed state");
+  sub->add_option("--domain", o->domain,
+                  "with --execute: the domain folder whose objects the observed state uses");
   return {sub, [o]() { return run(*o); }};
 }
 
