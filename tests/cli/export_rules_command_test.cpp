@@ -11,12 +11,6 @@
 
 namespace {
 const std::string kSource = std::string(NIDPLAN_SOURCE_DIR);
-std::string slurp(const std::string& f) {
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 }  // namespace
 
 TEST(ExportRulesCommand, MeasuredRatesPlan) {
@@ -29,7 +23,7 @@ TEST(ExportRulesCommand, MeasuredRatesPlan) {
   // one line per primitive with its runs and rate; the rules carry the rates
   for (const char* action : {"graspCylinder", "placeCylinder", "homing"})
     EXPECT_NE(r.out.find(action), std::string::npos) << r.out;
-  const std::string rules = slurp(out);
+  const std::string rules = nidplan::testing::readText(out);
   EXPECT_EQ(rules.find("0.5 inhand(X)"), std::string::npos);  // the uninformed 0.5 is gone
   // the exported rules load and plan
   const auto p = nidplan::testing::runNidplan("plan " + kSource + "/domains/robot_table --rules " +
@@ -39,10 +33,10 @@ TEST(ExportRulesCommand, MeasuredRatesPlan) {
 }
 
 TEST(ExportRulesCommand, NeedsOneTarget) {
-  const std::string rules = slurp(kSource + "/domains/robot_table/rules.dat");
+  const std::string rules = nidplan::testing::readText(kSource + "/domains/robot_table/rules.dat");
   const auto r = nidplan::testing::runNidplan(
       "export-rules " + kSource + "/domains/robot_table --primitives " + kSource + "/primitives");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("give either -o FILE or --in-place"), std::string::npos) << r.err;
-  EXPECT_EQ(slurp(kSource + "/domains/robot_table/rules.dat"), rules);
+  EXPECT_EQ(nidplan::testing::readText(kSource + "/domains/robot_table/rules.dat"), rules);
 }

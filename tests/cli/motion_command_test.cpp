@@ -11,12 +11,6 @@
 
 namespace {
 const std::string kPrimitives = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
-std::string slurp(const std::string& f) {
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 }  // namespace
 
 TEST(MotionCommand, PlansWritesTrajectoryAndMeasures) {
@@ -26,11 +20,11 @@ TEST(MotionCommand, PlansWritesTrajectoryAndMeasures) {
                                    "scenarios/grasp_1.yaml --planner aico -o " + out + ".csv");
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
   EXPECT_NE(r.out.find("success"), std::string::npos);
-  const auto j = nlohmann::json::parse(slurp(out + ".json"));
+  const auto j = nlohmann::json::parse(nidplan::testing::readText(out + ".json"));
   EXPECT_EQ(j["planner"], "aico");
   EXPECT_EQ(r.code, j["success"].get<bool>() ? 0 : 1);
   // the trajectory: a header and one row per time step, T = 100
-  std::istringstream csv(slurp(out + ".csv"));
+  std::istringstream csv(nidplan::testing::readText(out + ".csv"));
   std::string line;
   std::getline(csv, line);
   EXPECT_EQ(line.rfind("t,a1,a2,", 0), 0u) << line;

@@ -11,12 +11,6 @@
 
 namespace {
 const std::string kPrimitives = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
-std::string slurp(const std::string& f) {
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 }  // namespace
 
 TEST(TuneCommand, SmallRunWritesItsFilesAndResumesToTheSameResult) {
@@ -28,18 +22,18 @@ TEST(TuneCommand, SmallRunWritesItsFilesAndResumesToTheSameResult) {
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
   EXPECT_NE(r.out.find("expert"), std::string::npos);
   // the log: per restart the first parent and 4 generations of 5
-  std::istringstream log(slurp(out + "/log.csv"));
+  std::istringstream log(nidplan::testing::readText(out + "/log.csv"));
   std::string line;
   int rows = 0;
   while (std::getline(log, line))
     ++rows;
   EXPECT_EQ(rows, 1 + 2 * 5);
-  EXPECT_NE(slurp(out + "/gamma.svg").find("<svg"), std::string::npos);
+  EXPECT_NE(nidplan::testing::readText(out + "/gamma.svg").find("<svg"), std::string::npos);
   // resuming the finished run changes nothing
-  const std::string precisions = slurp(out + "/precisions.yaml");
+  const std::string precisions = nidplan::testing::readText(out + "/precisions.yaml");
   const auto again = nidplan::testing::runNidplan(args + " --resume");
   EXPECT_EQ(again.code, r.code) << again.err;
-  EXPECT_EQ(slurp(out + "/precisions.yaml"), precisions);
+  EXPECT_EQ(nidplan::testing::readText(out + "/precisions.yaml"), precisions);
   // the tuned precisions load in nidplan motion
   const auto m = nidplan::testing::runNidplan(
       "motion " + kPrimitives + "homing.yaml " + kPrimitives +

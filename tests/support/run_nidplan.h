@@ -42,4 +42,12 @@ inline CommandResult runNidplan(const std::string& args) {
   return r;
 }
 
+/// The whole text of a file ("" if it cannot be read).
+inline std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 }  // namespace nidplan::testing
