@@ -100,10 +100,17 @@ Decision PradaPlanner::prada(const State& state, const Budget& budget) {
     const double r0 = slice0.goal_probability;
     double value = goal_reward * r0, discount = 1.0, best_r = r0, reward_gain = 0.0;
     bool stopped = false;
+    bool changed = false;  // mt moved since `slice` was computed (t = 0 always acts)
+    auto refresh = [&]() {
+      if (!changed)
+        return;  // "do nothing" or a stopped sequence: the last slice still holds
+      m.evaluate(mt, slice);
+      changed = false;
+    };
     for (std::size_t t = 0; t < horizon; ++t) {
       const PradaModel::Slice& sl = t == 0 ? slice0 : slice;
       if (t > 0) {
-        m.evaluate(mt, slice);
+        refresh();
         value += discount * goal_reward * slice.goal_probability;
         best_r = std::max(best_r, slice.goal_probability);
       }
@@ -123,12 +130,13 @@ Decision PradaPlanner::prada(const State& state, const Budget& budget) {
             const double r = m.advance(mt, sl, a);
             value += discount * r;
             reward_gain += r;
+            changed = true;
           }
         }
       }
       discount *= gamma;
     }
-    m.evaluate(mt, slice);  // the final slice
+    refresh();  // the final slice
     value += discount * goal_reward * slice.goal_probability;
     best_r = std::max(best_r, slice.goal_probability);
     seq.value = value;

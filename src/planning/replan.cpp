@@ -81,8 +81,9 @@ Decision ReplanPlanner::search(const State& start, const Budget& budget) {
       continue;  // a dead end, even relaxed
     ++expanded;
     const State s = nodes[id].state;  // copy: nodes may grow
-    for (std::size_t a : task_->applicableActions(s)) {
-      const Covering c = task_->coverage().cover(s, task_->actions()[a]);
+    for (const PlanningTask::Applicable& ap : task_->applicable(s)) {
+      const std::size_t a = ap.action;
+      const Covering& c = ap.covering;
       const Rule& rule = task_->domain().rules.rules[c.rule];
       for (const Outcome& o : rule.outcomes) {
         if (o.probability <= 0.0 || o.changes.empty())

@@ -12,8 +12,7 @@ SstPlanner::SstPlanner(const PlanningTask& task) : Planner(task), sim_(task) {
   params_.declare("noise_scaling", "factor on the value of a noise successor", 0.75, 0, 1);
 }
 
-double SstPlanner::qValue(const State& s, const GroundAction& a, int depth) {
-  const relational::Covering c = task_->coverage().cover(s, a);
+double SstPlanner::qValue(const State& s, const relational::Covering& c, int depth) {
   const relational::Rule& rule = task_->domain().rules.rules[c.rule];
   std::vector<double> w;
   for (const auto& o : rule.outcomes)
@@ -51,8 +50,8 @@ double SstPlanner::value(const State& s, int depth) {
   }
   // a state where nothing applies (a dead end) is worth nothing from here on
   double best = -INFINITY;
-  for (std::size_t i : task_->applicableActions(s))
-    best = std::max(best, qValue(s, task_->actions()[i], depth));
+  for (const PlanningTask::Applicable& a : task_->applicable(s))
+    best = std::max(best, qValue(s, a.covering, depth));
   return std::isfinite(best) ? best : 0.0;
 }
 
@@ -69,7 +68,7 @@ Decision SstPlanner::decide(const State& state, const Budget& budget) {
   out_of_time_ = false;
   samples_used_ = 0;
 
-  std::vector<std::size_t> actions = task_->applicableActions(state);
+  std::vector<PlanningTask::Applicable> actions = task_->applicable(state);
   if (actions.empty()) {
     d.status = DecisionStatus::NoApplicableAction;
     d.reason = "no action is covered by a rule that changes something";
@@ -80,14 +79,14 @@ Decision SstPlanner::decide(const State& state, const Budget& budget) {
   double best = -INFINITY;
   std::size_t evaluated = 0;
   reward_seen_ = false;
-  for (std::size_t i : actions) {
-    const double q = qValue(state, task_->actions()[i], horizon);
+  for (const PlanningTask::Applicable& a : actions) {
+    const double q = qValue(state, a.covering, horizon);
     if (out_of_time_)
       break;
     ++evaluated;
     if (q > best) {
       best = q;
-      d.action = task_->actions()[i];
+      d.action = task_->actions()[a.action];
     }
   }
   d.samples = samples_used_;

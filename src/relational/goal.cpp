@@ -10,12 +10,4 @@ bool Goal::holds(const State& state) const {
   return true;
 }
 
-std::size_t Goal::satisfied(const State& state) const {
-  const Substitution none;
-  std::size_t n = 0;
-  for (const Literal& l : literals)
-    n += relational::holds(l, none, state) ? 1 : 0;
-  return n;
-}
-
 }  // namespace nidplan::relational

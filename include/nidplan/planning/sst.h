@@ -19,7 +19,7 @@ class SstPlanner : public Planner {
 
  private:
   double value(const State& s, int depth);
-  double qValue(const State& s, const GroundAction& a, int depth);
+  double qValue(const State& s, const relational::Covering& c, int depth);
 
   RuleSimulator sim_;
   std::size_t branching_ = 3;

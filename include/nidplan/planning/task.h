@@ -22,7 +22,14 @@ class PlanningTask {
   const std::vector<GroundAction>& actions() const { return actions_; }
 
   bool isGoal(const State& s) const { return domain_->goal.holds(s); }
-  /// Indices into actions() of the actions a non-default rule that changes something covers.
+  struct Applicable {
+    std::size_t action;             // index into actions()
+    relational::Covering covering;  // the rule that covers it in the state
+  };
+  /// The actions a non-default rule that changes something covers, with that covering (so
+  /// callers that go on to apply an outcome need not look it up again).
+  std::vector<Applicable> applicable(const State& s) const;
+  /// The same, the action indices only.
   std::vector<std::size_t> applicableActions(const State& s) const;
   std::string actionName(const GroundAction& a) const;
 

@@ -18,8 +18,6 @@ struct Goal {
   double reward = 1.0;
 
   bool holds(const State& state) const;
-  /// How many of the literals hold.
-  std::size_t satisfied(const State& state) const;
 };
 
 }  // namespace nidplan::relational
