@@ -5,6 +5,7 @@
 action: graspCylinder  # the robot_table action this primitive executes
 arguments: [X]
 outcome: "inhand(X) -on(X Y) -home(R)"  # its desired outcome, as in domains/robot_table/rules.dat
+domain: ../domains/robot_table  # the domain whose rule the action is
 scenarios: "scenarios/grasp_*.yaml"  # where its success rate is measured (nidplan export-rules)
 horizon: 100
 # W: [.1 .1 .2 .2 .2 1 1] for the arm, .1 for each hand joint, scaled by 10.

@@ -3,6 +3,7 @@
 action: homing  # the robot_table action this primitive executes
 arguments: []
 outcome: "home(R)"  # its desired outcome, as in domains/robot_table/rules.dat
+domain: ../domains/robot_table  # the domain whose rule the action is
 scenarios: "scenarios/home_*.yaml"  # where its success rate is measured (nidplan export-rules)
 horizon: 100
 step_metric: {diagonal: [0.1, 0.1, 0.2, 0.2, 0.2, 1, 1], default: 0.1, scale: 10}

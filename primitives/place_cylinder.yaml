@@ -4,6 +4,7 @@
 action: placeCylinder  # the robot_table action this primitive executes
 arguments: [Y]
 outcome: "on(X Y) -inhand(X) -home(R)"  # its desired outcome, as in domains/robot_table/rules.dat
+domain: ../domains/robot_table  # the domain whose rule the action is
 scenarios: "scenarios/place_*.yaml"  # where its success rate is measured (nidplan export-rules)
 horizon: 100
 step_metric: {diagonal: [0.1, 0.1, 0.2, 0.2, 0.2, 1, 1], default: 0.1, scale: 10}

@@ -2,6 +2,7 @@
 robot:
   file: ../robots/lwr_sdh.urdf
   start: {a1: 0.174, a2: 0.483, a3: -0.186, a4: 1.650, a5: 0.161, a6: -0.530, a7: 1.398, finger1_proximal_joint: 0.1, finger2_proximal_joint: 0.1, finger3_proximal_joint: 0.1}
+  home: {a2: 0.3, a4: 1.6, a6: -0.6}  # the posture home(robot) stands for (homing.yaml's target)
 table: {size: [0.6, 0.9, 0.05], position: [0.75, 0, 0.275]}
 objects:
   - {name: box1, shape: box, size: [0.1, 0.1, 0.06], position: [0.8, -0.05, 0.33], rpy: [0, 0, 0], role: target}

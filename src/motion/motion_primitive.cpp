@@ -1,8 +1,10 @@
 #include "nidplan/motion/motion_primitive.h"
 
+#include <glob.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 
 #include "nidplan/motion/alignment_task.h"
@@ -145,6 +147,20 @@ double& scheduleField(PrecisionSchedule& p, const std::string& field) {
 
 }  // namespace
 
+std::vector<std::string> MotionPrimitive::scenarioFiles() const {
+  if (scenarios_.empty())
+    throw util::InputError(file_ + ": names no scenarios (scenarios: \"scenarios/grasp_*.yaml\")");
+  glob_t g{};
+  std::vector<std::string> out;
+  if (::glob(scenarios_.c_str(), 0, nullptr, &g) == 0)
+    for (std::size_t i = 0; i < g.gl_pathc; ++i)
+      out.emplace_back(g.gl_pathv[i]);
+  ::globfree(&g);
+  if (out.empty())
+    throw util::InputError(file_ + ": no scenario file matches " + scenarios_);
+  return out;  // glob sorts
+}
+
 MotionPrimitive MotionPrimitive::fromFile(const std::string& path) {
   PrimitiveReader r;
   r.file = path;
@@ -160,6 +176,12 @@ MotionPrimitive MotionPrimitive::fromFile(const std::string& path) {
   }
   if (root["outcome"])
     p.outcome_ = r.text(root["outcome"], "outcome");
+  // paths relative to the primitive file
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (root["domain"])
+    p.domain_ = (folder / r.text(root["domain"], "domain")).lexically_normal().string();
+  if (root["scenarios"])
+    p.scenarios_ = (folder / r.text(root["scenarios"], "scenarios")).string();
   if (root["horizon"]) {
     const double T = r.number(root["horizon"], "horizon");
     if (!(T >= 1 && T <= 10000) || T != static_cast<int>(T))

@@ -96,11 +96,12 @@ Scene Scene::fromFile(const std::string& path) {
   scene.robot = std::make_shared<const RobotModel>(RobotModel::fromFile(scene.robot_file));
   if (robot["base"])
     scene.robot_base = r.pose(robot["base"]);
-  scene.start = Eigen::VectorXd::Zero(scene.robot->dof());
-  if (const YAML::Node start = robot["start"]) {
-    if (!start.IsMap())
-      r.fail(start, "start: expected a map from joint names to values");
-    for (const auto& kv : start) {
+  // a configuration by joint name, the others 0
+  auto configuration = [&](const YAML::Node& node, const std::string& what) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(scene.robot->dof());
+    if (!node.IsMap())
+      r.fail(node, what + ": expected a map from joint names to values");
+    for (const auto& kv : node) {
       const std::string joint = r.text(kv.first, "joint name");
       int i = -1;
       try {
@@ -108,13 +109,19 @@ Scene Scene::fromFile(const std::string& path) {
       } catch (const util::InputError&) {
         r.fail(kv.first, "the robot has no moving joint '" + joint + "'");
       }
-      const double v = r.number(kv.second, "start value");
+      const double v = r.number(kv.second, what + " value");
       const Joint& j = scene.robot->dofJoint(i);
       if (v < j.lower || v > j.upper)
-        r.fail(kv.second, "start value of '" + joint + "' is outside its limits");
-      scene.start[i] = v;
+        r.fail(kv.second, what + " value of '" + joint + "' is outside its limits");
+      q[i] = v;
     }
-  }
+    return q;
+  };
+  scene.start = Eigen::VectorXd::Zero(scene.robot->dof());
+  if (const YAML::Node start = robot["start"])
+    scene.start = configuration(start, "start");
+  if (const YAML::Node home = robot["home"])
+    scene.home = configuration(home, "home");
 
   if (const YAML::Node table = root["table"])
     scene.objects.push_back(r.object(table, "table", ObjectRole::Support, "box"));

@@ -3,5 +3,5 @@ nidplan_module(relational
     symbol.cpp object.cpp literal.cpp state.cpp matching.cpp derivation.cpp rule.cpp
     coverage.cpp goal.cpp domain.cpp
     io/prada_syntax.cpp io/symbols_file.cpp io/rules_file.cpp io/state_file.cpp
-    io/domain_folder.cpp io/sexpr.cpp io/ppddl_parser.cpp io/ppddl_to_nid.cpp
+    io/domain_folder.cpp io/outcome_text.cpp io/sexpr.cpp io/ppddl_parser.cpp io/ppddl_to_nid.cpp
   DEPENDS nidplan::util)

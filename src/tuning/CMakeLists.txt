@@ -2,10 +2,10 @@ set(NIDPLAN_TUNING_SOURCES
   elitist_cma_es.cpp monte_carlo_search.cpp measures.cpp gamma.cpp tuning_run.cpp
   success_rate_export.cpp)
 set(NIDPLAN_TUNING_DEPENDS nidplan::relational Eigen3::Eigen)
-if(TARGET nidplan_motion)
-  # what needs scenes: the generalisation experiment's noise
-  list(APPEND NIDPLAN_TUNING_SOURCES scenario_noise.cpp)
-  list(APPEND NIDPLAN_TUNING_DEPENDS nidplan::motion)
+if(TARGET nidplan_sim)
+  # what runs primitives: scenario noise and the trials of tuning, evaluation and rule export
+  list(APPEND NIDPLAN_TUNING_SOURCES scenario_noise.cpp primitive_trials.cpp)
+  list(APPEND NIDPLAN_TUNING_DEPENDS nidplan::motion nidplan::sim)
 endif()
 nidplan_module(tuning
   SOURCES ${NIDPLAN_TUNING_SOURCES}

@@ -58,8 +58,18 @@ TEST(MotionCommand, ExecuteReportsContactsTheGraspTestAndTheObservedState) {
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
   EXPECT_NE(r.out.find("executed in Bullet: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("grasp test on cyl1: g = "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("observed state: [a b c table robot]"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("robot(robot)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("observed start: [table cyl1 cyl2 robot]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("on(cyl1 table)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.code == 0, r.out.find("action succeeded") != std::string::npos) << r.out;
+  // homing, with the primitive's own domain: observed to reach home, exit code 0
+  const auto h = nidplan::testing::runNidplan("motion " + kPrimitives + "homing.yaml " +
+                                              kPrimitives + "scenarios/home_1.yaml --execute");
+  EXPECT_EQ(h.code, 0) << h.out << h.err;
+  const auto end = h.out.find("observed end:");
+  ASSERT_NE(end, std::string::npos) << h.out;
+  EXPECT_EQ(h.out.substr(0, end).find("home(robot)"), std::string::npos) << h.out;
+  EXPECT_NE(h.out.find("home(robot)", end), std::string::npos) << h.out;
+  EXPECT_NE(h.out.find("action succeeded"), std::string::npos) << h.out;
   const auto j =
       nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
                                    "scenarios/grasp_1.yaml --execute --json");

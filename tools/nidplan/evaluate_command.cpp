@@ -1,7 +1,8 @@
 // nidplan evaluate PRIMITIVE --scenarios FILES --noise FROM:TO:STEP: the generalisation
 // experiment of thesis chapter V. For each noise level delta, every scenario is perturbed
 // (uniform noise U(-delta, delta) on each object's x and y, redrawn until no objects touch and
-// all stay on the table) and planned with the expert and the tuned precisions: the success rate
+// all stay on the table) and tried (plan, physics, observed outcome) with the expert and the
+// tuned precisions: the success rate
 // per level, as CSV, an SVG plot (thesis figure 5.5) and the rule with the measured
 // probabilities at chosen levels (thesis table 5.3).
 
@@ -12,14 +13,12 @@
 
 #include "commands.h"
 #include "exit_codes.h"
-#include "nidplan/motion/motion_planner.h"
 #include "nidplan/motion/motion_report.h"
-#include "nidplan/tuning/scenario_noise.h"
+#include "nidplan/tuning/primitive_trials.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
 #include "nidplan/util/svg_plot.h"
-#include "nidplan/util/thread_pool.h"
 
 namespace nidplan::cli {
 
@@ -34,6 +33,8 @@ struct EvaluateOptions {
   int samples = 1;
   std::string tuned;
   std::string planner = "aico";
+  std::string domain;
+  bool motion_only = false;
   std::uint64_t seed = 1;
   std::size_t threads = 0;
   std::vector<double> rules_at;
@@ -59,57 +60,34 @@ int run(const EvaluateOptions& o) {
   motion::MotionPrimitive tuned = expert;
   if (!o.tuned.empty())
     motion::applyPrecisionsFile(tuned, o.tuned);
-  std::vector<motion::Scene> scenes;
-  for (const std::string& p : o.scenarios) {
-    if (fs::is_directory(p)) {
-      std::vector<std::string> files;
-      for (const auto& e : fs::directory_iterator(p))
-        if (e.path().extension() == ".yaml")
-          files.push_back(e.path().string());
-      std::sort(files.begin(), files.end());
-      for (const auto& f : files)
-        scenes.push_back(motion::Scene::fromFile(f));
-    } else {
-      scenes.push_back(motion::Scene::fromFile(p));
-    }
-  }
-  if (scenes.empty())
-    throw util::InputError("--scenarios names no scenario");
+  sim::TrialSettings trial;
+  trial.planner = motion::plannerChoiceFromName(o.planner);
+  trial.physics = !o.motion_only;
+  const tuning::TrialContext context =
+      tuning::TrialContext::load(expert, o.scenarios, o.domain, trial);
   if (o.samples < 1)
     throw util::InputError("--samples must be at least 1");
   const std::vector<double> levels = noiseLevels(o.noise);
-  const motion::PlannerChoice choice = motion::plannerChoiceFromName(o.planner);
   const std::string out =
       o.out.empty() ? "evaluate-" + fs::path(o.primitive).stem().string() : o.out;
   fs::create_directories(out);
 
-  // every (level, scenario, sample) run for both precisions, on a thread pool, seeded by index
-  const std::size_t per_level = scenes.size() * static_cast<std::size_t>(o.samples);
-  std::vector<char> ok_expert(levels.size() * per_level), ok_tuned(levels.size() * per_level);
-  util::ThreadPool pool(o.threads);
-  pool.parallelFor(ok_expert.size(), [&](std::size_t j) {
-    const std::size_t level = j / per_level,
-                      k = (j % per_level) / static_cast<std::size_t>(o.samples);
-    const motion::Scene s =
-        tuning::perturbScene(scenes[k], levels[level], util::Rng::derive(o.seed, j));
-    motion::OmplOptions ompl;
-    ompl.seed = util::Rng::derive(o.seed + 1, j);
-    ok_expert[j] =
-        motion::planPrimitive(expert, s, expert.defaultBindings(s), choice, {}, ompl).measures.s;
-    ok_tuned[j] =
-        motion::planPrimitive(tuned, s, tuned.defaultBindings(s), choice, {}, ompl).measures.s;
-  });
+  // both precisions at every level, the same perturbed scenes for both (same seeds)
+  std::vector<tuning::SuccessCount> by_expert, by_tuned;
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    const std::uint64_t seed = util::Rng::derive(o.seed, l);
+    by_expert.push_back(
+        tuning::measureSuccess(context, expert, levels[l], o.samples, seed, o.threads));
+    by_tuned.push_back(
+        tuning::measureSuccess(context, tuned, levels[l], o.samples, seed, o.threads));
+  }
   std::string csv = "noise,runs,expert_success,tuned_success\n";
   util::PlotSeries se{"expert", {}, {}, true},
       st{o.tuned.empty() ? "tuned (= expert)" : "tuned", {}, {}, false};
   std::printf("%8s %6s %8s %8s\n", "noise", "runs", "expert", "tuned");
   for (std::size_t l = 0; l < levels.size(); ++l) {
-    int e = 0, t = 0;
-    for (std::size_t j = l * per_level; j < (l + 1) * per_level; ++j) {
-      e += ok_expert[j];
-      t += ok_tuned[j];
-    }
-    const double re = static_cast<double>(e) / per_level, rt = static_cast<double>(t) / per_level;
+    const std::size_t per_level = by_expert[l].runs;
+    const double re = by_expert[l].rate(), rt = by_tuned[l].rate();
     char line[128];
     std::snprintf(line, sizeof line, "%g,%zu,%.6g,%.6g\n", levels[l], per_level, re, rt);
     csv += line;
@@ -130,10 +108,8 @@ int run(const EvaluateOptions& o) {
   po.x_label = "noise delta [m]";
   po.y_label = "success rate";
   util::writeFileAtomically(out + "/success_by_noise.svg", util::renderLinePlot({se, st}, po));
-  std::printf(
-      "wrote %s/success_by_noise.{csv,svg} (success from the trajectory's measures: no grasp test "
-      "yet)\n",
-      out.c_str());
+  std::printf("wrote %s/success_by_noise.{csv,svg} (%s)\n", out.c_str(),
+              o.motion_only ? "success from the trajectory's measures alone" : "physics trials");
   return kSolved;
 }
 
@@ -152,6 +128,10 @@ Subcommand addEvaluateCommand(CLI::App& app) {
   sub->add_option("--tuned", o->tuned,
                   "tuned precisions (from nidplan tune) to compare with the expert's");
   sub->add_option("--planner", o->planner, "aico or aico+ompl")->capture_default_str();
+  sub->add_option("--domain", o->domain,
+                  "domain folder of the action's rule (default: the primitive's domain:)");
+  sub->add_flag("--motion-only", o->motion_only,
+                "success from the trajectory's measures alone: no physics, no grasp test");
   sub->add_option("--seed", o->seed, "random seed")->capture_default_str();
   sub->add_option("--threads", o->threads, "threads (0: all cores)")->capture_default_str();
   sub->add_option("--rules-at", o->rules_at,

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "commands.h"
 #include "exit_codes.h"
@@ -11,10 +12,7 @@
 #include "nidplan/motion/motion_report.h"
 #include "nidplan/relational/io/domain_folder.h"
 #include "nidplan/relational/io/prada_files.h"
-#include "nidplan/sim/execution.h"
-#include "nidplan/sim/grasp_test.h"
-#include "nidplan/sim/observed_state.h"
-#include "nidplan/sim/physics_world.h"
+#include "nidplan/sim/primitive_trial.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 
@@ -35,37 +33,31 @@ struct MotionOptions {
   std::string domain;  // for the observed state
 };
 
-// Runs the plan in Bullet: contacts, disturbed objects, the grasp test for a primitive whose
-// desired outcome holds something in the hand, and the state read off the geometry.
-void execute(const MotionOptions& o, const motion::MotionPrimitive& primitive,
-             const motion::Scene& scene, const std::map<std::string, std::string>& bindings,
-             const motion::MotionPlan& plan) {
-  if (plan.trajectory.rows() == 0) {
+// The physics trial's report: contacts, disturbed objects, the grasp test, the observed
+// states, and why the action failed.
+void printTrial(const sim::TrialResult& t) {
+  if (!t.executed) {
     std::printf("execute: no trajectory to execute\n");
-    return;
+  } else {
+    std::printf("executed in Bullet: %d steps of 10 ms\n", t.execution.steps);
+    const std::vector<std::string> lines = t.execution.reportLines();
+    for (const std::string& line : lines)
+      std::printf("  %s\n", line.c_str());
+    if (lines.empty())
+      std::printf("  no contact, nothing moved\n");
+    if (t.grasp)
+      std::printf("grasp test on %s: g = %d steps%s\n", t.grasp_object.c_str(), t.grasp->g,
+                  t.grasp->held ? " (held to the end)" : "");
+    std::printf(
+        "observed start: %s",
+        relational::io::writeState(t.observed_start, t.domain.symbols, t.domain.objects).c_str());
+    std::printf(
+        "observed end:   %s",
+        relational::io::writeState(t.observed_end, t.domain.symbols, t.domain.objects).c_str());
   }
-  sim::PhysicsWorld world(scene);
-  const sim::ExecutionResult r = sim::executeTrajectory(world, plan.trajectory);
-  std::printf("executed in Bullet: %d steps of 10 ms\n", r.steps);
-  for (const std::string& line : r.reportLines())
-    std::printf("  %s\n", line.c_str());
-  if (r.reportLines().empty())
-    std::printf("  no contact, nothing moved\n");
-  if (primitive.outcome().find("inhand(") != std::string::npos && !primitive.arguments().empty()) {
-    const std::string target = bindings.at(primitive.arguments().front());
-    const sim::GraspTestResult g = sim::GraspTest().run(world, target);
-    std::printf("grasp test on %s: g = %d of %d steps%s\n", target.c_str(), g.g, 1000,
-                g.held ? " (held)" : "");
-  }
-  if (!o.domain.empty()) {
-    const relational::Domain d =
-        relational::io::loadDomain(relational::io::DomainFiles::inFolder(o.domain));
-    const sim::ObservedState obs = sim::observeState(world, d, sim::ObservationSettings{});
-    std::printf("observed state: %s",
-                relational::io::writeState(obs.state, d.symbols, d.objects).c_str());
-    for (const std::string& u : obs.unmapped_objects)
-      std::printf("  (scene object %s is not in the domain)\n", u.c_str());
-  }
+  std::printf("action %s\n", t.success ? "succeeded" : "failed:");
+  for (const std::string& f : t.failures)
+    std::printf("  %s\n", f.c_str());
 }
 
 int run(const MotionOptions& o) {
@@ -85,9 +77,24 @@ int run(const MotionOptions& o) {
   motion::OmplOptions ompl;
   ompl.seed = o.seed;
   ompl.time_limit = o.time_limit;
-  const motion::MotionPlan plan =
-      motion::planPrimitive(primitive, scene, bindings, motion::plannerChoiceFromName(o.planner),
-                            motion::AicoOptions{}, ompl);
+  const motion::PlannerChoice choice = motion::plannerChoiceFromName(o.planner);
+  std::optional<sim::TrialResult> trial;
+  if (o.execute) {
+    const std::string folder = o.domain.empty() ? primitive.domainFolder() : o.domain;
+    if (folder.empty())
+      throw util::InputError(o.primitive +
+                             ": --execute needs the action's domain (domain: in the primitive "
+                             "file, or --domain DIR)");
+    const relational::Domain domain =
+        relational::io::loadDomain(relational::io::DomainFiles::inFolder(folder));
+    sim::TrialSettings settings;
+    settings.planner = choice;
+    settings.ompl = ompl;
+    trial = sim::runTrial(primitive, scene, bindings, domain, settings, o.seed);
+  }
+  const motion::MotionPlan plan = trial ? trial->plan
+                                        : motion::planPrimitive(primitive, scene, bindings, choice,
+                                                                motion::AicoOptions{}, ompl);
   const std::string json = motion::measuresJson(plan);
   if (!o.out.empty()) {
     std::string base = o.out;
@@ -113,8 +120,10 @@ int run(const MotionOptions& o) {
     if (!o.out.empty())
       std::printf("wrote the trajectory and the measures beside %s\n", o.out.c_str());
   }
-  if (o.execute)
-    execute(o, primitive, scene, bindings, plan);
+  if (trial) {
+    printTrial(*trial);
+    return trial->success ? kSolved : kNotSolved;
+  }
   return plan.measures.s ? kSolved : kNotSolved;
 }
 
@@ -143,8 +152,9 @@ Subcommand addMotionCommand(CLI::App& app) {
   sub->add_flag(
       "--execute", o->execute,
       "run the trajectory in Bullet: contacts, moved objects, the grasp test, the observed state");
-  sub->add_option("--domain", o->domain,
-                  "with --execute: the domain folder whose objects the observed state uses");
+  sub->add_option(
+      "--domain", o->domain,
+      "with --execute: the domain folder of the action's rule (default: the primitive's domain:)");
   return {sub, [o]() { return run(*o); }};
 }
 

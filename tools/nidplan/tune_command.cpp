@@ -1,8 +1,7 @@
-// nidplan tune PRIMITIVE --scenarios FILES...: tune a primitive's precisions (thesis 4.4).
-//
-// Until the physics module lands, a scenario run is measured by the motion layer alone: d, c, m,
-// l, i and success s from the trajectory; the grasp test g is not run, so gamma is eq. 4.24
-// (without f7) for every primitive, grasping included, and the command says so.
+// nidplan tune PRIMITIVE --scenarios FILES...: tune a primitive's precisions (thesis 4.4). A
+// scenario run is a physics trial (sim::runTrial): the motion's measures d, c, m, l, i, the
+// grasp test g for a grasping action, and success s, which also needs the desired outcome
+// observed and nothing disturbed. --motion-only measures the trajectory alone (eq. 4.24).
 
 #include <unistd.h>
 
@@ -15,6 +14,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "nidplan/motion/motion_planner.h"
+#include "nidplan/tuning/primitive_trials.h"
 #include "nidplan/tuning/tuning_run.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
@@ -35,39 +35,10 @@ struct TuneOptions {
   std::uint64_t seed = 1;
   std::string out;
   std::string planner = "aico";
+  std::string domain;
+  bool motion_only = false;
   bool resume = false;
 };
-
-std::vector<std::string> expandScenarios(const std::vector<std::string>& paths) {
-  std::vector<std::string> out;
-  for (const std::string& p : paths) {
-    if (fs::is_directory(p)) {
-      std::vector<std::string> in;
-      for (const auto& e : fs::directory_iterator(p))
-        if (e.path().extension() == ".yaml")
-          in.push_back(e.path().string());
-      std::sort(in.begin(), in.end());
-      out.insert(out.end(), in.begin(), in.end());
-    } else {
-      out.push_back(p);
-    }
-  }
-  if (out.empty())
-    throw util::InputError("--scenarios names no scenario file");
-  return out;
-}
-
-tuning::Measures measure(const motion::MotionPlan& plan) {
-  const motion::TrajectoryMeasures& m = plan.measures;
-  tuning::Measures b;
-  b.d = m.d;
-  b.c = m.c;
-  b.m = m.m;
-  b.l = m.l;
-  b.i = m.i;
-  b.s = m.s ? 1.0 : 0.0;
-  return b;
-}
 
 std::string precisionsYaml(const std::vector<motion::TunableParameter>& tunables,
                            const Eigen::VectorXd& y) {
@@ -83,13 +54,14 @@ std::string precisionsYaml(const std::vector<motion::TunableParameter>& tunables
 
 int run(const TuneOptions& o) {
   const motion::MotionPrimitive base = motion::MotionPrimitive::fromFile(o.primitive);
-  std::vector<motion::Scene> scenes;
-  for (const std::string& f : expandScenarios(o.scenarios))
-    scenes.push_back(motion::Scene::fromFile(f));
+  sim::TrialSettings trial;
+  trial.planner = motion::plannerChoiceFromName(o.planner);
+  trial.physics = !o.motion_only;
+  const tuning::TrialContext context =
+      tuning::TrialContext::load(base, o.scenarios, o.domain, trial);
   const std::vector<motion::TunableParameter> tunables = base.tunables();
   if (tunables.empty())
     throw util::InputError(o.primitive + ": the primitive declares no tunable precision");
-  const motion::PlannerChoice choice = motion::plannerChoiceFromName(o.planner);
   if (o.lambda < 1)
     throw util::InputError("--lambda must be at least 1");
 
@@ -98,8 +70,6 @@ int run(const TuneOptions& o) {
     box.lower[static_cast<Eigen::Index>(i)] = std::log10(tunables[i].min);
     box.upper[static_cast<Eigen::Index>(i)] = std::log10(tunables[i].max);
   }
-  const motion::PrimitiveInstance first =
-      base.instantiate(scenes[0], base.defaultBindings(scenes[0]));
   tuning::TuningSettings s;
   s.optimizer =
       o.optimizer == "mc" ? tuning::OptimizerKind::MonteCarlo : tuning::OptimizerKind::Cma;
@@ -110,21 +80,15 @@ int run(const TuneOptions& o) {
   s.restarts = o.restarts;
   s.seed = o.seed;
   s.threads = o.threads;
-  s.scenarios = scenes.size();
-  s.grasp = false;  // no grasp test without the physics module: eq. 4.24
-  s.thresholds.d = first.measures.max_distance;
-  s.thresholds.c = first.measures.max_collision;
-  s.thresholds.m = first.measures.max_limits;
-  s.thresholds.i = first.measures.max_iterations;
+  s.scenarios = context.scenes.size();
+  s.grasp = tuning::hasGraspTest(base, context);  // eq. 4.23 with f7(g), else 4.24
+  s.thresholds = tuning::thresholdsOf(base, context.scenes.front(), trial);
   const std::string out = o.out.empty() ? "tune-" + fs::path(o.primitive).stem().string() : o.out;
   fs::create_directories(out);
   s.checkpoint = out + "/checkpoint.json";
 
   auto runOne = [&](const motion::MotionPrimitive& p, std::size_t k, std::uint64_t seed) {
-    motion::OmplOptions ompl;
-    ompl.seed = seed;
-    return measure(
-        motion::planPrimitive(p, scenes[k], p.defaultBindings(scenes[k]), choice, {}, ompl));
+    return tuning::measuresOf(tuning::runScenario(context, p, k, 0.0, 0, seed));
   };
   const tuning::ScenarioEvaluation evaluate = [&](const Eigen::VectorXd& y, std::size_t k,
                                                   std::uint64_t seed) {
@@ -135,20 +99,20 @@ int run(const TuneOptions& o) {
     return runOne(p, k, seed);
   };
 
-  std::fprintf(
-      stderr,
-      "nidplan tune %s: %zu precisions, %zu scenarios, %s (lambda %d), %zu evaluations x %zu "
-      "restarts\n"
-      "note: without the physics module the grasp test g is not run: gamma is eq. 4.24 and success "
-      "uses the trajectory's measures only\n",
-      base.action().c_str(), tunables.size(), scenes.size(), o.optimizer.c_str(), o.lambda,
-      o.evaluations, o.restarts);
+  std::fprintf(stderr,
+               "nidplan tune %s: %zu precisions, %zu scenarios, %s (lambda %d), %zu evaluations x "
+               "%zu restarts; %s\n",
+               base.action().c_str(), tunables.size(), context.scenes.size(), o.optimizer.c_str(),
+               o.lambda, o.evaluations, o.restarts,
+               o.motion_only ? "success from the trajectory alone (eq. 4.24)"
+               : s.grasp     ? "physics trials with the grasp test (eq. 4.23)"
+                             : "physics trials (eq. 4.24)");
   // the expert: the primitive's own precisions
   std::vector<tuning::Measures> expert_runs;
-  for (std::size_t k = 0; k < scenes.size(); ++k)
+  for (std::size_t k = 0; k < context.scenes.size(); ++k)
     expert_runs.push_back(runOne(base, k, o.seed));
   const tuning::Measures expert = tuning::mean(expert_runs);
-  const double expert_gamma = tuning::gamma(expert, s.thresholds, false);
+  const double expert_gamma = tuning::gamma(expert, s.thresholds, s.grasp);
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   auto progress = [&](const tuning::TuningProgress& p) {
@@ -232,6 +196,10 @@ Subcommand addTuneCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--planner", o->planner, "aico or aico+ompl")->capture_default_str();
   sub->add_option("--out", o->out, "output folder (default tune-PRIMITIVE)");
+  sub->add_option("--domain", o->domain,
+                  "domain folder of the action's rule (default: the primitive's domain:)");
+  sub->add_flag("--motion-only", o->motion_only,
+                "success from the trajectory's measures alone: no physics, no grasp test");
   sub->add_flag("--resume", o->resume, "continue an interrupted run from OUT/checkpoint.json");
   return {sub, [o]() { return run(*o); }};
 }

@@ -7,6 +7,8 @@
 //   action: grasp                  # the symbol of the domain's action
 //   arguments: [X]                 # bound to scene object names when instantiated
 //   outcome: "inhand(X)"           # the literal the action should make true
+//   domain: ../domains/robot_table # the domain whose rule it is (for physics trials)
+//   scenarios: "scenarios/grasp_*.yaml"   # where its success rate is measured
 //   horizon: 100
 //   step_metric: {diagonal: [0.1, ...], scale: 10}   # or {default: 0.1, joints: {a1: 0.1}}
 //   allow_contact: {object: X, links: [finger1_distal, ...]}
@@ -90,6 +92,11 @@ class MotionPrimitive {
   const std::string& action() const { return action_; }
   const std::vector<std::string>& arguments() const { return arguments_; }
   const std::string& outcome() const { return outcome_; }
+  /// The folder of the symbolic domain whose rule the action is (`domain:`), empty if none.
+  const std::string& domainFolder() const { return domain_; }
+  /// The scenario files its success rate is measured on (`scenarios:`, a glob pattern),
+  /// sorted. util::InputError if the file names none or the pattern matches no file.
+  std::vector<std::string> scenarioFiles() const;
   int horizon() const { return horizon_; }
   const std::vector<TaskSpec>& tasks() const { return tasks_; }
 
@@ -111,6 +118,7 @@ class MotionPrimitive {
   std::string action_;
   std::vector<std::string> arguments_;
   std::string outcome_;
+  std::string domain_, scenarios_;
   int horizon_ = 100;
   std::vector<double> step_diagonal_;
   std::map<std::string, double> step_joints_;

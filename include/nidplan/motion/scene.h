@@ -33,6 +33,7 @@ struct SceneObject {
 ///     file: ../robots/lwr_sdh.urdf
 ///     base: {position: [0, 0, 0], rpy: [0, 0, 0]}      # optional
 ///     start: {a1: 0.1, a2: -0.3}                        # by joint name; others are 0
+///     home: {a2: 0.3, a4: 1.6}          # optional: the posture home(R) stands for, as start
 ///   table: {size: [0.8, 1.0, 0.05], position: [0.7, 0, 0.675]}   # optional; role support
 ///   objects:
 ///     - {name: cyl1, shape: cylinder, size: [0.03, 0.15], position: [...], rpy: [...],
@@ -43,6 +44,7 @@ struct Scene {
   std::shared_ptr<const RobotModel> robot;
   Eigen::Isometry3d robot_base = Eigen::Isometry3d::Identity();
   Eigen::VectorXd start;
+  Eigen::VectorXd home;  // empty when the scenario names none
   std::vector<SceneObject> objects;
 
   /// Reads a scenario and its robot. util::IoError if a file cannot be read; util::InputError

@@ -1,0 +1,63 @@
+#pragma once
+// What tuning, evaluation and rule export measure a primitive on (thesis chapter V): its
+// scenarios and the domain of its action, and how one trial runs (sim::runTrial: motion,
+// physics, grasp test, observed outcome). Every trial is seeded from (seed, index), and the
+// noise of the generalisation experiment from another stream, so results are the same for
+// any number of threads.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "nidplan/motion/motion_primitive.h"
+#include "nidplan/motion/scene.h"
+#include "nidplan/relational/domain.h"
+#include "nidplan/sim/primitive_trial.h"
+#include "nidplan/tuning/measures.h"
+
+namespace nidplan::tuning {
+
+struct TrialContext {
+  std::vector<motion::Scene> scenes;
+  relational::Domain domain;
+  sim::TrialSettings settings;
+
+  /// Reads the scenario files (folders: their *.yaml, sorted) and the domain folder (empty:
+  /// the primitive's `domain:`). util::InputError if there is no scenario, or no domain while
+  /// settings.physics is set (the observed outcome needs the action's rule).
+  static TrialContext load(const motion::MotionPrimitive& primitive,
+                           const std::vector<std::string>& scenario_paths,
+                           const std::string& domain_folder, const sim::TrialSettings& settings);
+};
+
+/// Scenario files: each path as is, or a folder's *.yaml files in name order.
+std::vector<std::string> expandScenarioPaths(const std::vector<std::string>& paths);
+
+/// beta of one trial (eq. 4.22): the trajectory's d, c, m, l, i, the grasp test's g and s.
+Measures measuresOf(const sim::TrialResult& trial);
+
+/// The thresholds theta of eq. 4.20 as the primitive (instantiated in `scene`) and the trial
+/// settings give them.
+Thresholds thresholdsOf(const motion::MotionPrimitive& primitive, const motion::Scene& scene,
+                        const sim::TrialSettings& settings);
+
+/// Whether the primitive's trials include the grasp test (gamma is then eq. 4.23, else 4.24).
+bool hasGraspTest(const motion::MotionPrimitive& primitive, const TrialContext& context);
+
+/// A trial of `primitive` on scenario `k`, perturbed by `noise` (U(-noise, noise) on objects'
+/// x and y; 0: as is) drawn from noise_seed, the trial itself seeded by trial_seed.
+sim::TrialResult runScenario(const TrialContext& context, const motion::MotionPrimitive& primitive,
+                             std::size_t k, double noise, std::uint64_t noise_seed,
+                             std::uint64_t trial_seed);
+
+struct SuccessCount {
+  std::size_t runs = 0, successes = 0;
+  double rate() const { return runs ? static_cast<double>(successes) / runs : 0.0; }
+};
+
+/// `samples` trials on every scenario at noise level `noise`, on `threads` threads (0: all
+/// cores); run j (scenario j / samples) is seeded from (seed, j).
+SuccessCount measureSuccess(const TrialContext& context, const motion::MotionPrimitive& primitive,
+                            double noise, int samples, std::uint64_t seed, std::size_t threads);
+
+}  // namespace nidplan::tuning

@@ -1,0 +1,201 @@
+#include "nidplan/sim/primitive_trial.h"
+
+#include <cstdio>
+
+#include "nidplan/relational/coverage.h"
+#include "nidplan/relational/io/outcome_text.h"
+#include "nidplan/relational/io/prada_files.h"
+#include "nidplan/util/error.h"
+
+namespace nidplan::sim {
+
+namespace {
+
+using relational::Literal;
+
+std::string fmt(const char* format, double a, double b) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, format, a, b);
+  return buf;
+}
+
+/// The rule of the primitive's action whose outcome is the primitive's, and that outcome.
+std::pair<std::size_t, std::vector<Literal>> desiredRule(const motion::MotionPrimitive& primitive,
+                                                         const relational::Domain& domain) {
+  const auto symbol = domain.symbols.find(primitive.action());
+  if (!symbol || !domain.symbols[*symbol].isAction())
+    throw util::InputError("the domain has no action '" + primitive.action() + "'");
+  for (std::size_t r = 0; r < domain.rules.rules.size(); ++r) {
+    const relational::Rule& rule = domain.rules.rules[r];
+    if (rule.is_default || rule.action.symbol != *symbol)
+      continue;
+    std::vector<Literal> changes =
+        relational::io::readOutcomeOf(rule, primitive.outcome(), domain.symbols);
+    if (!relational::io::findOutcome(rule, changes))
+      continue;
+    for (const Literal& l : changes)
+      if (!l.isBinary())
+        throw util::InputError(rule.where, "the outcome '" + primitive.outcome() +
+                                               "' changes a function value: it cannot be "
+                                               "observed in a physics trial");
+    return {r, std::move(changes)};
+  }
+  throw util::InputError("no rule for " + primitive.action() + " has the primitive's outcome '" +
+                         primitive.outcome() + "'");
+}
+
+}  // namespace
+
+relational::Domain sceneDomain(const relational::Domain& domain, const motion::Scene& scene,
+                               const std::string& robot_object) {
+  relational::Domain out;
+  out.symbols = domain.symbols;
+  out.rules = domain.rules;
+  // The domain's own objects only matter to rules that name them.
+  bool constants = false;
+  auto named = [](const relational::Literal& l) {
+    for (int i = 0; i < l.arity; ++i)
+      if (!l.args[i].variable)
+        return true;
+    return false;
+  };
+  for (const relational::Rule& r : domain.rules.rules) {
+    constants = constants || (!r.is_default && named(r.action));
+    for (const relational::Literal& l : r.context)
+      constants = constants || named(l);
+    for (const relational::Outcome& o : r.outcomes)
+      for (const relational::Literal& l : o.changes)
+        constants = constants || named(l);
+  }
+  if (constants)
+    out.objects = domain.objects;
+  for (const motion::SceneObject& o : scene.objects)
+    out.objects.intern(o.name);
+  out.objects.intern(robot_object);
+  return out;
+}
+
+std::string graspedObject(const motion::MotionPrimitive& primitive,
+                          const std::map<std::string, std::string>& bindings) {
+  // The outcome's first positive inhand(V): "inhand(" not preceded by '-'.
+  const std::string& text = primitive.outcome();
+  for (std::size_t at = text.find("inhand("); at != std::string::npos;
+       at = text.find("inhand(", at + 1)) {
+    if (at > 0 && text[at - 1] == '-')
+      continue;
+    const std::size_t open = at + 7, close = text.find(')', open);
+    if (close == std::string::npos)
+      return "";
+    const auto b = bindings.find(text.substr(open, close - open));
+    return b == bindings.end() ? "" : b->second;
+  }
+  return "";
+}
+
+TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Scene& scene,
+                     const std::map<std::string, std::string>& bindings,
+                     const relational::Domain& domain, const TrialSettings& settings,
+                     std::uint64_t seed) {
+  TrialResult out;
+  const auto [rule_index, desired] = desiredRule(primitive, domain);
+  out.domain = sceneDomain(domain, scene, settings.observation.robot_object);
+  const relational::Rule& rule = out.domain.rules.rules[rule_index];
+
+  motion::OmplOptions ompl = settings.ompl;
+  ompl.seed = seed;
+  out.plan =
+      motion::planPrimitive(primitive, scene, bindings, settings.planner, settings.aico, ompl);
+  const motion::TrajectoryMeasures& m = out.plan.measures;
+  out.motion_success = m.s;
+  if (!m.s)
+    out.failures.push_back(
+        fmt("trajectory measures fail eq. 4.20: d = %.4f m, c = %.3f", m.d, m.c) +
+        fmt(", m = %.3f, i = %.0f", m.m, m.i));
+  if (!settings.physics) {
+    out.success = out.motion_success;
+    return out;
+  }
+  if (out.plan.trajectory.rows() == 0) {
+    out.failures.push_back("no planner produced a trajectory");
+    return out;
+  }
+
+  // The ground action: the rule's arguments by variable name, bound to scene objects.
+  relational::GroundAction action;
+  action.symbol = rule.action.symbol;
+  action.arity = rule.action.arity;
+  bool bound = true;
+  for (int i = 0; i < rule.action.arity; ++i) {
+    const relational::Term& t = rule.action.args[i];
+    if (!t.variable) {
+      action.args[i] = t.index;
+      continue;
+    }
+    const std::string& name = rule.variable_names[t.index];
+    const auto b = bindings.find(name);
+    if (b == bindings.end() || !out.domain.objects.find(b->second)) {
+      out.failures.push_back("the scenario binds no object to " + primitive.action() +
+                             "'s argument " + name);
+      bound = false;
+      continue;
+    }
+    action.args[i] = *out.domain.objects.find(b->second);
+  }
+
+  ObservationSettings observation = settings.observation;
+  if (observation.home_posture.size() == 0)
+    observation.home_posture = scene.home;
+  PhysicsWorld world(scene, settings.world);
+  out.observed_start = observeState(world, out.domain, observation).state;
+  out.execution = executeTrajectory(world, out.plan.trajectory, settings.execution);
+  out.executed = true;
+  out.grasp_object = graspedObject(primitive, bindings);
+  if (!out.grasp_object.empty()) {
+    out.grasp = GraspTest(settings.grasp).run(world, out.grasp_object);
+    if (out.grasp->g < settings.min_grasp_steps)
+      out.failures.push_back("the grasp of " + out.grasp_object + " held " +
+                             std::to_string(out.grasp->g) + " steps of the jiggle test, " +
+                             std::to_string(settings.min_grasp_steps) + " needed");
+  }
+  out.observed_end = observeState(world, out.domain, observation).state;
+
+  if (bound) {
+    const relational::CoverageChecker coverage(out.domain.rules);
+    const relational::Covering covering = coverage.cover(out.observed_start, action);
+    if (covering.by_default || covering.rule != rule_index) {
+      out.failures.push_back(
+          "the rule at " + rule.where.str() + " does not cover " +
+          relational::toString(action, out.domain.symbols, out.domain.objects) +
+          " in the observed start state " +
+          relational::io::writeState(out.observed_start, out.domain.symbols, out.domain.objects));
+    } else {
+      out.outcome_observed = true;
+      for (const Literal& l : desired) {
+        const relational::GroundAtom atom = relational::groundAtom(l, covering.sub);
+        if (out.observed_end.holds(atom) != l.positive()) {
+          out.outcome_observed = false;
+          Literal ground = l;
+          for (int i = 0; i < l.arity; ++i)
+            ground.args[i] = relational::Term::object(relational::resolve(l.args[i], covering.sub));
+          out.failures.push_back(
+              relational::io::format(ground, out.domain.symbols, out.domain.objects) +
+              " does not hold in the observed end state");
+        }
+      }
+    }
+  }
+
+  out.undisturbed = true;
+  for (const ObjectOutcome& o : out.execution.objects) {
+    if (o.knocked_over || o.moved) {
+      out.undisturbed = false;
+      out.failures.push_back((o.knocked_over ? "knocked over " : "moved ") + o.name +
+                             fmt(" (by %.3f m, tilted %.2f rad)", o.max_displacement, o.max_tilt));
+    }
+  }
+  out.success = out.motion_success && out.outcome_observed && out.undisturbed &&
+                (!out.grasp || out.grasp->g >= settings.min_grasp_steps);
+  return out;
+}
+
+}  // namespace nidplan::sim

@@ -1,0 +1,115 @@
+#include "nidplan/tuning/primitive_trials.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "nidplan/relational/io/domain_folder.h"
+#include "nidplan/tuning/scenario_noise.h"
+#include "nidplan/util/error.h"
+#include "nidplan/util/random.h"
+#include "nidplan/util/thread_pool.h"
+
+namespace nidplan::tuning {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> expandScenarioPaths(const std::vector<std::string>& paths) {
+  std::vector<std::string> out;
+  for (const std::string& p : paths) {
+    if (!fs::is_directory(p)) {
+      out.push_back(p);
+      continue;
+    }
+    std::vector<std::string> in;
+    for (const auto& e : fs::directory_iterator(p))
+      if (e.path().extension() == ".yaml")
+        in.push_back(e.path().string());
+    std::sort(in.begin(), in.end());
+    out.insert(out.end(), in.begin(), in.end());
+  }
+  return out;
+}
+
+TrialContext TrialContext::load(const motion::MotionPrimitive& primitive,
+                                const std::vector<std::string>& scenario_paths,
+                                const std::string& domain_folder,
+                                const sim::TrialSettings& settings) {
+  TrialContext c;
+  c.settings = settings;
+  for (const std::string& f : expandScenarioPaths(scenario_paths))
+    c.scenes.push_back(motion::Scene::fromFile(f));
+  if (c.scenes.empty())
+    throw util::InputError("no scenario file given for " + primitive.file());
+  const std::string folder = domain_folder.empty() ? primitive.domainFolder() : domain_folder;
+  if (!folder.empty())
+    c.domain = relational::io::loadDomain(relational::io::DomainFiles::inFolder(folder));
+  else if (settings.physics)
+    throw util::InputError(primitive.file() +
+                           ": a physics trial checks the action's outcome against its rule: "
+                           "name the domain (domain: in the primitive file, or --domain DIR)");
+  return c;
+}
+
+Measures measuresOf(const sim::TrialResult& trial) {
+  const motion::TrajectoryMeasures& m = trial.plan.measures;
+  Measures b;
+  b.d = m.d;
+  b.c = m.c;
+  b.m = m.m;
+  b.l = m.l;
+  b.i = m.i;
+  b.g = trial.g();
+  b.s = trial.success ? 1.0 : 0.0;
+  return b;
+}
+
+Thresholds thresholdsOf(const motion::MotionPrimitive& primitive, const motion::Scene& scene,
+                        const sim::TrialSettings& settings) {
+  const motion::PrimitiveInstance first =
+      primitive.instantiate(scene, primitive.defaultBindings(scene));
+  Thresholds t;
+  t.d = first.measures.max_distance;
+  t.c = first.measures.max_collision;
+  t.m = first.measures.max_limits;
+  t.i = first.measures.max_iterations;
+  t.g = settings.min_grasp_steps;
+  return t;
+}
+
+bool hasGraspTest(const motion::MotionPrimitive& primitive, const TrialContext& context) {
+  return context.settings.physics &&
+         !sim::graspedObject(primitive, primitive.defaultBindings(context.scenes.front())).empty();
+}
+
+sim::TrialResult runScenario(const TrialContext& context, const motion::MotionPrimitive& primitive,
+                             std::size_t k, double noise, std::uint64_t noise_seed,
+                             std::uint64_t trial_seed) {
+  const motion::Scene& base = context.scenes.at(k);
+  if (noise > 0.0) {
+    const motion::Scene s = perturbScene(base, noise, noise_seed);
+    return sim::runTrial(primitive, s, primitive.defaultBindings(s), context.domain,
+                         context.settings, trial_seed);
+  }
+  return sim::runTrial(primitive, base, primitive.defaultBindings(base), context.domain,
+                       context.settings, trial_seed);
+}
+
+SuccessCount measureSuccess(const TrialContext& context, const motion::MotionPrimitive& primitive,
+                            double noise, int samples, std::uint64_t seed, std::size_t threads) {
+  if (samples < 1)
+    throw util::InputError("at least one sample per scenario is needed");
+  const std::size_t per = static_cast<std::size_t>(samples), n = context.scenes.size() * per;
+  std::vector<char> ok(n, 0);
+  util::ThreadPool pool(threads);
+  pool.parallelFor(n, [&](std::size_t j) {
+    ok[j] = runScenario(context, primitive, j / per, noise, util::Rng::derive(seed, j),
+                        util::Rng::derive(seed + 1, j))
+                .success;
+  });
+  SuccessCount c;
+  c.runs = n;
+  c.successes = static_cast<std::size_t>(std::count(ok.begin(), ok.end(), 1));
+  return c;
+}
+
+}  // namespace nidplan::tuning

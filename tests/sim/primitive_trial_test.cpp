@@ -1,0 +1,137 @@
+// A physics trial of a primitive: success needs the desired outcome in the observed state, the
+// rule covering the observed start state, and nothing disturbed on the way.
+
+#include "nidplan/sim/primitive_trial.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "nidplan/relational/io/domain_folder.h"
+#include "nidplan/relational/io/prada_files.h"
+#include "nidplan/util/error.h"
+
+namespace nidplan::sim {
+namespace {
+
+const std::string kPrimitives = NIDPLAN_SOURCE_DIR "/primitives/";
+
+relational::Domain robotTable() {
+  return relational::io::loadDomain(
+      relational::io::DomainFiles::inFolder(NIDPLAN_SOURCE_DIR "/domains/robot_table"));
+}
+
+bool holds(const TrialResult& t, const relational::State& s, const std::string& symbol,
+           const std::vector<std::string>& args) {
+  std::vector<relational::ObjectIndex> o;
+  for (const std::string& a : args)
+    o.push_back(*t.domain.objects.find(a));
+  return s.holds(
+      relational::makeAtom(*t.domain.symbols.find(symbol), o.data(), static_cast<int>(o.size())));
+}
+
+bool mentions(const TrialResult& t, const std::string& text) {
+  return std::any_of(t.failures.begin(), t.failures.end(),
+                     [&](const std::string& f) { return f.find(text) != std::string::npos; });
+}
+
+struct Homing {
+  motion::MotionPrimitive primitive =
+      motion::MotionPrimitive::fromFile(kPrimitives + "homing.yaml");
+  motion::Scene scene = motion::Scene::fromFile(kPrimitives + "scenarios/home_1.yaml");
+  relational::Domain domain = robotTable();
+
+  TrialResult run(const TrialSettings& settings = {}) const {
+    return runTrial(primitive, scene, primitive.defaultBindings(scene), domain, settings, 1);
+  }
+};
+
+TEST(PrimitiveTrial, HomingIsObservedToReachHome) {
+  const Homing h;
+  const TrialResult t = h.run();
+  ASSERT_TRUE(t.executed);
+  EXPECT_TRUE(t.motion_success);
+  // home(robot) is false before (the arm starts after a grasp) and true after
+  EXPECT_FALSE(holds(t, t.observed_start, "home", {"robot"}));
+  EXPECT_TRUE(holds(t, t.observed_end, "home", {"robot"}));
+  // the cylinders stand on the table in both states, under their scene names
+  for (const char* c : {"cyl1", "cyl2"}) {
+    EXPECT_TRUE(holds(t, t.observed_start, "on", {c, "table"}));
+    EXPECT_TRUE(holds(t, t.observed_end, "on", {c, "table"}));
+  }
+  EXPECT_FALSE(t.domain.objects.find("a"));  // the domain file's own objects are not used
+  EXPECT_TRUE(t.outcome_observed);
+  EXPECT_TRUE(t.undisturbed);
+  EXPECT_FALSE(t.grasp);  // homing puts nothing in the hand
+  EXPECT_TRUE(t.success) << (t.failures.empty() ? "" : t.failures.front());
+  EXPECT_TRUE(t.failures.empty());
+}
+
+TEST(PrimitiveTrial, AnObjectThatMovesOnTheWayFailsTheAction) {
+  Homing h;
+  // cyl2 starts 5 cm above the table, far from the arm: it falls during the execution
+  for (motion::SceneObject& o : h.scene.objects)
+    if (o.name == "cyl2")
+      o.shape.origin.translation().z() += 0.05;
+  const TrialResult t = h.run();
+  EXPECT_TRUE(t.motion_success);  // the trajectory itself is fine
+  EXPECT_TRUE(t.outcome_observed);
+  EXPECT_FALSE(t.undisturbed);
+  EXPECT_FALSE(t.success);
+  EXPECT_TRUE(mentions(t, "cyl2")) << t.failures.size();
+}
+
+TEST(PrimitiveTrial, ARuleThatDoesNotCoverTheObservedStartFailsTheAction) {
+  Homing h;
+  // starting at home: the homing rule's context -home(R) does not hold
+  h.scene.start = h.scene.home;
+  const TrialResult t = h.run();
+  EXPECT_FALSE(t.outcome_observed);
+  EXPECT_FALSE(t.success);
+  EXPECT_TRUE(mentions(t, "does not cover homing()"));
+}
+
+TEST(PrimitiveTrial, WithoutPhysicsTheTrajectoryDecides) {
+  const Homing h;
+  TrialSettings s;
+  s.physics = false;
+  const TrialResult t = h.run(s);
+  EXPECT_FALSE(t.executed);
+  EXPECT_EQ(t.success, t.plan.measures.s);
+}
+
+TEST(PrimitiveTrial, AGraspIsTestedAndItsOutcomeChecked) {
+  const motion::MotionPrimitive grasp =
+      motion::MotionPrimitive::fromFile(kPrimitives + "grasp_cylinder.yaml");
+  const motion::Scene scene = motion::Scene::fromFile(kPrimitives + "scenarios/grasp_1.yaml");
+  const auto bindings = grasp.defaultBindings(scene);
+  EXPECT_EQ(graspedObject(grasp, bindings), "cyl1");
+  const TrialResult t = runTrial(grasp, scene, bindings, robotTable(), {}, 1);
+  ASSERT_TRUE(t.grasp);
+  EXPECT_EQ(t.grasp_object, "cyl1");
+  // the start state is the grasp rule's context; the outcome is checked literal by literal
+  EXPECT_TRUE(holds(t, t.observed_start, "on", {"cyl1", "table"}));
+  EXPECT_TRUE(holds(t, t.observed_start, "home", {"robot"}));
+  EXPECT_EQ(t.success, t.motion_success && t.outcome_observed && t.undisturbed &&
+                           t.grasp->g >= TrialSettings{}.min_grasp_steps);
+  EXPECT_EQ(holds(t, t.observed_end, "inhand", {"cyl1"}),
+            !mentions(t, "inhand(cyl1) does not hold"));
+}
+
+TEST(PrimitiveTrial, OnlyAPositiveInhandNamesTheGraspedObject) {
+  const motion::MotionPrimitive place =
+      motion::MotionPrimitive::fromFile(kPrimitives + "place_cylinder.yaml");
+  EXPECT_EQ(graspedObject(place, {{"X", "cyl1"}, {"Y", "box1"}}), "");  // -inhand(X)
+}
+
+TEST(PrimitiveTrial, AnOutcomeTheDomainLacksIsAnInputError) {
+  Homing h;
+  relational::Domain d = h.domain;
+  for (relational::Rule& r : d.rules.rules)
+    if (!r.is_default && d.symbols[r.action.symbol].name == "homing")
+      r.outcomes.clear();
+  EXPECT_THROW(runTrial(h.primitive, h.scene, {}, d, {}, 1), util::InputError);
+}
+
+}  // namespace
+}  // namespace nidplan::sim
