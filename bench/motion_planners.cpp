@@ -1,13 +1,22 @@
 // AICO, OMPL (RRTConnect + shortcutting) and AICO with the OMPL fallback side by side, in one
 // run, over the 18 shipped scenarios (6 each for grasping, placing, homing) with the expert
-// precisions: success, planning time, trajectory length. Markdown table on stdout, CSV in
+// precisions: success, planning time, trajectory length. Beside them, for the ratio
+// target, RRTConnect + shortcutting alone from the start to AICO's own final configuration (the
+// same goal, the same validity checker and motion resolution), where that configuration is
+// free. Markdown on stdout and in bench/results/motion_planners.md, CSV in
 // bench/results/motion_planners.csv.
 //
-//   build/bench/motion_planners [--repeats K] [--out DIR]
+//   build/bench/motion_planners [--repeats K] [--out DIR] [--only PREFIX]
 //
-// Each time is the median of K runs (same seed: the planners are deterministic given it).
+// Each time is the median of K runs (same seed: the planners are deterministic given it), as
+// wall-clock time and as the thread's CPU time (one core; the machine is shared with builds,
+// which stretch the wall clock but not the CPU time). --only runs the scenarios whose name
+// starts with PREFIX (e.g. grasp_1, for profiling) and writes no files.
+
+#include <time.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -19,15 +28,71 @@
 
 using namespace nidplan;
 
+namespace {
+
+double threadSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Timing {
+  double wall = NAN, cpu = NAN;
+};
+
+// Runs `f` `repeats` times; the medians of both clocks.
+template <typename F>
+Timing timeMedian(int repeats, F&& f) {
+  std::vector<double> wall, cpu;
+  for (int r = 0; r < repeats; ++r) {
+    const double c0 = threadSeconds();
+    util::Stopwatch clock;
+    f();
+    wall.push_back(clock.seconds());
+    cpu.push_back(threadSeconds() - c0);
+  }
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
+}
+
+double median(std::vector<double> v) {
+  if (v.empty())
+    return NAN;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+std::string ms(double seconds) {
+  if (std::isnan(seconds))
+    return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f ms", 1e3 * seconds);
+  return buf;
+}
+
+std::string number(double x, const char* format) {
+  if (std::isnan(x))
+    return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, format, x);
+  return buf;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   int repeats = 3;
   std::string out = std::string(NIDPLAN_SOURCE_DIR) + "/bench/results";
+  std::string only;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--repeats")
       repeats = std::max(1, std::atoi(argv[i + 1]));
     else if (a == "--out")
       out = argv[i + 1];
+    else if (a == "--only")
+      only = argv[i + 1];
   }
   const std::string dir = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
   const std::vector<std::pair<std::string, std::string>> kinds = {
@@ -39,65 +104,141 @@ int main(int argc, char** argv) {
   struct Row {
     std::string scenario, planner, produced;
     bool success;
-    double seconds, length;
+    Timing time;
+    double length;
+    int iterations;
+  };
+  struct SameGoal {
+    std::string scenario;
+    Timing aico, rrt;  // rrt: NaN if AICO's end collides or RRTConnect fails
   };
   std::vector<Row> rows;
+  std::vector<SameGoal> same_goal;
+  motion::OmplOptions ompl;
+  ompl.seed = 1;
   for (const auto& [kind, file] : kinds) {
     const motion::MotionPrimitive primitive = motion::MotionPrimitive::fromFile(dir + file);
     for (int k = 1; k <= 6; ++k) {
       const std::string name = kind + "_" + std::to_string(k);
+      if (name.compare(0, only.size(), only) != 0)
+        continue;
       const motion::Scene scene = motion::Scene::fromFile(dir + "scenarios/" + name + ".yaml");
+      const auto bindings = primitive.defaultBindings(scene);
+      Eigen::MatrixXd aico_trajectory;
       for (const auto& [pname, choice] : planners) {
-        std::vector<double> t;
         motion::MotionPlan plan;
-        for (int r = 0; r < repeats; ++r) {
-          motion::OmplOptions o;
-          o.seed = 1;
-          util::Stopwatch clock;
-          plan = motion::planPrimitive(primitive, scene, primitive.defaultBindings(scene), choice,
-                                       {}, o);
-          t.push_back(clock.seconds());
+        const Timing t = timeMedian(repeats, [&, c = choice] {
+          plan = motion::planPrimitive(primitive, scene, bindings, c, {}, ompl);
+        });
+        if (choice == motion::PlannerChoice::Aico) {
+          aico_trajectory = plan.aico.trajectory;
+          same_goal.push_back({name, t, {}});
         }
-        std::sort(t.begin(), t.end());
         rows.push_back(
-            {name, pname, plan.planner, plan.measures.s, t[t.size() / 2], plan.measures.l});
-        std::fprintf(stderr, "%-8s %-10s %-10s %s %8.1f ms  l %.2f\n", name.c_str(), pname.c_str(),
-                     plan.planner.c_str(), plan.measures.s ? "ok  " : "FAIL", 1e3 * t[t.size() / 2],
-                     plan.measures.l);
+            {name, pname, plan.planner, plan.measures.s, t, plan.measures.l, plan.measures.i});
+        std::fprintf(stderr, "%-8s %-10s %-10s %s %8.1f ms (cpu %6.1f)  l %.2f  i %d\n",
+                     name.c_str(), pname.c_str(), plan.planner.c_str(),
+                     plan.measures.s ? "ok  " : "FAIL", 1e3 * t.wall, 1e3 * t.cpu, plan.measures.l,
+                     plan.measures.i);
       }
+      // RRTConnect + shortcutting to AICO's final configuration, in the world planPrimitive
+      // builds (the primitive's allowed contacts applied).
+      const motion::PrimitiveInstance inst = primitive.instantiate(scene, bindings);
+      motion::KinematicWorld world(scene);
+      motion::applyAllowedContacts(world, inst);
+      const Eigen::VectorXd goal = aico_trajectory.row(inst.problem.horizon).transpose();
+      world.setConfiguration(goal);
+      if (!world.collisions().anyCollision()) {
+        motion::OmplResult r;
+        const Timing t = timeMedian(repeats, [&] {
+          r = motion::planJointPath(world, inst.problem.start, goal, inst.problem.horizon, ompl);
+        });
+        if (r.solved)
+          same_goal.back().rrt = t;
+      }
+      const SameGoal& g = same_goal.back();
+      std::fprintf(stderr, "%-8s rrt to aico's goal %s (cpu %s), ratio %s\n", name.c_str(),
+                   ms(g.rrt.wall).c_str(), ms(g.rrt.cpu).c_str(),
+                   number(g.rrt.wall / g.aico.wall, "%.1f").c_str());
     }
   }
-  std::printf(
-      "| planner | success | median time | mean time | mean length (successes) "
-      "|\n|---|---|---|---|---|\n");
-  for (const auto& [pname, choice] : planners) {
-    std::vector<double> t;
+  if (rows.empty()) {
+    std::fprintf(stderr, "no scenario starts with '%s'\n", only.c_str());
+    return 1;
+  }
+
+  std::string md =
+      "# Motion planners over the 18 scenarios\n\n```\nbuild/bench/motion_planners --repeats " +
+      std::to_string(repeats) + "\n```\n\nMedians of " + std::to_string(repeats) +
+      " runs per scenario; wall-clock and the thread's CPU time.\n\n"
+      "| planner | success | median time | median CPU | mean time | median time, "
+      "grasps | mean length (successes) |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& pl : planners) {
+    std::vector<double> wall, cpu, grasp;
     int ok = 0;
-    double len = 0.0;
+    double len = 0.0, mean = 0.0;
     for (const Row& r : rows) {
-      if (r.planner != pname)
+      if (r.planner != pl.first)
         continue;
-      t.push_back(r.seconds);
+      wall.push_back(r.time.wall);
+      cpu.push_back(r.time.cpu);
+      mean += r.time.wall;
+      if (r.scenario.rfind("grasp", 0) == 0)
+        grasp.push_back(r.time.wall);
       if (r.success) {
         ++ok;
         len += r.length;
       }
     }
-    std::vector<double> sorted = t;
-    std::sort(sorted.begin(), sorted.end());
-    double mean = 0.0;
-    for (double x : t)
-      mean += x;
-    mean /= static_cast<double>(t.size());
-    std::printf("| %s | %d/%zu | %.1f ms | %.1f ms | %.2f rad |\n", pname.c_str(), ok, t.size(),
-                1e3 * sorted[sorted.size() / 2], 1e3 * mean, ok ? len / ok : 0.0);
+    mean /= static_cast<double>(wall.size());
+    md += "| " + pl.first + " | " + std::to_string(ok) + "/" + std::to_string(wall.size()) + " | " +
+          ms(median(wall)) + " | " + ms(median(cpu)) + " | " + ms(mean) + " | " +
+          ms(median(grasp)) + " | " + number(ok ? len / ok : 0.0, "%.2f") + " rad |\n";
   }
-  std::string csv = "scenario,planner,produced_by,success,seconds,length\n";
+  md +=
+      "\nRRTConnect + shortcutting from the start to AICO's final configuration (where it is "
+      "free), against the AICO planner (ratio = RRTConnect time / AICO time, wall clock):\n\n"
+      "| scenario | AICO | RRTConnect, same goal | ratio |\n|---|---|---|---|\n";
+  std::vector<double> ratios, grasp_ratios;
+  for (const SameGoal& g : same_goal) {
+    const double ratio = g.rrt.wall / g.aico.wall;
+    if (!std::isnan(ratio)) {
+      ratios.push_back(ratio);
+      if (g.scenario.rfind("grasp", 0) == 0)
+        grasp_ratios.push_back(ratio);
+    }
+    md += "| " + g.scenario + " | " + ms(g.aico.wall) + " | " + ms(g.rrt.wall) + " | " +
+          number(ratio, "%.1f") + " |\n";
+  }
+  md += "\nMedian ratio: " + number(median(ratios), "%.1f") + " over " +
+        std::to_string(ratios.size()) +
+        " scenarios; grasps: " + number(median(grasp_ratios), "%.1f") + " over " +
+        std::to_string(grasp_ratios.size()) + ".\n\nPer scenario:\n\n```\n";
+  for (const Row& r : rows) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%-8s %-10s %-10s %s %8.1f ms  cpu %8.1f ms  l %.2f  i %d\n",
+                  r.scenario.c_str(), r.planner.c_str(), r.produced.c_str(),
+                  r.success ? "ok  " : "FAIL", 1e3 * r.time.wall, 1e3 * r.time.cpu, r.length,
+                  r.iterations);
+    md += line;
+  }
+  md += "```\n";
+  std::printf("%s", md.c_str());
+  if (!only.empty())
+    return 0;
+
+  std::string csv = "scenario,planner,produced_by,success,seconds,length,cpu_seconds,iterations\n";
   for (const Row& r : rows)
     csv += r.scenario + "," + r.planner + "," + r.produced + "," + (r.success ? "1" : "0") + "," +
-           std::to_string(r.seconds) + "," + std::to_string(r.length) + "\n";
+           std::to_string(r.time.wall) + "," + std::to_string(r.length) + "," +
+           std::to_string(r.time.cpu) + "," + std::to_string(r.iterations) + "\n";
+  for (const SameGoal& g : same_goal)
+    if (!std::isnan(g.rrt.wall))
+      csv += g.scenario + ",rrt_to_aico_goal,ompl,1," + std::to_string(g.rrt.wall) + ",," +
+             std::to_string(g.rrt.cpu) + ",\n";
   try {
     util::writeFileAtomically(out + "/motion_planners.csv", csv);
+    util::writeFileAtomically(out + "/motion_planners.md", md);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;

@@ -64,7 +64,9 @@ void PhysicsStepsArmMoving(benchmark::State& state) {
 }
 BENCHMARK(PhysicsStepsArmMoving);
 
-/// The hand open around a cylinder at the grasp centre, as a grasp trajectory leaves it.
+/// The hand open around a cylinder at the grasp point, as a grasp trajectory leaves it: the
+/// open hand of primitives/grasp_cylinder.yaml, a cylinder of the scenarios' size 2 cm beyond
+/// grasp_center along the palm axis, its axis along the palm's y axis.
 motion::Scene openHandAroundCylinder() {
   motion::Scene scene =
       motion::Scene::fromFile(std::string(NIDPLAN_SOURCE_DIR) + "/tests/data/sim/robot_only.yaml");
@@ -73,16 +75,16 @@ motion::Scene openHandAroundCylinder() {
   q[r.dofIndex("a2")] = 1.0;
   q[r.dofIndex("a4")] = 1.0;
   for (const char* f : {"finger1", "finger2", "finger3"}) {
-    q[r.dofIndex(std::string(f) + "_proximal_joint")] = -0.4;
-    q[r.dofIndex(std::string(f) + "_distal_joint")] = 0.4;
+    const double open = std::string(f) == "finger3" ? 0.3 : 0.5;
+    q[r.dofIndex(std::string(f) + "_proximal_joint")] = -open;
+    q[r.dofIndex(std::string(f) + "_distal_joint")] = open;
   }
   scene.start = q;
   motion::Kinematics kin(r, scene.robot_base);
   kin.update(q);
   const Eigen::Isometry3d centre = kin.linkPose(r.linkIndex("grasp_center"));
   motion::SceneObject o = standingCylinder("a", 0, 0, 0);
-  o.shape.size = Eigen::Vector3d(0.02, 0.15, 0.0);
-  o.shape.origin.translation() = centre.translation();
+  o.shape.origin.translation() = centre * Eigen::Vector3d(0.0, 0.0, 0.02);
   o.shape.origin.linear().col(2) = centre.linear().col(1);
   o.shape.origin.linear().col(0) = centre.linear().col(2);
   o.shape.origin.linear().col(1) = centre.linear().col(0);

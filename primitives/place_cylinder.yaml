@@ -1,8 +1,12 @@
-# Placing the cylinder held in the hand on top of an object Y (thesis 5.2): the grasp centre to
-# a point above Y's centre, the palm level, the hand kept closed, away from obstacles and
-# limits. The held cylinder is not part of the scene: the hand's links stand for it.
+# Placing the cylinder X held in the hand on top of an object Y (thesis 5.2): the grasp centre
+# (the centre of X) to the point above Y's centre where X stands 1 cm over Y's top (0.03 + 0.075
+# + 0.01 for the 6 cm boxes and 15 cm cylinders of the scenarios), the palm level and its y axis
+# (X's axis) upright, the hand kept closed, away from obstacles and limits; the physics trial
+# then opens the hand and X drops onto Y. The motion layer leaves X out of the collision world:
+# the hand's links stand for it.
 action: placeCylinder  # the robot_table action this primitive executes
-arguments: [Y]
+arguments: [X, Y]
+held: X  # the cylinder in the hand at the start (a scene object with role held)
 outcome: "on(X Y) -inhand(X) -home(R)"  # its desired outcome, as in domains/robot_table/rules.dat
 domain: ../domains/robot_table  # the domain whose rule the action is
 scenarios: "scenarios/place_*.yaml"  # where its success rate is measured (nidplan export-rules)
@@ -11,7 +15,7 @@ step_metric: {diagonal: [0.1, 0.1, 0.2, 0.2, 0.2, 1, 1], default: 0.1, scale: 10
 tasks:
   - name: reach
     map: {type: position, link: grasp_center}
-    target: {object: Y, offset: [0, 0, 0.15]}
+    target: {object: Y, offset: [0, 0, 0.115]}
     interpolate: true
     precision: {mid: 1e-2, end: 1e3}
     tunable: {mid: [1e-5, 1e1], end: [1e0, 1e5]}
@@ -20,6 +24,11 @@ tasks:
     target: 0
     precision: {constant: 1e0}
     tunable: {constant: [1e-3, 1e4]}
+  - name: upright
+    map: {type: alignment, link: palm, axis: [0, 1, 0], world_axis: [0, 0, 1]}
+    target: 1
+    precision: {final: 1e1, fraction: 0.2}
+    tunable: {final: [1e-2, 1e4]}
   - name: closed_hand
     map: {type: posture, joints: [finger1_proximal_joint, finger1_distal_joint,
                                   finger2_proximal_joint, finger2_distal_joint,
@@ -42,7 +51,7 @@ tasks:
 measures:
   link: grasp_center
   object: Y
-  offset: [0, 0, 0.15]
+  offset: [0, 0, 0.115]
   collision_margin: 0.01
   limit_margin: 0.01
   max_distance: 0.05

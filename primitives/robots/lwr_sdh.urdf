@@ -5,7 +5,10 @@
      to flange 0.078 m. Collision shapes are primitives only (cylinders, boxes, spheres).
      The hand: palm 0.1 m across; the knuckle joint turns the plate carrying fingers 1 and 2 about
      the palm axis (a simplification of the SDH, whose two fingers turn about their own axes);
-     finger 3 (the thumb) sits on the palm. Proximal 0.086 m, distal 0.069 m.
+     finger 3 (the thumb) sits on the palm. Proximal 0.086 m, distal 0.069 m. At knuckle 0,
+     fingers 1 and 2 face the thumb side by side, closing towards it in parallel: the SDH's
+     cylindrical grasp. (A fixed 120 degree tripod cannot open wide enough for a 3 cm cylinder
+     across the palm: its fingers 1 and 2 would reach past the cylinder's ends or hit the table.)
      grasp_center: the point between the finger tips, in front of the palm (thesis figure 4.6). -->
 <robot name="lwr_sdh">
   <link name="base_link">
@@ -136,7 +139,7 @@
   <joint name="finger1_proximal_joint" type="revolute">
     <parent link="knuckle_plate"/>
     <child link="finger1_proximal"/>
-    <origin xyz="0.0165 0.0286 0" rpy="0 0 1.047198"/>
+    <origin xyz="0.0165 0.0286 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.5708" upper="1.5708" effort="100" velocity="2"/>
   </joint>
@@ -162,7 +165,7 @@
   <joint name="finger2_proximal_joint" type="revolute">
     <parent link="knuckle_plate"/>
     <child link="finger2_proximal"/>
-    <origin xyz="0.0165 -0.0286 0" rpy="0 0 -1.047198"/>
+    <origin xyz="0.0165 -0.0286 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.5708" upper="1.5708" effort="100" velocity="2"/>
   </joint>

@@ -55,36 +55,46 @@ void AicoOptions::set(const std::string& name, double value) {
 
 namespace {
 
-// The state of one AICO run; t runs over 0 .. T, row 0 stays q_0.
+// The state of one AICO run; t runs over 0 .. T, row 0 stays q_0. Messages are in canonical
+// form: P_s = S^-1, h_s = S^-1 s forwards, P_v = V^-1, h_v = V^-1 v backwards.
 struct Sweeper {
   KinematicWorld& world;
   const MotionProblem& problem;
   const AicoOptions& options;
   int n, T;
-  Eigen::MatrixXd W_inv;
-  std::vector<Eigen::MatrixXd> S_inv, V_inv, R;
-  std::vector<Eigen::VectorXd> s, v, r;
+  MessagePasser passer;
+  std::vector<Eigen::MatrixXd> P_s, P_v, R;
+  std::vector<Eigen::VectorXd> h_s, h_v, r;
   Eigen::MatrixXd q_hat, b, b_ref;
+  Eigen::VectorXd mean, q_t, ref_t;
+  TaskScratch scratch;
   double damping;
 
   Sweeper(KinematicWorld& w, const MotionProblem& p, const AicoOptions& o)
-      : world(w), problem(p), options(o), n(p.dof()), T(p.horizon), damping(o.damping) {
-    W_inv = p.step_metric.llt().solve(Eigen::MatrixXd::Identity(n, n));
-    S_inv.assign(T + 1, Eigen::MatrixXd::Zero(n, n));
-    V_inv = R = S_inv;
-    s.assign(T + 1, p.start);
-    v = r = s;
-    S_inv[0] = o.start_precision * Eigen::MatrixXd::Identity(n, n);
-    R[0].setZero();
-    r[0].setZero();
+      : world(w),
+        problem(p),
+        options(o),
+        n(p.dof()),
+        T(p.horizon),
+        passer(p.step_metric),
+        damping(o.damping) {
+    P_s.assign(T + 1, Eigen::MatrixXd::Zero(n, n));
+    P_v = R = P_s;
+    h_s.assign(T + 1, Eigen::VectorXd::Zero(n));
+    h_v = r = h_s;
+    P_s[0] = o.start_precision * Eigen::MatrixXd::Identity(n, n);
+    h_s[0] = o.start_precision * p.start;
   }
 
-  void relinearise(int t) { taskMessage(world, problem, t, q_hat.row(t).transpose(), R[t], r[t]); }
+  void relinearise(int t) {
+    q_t = q_hat.row(t).transpose();
+    taskMessage(world, problem, t, q_t, R[t], r[t], &scratch);
+  }
 
   void updateBelief(int t) {
-    b.row(t) =
-        beliefMean(S_inv[t], s[t], V_inv[t], v[t], R[t], r[t], damping, b_ref.row(t).transpose())
-            .transpose();
+    ref_t = b_ref.row(t).transpose();
+    passer.belief(P_s[t], h_s[t], P_v[t], h_v[t], R[t], r[t], damping, ref_t, mean);
+    b.row(t) = mean.transpose();
   }
 
   // Relocation (reference note aico.md): move the linearisation point to the belief, clipped,
@@ -102,15 +112,15 @@ struct Sweeper {
   }
 
   void terminalMessage() {
-    V_inv[T] = options.terminal_precision * Eigen::MatrixXd::Identity(n, n);
-    v[T] = b.row(T).transpose();
+    P_v[T] = options.terminal_precision * Eigen::MatrixXd::Identity(n, n);
+    h_v[T] = options.terminal_precision * b.row(T).transpose();
   }
 
   void sweep(int iteration) {
     const int relocations =
         iteration == 0 ? std::min(1, options.max_relocations) : options.max_relocations;
     for (int t = 1; t <= T; ++t) {
-      passMessage(S_inv[t - 1], s[t - 1], R[t - 1], r[t - 1], W_inv, S_inv[t], s[t]);
+      passer.pass(P_s[t - 1], h_s[t - 1], R[t - 1], r[t - 1], P_s[t], h_s[t]);
       if (t == T)
         terminalMessage();
       updateBelief(t);
@@ -120,7 +130,7 @@ struct Sweeper {
       if (t == T)
         terminalMessage();
       else
-        passMessage(V_inv[t + 1], v[t + 1], R[t + 1], r[t + 1], W_inv, V_inv[t], v[t]);
+        passer.pass(P_v[t + 1], h_v[t + 1], R[t + 1], r[t + 1], P_v[t], h_v[t]);
       updateBelief(t);
       relocate(t, relocations);
     }
@@ -134,7 +144,8 @@ struct Sweeper {
     for (int t = 1; t <= T; ++t) {
       const Eigen::VectorXd dq = (trajectory.row(t) - trajectory.row(t - 1)).transpose();
       cost += dq.dot(problem.step_metric * dq);
-      cost += taskMessage(world, problem, t, q_hat.row(t).transpose(), R[t], r[t]);
+      q_t = q_hat.row(t).transpose();
+      cost += taskMessage(world, problem, t, q_t, R[t], r[t], &scratch);
     }
     return cost;
   }

@@ -6,23 +6,49 @@
 namespace nidplan::motion {
 
 double taskMessage(KinematicWorld& world, const MotionProblem& problem, int t,
-                   const Eigen::VectorXd& q_hat, Eigen::MatrixXd& R, Eigen::VectorXd& r) {
+                   const Eigen::VectorXd& q_hat, Eigen::MatrixXd& R, Eigen::VectorXd& r,
+                   TaskScratch* scratch) {
   const int n = problem.dof();
-  R = Eigen::MatrixXd::Zero(n, n);
-  r = Eigen::VectorXd::Zero(n);
+  R.setZero(n, n);
+  r.setZero(n);
   world.setConfiguration(q_hat);
+  TaskScratch local;
+  TaskScratch& s = scratch ? *scratch : local;
+  s.y.resize(problem.tasks.size());
+  s.J.resize(problem.tasks.size());
+  s.nonzero.resize(n);
   double cost = 0.0;
-  Eigen::VectorXd y;
-  Eigen::MatrixXd J;
-  for (const Task& task : problem.tasks) {
+  for (std::size_t i = 0; i < problem.tasks.size(); ++i) {
+    const Task& task = problem.tasks[i];
     const double rho = task.precisions[t];
     if (rho <= 0)
       continue;
+    Eigen::VectorXd& y = s.y[i];
+    Eigen::MatrixXd& J = s.J[i];
     task.map->evaluate(world, y, J);
-    const Eigen::VectorXd error = task.targets.row(t).transpose() - y;
-    R.noalias() += rho * J.transpose() * J;
-    r.noalias() += rho * J.transpose() * (error + J * q_hat);
-    cost += rho * error.squaredNorm();
+    // Row by row over the row's nonzero entries: posture Jacobians have one per row, and a
+    // point on the hand does not move with the other fingers, so the dense J^T J would be
+    // mostly products of zeros.
+    for (int k = 0; k < J.rows(); ++k) {
+      int m = 0;
+      double predicted = 0.0;  // J q-hat, this row
+      for (int j = 0; j < n; ++j) {
+        if (J(k, j) != 0.0) {
+          s.nonzero[m++] = j;
+          predicted += J(k, j) * q_hat[j];
+        }
+      }
+      const double error = task.targets(t, k) - y[k];
+      cost += rho * error * error;
+      const double target = rho * (error + predicted);
+      for (int a = 0; a < m; ++a) {
+        const int ja = s.nonzero[a];
+        const double w = rho * J(k, ja);
+        r[ja] += target * J(k, ja);
+        for (int b = 0; b < m; ++b)
+          R(s.nonzero[b], ja) += w * J(k, s.nonzero[b]);
+      }
+    }
   }
   return cost;
 }
@@ -42,52 +68,68 @@ LinearisedChain linearise(KinematicWorld& world, const MotionProblem& problem,
   return chain;
 }
 
-void passMessage(const Eigen::MatrixXd& S_prev_inv, const Eigen::VectorXd& s_prev,
-                 const Eigen::MatrixXd& R_prev, const Eigen::VectorXd& r_prev,
-                 const Eigen::MatrixXd& W_inv, Eigen::MatrixXd& S_inv, Eigen::VectorXd& s) {
-  const int n = static_cast<int>(s_prev.size());
-  Eigen::LLT<Eigen::MatrixXd> bar(S_prev_inv + R_prev);
-  const Eigen::MatrixXd S_bar = bar.solve(Eigen::MatrixXd::Identity(n, n));
-  s = bar.solve(S_prev_inv * s_prev + r_prev);
-  Eigen::LLT<Eigen::MatrixXd> S(W_inv + S_bar);
-  S_inv = S.solve(Eigen::MatrixXd::Identity(n, n));
+MessagePasser::MessagePasser(const Eigen::MatrixXd& step_metric)
+    : W_(step_metric),
+      M_(step_metric.rows(), step_metric.cols()),
+      Y_(step_metric.rows(), step_metric.cols()),
+      g_(step_metric.rows()),
+      llt_(static_cast<int>(step_metric.rows())) {}
+
+void MessagePasser::pass(const Eigen::MatrixXd& P_prev, const Eigen::VectorXd& h_prev,
+                         const Eigen::MatrixXd& R_prev, const Eigen::VectorXd& r_prev,
+                         Eigen::MatrixXd& P, Eigen::VectorXd& h) {
+  M_ = P_prev + R_prev + W_;
+  llt_.compute(M_);
+  if (llt_.info() != Eigen::Success)
+    throw std::runtime_error("AICO: message precision is not positive definite");
+  // With L L^T = A + W and Y = L^-1 W: W (A + W)^-1 W = Y^T Y and W (A + W)^-1 = Y^T L^-1.
+  Y_ = W_;
+  llt_.matrixL().solveInPlace(Y_);
+  P = W_;
+  P.selfadjointView<Eigen::Lower>().rankUpdate(Y_.transpose(), -1.0);
+  P.triangularView<Eigen::StrictlyUpper>() = P.transpose();
+  g_ = h_prev + r_prev;
+  llt_.matrixL().solveInPlace(g_);
+  h.noalias() = Y_.transpose() * g_;
 }
 
-Eigen::VectorXd beliefMean(const Eigen::MatrixXd& S_inv, const Eigen::VectorXd& s,
-                           const Eigen::MatrixXd& V_inv, const Eigen::VectorXd& v,
+void MessagePasser::belief(const Eigen::MatrixXd& P_s, const Eigen::VectorXd& h_s,
+                           const Eigen::MatrixXd& P_v, const Eigen::VectorXd& h_v,
                            const Eigen::MatrixXd& R, const Eigen::VectorXd& r, double damping,
-                           const Eigen::VectorXd& b_ref) {
-  Eigen::MatrixXd B_inv = S_inv + V_inv + R;
-  Eigen::VectorXd h = S_inv * s + V_inv * v + r;
+                           const Eigen::VectorXd& b_ref, Eigen::VectorXd& b) {
+  M_ = P_s + P_v + R;
+  g_ = h_s + h_v + r;
   if (damping > 0) {
-    B_inv.diagonal().array() += damping;
-    h += damping * b_ref;
+    M_.diagonal().array() += damping;
+    g_ += damping * b_ref;
   }
-  Eigen::LLT<Eigen::MatrixXd> llt(B_inv);
-  if (llt.info() != Eigen::Success)
+  llt_.compute(M_);
+  if (llt_.info() != Eigen::Success)
     throw std::runtime_error("AICO: belief precision is not positive definite");
-  return llt.solve(h);
+  b = llt_.solve(g_);
 }
 
 Eigen::MatrixXd solveByMessages(const LinearisedChain& chain) {
   const int n = chain.dof(), T = chain.horizon();
-  const Eigen::MatrixXd W_inv = chain.step_metric.llt().solve(Eigen::MatrixXd::Identity(n, n));
-  std::vector<Eigen::MatrixXd> S_inv(T + 1), V_inv(T + 1);
-  std::vector<Eigen::VectorXd> s(T + 1), v(T + 1);
+  MessagePasser passer(chain.step_metric);
+  std::vector<Eigen::MatrixXd> P_s(T + 1), P_v(T + 1);
+  std::vector<Eigen::VectorXd> h_s(T + 1), h_v(T + 1);
   // q_0 is known exactly: its forward message is a point mass, so S_1 = W^-1 around q_0.
-  S_inv[1] = chain.step_metric;
-  s[1] = chain.start;
+  P_s[1] = chain.step_metric;
+  h_s[1] = chain.step_metric * chain.start;
   for (int t = 2; t <= T; ++t)
-    passMessage(S_inv[t - 1], s[t - 1], chain.R[t - 1], chain.r[t - 1], W_inv, S_inv[t], s[t]);
-  V_inv[T] = chain.terminal_precision;
-  v[T] = chain.terminal_mean;
+    passer.pass(P_s[t - 1], h_s[t - 1], chain.R[t - 1], chain.r[t - 1], P_s[t], h_s[t]);
+  P_v[T] = chain.terminal_precision;
+  h_v[T] = chain.terminal_precision * chain.terminal_mean;
   for (int t = T - 1; t >= 1; --t)
-    passMessage(V_inv[t + 1], v[t + 1], chain.R[t + 1], chain.r[t + 1], W_inv, V_inv[t], v[t]);
+    passer.pass(P_v[t + 1], h_v[t + 1], chain.R[t + 1], chain.r[t + 1], P_v[t], h_v[t]);
   Eigen::MatrixXd b(T + 1, n);
   b.row(0) = chain.start.transpose();
-  for (int t = 1; t <= T; ++t)
-    b.row(t) =
-        beliefMean(S_inv[t], s[t], V_inv[t], v[t], chain.R[t], chain.r[t], 0.0, s[t]).transpose();
+  Eigen::VectorXd mean;
+  for (int t = 1; t <= T; ++t) {
+    passer.belief(P_s[t], h_s[t], P_v[t], h_v[t], chain.R[t], chain.r[t], 0.0, chain.start, mean);
+    b.row(t) = mean.transpose();
+  }
   return b;
 }
 

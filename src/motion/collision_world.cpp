@@ -9,6 +9,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace nidplan::motion {
@@ -19,6 +20,16 @@ struct CollisionWorld::Fcl {
   fcl::DynamicAABBTreeCollisionManagerd object_manager;
   std::vector<std::vector<char>> checked;  // checked[a][b]: is this pair tested
   bool manager_stale = false;  // the broad phase is refreshed only when a check needs it
+  std::vector<double> radius;  // of each body's bounding sphere about its centre
+  // Each body's world pose, as FCL holds it, kept here so that the cull reads it without
+  // calls into FCL.
+  std::vector<Eigen::Vector3d> centre;
+  std::vector<Eigen::Matrix3d> rotation;
+  // normals[a * bodies + b]: the last normal FCL gave for the pair, in the world frame for a
+  // link-object pair and in a's frame for a link-link pair (their relative pose changes
+  // slowly); zero if none yet. Only a direction to try in the cull: any direction gives a
+  // valid bound.
+  std::vector<Eigen::Vector3d> normals;
 };
 
 namespace {
@@ -60,15 +71,15 @@ int shapedParentGroup(const RobotModel& robot, const std::vector<char>& group_ha
   return -1;
 }
 
-// The distance between segments p0-p1 and q0-q1 (Ericson, Real-Time Collision Detection,
-// section 5.1.9, clamped closest points).
-double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                       const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
+// The vector between the closest points of segments p0-p1 and q0-q1, from the second to the
+// first (Ericson, Real-Time Collision Detection, section 5.1.9, clamped closest points).
+Eigen::Vector3d segmentGap(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                           const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
   const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
   const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
   double s = 0.0, t = 0.0;
   if (a <= 1e-18 && e <= 1e-18)
-    return r.norm();
+    return r;
   if (a <= 1e-18) {
     t = std::clamp(f / e, 0.0, 1.0);
   } else {
@@ -88,7 +99,7 @@ double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
       }
     }
   }
-  return ((p0 + d1 * s) - (q0 + d2 * t)).norm();
+  return (p0 + d1 * s) - (q0 + d2 * t);
 }
 
 // A capsule that holds the shape: a segment (in the world) and a radius.
@@ -97,11 +108,11 @@ struct Capsule {
   double radius;
 };
 
-Capsule boundingCapsule(const CollisionShape& shape, const Eigen::Isometry3d& pose) {
-  const Eigen::Vector3d c = pose.translation();
+Capsule boundingCapsule(const CollisionShape& shape, const Eigen::Vector3d& c,
+                        const Eigen::Matrix3d& rotation) {
   switch (shape.kind) {
     case CollisionShape::Kind::Cylinder: {
-      const Eigen::Vector3d half = pose.linear().col(2) * (0.5 * shape.size.y());
+      const Eigen::Vector3d half = rotation.col(2) * (0.5 * shape.size.y());
       return {c - half, c + half, shape.size.x()};
     }
     case CollisionShape::Kind::Sphere:
@@ -112,6 +123,37 @@ Capsule boundingCapsule(const CollisionShape& shape, const Eigen::Isometry3d& po
   return {c, c, 0.5 * shape.size.norm()};
 }
 
+// The radius of the smallest sphere about the shape's centre that holds it.
+double boundingRadius(const CollisionShape& shape) {
+  switch (shape.kind) {
+    case CollisionShape::Kind::Box:
+      return 0.5 * shape.size.norm();
+    case CollisionShape::Kind::Cylinder:
+      return std::hypot(shape.size.x(), 0.5 * shape.size.y());
+    case CollisionShape::Kind::Sphere:
+      return shape.size.x();
+  }
+  return 0.0;
+}
+
+// How far the shape reaches from its centre along the unit world direction u (its support
+// function, minus u . centre). Shapes are symmetric about their centre, so this is the same
+// for -u.
+double supportExtent(const CollisionShape& shape, const Eigen::Matrix3d& rotation,
+                     const Eigen::Vector3d& u) {
+  const Eigen::Vector3d l = rotation.transpose() * u;
+  switch (shape.kind) {
+    case CollisionShape::Kind::Box:
+      return 0.5 * (shape.size.array() * l.array().abs()).sum();
+    case CollisionShape::Kind::Cylinder:
+      return 0.5 * shape.size.y() * std::abs(l.z()) +
+             shape.size.x() * std::sqrt(std::max(0.0, 1.0 - l.z() * l.z()));
+    case CollisionShape::Kind::Sphere:
+      return shape.size.x();
+  }
+  return INFINITY;
+}
+
 }  // namespace
 
 CollisionWorld::CollisionWorld(const RobotModel& robot, const std::vector<SceneObject>& objects)
@@ -119,9 +161,17 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const std::vector<SceneO
   for (int l = 0; l < robot.linkCount(); ++l)
     for (const CollisionShape& s : robot.link(l).shapes)
       bodies_.push_back(Body{robot.link(l).name, l, -1, s});
+  // A held object moves with its link: a body of that link, named after the object.
+  for (const SceneObject& o : objects)
+    if (o.role == ObjectRole::Held && o.held_by >= 0 && o.held_by < robot.linkCount()) {
+      CollisionShape shape = o.shape;
+      shape.origin = o.held_offset;
+      bodies_.push_back(Body{o.name, o.held_by, -1, shape});
+    }
   const int link_bodies = static_cast<int>(bodies_.size());
   for (std::size_t o = 0; o < objects.size(); ++o)
-    bodies_.push_back(Body{objects[o].name, -1, static_cast<int>(o), objects[o].shape});
+    if (objects[o].role != ObjectRole::Held)
+      bodies_.push_back(Body{objects[o].name, -1, static_cast<int>(o), objects[o].shape});
 
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     auto obj = std::make_unique<fcl::CollisionObjectd>(makeGeometry(bodies_[i].shape));
@@ -158,22 +208,52 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const std::vector<SceneO
     }
   }
 
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    fcl_->radius.push_back(boundingRadius(bodies_[i].shape));
+    fcl_->centre.push_back(fcl_->objects[i]->getTranslation());
+    fcl_->rotation.push_back(fcl_->objects[i]->getRotation());
+  }
+  fcl_->normals.assign(bodies_.size() * bodies_.size(), Eigen::Vector3d::Zero());
+
   for (int i = 0; i < bodyCount(); ++i)
     (i < link_bodies ? fcl_->link_manager : fcl_->object_manager)
         .registerObject(fcl_->objects[i].get());
   fcl_->object_manager.setup();
   fcl_->link_manager.setup();
+  // The links' tree is refitted on every check; rebalancing it each time (FCL's default, ten
+  // passes) cost more than the check itself for a robot of some twenty bodies.
+  fcl_->link_manager.tree_incremental_balance_pass = 0;
 }
 
 CollisionWorld::~CollisionWorld() = default;
+
+void CollisionWorld::ignoreCurrentContacts(const std::string& name) {
+  auto touching = [&](const BodyPair& p) {
+    return (bodies_[p.a].name == name || bodies_[p.b].name == name) && distance(p).distance <= 0.0;
+  };
+  for (std::vector<BodyPair>* pairs : {&link_object_pairs_, &link_link_pairs_}) {
+    std::vector<BodyPair> kept;
+    for (const BodyPair& p : *pairs) {
+      if (touching(p))
+        fcl_->checked[p.a][p.b] = fcl_->checked[p.b][p.a] = 0;
+      else
+        kept.push_back(p);
+    }
+    *pairs = std::move(kept);
+  }
+  fcl_->manager_stale = true;
+}
 
 void CollisionWorld::update(const Kinematics& kin) {
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     const Body& b = bodies_[i];
     if (b.link < 0)
       continue;
-    fcl_->objects[i]->setTransform(kin.linkPose(b.link) * b.shape.origin);
+    const Eigen::Isometry3d pose = kin.linkPose(b.link) * b.shape.origin;
+    fcl_->objects[i]->setTransform(pose);
     fcl_->objects[i]->computeAABB();
+    fcl_->centre[i] = pose.translation();
+    fcl_->rotation[i] = pose.linear();
   }
   fcl_->manager_stale = true;
 }
@@ -227,6 +307,7 @@ Proximity CollisionWorld::distance(const BodyPair& pair) const {
     p.normal = n.norm() > 1e-12
                    ? Eigen::Vector3d(n.normalized())
                    : Eigen::Vector3d((oa->getTranslation() - ob->getTranslation()).normalized());
+    rememberNormal(pair, p.normal);
     return p;
   }
   // Touching or penetrating: the deepest contact from the collision query (libccd's EPA).
@@ -247,7 +328,15 @@ Proximity CollisionWorld::distance(const BodyPair& pair) const {
       p.normal = -c.normal.normalized();
     p.point_a = p.point_b = c.pos;
   }
+  rememberNormal(pair, p.normal);
   return p;
+}
+
+void CollisionWorld::rememberNormal(const BodyPair& pair, const Eigen::Vector3d& normal) const {
+  const bool link_link = bodies_[pair.b].link >= 0;
+  fcl_->normals[pair.a * bodies_.size() + pair.b] =
+      link_link ? Eigen::Vector3d(fcl_->objects[pair.a]->getRotation().transpose() * normal)
+                : normal;
 }
 
 bool CollisionWorld::inCollision(const BodyPair& pair) const {
@@ -258,19 +347,55 @@ bool CollisionWorld::inCollision(const BodyPair& pair) const {
 }
 
 double CollisionWorld::boundDistance(const BodyPair& pair) const {
-  const double aabb = fcl_->objects[pair.a]->getAABB().distance(fcl_->objects[pair.b]->getAABB());
+  return lowerBound(pair, INFINITY);
+}
+
+// Each bound below holds the bodies apart by at least its value; the cheapest come first.
+// Along a unit direction u the gap between the bodies' extents, |u . (c_a - c_b)| - s_a(u) -
+// s_b(u), is a separating-axis bound; it is tight for u near FCL's last normal of the pair
+// (the poses change little between queries) and for u between the closest points of the axes.
+double CollisionWorld::lowerBound(const BodyPair& pair, double enough) const {
+  const Eigen::Vector3d& ca_centre = fcl_->centre[pair.a];
+  const Eigen::Matrix3d& ra = fcl_->rotation[pair.a];
+  const Eigen::Matrix3d& rb = fcl_->rotation[pair.b];
+  const CollisionShape& sa = bodies_[pair.a].shape;
+  const CollisionShape& sb = bodies_[pair.b].shape;
+  const Eigen::Vector3d d = ca_centre - fcl_->centre[pair.b];
+  const double spheres = fcl_->radius[pair.a] + fcl_->radius[pair.b];
+  if (d.squaredNorm() >= (enough + spheres) * (enough + spheres) && enough + spheres >= 0)
+    return d.norm() - spheres;  // bounding spheres, without a square root for most pairs
+  double bound = d.norm() - spheres;
+  if (bound >= enough)
+    return bound;
+  auto alongAxis = [&](const Eigen::Vector3d& u) {
+    return std::abs(u.dot(d)) - supportExtent(sa, ra, u) - supportExtent(sb, rb, u);
+  };
+  const Eigen::Vector3d& n = fcl_->normals[pair.a * bodies_.size() + pair.b];
+  if (n.squaredNorm() > 0) {
+    const bool link_link = bodies_[pair.b].link >= 0;
+    bound = std::max(bound, alongAxis(link_link ? Eigen::Vector3d(ra * n) : n));
+    if (bound >= enough)
+      return bound;
+  }
   // The AABBs of tilted cylinders are loose; their bounding capsules are tight.
-  const Capsule ca = boundingCapsule(bodies_[pair.a].shape, fcl_->objects[pair.a]->getTransform());
-  const Capsule cb = boundingCapsule(bodies_[pair.b].shape, fcl_->objects[pair.b]->getTransform());
-  const double capsule = segmentDistance(ca.a, ca.b, cb.a, cb.b) - ca.radius - cb.radius;
-  return std::max(aabb, capsule);
+  const Capsule ca = boundingCapsule(sa, ca_centre, ra);
+  const Capsule cb = boundingCapsule(sb, fcl_->centre[pair.b], rb);
+  const Eigen::Vector3d gap = segmentGap(ca.a, ca.b, cb.a, cb.b);
+  const double g = gap.norm();
+  bound = std::max(bound, g - ca.radius - cb.radius);
+  if (g > 1e-9)
+    bound = std::max(bound, alongAxis(gap / g));
+  if (bound >= enough)
+    return bound;
+  return std::max(bound,
+                  fcl_->objects[pair.a]->getAABB().distance(fcl_->objects[pair.b]->getAABB()));
 }
 
 std::vector<std::pair<BodyPair, Proximity>> CollisionWorld::closePairs(double margin) const {
   std::vector<std::pair<BodyPair, Proximity>> close;
   for (const auto* pairs : {&link_object_pairs_, &link_link_pairs_}) {
     for (const BodyPair& pair : *pairs) {
-      if (boundDistance(pair) >= margin)
+      if (lowerBound(pair, margin) >= margin)
         continue;
       Proximity p = distance(pair);
       if (p.distance < margin)
@@ -303,7 +428,7 @@ bool CollisionWorld::anyCollision() const {
   if (data.hit)
     return true;
   for (const BodyPair& pair : link_link_pairs_)
-    if (boundDistance(pair) <= 0 && inCollision(pair))
+    if (lowerBound(pair, 0.0) <= 0 && inCollision(pair))
       return true;
   return false;
 }

@@ -16,6 +16,10 @@ KinematicWorld::KinematicWorld(std::shared_ptr<const RobotModel> robot,
 KinematicWorld::KinematicWorld(const Scene& scene)
     : KinematicWorld(scene.robot, scene.robot_base, scene.objects) {
   setConfiguration(scene.start);
+  // the hand holds a held object by touching it
+  for (const SceneObject& o : scene.objects)
+    if (o.role == ObjectRole::Held)
+      collisions_->ignoreCurrentContacts(o.name);
 }
 
 void KinematicWorld::setConfiguration(const Eigen::VectorXd& q) {

@@ -76,7 +76,9 @@ MotionPlan planPrimitive(const MotionPrimitive& primitive, const Scene& scene,
     plan.aico = Aico(aico_options).solve(world, problem);
     judge(plan.aico.trajectory, plan.aico.iterations);
     plan.planner = "aico";
-    if (choice == PlannerChoice::Aico || (plan.aico.converged && plan.collision_free)) {
+    // A converged, free plan that misses the target is a local optimum: the fallback's case too.
+    if (choice == PlannerChoice::Aico ||
+        (plan.aico.converged && plan.collision_free && plan.measures.s)) {
       plan.seconds = clock.seconds();
       return plan;
     }

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -26,6 +27,14 @@ Eigen::VectorXd PrecisionSchedule::values(int horizon) const {
       return schedule::constant(horizon, mid);
     case Kind::Final:
       return schedule::finalWindow(horizon, mid, fraction);
+    case Kind::Window: {
+      Eigen::VectorXd p = Eigen::VectorXd::Zero(horizon + 1);
+      const int a = std::max(1, static_cast<int>(std::lround(horizon * from)));
+      const int b = std::min(horizon, static_cast<int>(std::lround(horizon * to)));
+      for (int t = a; t <= b; ++t)
+        p[t] = mid;
+      return p;
+    }
   }
   return {};
 }
@@ -37,7 +46,8 @@ const char* kTaskTypes[] = {"position", "alignment", "posture", "proximity", "li
 struct PrimitiveReader : YamlReader {
   PrecisionSchedule precision(const YAML::Node& n) const {
     if (!n || !n.IsMap())
-      fail(n, "precision: expected {mid, end}, {constant} or {final, fraction}");
+      fail(n,
+           "precision: expected {mid, end}, {constant}, {final, fraction} or {window, from, to}");
     PrecisionSchedule p;
     if (n["mid"] || n["end"]) {
       if (!n["mid"] || !n["end"])
@@ -55,8 +65,18 @@ struct PrimitiveReader : YamlReader {
         p.fraction = number(n["fraction"], "fraction");
       if (!(p.fraction > 0 && p.fraction <= 1))
         fail(n, "fraction must be in (0, 1]");
+    } else if (n["window"]) {
+      p.kind = PrecisionSchedule::Kind::Window;
+      p.mid = number(n["window"], "window");
+      if (!n["from"] || !n["to"])
+        fail(n, "a window precision needs from and to (fractions of the horizon)");
+      p.from = number(n["from"], "from");
+      p.to = number(n["to"], "to");
+      if (!(p.from >= 0 && p.from <= p.to && p.to <= 1))
+        fail(n, "window: expected 0 <= from <= to <= 1");
     } else {
-      fail(n, "precision: expected {mid, end}, {constant} or {final, fraction}");
+      fail(n,
+           "precision: expected {mid, end}, {constant}, {final, fraction} or {window, from, to}");
     }
     if (p.mid < 0 || p.end < 0)
       fail(n, "precisions must not be negative");
@@ -128,7 +148,8 @@ struct PrimitiveReader : YamlReader {
             (t.precision.kind == PrecisionSchedule::Kind::MidEnd &&
              (field == "mid" || field == "end")) ||
             (t.precision.kind == PrecisionSchedule::Kind::Constant && field == "constant") ||
-            (t.precision.kind == PrecisionSchedule::Kind::Final && field == "final");
+            (t.precision.kind == PrecisionSchedule::Kind::Final && field == "final") ||
+            (t.precision.kind == PrecisionSchedule::Kind::Window && field == "window");
         if (!ok)
           fail(kv.first, "'" + field + "' is not a field of this task's precision schedule");
         std::vector<double> b = numbers(kv.second, "bounds");
@@ -167,6 +188,8 @@ MotionPrimitive MotionPrimitive::fromFile(const std::string& path) {
   const YAML::Node root = loadYamlMap(path, "a primitive");
   MotionPrimitive p;
   p.file_ = path;
+  if (!root["action"])
+    r.fail(root, "missing action: (the symbol of the domain action the primitive executes)");
   p.action_ = r.text(root["action"], "action");
   if (root["arguments"]) {
     if (!root["arguments"].IsSequence())
@@ -176,6 +199,11 @@ MotionPrimitive MotionPrimitive::fromFile(const std::string& path) {
   }
   if (root["outcome"])
     p.outcome_ = r.text(root["outcome"], "outcome");
+  if (root["held"]) {
+    p.held_ = r.text(root["held"], "held");
+    if (std::find(p.arguments_.begin(), p.arguments_.end(), p.held_) == p.arguments_.end())
+      r.fail(root["held"], "held: '" + p.held_ + "' is not one of the arguments");
+  }
   // paths relative to the primitive file
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   if (root["domain"])
@@ -225,6 +253,8 @@ MotionPrimitive MotionPrimitive::fromFile(const std::string& path) {
       p.measure_object_ = r.text(m["object"], "measures object");
     if (m["offset"])
       p.measure_offset_ = r.vector3(m["offset"], "offset");
+    if (m["point"])
+      p.measure_point_ = r.vector3(m["point"], "point");
     if (m["target"]) {
       if (m["object"])
         r.fail(m["target"], "measures: give an object or a target point, not both");
@@ -285,8 +315,16 @@ std::map<std::string, std::string> MotionPrimitive::defaultBindings(const Scene&
       if (o.role == role)
         candidates.push_back(o.name);
   std::map<std::string, std::string> b;
-  for (std::size_t i = 0; i < arguments_.size() && i < candidates.size(); ++i)
-    b[arguments_[i]] = candidates[i];
+  std::size_t next = 0;
+  for (const std::string& a : arguments_) {
+    if (a == held_) {
+      for (const SceneObject& o : scene.objects)
+        if (o.role == ObjectRole::Held)
+          b[a] = o.name;
+    } else if (next < candidates.size()) {
+      b[a] = candidates[next++];
+    }
+  }
   return b;
 }
 
@@ -406,6 +444,7 @@ PrimitiveInstance MotionPrimitive::instantiate(
   inst.measures = measures_;
   if (!measure_link_.empty())
     inst.measures.distance_link = link(measure_link_, 0);
+  inst.measures.distance_point = measure_point_;
   inst.measures.target = measure_offset_;
   if (!measure_object_.empty())
     inst.measures.target = object(measure_object_, 0).pose().translation() + measure_offset_;

@@ -3,7 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <iterator>
 
+#include "nidplan/motion/kinematics.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 #include "yaml_reader.h"
@@ -29,8 +31,10 @@ struct SceneReader : YamlReader {
         o.role = ObjectRole::Obstacle;
       else if (r == "support")
         o.role = ObjectRole::Support;
+      else if (r == "held")
+        o.role = ObjectRole::Held;
       else
-        fail(n["role"], "unknown role '" + r + "' (target, obstacle or support)");
+        fail(n["role"], "unknown role '" + r + "' (target, obstacle, support or held)");
     }
     const std::string shape = n["shape"] ? text(n["shape"], "shape") : default_shape;
     if (!n["size"])
@@ -76,6 +80,8 @@ const char* roleName(ObjectRole role) {
       return "obstacle";
     case ObjectRole::Support:
       return "support";
+    case ObjectRole::Held:
+      return "held";
   }
   return "?";
 }
@@ -132,6 +138,23 @@ Scene Scene::fromFile(const std::string& path) {
       SceneObject obj = r.object(o, "", ObjectRole::Obstacle, "");
       if (scene.hasObject(obj.name))
         r.fail(o, "duplicate object name '" + obj.name + "'");
+      if ((obj.role == ObjectRole::Held) != static_cast<bool>(o["link"]))
+        r.fail(o, obj.role == ObjectRole::Held
+                      ? "a held object names the link that holds it (link: grasp_center)"
+                      : "only a held object names a link");
+      if (obj.role == ObjectRole::Held) {
+        // its pose is given in the link's frame at the start configuration
+        const std::string link = r.text(o["link"], "link");
+        try {
+          obj.held_by = scene.robot->linkIndex(link);
+        } catch (const util::InputError&) {
+          r.fail(o["link"], "the robot has no link '" + link + "'");
+        }
+        Kinematics kin(*scene.robot, scene.robot_base);
+        kin.update(scene.start);
+        obj.held_offset = obj.shape.origin;
+        obj.shape.origin = kin.linkPose(obj.held_by) * obj.held_offset;
+      }
       scene.objects.push_back(obj);
     }
   }
@@ -141,6 +164,13 @@ Scene Scene::fromFile(const std::string& path) {
 bool Scene::hasObject(const std::string& name) const {
   return std::any_of(objects.begin(), objects.end(),
                      [&](const SceneObject& o) { return o.name == name; });
+}
+
+std::vector<SceneObject> Scene::fixedObjects() const {
+  std::vector<SceneObject> out;
+  std::copy_if(objects.begin(), objects.end(), std::back_inserter(out),
+               [](const SceneObject& o) { return o.role != ObjectRole::Held; });
+  return out;
 }
 
 const SceneObject& Scene::object(const std::string& name) const {

@@ -20,6 +20,8 @@ struct YamlReader {
   std::string file;
 
   util::SourceLocation at(const YAML::Node& n) const {
+    if (!n.IsDefined())  // a missing key has no place in the file
+      return {file, 0, 0};
     const YAML::Mark m = n.Mark();
     return {file, m.line + 1, m.column + 1};
   }

@@ -29,14 +29,23 @@ void checkInput(const PhysicsWorld& world, const Eigen::MatrixXd& trajectory,
     throw util::InputError("the trajectory has values that are not finite");
   if (!std::isfinite(s.duration) || s.duration < 0.0 || !std::isfinite(s.move_tolerance) ||
       s.move_tolerance < 0.0 || !std::isfinite(s.tilt_threshold) || s.tilt_threshold < 0.0 ||
-      !std::isfinite(s.contact_distance) || s.settle_steps < 0)
+      !std::isfinite(s.contact_distance) || s.settle_steps < 0 || s.release_steps < 1)
     throw util::InputError("bad execution settings");
   const double steps = s.duration / world.settings().time_step;
-  if (steps + s.settle_steps + static_cast<double>(trajectory.rows()) > kMaxSteps)
+  if (steps + s.settle_steps + s.release_steps + static_cast<double>(trajectory.rows()) > kMaxSteps)
     throw util::InputError("the execution would take more than 10^6 physics steps");
 }
 
 }  // namespace
+
+std::map<std::string, double> sdhOpenHand() {
+  std::map<std::string, double> q;
+  for (const char* f : {"finger1", "finger2", "finger3"}) {
+    q[std::string(f) + "_proximal_joint"] = -0.5;
+    q[std::string(f) + "_distal_joint"] = 0.5;
+  }
+  return q;
+}
 
 Eigen::VectorXd interpolateTrajectory(const Eigen::MatrixXd& trajectory, double u) {
   const int last = static_cast<int>(trajectory.rows()) - 1;
@@ -66,8 +75,13 @@ ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& tr
     ObjectOutcome out;
     out.name = world.object(o).name;
     out.start = world.objectPose(o);
+    out.held = world.isHeld(o);
     result.objects.push_back(out);
   }
+  // where each object's displacement and tilt count from: its start, or where it was let go
+  std::vector<Eigen::Isometry3d> released;
+  for (const ObjectOutcome& o : result.objects)
+    released.push_back(o.start);
   std::map<std::pair<int, int>, ContactRecord> records;
   auto observe = [&](int step) {
     std::map<std::pair<int, int>, std::pair<double, double>> now;  // depth, impulse
@@ -89,10 +103,12 @@ ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& tr
     }
     for (std::size_t k = 0; k < dynamic.size(); ++k) {
       ObjectOutcome& out = result.objects[k];
-      const Eigen::Isometry3d pose = world.objectPose(dynamic[k]);
+      if (out.held && world.isHeld(dynamic[k]))
+        continue;  // carried by the hand
+      const Eigen::Isometry3d pose = world.objectPose(dynamic[k]), &from = released[k];
       out.max_displacement =
-          std::max(out.max_displacement, (pose.translation() - out.start.translation()).norm());
-      out.max_tilt = std::max(out.max_tilt, tiltAngle(out.start, pose));
+          std::max(out.max_displacement, (pose.translation() - from.translation()).norm());
+      out.max_tilt = std::max(out.max_tilt, tiltAngle(from, pose));
     }
   };
 
@@ -103,6 +119,34 @@ ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& tr
     world.setConfiguration(interpolateTrajectory(trajectory, u));
     world.step();
     observe(++step);
+  }
+  std::vector<int> held;
+  for (int o : dynamic)
+    if (world.isHeld(o))
+      held.push_back(o);
+  if (!held.empty()) {
+    // open the hand, still holding, then let go
+    const Eigen::VectorXd from = world.configuration();
+    Eigen::VectorXd open = from;
+    for (const auto& [joint, angle] : settings.release_posture) {
+      const int i = world.robot().dofIndex(joint);
+      const motion::Joint& j = world.robot().dofJoint(i);
+      open[i] = std::clamp(angle, j.lower, j.upper);
+    }
+    for (int k = 1; k <= settings.release_steps; ++k) {
+      const double f = static_cast<double>(k) / settings.release_steps;
+      world.setConfiguration((1.0 - f) * from + f * open);
+      world.step();
+      observe(++step);
+    }
+    // from now on a released object's displacement and tilt count from where it was let go
+    for (int o : held)
+      world.release(o);
+    for (std::size_t k = 0; k < dynamic.size(); ++k)
+      if (result.objects[k].held) {
+        released[k] = world.objectPose(dynamic[k]);
+        result.objects[k].max_displacement = result.objects[k].max_tilt = 0.0;
+      }
   }
   for (int k = 0; k < settings.settle_steps; ++k) {
     world.step();
@@ -120,7 +164,7 @@ ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& tr
   for (std::size_t k = 0; k < dynamic.size(); ++k) {
     ObjectOutcome& out = result.objects[k];
     out.final = world.objectPose(dynamic[k]);
-    out.moved = out.max_displacement > settings.move_tolerance;
+    out.moved = !out.held && out.max_displacement > settings.move_tolerance;
     out.knocked_over = out.max_tilt > settings.tilt_threshold;
   }
   return result;

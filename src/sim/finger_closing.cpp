@@ -10,6 +10,7 @@ namespace {
 
 struct FingerIndices {
   std::vector<int> dofs;
+  std::vector<double> rates;
   std::vector<int> links;
 };
 
@@ -19,9 +20,15 @@ std::vector<FingerIndices> resolve(const PhysicsWorld& world, const FingerClosin
   for (const FingerSpec& f : s.fingers) {
     if (f.joints.empty() || f.links.empty())
       throw util::InputError("a finger needs at least one joint and one link");
+    if (!f.rates.empty() && f.rates.size() != f.joints.size())
+      throw util::InputError("a finger needs one closing rate per joint, or none");
     FingerIndices ix;
-    for (const std::string& j : f.joints)
-      ix.dofs.push_back(robot.dofIndex(j));
+    for (std::size_t k = 0; k < f.joints.size(); ++k) {
+      ix.dofs.push_back(robot.dofIndex(f.joints[k]));
+      ix.rates.push_back(f.rates.empty() ? 1.0 : f.rates[k]);
+      if (!std::isfinite(ix.rates.back()))
+        throw util::InputError("finger closing rates must be finite");
+    }
     for (const std::string& l : f.links) {
       ix.links.push_back(robot.linkIndex(l));
       const auto& bodies = world.bodyLinks();
@@ -36,10 +43,12 @@ std::vector<FingerIndices> resolve(const PhysicsWorld& world, const FingerClosin
 }  // namespace
 
 std::vector<FingerSpec> sdhFingers() {
-  return {
-      {{"finger1_proximal_joint", "finger1_distal_joint"}, {"finger1_proximal", "finger1_distal"}},
-      {{"finger2_proximal_joint", "finger2_distal_joint"}, {"finger2_proximal", "finger2_distal"}},
-      {{"finger3_proximal_joint", "finger3_distal_joint"}, {"finger3_proximal", "finger3_distal"}}};
+  std::vector<FingerSpec> out;
+  for (const std::string f : {"finger1", "finger2", "finger3"})
+    out.push_back({{f + "_proximal_joint", f + "_distal_joint"},
+                   {f + "_proximal", f + "_distal"},
+                   {1.0, -1.0}});
+  return out;
 }
 
 FingerClosingResult closeFingers(PhysicsWorld& world, const std::string& object,
@@ -47,10 +56,12 @@ FingerClosingResult closeFingers(PhysicsWorld& world, const std::string& object,
   if (!std::isfinite(settings.angle_step) || settings.angle_step <= 0.0 ||
       !std::isfinite(settings.squeeze_depth) || settings.squeeze_depth < 0.0 ||
       settings.max_increments < 0 || settings.max_increments > 100000 ||
-      !std::isfinite(settings.touch_distance))
+      !std::isfinite(settings.touch_distance) || !std::isfinite(settings.finger_reach) ||
+      settings.finger_reach <= 0.0)
     throw util::InputError("bad finger closing settings");
   const int target = world.objectIndex(object);
   const std::vector<FingerIndices> fingers = resolve(world, settings);
+  const Eigen::VectorXd lower = world.robot().lowerLimits();
   const Eigen::VectorXd upper = world.robot().upperLimits();
 
   auto closest = [&](const FingerIndices& f) {
@@ -64,12 +75,15 @@ FingerClosingResult closeFingers(PhysicsWorld& world, const std::string& object,
   FingerClosingResult result;
   result.touching.assign(fingers.size(), false);
   std::vector<bool> done(fingers.size(), false);
+  std::vector<double> distance(fingers.size(), 0.0);
   Eigen::VectorXd q = world.configuration();
-  for (std::size_t f = 0; f < fingers.size(); ++f) {
-    const double d = closest(fingers[f]);
-    result.touching[f] = d <= settings.touch_distance;
-    done[f] = d <= stop;
-  }
+  auto observe = [&](std::size_t f) {
+    distance[f] = closest(fingers[f]);
+    result.touching[f] = distance[f] <= settings.touch_distance;
+    done[f] = distance[f] <= stop;
+  };
+  for (std::size_t f = 0; f < fingers.size(); ++f)
+    observe(f);
 
   for (int k = 0; k < settings.max_increments; ++k) {
     if (std::all_of(done.begin(), done.end(), [](bool d) { return d; }))
@@ -77,23 +91,30 @@ FingerClosingResult closeFingers(PhysicsWorld& world, const std::string& object,
     for (std::size_t f = 0; f < fingers.size(); ++f) {
       if (done[f])
         continue;
-      bool turned = false;
-      for (int d : fingers[f].dofs) {
-        const double next = std::min(q[d] + settings.angle_step, upper[d]);
-        turned = turned || next > q[d];
-        q[d] = next;
+      // Far from the object a finger may turn by as much as brings its farthest point to the
+      // touch distance (few increments); near it, by angle_step (a precise squeeze).
+      const double gap = distance[f] - settings.touch_distance;
+      double step = std::max(settings.angle_step, gap / settings.finger_reach);
+      // the finger stops as a whole once one of its joints is at a limit
+      for (std::size_t j = 0; j < fingers[f].dofs.size(); ++j) {
+        const int d = fingers[f].dofs[j];
+        const double rate = fingers[f].rates[j];
+        if (rate > 0.0)
+          step = std::min(step, (upper[d] - q[d]) / rate);
+        else if (rate < 0.0)
+          step = std::min(step, (lower[d] - q[d]) / rate);
       }
-      if (!turned)
+      if (step <= 1e-9) {
         done[f] = true;  // at its limits without touching
+        continue;
+      }
+      for (std::size_t j = 0; j < fingers[f].dofs.size(); ++j)
+        q[fingers[f].dofs[j]] += step * fingers[f].rates[j];
     }
     world.resetConfiguration(q);
-    for (std::size_t f = 0; f < fingers.size(); ++f) {
-      if (done[f])
-        continue;
-      const double d = closest(fingers[f]);
-      result.touching[f] = d <= settings.touch_distance;
-      done[f] = d <= stop;
-    }
+    for (std::size_t f = 0; f < fingers.size(); ++f)
+      if (!done[f])
+        observe(f);
   }
   result.configuration = q;
   result.touching_fingers =

@@ -39,7 +39,8 @@ GraspTest::GraspTest(GraspTestSettings settings) : settings_(std::move(settings)
       !std::isfinite(s.position_threshold) || s.position_threshold <= 0.0 ||
       std::isnan(s.angle_threshold) || s.angle_threshold <= 0.0 || s.substeps < 1 ||
       s.substeps > 100 || !std::isfinite(s.fingertip_stiffness) || s.fingertip_stiffness < 0.0 ||
-      !std::isfinite(s.fingertip_damping) || s.fingertip_damping < 0.0)
+      !std::isfinite(s.fingertip_damping) || s.fingertip_damping < 0.0 ||
+      !std::isfinite(s.fingertip_friction) || s.fingertip_friction < 0.0)
     throw util::InputError("bad grasp test settings");
 }
 
@@ -70,6 +71,8 @@ GraspTestResult GraspTest::run(PhysicsWorld& world, const std::string& object) c
   physics.substeps = s.substeps;
   physics.robot_contact_stiffness = s.fingertip_stiffness;
   physics.robot_contact_damping = s.fingertip_damping;
+  physics.robot_friction = s.fingertip_friction;
+  physics.two_friction_directions = true;  // else the held object creeps sideways
   PhysicsWorld free_space(world.robotPointer(), world.base(), {copy}, physics,
                           handLinks(robot, root));
   free_space.resetConfiguration(world.configuration());

@@ -168,7 +168,9 @@ ObservedState observeState(PhysicsWorld& world, const relational::Domain& domain
       setAtom(out.state, cylinder, {names[i]});
     if (spec.role == motion::ObjectRole::Support)
       setAtom(out.state, table, {names[i]});
-    if (!world.isStatic(objects[i]) && heldByFingers(world, objects[i], settings)) {
+    // a held object is attached to the hand: the grip the scene starts with
+    if (!world.isStatic(objects[i]) &&
+        (world.isHeld(objects[i]) || heldByFingers(world, objects[i], settings))) {
       held[i] = true;
       setAtom(out.state, inhand, {names[i]});
     }

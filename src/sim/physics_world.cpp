@@ -99,10 +99,20 @@ struct DistanceCallback : btCollisionWorld::ContactResultCallback {
   }
 };
 
+/// Bullet's default pools hold 4096 contact manifolds and collision algorithms, allocated and
+/// cleared with every world: most of the cost of a short-lived world such as the grasp test's.
+/// A few dozen bodies need far fewer (Bullet allocates beyond the pools if it has to).
+btDefaultCollisionConstructionInfo smallPools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 256;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+  return info;
+}
+
 }  // namespace
 
 struct PhysicsWorld::Bullet {
-  btDefaultCollisionConfiguration configuration;
+  btDefaultCollisionConfiguration configuration{smallPools()};
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
@@ -113,6 +123,8 @@ struct PhysicsWorld::Bullet {
   std::vector<std::unique_ptr<btRigidBody>> link_bodies;  // by robot link; null: no shapes
   std::vector<std::unique_ptr<btRigidBody>> object_bodies;
   std::vector<double> object_masses;
+  std::vector<btVector3> object_inertias;  // of the dynamic body, for a held one when released
+  std::vector<bool> held;                  // kinematic, attached to its link
 
   ~Bullet() {
     // The world still refers to its bodies until they are removed.
@@ -156,6 +168,13 @@ void PhysicsWorld::build(const std::vector<motion::SceneObject>& objects,
   // Without split impulse a squeezing finger's penetration becomes a normal impulse, so
   // friction can hold a grasped object (with it, the push-out carries no friction).
   b.world.getSolverInfo().m_splitImpulse = 0;
+  // Bullet's default friction acts along one direction per contact (that of the sliding
+  // velocity), so a held object creeps sideways; two fixed directions per contact make the
+  // friction cone isotropic, which a grasp needs to hold at one solver step per 10 ms.
+  if (settings_.two_friction_directions)
+    b.world.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS |
+                                            SOLVER_ENABLE_FRICTION_DIRECTION_CACHING |
+                                            SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION;
 
   std::vector<bool> wanted(robot_->linkCount(), links.empty());
   for (int l : links) {
@@ -201,6 +220,9 @@ void PhysicsWorld::build(const std::vector<motion::SceneObject>& objects,
     if (!o.shape.size.allFinite() || (o.shape.size.array() < 0.0).any() || volume(o.shape) <= 0)
       throw util::InputError("object '" + o.name + "' has a bad size");
     const bool fixed = o.role == motion::ObjectRole::Support;
+    const bool held = o.role == motion::ObjectRole::Held;
+    if (held && (o.held_by < 0 || o.held_by >= robot_->linkCount()))
+      throw util::InputError("held object '" + o.name + "' names no link of the robot");
     const double mass = fixed ? 0.0 : settings_.object_density * volume(o.shape);
     b.shapes.push_back(makeShape(o.shape));
     btCollisionShape* shape = b.shapes.back().get();
@@ -208,8 +230,11 @@ void PhysicsWorld::build(const std::vector<motion::SceneObject>& objects,
     if (!fixed)
       shape->calculateLocalInertia(static_cast<btScalar>(mass), inertia);
     b.motion_states.push_back(std::make_unique<btDefaultMotionState>(toBt(o.pose())));
-    btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(mass),
-                                                  b.motion_states.back().get(), shape, inertia);
+    // A held object is kinematic until released: it moves with its link, as the hand's grip
+    // would carry it, and the hand's own links do not collide with it.
+    btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(held ? 0.0 : mass),
+                                                  b.motion_states.back().get(), shape,
+                                                  held ? btVector3(0, 0, 0) : inertia);
     info.m_friction =
         static_cast<btScalar>(fixed ? settings_.table_friction : settings_.object_friction);
     info.m_restitution = static_cast<btScalar>(settings_.restitution);
@@ -218,28 +243,78 @@ void PhysicsWorld::build(const std::vector<motion::SceneObject>& objects,
     if (!fixed)
       body->setActivationState(DISABLE_DEACTIVATION);
 
+    if (held) {
+      body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+      body->setActivationState(DISABLE_DEACTIVATION);
+      for (const auto& link : b.link_bodies)
+        if (link)
+          body->setIgnoreCollisionCheck(link.get(), true);
+    }
     body->setUserIndex(kObjectBody);
     body->setUserIndex2(static_cast<int>(i));
     b.world.addRigidBody(body.get());
     b.object_bodies.push_back(std::move(body));
     b.object_masses.push_back(mass);
+    b.object_inertias.push_back(inertia);
+    b.held.push_back(held);
   }
 }
 
-void PhysicsWorld::moveLinks(bool with_velocity) {
-  for (int l : body_links_) {
-    const btTransform t = toBt(Eigen::Isometry3d(base_ * kinematics_.linkPose(l)));
-    btRigidBody& body = *bullet_->link_bodies[l];
-    // Bullet reads the motion state at the next step and derives the link's velocity from
-    // the interpolation transform (the pose of the last step) to it.
-    body.getMotionState()->setWorldTransform(t);
-    body.setWorldTransform(t);
-    if (!with_velocity) {
-      body.setInterpolationWorldTransform(t);
-      body.setLinearVelocity(btVector3(0, 0, 0));
-      body.setAngularVelocity(btVector3(0, 0, 0));
-    }
+namespace {
+
+/// Puts a kinematic body at `t`. Bullet reads the motion state at the next step and derives
+/// the body's velocity from the interpolation transform (the pose of the last step) to it;
+/// without velocity the body jumps there at rest.
+void placeKinematic(btRigidBody& body, const btTransform& t, bool with_velocity) {
+  body.getMotionState()->setWorldTransform(t);
+  body.setWorldTransform(t);
+  if (!with_velocity) {
+    body.setInterpolationWorldTransform(t);
+    body.setLinearVelocity(btVector3(0, 0, 0));
+    body.setAngularVelocity(btVector3(0, 0, 0));
   }
+}
+
+}  // namespace
+
+void PhysicsWorld::moveLinks(bool with_velocity) {
+  for (int l : body_links_)
+    placeKinematic(*bullet_->link_bodies[l],
+                   toBt(Eigen::Isometry3d(base_ * kinematics_.linkPose(l))), with_velocity);
+}
+
+void PhysicsWorld::moveHeldObjects(bool with_velocity) {
+  for (std::size_t i = 0; i < objects_.size(); ++i)
+    if (bullet_->held[i])
+      placeKinematic(*bullet_->object_bodies[i],
+                     toBt(Eigen::Isometry3d(base_ * kinematics_.linkPose(objects_[i].held_by) *
+                                            objects_[i].held_offset)),
+                     with_velocity);
+}
+
+bool PhysicsWorld::isHeld(int object) const {
+  return bullet_->held.at(static_cast<std::size_t>(object));
+}
+
+void PhysicsWorld::release(int object) {
+  if (!isHeld(object))
+    throw util::InputError("object '" + objects_.at(object).name + "' is not held");
+  Bullet& b = *bullet_;
+  btRigidBody& body = *b.object_bodies[object];
+  // Bullet takes a body's mass and flags when it is added: out, made dynamic, back in.
+  b.world.removeRigidBody(&body);
+  body.setCollisionFlags(body.getCollisionFlags() & ~btCollisionObject::CF_KINEMATIC_OBJECT);
+  body.setMassProps(static_cast<btScalar>(b.object_masses[object]), b.object_inertias[object]);
+  body.updateInertiaTensor();
+  for (const auto& link : b.link_bodies)
+    if (link)
+      body.setIgnoreCollisionCheck(link.get(), false);
+  body.setLinearVelocity(btVector3(0, 0, 0));
+  body.setAngularVelocity(btVector3(0, 0, 0));
+  body.clearForces();
+  b.world.addRigidBody(&body);
+  body.activate(true);
+  b.held[object] = false;
 }
 
 void PhysicsWorld::setConfiguration(const Eigen::VectorXd& q) {
@@ -248,11 +323,13 @@ void PhysicsWorld::setConfiguration(const Eigen::VectorXd& q) {
                            " finite values, got " + std::to_string(q.size()));
   kinematics_.update(q);
   moveLinks(true);
+  moveHeldObjects(true);
 }
 
 void PhysicsWorld::resetConfiguration(const Eigen::VectorXd& q) {
   setConfiguration(q);
   moveLinks(false);
+  moveHeldObjects(false);
 }
 
 void PhysicsWorld::setBase(const Eigen::Isometry3d& base) {
@@ -260,6 +337,7 @@ void PhysicsWorld::setBase(const Eigen::Isometry3d& base) {
     throw util::InputError("the robot base pose must be finite");
   base_ = base;
   moveLinks(true);
+  moveHeldObjects(true);
 }
 
 Eigen::Isometry3d PhysicsWorld::linkPose(int link) const {
@@ -290,7 +368,8 @@ int PhysicsWorld::objectIndex(const std::string& name) const {
 }
 
 bool PhysicsWorld::isStatic(int object) const {
-  return bullet_->object_bodies.at(object)->isStaticObject();
+  // a held object has no mass until released, but is not part of the static world
+  return !bullet_->held.at(object) && bullet_->object_bodies.at(object)->isStaticObject();
 }
 
 double PhysicsWorld::objectMass(int object) const {

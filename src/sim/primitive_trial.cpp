@@ -6,6 +6,7 @@
 #include "nidplan/relational/io/outcome_text.h"
 #include "nidplan/relational/io/prada_files.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/stopwatch.h"
 
 namespace nidplan::sim {
 
@@ -145,13 +146,17 @@ TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Sce
   ObservationSettings observation = settings.observation;
   if (observation.home_posture.size() == 0)
     observation.home_posture = scene.home;
+  util::Stopwatch clock;
   PhysicsWorld world(scene, settings.world);
   out.observed_start = observeState(world, out.domain, observation).state;
   out.execution = executeTrajectory(world, out.plan.trajectory, settings.execution);
   out.executed = true;
   out.grasp_object = graspedObject(primitive, bindings);
+  out.execution_seconds = clock.seconds();
   if (!out.grasp_object.empty()) {
+    clock.restart();
     out.grasp = GraspTest(settings.grasp).run(world, out.grasp_object);
+    out.grasp_seconds = clock.seconds();
     if (out.grasp->g < settings.min_grasp_steps)
       out.failures.push_back("the grasp of " + out.grasp_object + " held " +
                              std::to_string(out.grasp->g) + " steps of the jiggle test, " +

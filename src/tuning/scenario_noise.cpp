@@ -38,8 +38,8 @@ motion::Scene perturbScene(const motion::Scene& scene, double delta, std::uint64
     motion::Scene s = scene;
     bool ok = true;
     for (auto& o : s.objects) {
-      if (o.role == motion::ObjectRole::Support)
-        continue;
+      if (o.role == motion::ObjectRole::Support || o.role == motion::ObjectRole::Held)
+        continue;  // the table stays, and a held object is where the hand is
       o.shape.origin.translation().x() += rng.uniform(-delta, delta);
       o.shape.origin.translation().y() += rng.uniform(-delta, delta);
       if (table != nullptr) {
@@ -52,7 +52,8 @@ motion::Scene perturbScene(const motion::Scene& scene, double delta, std::uint64
     for (std::size_t i = 0; ok && i < s.objects.size(); ++i)
       for (std::size_t j = i + 1; ok && j < s.objects.size(); ++j) {
         const auto &a = s.objects[i], &b = s.objects[j];
-        if (a.role == motion::ObjectRole::Support || b.role == motion::ObjectRole::Support)
+        if (a.role == motion::ObjectRole::Support || b.role == motion::ObjectRole::Support ||
+            a.role == motion::ObjectRole::Held || b.role == motion::ObjectRole::Held)
           continue;
         const Eigen::Vector2d d = (a.pose().translation() - b.pose().translation()).head<2>();
         ok = d.norm() > footprint(a) + footprint(b);

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <map>
 #include <sstream>
 
 #include "support/run_nidplan.h"
@@ -22,7 +25,7 @@ TEST(TuneCommand, SmallRunWritesItsFilesAndResumesToTheSameResult) {
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
   EXPECT_NE(r.out.find("expert"), std::string::npos);
   // the log: per restart the first parent and 4 generations of 5
-  std::istringstream log(nidplan::testing::readText(out + "/log.csv"));
+  std::istringstream log(nidplan::testing::readText(out + "/log-cma.csv"));
   std::string line;
   int rows = 0;
   while (std::getline(log, line))
@@ -42,6 +45,69 @@ TEST(TuneCommand, SmallRunWritesItsFilesAndResumesToTheSameResult) {
   EXPECT_NE(m.out.find("\"planner\": \"aico\""), std::string::npos) << m.out;
 }
 
+/// "TASK.FIELD: value" lines of a precisions file.
+std::map<std::string, double> precisions(const std::string& file) {
+  std::map<std::string, double> out;
+  std::istringstream in(nidplan::testing::readText(file));
+  for (std::string line; std::getline(in, line);) {
+    const auto colon = line.find(": ");
+    if (line.empty() || line[0] == '#' || colon == std::string::npos)
+      continue;
+    out[line.substr(0, colon)] = std::stod(line.substr(colon + 2));
+  }
+  return out;
+}
+
+TEST(TuneCommand, BothOptimizersTheTableAndTheTunedPrimitiveInPlace) {
+  // a copy of homing.yaml, tuned in place; its domain named on the command line
+  const std::string dir =
+      ::testing::TempDir() + "nidplan-tune-inplace-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string copy = dir + "/homing.yaml";
+  std::filesystem::copy_file(kPrimitives + "homing.yaml", copy,
+                             std::filesystem::copy_options::overwrite_existing);
+  const auto r = nidplan::testing::runNidplan(
+      "tune " + copy + " --domain " + std::string(NIDPLAN_SOURCE_DIR) + "/domains/robot_table" +
+      " --scenarios " + kPrimitives + "scenarios/home_1.yaml --optimizer both --evaluations 11" +
+      " --restarts 1 --lambda 5 --in-place --out " + dir + "/out");
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  // table 5.2's rows: CMA, MC, expert
+  const auto cma = r.out.find("| CMA(1+5) |"), mc = r.out.find("| MC |"),
+             expert = r.out.find("| expert |");
+  ASSERT_NE(cma, std::string::npos) << r.out;
+  ASSERT_NE(mc, std::string::npos) << r.out;
+  ASSERT_NE(expert, std::string::npos) << r.out;
+  EXPECT_LT(cma, mc);
+  EXPECT_LT(mc, expert);
+  EXPECT_NE(nidplan::testing::readText(dir + "/out/summary.md").find("| MC |"), std::string::npos);
+  const std::string svg = nidplan::testing::readText(dir + "/out/gamma.svg");
+  for (const char* series : {"cma", "mc", "expert"})
+    EXPECT_NE(svg.find(series), std::string::npos) << series;
+  // the file now holds the best precisions, its comments kept; it still plans
+  const std::string tuned = nidplan::testing::readText(copy);
+  EXPECT_NE(tuned.find("# Homing (thesis 5.3)"), std::string::npos);
+  const std::map<std::string, double> best = precisions(dir + "/out/precisions.yaml");
+  ASSERT_FALSE(best.empty());
+  const std::string again = dir + "/again.yaml";
+  {
+    std::ofstream f(again);
+    for (const auto& [name, value] : best)
+      f << std::setprecision(17) << name << ": " << value << "\n";
+  }
+  const auto m1 = nidplan::testing::runNidplan("motion " + copy + " " + kPrimitives +
+                                               "scenarios/home_1.yaml --planner aico --json");
+  const auto m2 =
+      nidplan::testing::runNidplan("motion " + kPrimitives + "homing.yaml " + kPrimitives +
+                                   "scenarios/home_1.yaml --planner aico --json "
+                                   "--precisions " +
+                                   again);
+  ASSERT_TRUE(m1.code == 0 || m1.code == 1) << m1.err;
+  // the same plan from the tuned file as from the original with the tuned precisions
+  const auto strip = [](std::string j) { return j.substr(0, j.find("\"seconds\"")); };
+  EXPECT_EQ(strip(m1.out), strip(m2.out));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TuneCommand, BadInputIsAnInputError) {
   auto r = nidplan::testing::runNidplan("tune " + kPrimitives + "nothing.yaml --scenarios " +
                                         kPrimitives + "scenarios/home_1.yaml");
@@ -51,5 +117,5 @@ TEST(TuneCommand, BadInputIsAnInputError) {
                                    "scenarios/home_1.yaml --optimizer annealing --out " +
                                    ::testing::TempDir() + "nidplan-tune-bad");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("--optimizer is cma or mc"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--optimizer is cma, mc or both"), std::string::npos) << r.err;
 }

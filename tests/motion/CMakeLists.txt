@@ -9,3 +9,4 @@ nidplan_test(test_motion_ompl SOURCES ompl_fallback_test.cpp DEPENDS nidplan::mo
 nidplan_test(test_motion_primitives SOURCES motion_primitive_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_planner SOURCES motion_planner_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_report SOURCES motion_report_test.cpp DEPENDS nidplan::motion)
+nidplan_test(test_motion_primitive_writer SOURCES primitive_writer_test.cpp DEPENDS nidplan::motion)

@@ -47,12 +47,19 @@ TEST_F(PlanarReach, OmplAlonePlansToAnEndConfiguration) {
   EXPECT_LT(plan.measures.d, 0.05);
 }
 
+// Homing, whose AICO plan converges in a few sweeps: the grasps' outcomes hang on rounding (a
+// change of the last bit in a message flips some of them) and on the hand, which is retuned.
 TEST(MotionPlanner, AicoKeepsItsPlanWhenItIsGood) {
-  MotionPrimitive grasp = MotionPrimitive::fromFile(kPrimitives + "grasp_cylinder.yaml");
-  Scene scene = Scene::fromFile(kPrimitives + "scenarios/grasp_1.yaml");
-  MotionPlan plan = planPrimitive(grasp, scene, grasp.defaultBindings(scene),
-                                  PlannerChoice::AicoThenOmpl, {}, {});
+  MotionPrimitive home = MotionPrimitive::fromFile(kPrimitives + "homing.yaml");
+  Scene scene = Scene::fromFile(kPrimitives + "scenarios/home_1.yaml");
+  MotionPlan alone =
+      planPrimitive(home, scene, home.defaultBindings(scene), PlannerChoice::Aico, {}, {});
+  ASSERT_TRUE(alone.aico.converged && alone.collision_free && alone.measures.s);
+  MotionPlan plan =
+      planPrimitive(home, scene, home.defaultBindings(scene), PlannerChoice::AicoThenOmpl, {}, {});
   EXPECT_EQ(plan.planner, "aico");
+  EXPECT_EQ(plan.ompl.solved, false);  // OMPL did not run
+  EXPECT_EQ(plan.trajectory, alone.trajectory);
   EXPECT_TRUE(plan.collision_free);
   EXPECT_TRUE(plan.measures.s);
 }

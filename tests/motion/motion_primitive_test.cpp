@@ -23,7 +23,7 @@ TEST(MotionPrimitive, GraspFileHoldsTheSymbolTasksAndTunables) {
   EXPECT_EQ(p.arguments(), std::vector<std::string>{"X"});
   EXPECT_EQ(p.outcome(), "inhand(X) -on(X Y) -home(R)");
   EXPECT_EQ(p.horizon(), 100);
-  ASSERT_EQ(p.tasks().size(), 7u);
+  ASSERT_EQ(p.tasks().size(), 9u);
   EXPECT_EQ(p.tasks()[0].type, "position");
   EXPECT_EQ(p.tasks()[0].precision.kind, PrecisionSchedule::Kind::MidEnd);
   std::vector<TunableParameter> alpha = p.tunables();
@@ -31,10 +31,15 @@ TEST(MotionPrimitive, GraspFileHoldsTheSymbolTasksAndTunables) {
   EXPECT_EQ(alpha[0].name, "reach.end");  // fields in name order
   EXPECT_DOUBLE_EQ(alpha[0].value, 1e3);
   EXPECT_DOUBLE_EQ(alpha[0].min, 1e0);
-  EXPECT_DOUBLE_EQ(alpha[0].max, 1e5);
+  EXPECT_DOUBLE_EQ(alpha[0].max, 1e6);
   p.setPrecision("reach.end", 42.0);
   EXPECT_DOUBLE_EQ(p.tasks()[0].precision.end, 42.0);
   EXPECT_THROW(p.setPrecision("reach.end", 1e9), util::InputError);
+  // the pre-grasp via point: a window of the horizon
+  EXPECT_EQ(p.tasks()[1].name, "approach");
+  EXPECT_EQ(p.tasks()[1].precision.kind, PrecisionSchedule::Kind::Window);
+  p.setPrecision("approach.window", 3.0);
+  EXPECT_DOUBLE_EQ(p.tasks()[1].precision.mid, 3.0);
   EXPECT_THROW(p.setPrecision("posture.constant", 1.0), util::InputError);  // not tunable
 }
 
@@ -52,23 +57,30 @@ TEST(MotionPrimitive, InstantiatesOnAScenario) {
   EXPECT_DOUBLE_EQ(prob.step_metric(6, 6), 10.0);
   EXPECT_DOUBLE_EQ(prob.step_metric(10, 10), 1.0);
   EXPECT_DOUBLE_EQ(prob.step_metric(0, 1), 0.0);
-  // The reach target runs from the grasp centre at the start to the cylinder's centre.
+  // The reach target runs from the grasp point (2 cm beyond the grasp centre) at the start to
+  // the cylinder's centre.
   const Task& reach = prob.tasks[0];
   KinematicWorld world(scene);
+  const Eigen::Vector3d point(0.0, 0.0, 0.02);
   const Eigen::Vector3d from =
-      world.kinematics().linkPose(scene.robot->linkIndex("grasp_center")).translation();
+      world.kinematics().pointPosition(scene.robot->linkIndex("grasp_center"), point);
   EXPECT_LT((reach.targets.row(0).transpose() - from).norm(), 1e-12);
   EXPECT_LT((reach.targets.row(100).transpose() - scene.object("cyl1").pose().translation()).norm(),
             1e-12);
   EXPECT_DOUBLE_EQ(reach.precisions[0], 0.0);
   EXPECT_DOUBLE_EQ(reach.precisions[50], 1e-2);
   EXPECT_DOUBLE_EQ(reach.precisions[100], 1e3);
-  // The alignment only in the last fifth.
-  EXPECT_DOUBLE_EQ(prob.tasks[1].precisions[79], 0.0);
-  EXPECT_DOUBLE_EQ(prob.tasks[1].precisions[80], 1e1);
-  EXPECT_EQ(inst.allowed_contacts.size(), 6u);
-  EXPECT_EQ(inst.allowed_contacts[0].second, "cyl1");
+  // The pre-grasp from t = 60 to 75, the alignment in the last 70 %.
+  EXPECT_DOUBLE_EQ(prob.tasks[1].precisions[59], 0.0);
+  EXPECT_DOUBLE_EQ(prob.tasks[1].precisions[60], 1e3);
+  EXPECT_DOUBLE_EQ(prob.tasks[1].precisions[75], 1e3);
+  EXPECT_DOUBLE_EQ(prob.tasks[1].precisions[76], 0.0);
+  EXPECT_EQ(prob.tasks[3].name, "align");
+  EXPECT_DOUBLE_EQ(prob.tasks[3].precisions[29], 0.0);
+  EXPECT_DOUBLE_EQ(prob.tasks[3].precisions[30], 1e1);
+  EXPECT_TRUE(inst.allowed_contacts.empty());  // the fingers keep clear of the cylinder
   EXPECT_EQ(inst.measures.distance_link, scene.robot->linkIndex("grasp_center"));
+  EXPECT_EQ(inst.measures.distance_point, point);
   EXPECT_DOUBLE_EQ(inst.measures.max_distance, 0.05);
   EXPECT_THROW(p.instantiate(scene, {}), util::InputError);  // X unbound
   EXPECT_THROW(p.instantiate(scene, {{"X", "nothing"}}), util::InputError);
@@ -131,7 +143,8 @@ TEST_P(BadPrimitiveFile, GivesFileLineAndReason) {
 INSTANTIATE_TEST_SUITE_P(Files, BadPrimitiveFile,
                          ::testing::Values(BadPrimitive{"bad_map_type.yaml", 9, "wiggle"},
                                            BadPrimitive{"bad_tunable.yaml", 8, "constant"},
-                                           BadPrimitive{"unknown_link.yaml", 4, "thumb_tip"}));
+                                           BadPrimitive{"unknown_link.yaml", 4, "thumb_tip"},
+                                           BadPrimitive{"bad_window.yaml", 11, "from <= to"}));
 
 }  // namespace
 }  // namespace nidplan::motion

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "nidplan/motion/kinematics.h"
 #include "nidplan/util/error.h"
 
 namespace nidplan::motion {
@@ -58,11 +59,30 @@ TEST_P(BadSceneFile, GivesFileLineAndReason) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, BadSceneFile,
-                         ::testing::Values(BadScene{"bad_role.yaml", 8, "enemy"},
-                                           BadScene{"bad_start.yaml", 5, "elbow"},
-                                           BadScene{"bad_size.yaml", 3, "3 numbers"},
-                                           BadScene{"bad_yaml.yaml", 4, ""}));
+INSTANTIATE_TEST_SUITE_P(
+    Files, BadSceneFile,
+    ::testing::Values(BadScene{"bad_role.yaml", 8, "enemy"}, BadScene{"bad_start.yaml", 5, "elbow"},
+                      BadScene{"bad_size.yaml", 3, "3 numbers"}, BadScene{"bad_yaml.yaml", 4, ""},
+                      BadScene{"bad_held_link.yaml", 4, "thumb"},
+                      BadScene{"bad_held_without_link.yaml", 4, "names the link that holds it"}));
+
+TEST(Scene, AHeldObjectSitsInItsLinkAtTheStartAndTheMotionLayerLeavesItOut) {
+  const Scene s = Scene::fromFile(kScenes + "held_scene.yaml");
+  const SceneObject& held = s.object("cyl0");
+  EXPECT_EQ(held.role, ObjectRole::Held);
+  ASSERT_EQ(held.held_by, s.robot->linkIndex("grasp_center"));
+  Kinematics kin(*s.robot, s.robot_base);
+  kin.update(s.start);
+  // the world pose is the link's pose times the offset given in the file
+  const Eigen::Isometry3d expected = kin.linkPose(held.held_by) * held.held_offset;
+  EXPECT_TRUE(held.pose().isApprox(expected, 1e-12));
+  EXPECT_NEAR(held.held_offset.translation().z(), 0.02, 1e-12);
+  // its axis is the hand's y axis
+  EXPECT_NEAR(held.axis().dot(kin.linkPose(held.held_by).linear().col(1)), 1.0, 1e-6);
+  EXPECT_EQ(s.fixedObjects().size(), s.objects.size() - 1);
+  EXPECT_EQ(s.home.size(), s.robot->dof());
+  EXPECT_DOUBLE_EQ(s.home[s.robot->dofIndex("a4")], 1.6);
+}
 
 }  // namespace
 }  // namespace nidplan::motion

@@ -10,14 +10,18 @@ namespace {
 
 using testing::openHandAroundCylinder;
 
+// Whichever way the hand is turned (so gravity pulls along the cylinder, across it, or in
+// between), the closed fingers hold it through the whole jiggle.
 TEST(GraspTest, CylinderBetweenClosedFingersSurvivesAllJiggleSteps) {
-  for (const double a6 : {0.0, 1.0}) {
-    PhysicsWorld world(openHandAroundCylinder(a6));
-    const GraspTestResult r = GraspTest().run(world, "a");
-    EXPECT_EQ(r.closing.touching_fingers, 3) << "a6 = " << a6;
-    EXPECT_EQ(r.g, 1000) << "a6 = " << a6;
-    EXPECT_TRUE(r.held);
-    EXPECT_LT(r.drift, 0.02);
+  for (const double a6 : {-1.0, 0.0, 1.0}) {
+    for (const double a7 : {0.0, 1.6}) {
+      PhysicsWorld world(openHandAroundCylinder(a6, a7));
+      const GraspTestResult r = GraspTest().run(world, "a");
+      EXPECT_EQ(r.closing.touching_fingers, 3) << "a6 = " << a6 << ", a7 = " << a7;
+      EXPECT_EQ(r.g, 1000) << "a6 = " << a6 << ", a7 = " << a7;
+      EXPECT_TRUE(r.held);
+      EXPECT_LT(r.drift, 0.02);
+    }
   }
 }
 
@@ -47,13 +51,19 @@ TEST(GraspTest, FingersCloseUntilTheyTouchAndPressSlightly) {
     double closest = 1.0;
     for (const std::string& l : f.links)
       closest = std::min(closest, world.linkObjectDistance(scene.robot->linkIndex(l), a));
-    // squeezed 1 mm deep, within one closing increment
-    EXPECT_LE(closest, -0.001) << f.links[0];
-    EXPECT_GT(closest, -0.003) << f.links[0];
-    // closed further than open, but short of the limit
+    // squeezed as deep as set, give or take one increment and Bullet's estimate of the depth
+    // of a penetration (it jumps by up to 2 mm from one increment to the next)
+    const double squeeze = FingerClosingSettings{}.squeeze_depth;
+    EXPECT_LE(closest, -squeeze) << f.links[0];
+    EXPECT_GT(closest, -squeeze - 0.003) << f.links[0];
+    // closed further than open, but short of the limit, the distal link turned back by as
+    // much (parallel closing: it stays parallel to the palm axis)
     const int proximal = scene.robot->dofIndex(f.joints[0]);
-    EXPECT_GT(c.configuration[proximal], -0.4);
+    const int distal = scene.robot->dofIndex(f.joints[1]);
+    EXPECT_GT(c.configuration[proximal], scene.start[proximal]);
     EXPECT_LT(c.configuration[proximal], scene.robot->upperLimits()[proximal]);
+    EXPECT_NEAR(c.configuration[proximal] + c.configuration[distal],
+                scene.start[proximal] + scene.start[distal], 1e-9);
   }
   // the arm did not move
   EXPECT_EQ(c.configuration.head(7), scene.start.head(7));

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "nidplan/motion/motion_report.h"
 #include "nidplan/relational/io/domain_folder.h"
 #include "nidplan/relational/io/prada_files.h"
 #include "nidplan/util/error.h"
@@ -122,6 +123,25 @@ TEST(PrimitiveTrial, OnlyAPositiveInhandNamesTheGraspedObject) {
   const motion::MotionPrimitive place =
       motion::MotionPrimitive::fromFile(kPrimitives + "place_cylinder.yaml");
   EXPECT_EQ(graspedObject(place, {{"X", "cyl1"}, {"Y", "box1"}}), "");  // -inhand(X)
+}
+
+TEST(PrimitiveTrial, APlacedCylinderIsObservedOnItsSupport) {
+  motion::MotionPrimitive place =
+      motion::MotionPrimitive::fromFile(kPrimitives + "place_cylinder.yaml");
+  motion::applyPrecisionsFile(place, NIDPLAN_TEST_DATA "/sim/place_upright_precisions.yaml");
+  const motion::Scene scene = motion::Scene::fromFile(kPrimitives + "scenarios/place_1.yaml");
+  const auto bindings = place.defaultBindings(scene);
+  EXPECT_EQ(bindings.at("X"), "cyl0");  // the held argument binds to the held object
+  EXPECT_EQ(bindings.at("Y"), "box1");
+  const TrialResult t = runTrial(place, scene, bindings, robotTable(), {}, 1);
+  EXPECT_FALSE(t.grasp);
+  // the rule's context: X in the hand, Y on the table
+  EXPECT_TRUE(holds(t, t.observed_start, "inhand", {"cyl0"}));
+  EXPECT_TRUE(holds(t, t.observed_start, "on", {"box1", "table"}));
+  // its outcome: X on Y, no longer in the hand
+  EXPECT_TRUE(holds(t, t.observed_end, "on", {"cyl0", "box1"}));
+  EXPECT_FALSE(holds(t, t.observed_end, "inhand", {"cyl0"}));
+  EXPECT_TRUE(t.success) << (t.failures.empty() ? "" : t.failures.front());
 }
 
 TEST(PrimitiveTrial, AnOutcomeTheDomainLacksIsAnInputError) {

@@ -52,9 +52,35 @@ inline Eigen::Isometry3d linkPoseAt(const motion::Scene& scene, const Eigen::Vec
   return kin.linkPose(scene.robot->linkIndex(link));
 }
 
-/// The arm reaching forward and down (a2 = a4 = 1, a6, a7 as given), the hand open (proximal
-/// -0.4, distal 0.4), and a cylinder of radius 0.02 m at the grasp centre with its axis along
-/// the palm's y axis: what a grasp trajectory leaves before the fingers close. No table.
+/// The open hand of primitives/grasp_cylinder.yaml: knuckle 0, fingers 1 and 2 at proximal
+/// -0.5 and distal 0.5 (the distal links parallel to the palm axis), the thumb at -0.3 / 0.3.
+inline void openHand(const motion::RobotModel& r, Eigen::VectorXd& q) {
+  q[r.dofIndex("knuckle")] = 0.0;
+  for (const char* f : {"finger1", "finger2", "finger3"}) {
+    const double open = std::string(f) == "finger3" ? 0.3 : 0.5;
+    q[r.dofIndex(std::string(f) + "_proximal_joint")] = -open;
+    q[r.dofIndex(std::string(f) + "_distal_joint")] = open;
+  }
+}
+
+/// The cylinder where grasp_cylinder.yaml puts it in the hand at q: its centre at the grasp
+/// point, 2 cm beyond grasp_center along the palm axis, its axis along the palm's y axis.
+inline motion::SceneObject cylinderInHand(const motion::Scene& scene, const Eigen::VectorXd& q,
+                                          const std::string& name = "a", double radius = 0.03,
+                                          double height = 0.15) {
+  const Eigen::Isometry3d centre = linkPoseAt(scene, q, "grasp_center");
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = centre * Eigen::Vector3d(0.0, 0.0, 0.02);
+  // the cylinder's z along the palm's y; its x along the palm's z
+  pose.linear().col(2) = centre.linear().col(1);
+  pose.linear().col(0) = centre.linear().col(2);
+  pose.linear().col(1) = centre.linear().col(0);
+  return cylinder(name, pose, radius, height);
+}
+
+/// The arm reaching forward and down (a2 = a4 = 1, a6, a7 as given), the hand open as
+/// grasp_cylinder.yaml opens it, and a cylinder of the scenarios' size (radius 0.03 m, 0.15 m)
+/// at the grasp point: what a grasp trajectory leaves before the fingers close. No table.
 inline motion::Scene openHandAroundCylinder(double a6 = 0.0, double a7 = 0.0) {
   motion::Scene scene = robotOnlyScene();
   const motion::RobotModel& r = *scene.robot;
@@ -63,19 +89,9 @@ inline motion::Scene openHandAroundCylinder(double a6 = 0.0, double a7 = 0.0) {
   q[r.dofIndex("a4")] = 1.0;
   q[r.dofIndex("a6")] = a6;
   q[r.dofIndex("a7")] = a7;
-  for (const char* f : {"finger1", "finger2", "finger3"}) {
-    q[r.dofIndex(std::string(f) + "_proximal_joint")] = -0.4;
-    q[r.dofIndex(std::string(f) + "_distal_joint")] = 0.4;
-  }
+  openHand(r, q);
   scene.start = q;
-  const Eigen::Isometry3d centre = linkPoseAt(scene, q, "grasp_center");
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = centre.translation();
-  // the cylinder's z along the palm's y; its x along the palm's z
-  pose.linear().col(2) = centre.linear().col(1);
-  pose.linear().col(0) = centre.linear().col(2);
-  pose.linear().col(1) = centre.linear().col(0);
-  scene.objects.push_back(cylinder("a", pose, 0.02, 0.15));
+  scene.objects.push_back(cylinderInHand(scene, q));
   return scene;
 }
 

@@ -2,6 +2,8 @@
 // scenarios (optionally perturbed by noise, thesis chapter V) and write it into the rule of the
 // action it executes: the desired outcome gets s, noise 1 - s (thesis table 5.3).
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -36,6 +38,16 @@ struct ExportOptions {
   bool in_place = false;
 };
 
+// A primitive file names its action; precisions files beside the primitives do not.
+bool isPrimitiveFile(const std::string& path) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    return root.IsMap() && root["action"];
+  } catch (const YAML::Exception&) {
+    return true;  // let the primitive reader report where the file is broken
+  }
+}
+
 int run(const ExportOptions& o) {
   if (o.in_place == !o.out.empty())
     throw util::InputError("give either -o FILE or --in-place");
@@ -59,7 +71,7 @@ int run(const ExportOptions& o) {
 
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(o.primitives))
-    if (e.path().extension() == ".yaml")
+    if (e.path().extension() == ".yaml" && isPrimitiveFile(e.path().string()))
       files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   std::vector<tuning::SuccessRate> rates;

@@ -14,10 +14,12 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "nidplan/motion/motion_planner.h"
-#include "nidplan/tuning/primitive_trials.h"
+#include "nidplan/motion/primitive_writer.h"
+#include "nidplan/tuning/primitive_tuning.h"
 #include "nidplan/tuning/tuning_run.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/stopwatch.h"
 #include "nidplan/util/svg_plot.h"
 
 namespace nidplan::cli {
@@ -38,6 +40,7 @@ struct TuneOptions {
   std::string domain;
   bool motion_only = false;
   bool resume = false;
+  bool in_place = false;
 };
 
 std::string precisionsYaml(const std::vector<motion::TunableParameter>& tunables,
@@ -52,6 +55,39 @@ std::string precisionsYaml(const std::vector<motion::TunableParameter>& tunables
   return out;
 }
 
+std::string minutes(double seconds) {
+  char buf[32];
+  const long s = std::lround(std::max(seconds, 0.0));
+  std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
+  return buf;
+}
+
+// One contestant of thesis table 5.2: its gamma and mean measures.
+struct Contestant {
+  std::string name;
+  double gamma = 0.0;
+  tuning::Measures measures;
+};
+
+std::string summaryTable(const std::vector<Contestant>& rows, bool grasp) {
+  std::string out = std::string("| | gamma | s | d [m] | c | m | l [rad] | i |") +
+                    (grasp ? " g |\n|---|---|---|---|---|---|---|---|---|\n"
+                           : "\n|---|---|---|---|---|---|---|---|\n");
+  char line[256];
+  for (const Contestant& c : rows) {
+    const tuning::Measures& b = c.measures;
+    std::snprintf(line, sizeof line, "| %s | %.4g | %.2f | %.4f | %.3f | %.3f | %.3f | %.1f |",
+                  c.name.c_str(), c.gamma, b.s, b.d, b.c, b.m, b.l, b.i);
+    out += line;
+    if (grasp) {
+      std::snprintf(line, sizeof line, " %.0f |", b.g);
+      out += line;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 int run(const TuneOptions& o) {
   const motion::MotionPrimitive base = motion::MotionPrimitive::fromFile(o.primitive);
   sim::TrialSettings trial;
@@ -62,43 +98,24 @@ int run(const TuneOptions& o) {
   const std::vector<motion::TunableParameter> tunables = base.tunables();
   if (tunables.empty())
     throw util::InputError(o.primitive + ": the primitive declares no tunable precision");
+  std::vector<std::string> optimizers;
+  if (o.optimizer == "cma" || o.optimizer == "mc")
+    optimizers = {o.optimizer};
+  else if (o.optimizer == "both")
+    optimizers = {"cma", "mc"};
+  else
+    throw util::InputError("--optimizer is cma, mc or both, got '" + o.optimizer + "'");
   if (o.lambda < 1)
     throw util::InputError("--lambda must be at least 1");
+  const std::string out = o.out.empty() ? "tune-" + fs::path(o.primitive).stem().string() : o.out;
+  fs::create_directories(out);
 
-  tuning::SearchBox box{Eigen::VectorXd(tunables.size()), Eigen::VectorXd(tunables.size())};
-  for (std::size_t i = 0; i < tunables.size(); ++i) {
-    box.lower[static_cast<Eigen::Index>(i)] = std::log10(tunables[i].min);
-    box.upper[static_cast<Eigen::Index>(i)] = std::log10(tunables[i].max);
-  }
-  tuning::TuningSettings s;
-  s.optimizer =
-      o.optimizer == "mc" ? tuning::OptimizerKind::MonteCarlo : tuning::OptimizerKind::Cma;
-  if (o.optimizer != "mc" && o.optimizer != "cma")
-    throw util::InputError("--optimizer is cma or mc");
+  tuning::TuningSettings s = tuning::primitiveSettings(base, context);
   s.lambda = o.lambda;
   s.evaluations = o.evaluations;
   s.restarts = o.restarts;
   s.seed = o.seed;
   s.threads = o.threads;
-  s.scenarios = context.scenes.size();
-  s.grasp = tuning::hasGraspTest(base, context);  // eq. 4.23 with f7(g), else 4.24
-  s.thresholds = tuning::thresholdsOf(base, context.scenes.front(), trial);
-  const std::string out = o.out.empty() ? "tune-" + fs::path(o.primitive).stem().string() : o.out;
-  fs::create_directories(out);
-  s.checkpoint = out + "/checkpoint.json";
-
-  auto runOne = [&](const motion::MotionPrimitive& p, std::size_t k, std::uint64_t seed) {
-    return tuning::measuresOf(tuning::runScenario(context, p, k, 0.0, 0, seed));
-  };
-  const tuning::ScenarioEvaluation evaluate = [&](const Eigen::VectorXd& y, std::size_t k,
-                                                  std::uint64_t seed) {
-    motion::MotionPrimitive p = base;
-    for (std::size_t i = 0; i < tunables.size(); ++i)
-      p.setPrecision(tunables[i].name, std::clamp(std::pow(10.0, y[static_cast<Eigen::Index>(i)]),
-                                                  tunables[i].min, tunables[i].max));
-    return runOne(p, k, seed);
-  };
-
   std::fprintf(stderr,
                "nidplan tune %s: %zu precisions, %zu scenarios, %s (lambda %d), %zu evaluations x "
                "%zu restarts; %s\n",
@@ -107,67 +124,104 @@ int run(const TuneOptions& o) {
                o.motion_only ? "success from the trajectory alone (eq. 4.24)"
                : s.grasp     ? "physics trials with the grasp test (eq. 4.23)"
                              : "physics trials (eq. 4.24)");
+
   // the expert: the primitive's own precisions
-  std::vector<tuning::Measures> expert_runs;
-  for (std::size_t k = 0; k < context.scenes.size(); ++k)
-    expert_runs.push_back(runOne(base, k, o.seed));
-  const tuning::Measures expert = tuning::mean(expert_runs);
-  const double expert_gamma = tuning::gamma(expert, s.thresholds, s.grasp);
-
+  std::vector<Contestant> rows;
+  {
+    const tuning::Measures expert = tuning::meanMeasures(context, base, o.seed, o.threads);
+    rows.push_back({"expert", tuning::gamma(expert, s.thresholds, s.grasp), expert});
+  }
+  const tuning::ScenarioEvaluation evaluate = tuning::scenarioEvaluation(context, base);
+  const tuning::SearchBox box = tuning::searchBox(tunables);
   const bool tty = ::isatty(STDERR_FILENO) != 0;
-  auto progress = [&](const tuning::TuningProgress& p) {
+  const std::size_t total = o.evaluations * o.restarts;
+  std::vector<std::pair<std::string, tuning::TuningResult>> results;
+  Eigen::VectorXd best_y = tuning::currentY(base);
+  double best_gamma = rows.front().gamma;
+  tuning::Measures best_measures = rows.front().measures;
+  for (const std::string& name : optimizers) {
+    s.optimizer = name == "mc" ? tuning::OptimizerKind::MonteCarlo : tuning::OptimizerKind::Cma;
+    s.checkpoint = out + "/checkpoint-" + name + ".json";
+    util::Stopwatch clock;
+    std::size_t first_seen = 0;
+    bool started = false;
+    auto progress = [&](const tuning::TuningProgress& p) {
+      if (!tty)
+        return;
+      if (!started) {  // a resumed run starts with evaluations already done
+        first_seen = p.total_evaluations;
+        started = true;
+      }
+      const double done = static_cast<double>(p.total_evaluations - first_seen);
+      const double left =
+          done > 0 ? clock.seconds() / done * static_cast<double>(total - p.total_evaluations)
+                   : 0.0;
+      std::fprintf(stderr,
+                   "\r%s restart %zu/%zu  generation %zu  evaluations %zu/%zu  best gamma %.4g  "
+                   "best s %.2f  left %s   ",
+                   name.c_str(), p.restart + 1, o.restarts,
+                   p.evaluations / static_cast<std::size_t>(o.lambda), p.total_evaluations, total,
+                   p.best_gamma, p.best_success, minutes(left).c_str());
+    };
+    // --resume: continue this optimizer's run if it has begun (with `both`, MC may not have)
+    const bool resume = o.resume && (name == optimizers.front() || fs::exists(s.checkpoint));
+    tuning::TuningResult r = tuning::tune(evaluate, box, s, resume, progress);
     if (tty)
-      std::fprintf(
-          stderr, "\rrestart %zu/%zu  evaluations %5zu/%zu  best gamma %10.4f  best s %.2f   ",
-          p.restart + 1, o.restarts, p.evaluations, o.evaluations, p.best_gamma, p.best_success);
-  };
-  const tuning::TuningResult r = tuning::tune(evaluate, box, s, o.resume, progress);
-  if (tty)
-    std::fprintf(stderr, "\n");
+      std::fprintf(stderr, "\n");
+    util::writeFileAtomically(out + "/log-" + name + ".csv", tuning::logCsv(r));
+    const tuning::BestCandidate& best = r.best();
+    rows.push_back({name == "mc" ? "MC" : "CMA(1+" + std::to_string(o.lambda) + ")", best.gamma,
+                    best.measures});
+    if (best.gamma < best_gamma) {
+      best_gamma = best.gamma;
+      best_y = best.y;
+      best_measures = best.measures;
+    }
+    results.emplace_back(name, std::move(r));
+  }
 
-  // outputs: log, tuned precisions, plots (mean over restarts of the best so far), summary
-  util::writeFileAtomically(out + "/log.csv", tuning::logCsv(r));
-  const tuning::BestCandidate& best = r.best();
-  util::writeFileAtomically(out + "/precisions.yaml", precisionsYaml(tunables, best.y));
-  std::map<std::size_t, std::pair<double, double>> curve;  // evaluation -> sums of (gamma, s)
-  std::map<std::size_t, int> count;
-  for (const tuning::LogRow& row : r.log) {
-    curve[row.evaluation].first += row.best_gamma;
-    curve[row.evaluation].second += row.best_success;
-    ++count[row.evaluation];
+  // the tuned primitive: the best candidate over the optimizers (the expert if none is better)
+  const motion::MotionPrimitive tuned = tuning::withPrecisions(base, best_y);
+  util::writeFileAtomically(out + "/precisions.yaml", precisionsYaml(tunables, best_y));
+  const std::string tuned_file =
+      o.in_place ? o.primitive : out + "/" + fs::path(o.primitive).stem().string() + ".tuned.yaml";
+  const std::string text =
+      motion::tunedPrimitiveText(tuned, fs::path(tuned_file).parent_path().string());
+  util::writeFileAtomically(tuned_file, text);
+
+  // the curves of thesis figure 5.2, and table 5.2
+  std::vector<util::PlotSeries> gamma_plot, success_plot;
+  double last = 1.0;
+  for (const auto& [name, r] : results) {
+    const tuning::TuningCurve c = tuning::meanCurve(r);
+    gamma_plot.push_back({name, c.evaluations, c.gamma, false});
+    success_plot.push_back({name, c.evaluations, c.success, false});
+    if (!c.evaluations.empty())
+      last = std::max(last, c.evaluations.back());
   }
-  util::PlotSeries g{o.optimizer, {}, {}, false}, sr{o.optimizer, {}, {}, false};
-  for (const auto& [e, v] : curve) {
-    g.x.push_back(static_cast<double>(e));
-    g.y.push_back(v.first / count[e]);
-    sr.x.push_back(static_cast<double>(e));
-    sr.y.push_back(v.second / count[e]);
-  }
-  const double last = g.x.empty() ? 1.0 : g.x.back();
+  gamma_plot.push_back({"expert", {1.0, last}, {rows.front().gamma, rows.front().gamma}, true});
+  success_plot.push_back(
+      {"expert", {1.0, last}, {rows.front().measures.s, rows.front().measures.s}, true});
   util::PlotOptions po;
   po.x_label = "evaluations";
-  po.title = base.action() + ": gamma (mean of " + std::to_string(r.restarts.size()) + " restarts)";
+  po.title = base.action() + ": best gamma (mean of " + std::to_string(o.restarts) + " restarts)";
   po.y_label = "gamma";
   po.log_y = true;
-  util::writeFileAtomically(
-      out + "/gamma.svg",
-      util::renderLinePlot({g, {"expert", {1.0, last}, {expert_gamma, expert_gamma}, true}}, po));
-  po.title = base.action() + ": success rate";
+  util::writeFileAtomically(out + "/gamma.svg", util::renderLinePlot(gamma_plot, po));
+  po.title = base.action() + ": success rate of the best candidate";
   po.y_label = "success rate";
   po.log_y = false;
-  util::writeFileAtomically(
-      out + "/success.svg",
-      util::renderLinePlot({sr, {"expert", {1.0, last}, {expert.s, expert.s}, true}}, po));
-  std::printf("%-10s %10s %8s %8s %8s %8s %8s %8s\n", "", "gamma", "s", "d", "c", "m", "l", "i");
-  auto row = [](const char* name, double gm, const tuning::Measures& b) {
-    std::printf("%-10s %10.4f %8.2f %8.4f %8.4f %8.4f %8.3f %8.1f\n", name, gm, b.s, b.d, b.c, b.m,
-                b.l, b.i);
-  };
-  row(o.optimizer == "mc" ? "mc" : "cma", best.gamma, best.measures);
-  row("expert", expert_gamma, expert);
-  std::printf("wrote %s/{log.csv,precisions.yaml,gamma.svg,success.svg,checkpoint.json}\n",
-              out.c_str());
-  return best.measures.s >= 1.0 ? kSolved : kNotSolved;
+  util::writeFileAtomically(out + "/success.svg", util::renderLinePlot(success_plot, po));
+  std::rotate(rows.begin(), rows.begin() + 1, rows.end());  // the expert last, as table 5.2
+  const std::string table = summaryTable(rows, s.grasp);
+  util::writeFileAtomically(out + "/summary.md",
+                            "# " + base.action() + ": " + std::to_string(context.scenes.size()) +
+                                " scenarios, " + std::to_string(o.evaluations) + " evaluations x " +
+                                std::to_string(o.restarts) + " restarts\n\n" + table);
+  std::printf("%s", table.c_str());
+  std::printf("wrote %s, and %s/{precisions.yaml,summary.md,gamma.svg,success.svg,log-*.csv}\n",
+              tuned_file.c_str(), out.c_str());
+  return best_measures.s >= 1.0 ? kSolved : kNotSolved;
 }
 
 }  // namespace
@@ -179,7 +233,7 @@ Subcommand addTuneCommand(CLI::App& app) {
   sub->add_option("PRIMITIVE", o->primitive, "primitive file (YAML)")->required();
   sub->add_option("--scenarios", o->scenarios, "scenario files, or folders of them")->required();
   sub->add_option("--optimizer", o->optimizer,
-                  "cma (elitist (1+lambda)-CMA-ES) or mc (Monte Carlo)")
+                  "cma (elitist (1+lambda)-CMA-ES), mc (Monte Carlo) or both (thesis table 5.2)")
       ->capture_default_str();
   sub->add_option("--evaluations", o->evaluations, "evaluations per restart")
       ->capture_default_str()
@@ -200,7 +254,11 @@ Subcommand addTuneCommand(CLI::App& app) {
                   "domain folder of the action's rule (default: the primitive's domain:)");
   sub->add_flag("--motion-only", o->motion_only,
                 "success from the trajectory's measures alone: no physics, no grasp test");
-  sub->add_flag("--resume", o->resume, "continue an interrupted run from OUT/checkpoint.json");
+  sub->add_flag("--resume", o->resume,
+                "continue an interrupted run from OUT/checkpoint-OPTIMIZER.json");
+  sub->add_flag("--in-place", o->in_place,
+                "write the tuned precisions into PRIMITIVE itself (atomically), not "
+                "OUT/PRIMITIVE.tuned.yaml");
   return {sub, [o]() { return run(*o); }};
 }
 

@@ -38,8 +38,9 @@ struct Proximity {
 
 class CollisionWorld {
  public:
-  /// Bodies for every shape of every link and every object; the pairs to check are all
-  /// link-object pairs and the link-link pairs on different links that are not adjacent.
+  /// Bodies for every shape of every link and every object; an object with role held is a
+  /// body of the link holding it (at its held_offset). The pairs to check are all link-object
+  /// pairs and the link-link pairs on different links that are not adjacent.
   /// Adjacent: parent and child, where links without shapes are skipped over and links joined
   /// by fixed joints count as one.
   CollisionWorld(const RobotModel& robot, const std::vector<SceneObject>& objects);
@@ -63,6 +64,9 @@ class CollisionWorld {
   /// Removes every pair between a link and an object, e.g. the hand's links and the object it
   /// grasps, which it must touch. Names that do not exist are ignored.
   void allowContact(const std::string& link, const std::string& object);
+  /// Removes the pairs of the bodies named `name` with every body they touch at the current
+  /// poses: a held object and the fingers holding it touch by construction.
+  void ignoreCurrentContacts(const std::string& name);
 
   /// GJK's stopping tolerance. FCL's default, 1e-6, leaves errors of about 2e-4 m between a
   /// cylinder and a box, enough to spoil AICO's collision gradients on the grasp scenarios;
@@ -73,17 +77,24 @@ class CollisionWorld {
   /// Signed distance with witness points (FCL, GJK/EPA via libccd).
   Proximity distance(const BodyPair& pair) const;
   bool inCollision(const BodyPair& pair) const;
-  /// A lower bound of the distance from the bodies' axis-aligned bounding boxes and bounding
-  /// capsules; cheap.
+  /// A lower bound of the distance from the bodies' bounding spheres, bounding capsules and
+  /// axis-aligned bounding boxes, and the gap between their extents along the pair's last
+  /// normal from distance() and along the line between the capsules' axes; cheap.
   double boundDistance(const BodyPair& pair) const;
-  /// Pairs (link-object first, then link-link) whose distance is below `margin`, found by a
-  /// bounding-box broad phase and then FCL's narrow phase.
+  /// Pairs (link-object first, then link-link) whose distance is below `margin`: the pairs
+  /// whose boundDistance() is below it go to FCL's narrow phase. The hinge costs and measures
+  /// over these pairs are zero beyond the margin, so culling changes no result.
   std::vector<std::pair<BodyPair, Proximity>> closePairs(double margin) const;
   /// Whether any checked pair collides: link bodies against objects through FCL's dynamic
   /// AABB tree broad phase, then the link-link pairs.
   bool anyCollision() const;
 
  private:
+  /// boundDistance(), but returns as soon as a bound reaches `enough`.
+  double lowerBound(const BodyPair& pair, double enough) const;
+  /// Keeps FCL's normal of the pair for lowerBound(). Queries are therefore not safe from
+  /// several threads on one world (as the broad phase's refresh was not before).
+  void rememberNormal(const BodyPair& pair, const Eigen::Vector3d& normal) const;
   struct Fcl;
   std::vector<Body> bodies_;
   std::vector<BodyPair> link_object_pairs_;

@@ -6,6 +6,7 @@
 //
 //   action: grasp                  # the symbol of the domain's action
 //   arguments: [X]                 # bound to scene object names when instantiated
+//   held: X                        # optional: the argument in the hand at the start (role held)
 //   outcome: "inhand(X)"           # the literal the action should make true
 //   domain: ../domains/robot_table # the domain whose rule it is (for physics trials)
 //   scenarios: "scenarios/grasp_*.yaml"   # where its success rate is measured
@@ -17,7 +18,8 @@
 //       map: {type: position, link: grasp_center, point: [0, 0, 0]}
 //       target: {object: X, offset: [0, 0, 0]}       # y*: the object's centre (+ offset)
 //       interpolate: true                             # y*_t from phi(q_0) to y*
-//       precision: {mid: 1e-2, end: 1e3}              # or {constant: v}, {final: v, fraction: f}
+//       precision: {mid: 1e-2, end: 1e3}              # or {constant: v}, {final: v, fraction: f},
+//                                                     # {window: v, from: f0, to: f1}
 //       tunable: {mid: [1e-4, 1e1], end: [1e1, 1e5]}
 //     - {name: align, map: {type: alignment, link: palm, axis: [0, 1, 0], world_axis: {object: X}},
 //        target: 1, precision: {final: 1e1, fraction: 0.2}}
@@ -27,7 +29,8 @@
 //     - {name: limits, map: {type: limits, margin: 0.1}, precision: {constant: 1e1}}
 //   measures: {link: grasp_center, object: X, offset: [0, 0, 0], collision_margin: 0.01,
 //              limit_margin: 0.01, max_distance: 0.05, max_collision: 1, max_limits: 1,
-//              max_iterations: 100}     # or target: [x, y, z] (a world point), or
+//              max_iterations: 100,     # point: [x, y, z] (in the link's frame; default 0)
+//             }                         # or target: [x, y, z] (a world point), or
 //                                       # configuration: [q...] (homing) instead of object
 
 #include <map>
@@ -42,13 +45,16 @@
 
 namespace nidplan::motion {
 
-/// A precision schedule: mid and end, constant, or a final window.
+/// A precision schedule: mid and end, constant, a final window, or a window in between.
 struct PrecisionSchedule {
-  enum class Kind { MidEnd, Constant, Final };
+  enum class Kind { MidEnd, Constant, Final, Window };
   Kind kind = Kind::Constant;
-  double mid = 0.0;       // MidEnd: t < T; Constant: all t; Final: in the window
+  double mid = 0.0;       // MidEnd: t < T; Constant: all t; Final, Window: in the window
   double end = 0.0;       // MidEnd: t = T
   double fraction = 0.2;  // Final: the last fraction of the steps
+  // Window: from T * from to T * to (fractions of the horizon): a via point, e.g. a pre-grasp
+  // pose the hand passes before it moves straight onto the object.
+  double from = 0.0, to = 1.0;
 
   Eigen::VectorXd values(int horizon) const;
 };
@@ -110,7 +116,10 @@ class MotionPrimitive {
   /// or joint. Task targets are computed from the scene's start configuration.
   PrimitiveInstance instantiate(const Scene& scene,
                                 const std::map<std::string, std::string>& bindings) const;
-  /// Binds the arguments in order to the scene's objects with role target (then obstacle).
+  /// The argument held in the hand at the start (`held:`), empty if none.
+  const std::string& heldArgument() const { return held_; }
+  /// Binds the held argument to the scene's held object and the others in order to the
+  /// scene's objects with role target (then obstacle, then support).
   std::map<std::string, std::string> defaultBindings(const Scene& scene) const;
 
  private:
@@ -118,6 +127,7 @@ class MotionPrimitive {
   std::string action_;
   std::vector<std::string> arguments_;
   std::string outcome_;
+  std::string held_;
   std::string domain_, scenarios_;
   int horizon_ = 100;
   std::vector<double> step_diagonal_;
@@ -130,6 +140,7 @@ class MotionPrimitive {
   std::string measure_link_;
   std::string measure_object_;
   Eigen::Vector3d measure_offset_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d measure_point_ = Eigen::Vector3d::Zero();  // d from this point of the link
   std::vector<double> measure_configuration_;  // d to the link point at this configuration
 };
 

@@ -12,16 +12,20 @@
 
 namespace nidplan::motion {
 
-enum class ObjectRole { Target, Obstacle, Support };
+/// Held: in the robot's hand at the start (a place action's object); the motion layer leaves it
+/// out (the hand's links stand for it), the physics world attaches it to the hand.
+enum class ObjectRole { Target, Obstacle, Support, Held };
 
 const char* roleName(ObjectRole role);
 
-/// A fixed object of the scene; `shape.origin` is its pose in the world. Cylinders stand along
-/// their local z axis.
+/// An object of the scene; `shape.origin` is its pose in the world (for a held object, at the
+/// start configuration). Cylinders stand along their local z axis.
 struct SceneObject {
   std::string name;
   ObjectRole role = ObjectRole::Obstacle;
   CollisionShape shape;
+  int held_by = -1;                                               // the link holding a held object
+  Eigen::Isometry3d held_offset = Eigen::Isometry3d::Identity();  // its pose in that link
 
   const Eigen::Isometry3d& pose() const { return shape.origin; }
   /// The unit axis of a cylinder (its local z) in the world.
@@ -38,6 +42,8 @@ struct SceneObject {
 ///   objects:
 ///     - {name: cyl1, shape: cylinder, size: [0.03, 0.15], position: [...], rpy: [...],
 ///        role: target}                     # box size: [x, y, z]; sphere size: [r]
+///     - {name: cyl0, shape: cylinder, size: [0.03, 0.15], role: held, link: grasp_center,
+///        position: [0, 0, 0]}              # held: pose in the link's frame at the start
 struct Scene {
   std::string file;
   std::string robot_file;
@@ -53,6 +59,8 @@ struct Scene {
   static Scene fromFile(const std::string& path);
 
   bool hasObject(const std::string& name) const;
+  /// The objects that are not held: what the motion layer plans around.
+  std::vector<SceneObject> fixedObjects() const;
   /// util::InputError if there is no such object.
   const SceneObject& object(const std::string& name) const;
 };

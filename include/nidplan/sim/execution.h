@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,12 +14,21 @@
 
 namespace nidplan::sim {
 
+/// The lwr_sdh hand opened just enough to let go of a 3 cm cylinder: wider, its fingers sweep
+/// into what stands beside the support.
+std::map<std::string, double> sdhOpenHand();
+
 struct ExecutionSettings {
   double duration = 4.0;          // s for the whole trajectory, spread evenly over its segments
   int settle_steps = 50;          // steps at the final configuration, for objects to come to rest
   double move_tolerance = 0.01;   // m: an object displaced farther than this has moved
   double tilt_threshold = 0.5;    // rad: an object tilted farther than this is knocked over
   double contact_distance = 0.0;  // m: closer than this counts as contact (0: touching)
+  // Letting go of held objects at the end (a place action): the hand moves to the release
+  // posture (joint name -> angle; the lwr_sdh's fingers opened wide) in release_steps, with
+  // the objects still attached, then lets go of them before the settling steps.
+  std::map<std::string, double> release_posture = sdhOpenHand();
+  int release_steps = 50;
 };
 
 /// Everything that happened between one link and one object.
@@ -35,8 +45,10 @@ struct ObjectOutcome {
   std::string name;
   Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d final = Eigen::Isometry3d::Identity();
-  double max_displacement = 0.0;  // m, of the centre, over the run
+  // Over the run; for a held object, from where the hand let go of it.
+  double max_displacement = 0.0;  // m, of the centre
   double max_tilt = 0.0;          // rad, of the local z axis from its start direction
+  bool held = false;              // it was held at the start: carried by design, never "moved"
   bool moved = false;             // max_displacement > move_tolerance
   bool knocked_over = false;      // max_tilt > tilt_threshold
 };
@@ -56,7 +68,8 @@ struct ExecutionResult {
 };
 
 /// Jumps the robot to the first row (no velocity), then drives it along the trajectory for
-/// `duration` (at least one step per segment), then settles. util::InputError for a trajectory
+/// `duration` (at least one step per segment), releases held objects (see above), then
+/// settles. util::InputError for a trajectory
 /// that is empty, of the wrong width, not finite, or for bad settings (bounded: at most 10^6
 /// steps).
 ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& trajectory,

@@ -29,10 +29,15 @@ struct GraspTestSettings {
   double angle_threshold = std::numeric_limits<double>::infinity();
   // Free space physics: Bullet substeps per step, and soft fingertips (N/m, N s/m), so that
   // the squeeze of the closed fingers is a steady force; rigid kinematic fingers squirt a
-  // small object out instead.
-  int substeps = 10;
+  // small object out instead. One step per 10 ms suffices with parallel closing and
+  // isotropic friction (PhysicsSettings::two_friction_directions), and keeps a test at about
+  // 20 ms.
+  int substeps = 1;
   double fingertip_stiffness = 3000.0;
   double fingertip_damping = 30.0;
+  // The SDH's rubber fingertips (about 1.5 against the default object's 0.8; Bullet multiplies
+  // the two): with a 2 mm squeeze, a 0.2 kg cylinder then holds in any orientation of the hand.
+  double fingertip_friction = 1.5;
 };
 
 struct GraspTestResult {

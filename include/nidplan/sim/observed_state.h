@@ -1,9 +1,9 @@
 #pragma once
 // The symbolic state read off the geometry of a physics world (issue 5): on(A, B) as thesis
-// eq. 2.1 with tolerances, inhand(X) from fingers touching X from opposite sides, home(R) from
-// the configuration near a home posture, and the static literals cylinder(X), table(T) and
-// robot(R). The state is over a relational::Domain's objects; scene objects map to domain
-// objects by name.
+// eq. 2.1 with tolerances, inhand(X) from fingers touching X from opposite sides (or X held,
+// attached to the hand), home(R) from the configuration near a home posture, and the static
+// literals cylinder(X), table(T) and robot(R). The state is over a relational::Domain's objects;
+// scene objects map to domain objects by name.
 
 #include <Eigen/Core>
 #include <string>

@@ -26,6 +26,8 @@ struct PhysicsSettings {
   double restitution = 0.0;
   int solver_iterations = 20;
   int substeps = 1;  // Bullet steps per step of time_step: finer contact resolution
+  // Isotropic friction at each contact (see build()); the grasp test's free space turns it on.
+  bool two_friction_directions = false;
   // Soft robot contacts (N/m, N s/m); 0: rigid. The grasp test uses soft fingertips.
   double robot_contact_stiffness = 0.0;
   double robot_contact_damping = 0.0;
@@ -82,6 +84,12 @@ class PhysicsWorld {
   /// util::InputError if there is no such object.
   int objectIndex(const std::string& name) const;
   bool isStatic(int object) const;
+  /// A held object (scene role held) moves with its link, as kinematic as the link, and does
+  /// not collide with the robot, until it is released.
+  bool isHeld(int object) const;
+  /// Lets go of a held object: from the next step on it is a dynamic body with its mass, at
+  /// rest, colliding with everything. util::InputError if it is not held.
+  void release(int object);
   double objectMass(int object) const;
   Eigen::Isometry3d objectPose(int object) const;
   Eigen::Vector3d objectLinearVelocity(int object) const;
@@ -102,6 +110,7 @@ class PhysicsWorld {
   struct Bullet;
   void build(const std::vector<motion::SceneObject>& objects, const std::vector<int>& links);
   void moveLinks(bool with_velocity);
+  void moveHeldObjects(bool with_velocity);
 
   PhysicsSettings settings_;
   std::shared_ptr<const motion::RobotModel> robot_;

@@ -53,6 +53,9 @@ struct TrialResult {
   bool success = false;
   /// Why the trial failed, one line each ("knocked over cyl2", "inhand(cyl1) does not hold").
   std::vector<std::string> failures;
+  // Where the time went (s): the motion plan is plan.seconds.
+  double execution_seconds = 0.0;  // building the world, observing, executing
+  double grasp_seconds = 0.0;      // the grasp test
 
   /// g for the tuning objective: the grasp test's steps, 0 when there was none.
   int g() const { return grasp ? grasp->g : 0; }

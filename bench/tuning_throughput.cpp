@@ -1,0 +1,213 @@
+// Tuning speed (issue 6). A scenario evaluation is one physics trial (sim::runTrial): the
+// motion plan (AICO), its measures d, c, m, l, i, the Bullet execution, the observed states
+// and, for a grasp, the grasp test g. This program measures, for each primitive on its six
+// scenarios, where the time of an evaluation goes and how many evaluations a second one core
+// and all cores give, for the expert precisions and for candidates drawn uniformly from the
+// tuning box (what CMA-ES and Monte Carlo actually try). With --full it also times one whole
+// tuning trial as thesis chapter V ran it: CMA(1+40), 2000 evaluations x 6 scenarios, for the
+// grasp (the thesis: more than 12 hours on a laptop; the target here: under 5 minutes).
+//
+//   build/bench/tuning_throughput [--repeats N] [--threads N] [--full] [--out DIR]
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "nidplan/motion/motion_primitive.h"
+#include "nidplan/tuning/primitive_trials.h"
+#include "nidplan/tuning/tuning_run.h"
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/random.h"
+#include "nidplan/util/stopwatch.h"
+#include "nidplan/util/thread_pool.h"
+
+using namespace nidplan;
+
+namespace {
+
+struct Options {
+  int repeats = 2;
+  std::size_t threads = 0;
+  bool full = false;
+  std::string out = std::string(NIDPLAN_SOURCE_DIR) + "/bench/results";
+};
+
+double median(std::vector<double> v) {
+  if (v.empty())
+    return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// A candidate drawn uniformly in the primitive's tuning box (log10 space).
+motion::MotionPrimitive randomCandidate(const motion::MotionPrimitive& base, util::Rng& rng) {
+  motion::MotionPrimitive p = base;
+  for (const motion::TunableParameter& t : base.tunables())
+    p.setPrecision(t.name, std::pow(10.0, rng.uniform(std::log10(t.min), std::log10(t.max))));
+  return p;
+}
+
+struct Row {
+  std::string primitive, candidates;
+  std::size_t evaluations = 0;
+  double plan_ms = 0, execution_ms = 0, grasp_ms = 0, total_ms = 0;  // medians
+  double per_second_one = 0, per_second_all = 0;
+  double success = 0;
+};
+
+Row measure(const std::string& name, bool random, const Options& o) {
+  const std::string file = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/" + name + ".yaml";
+  const motion::MotionPrimitive base = motion::MotionPrimitive::fromFile(file);
+  const tuning::TrialContext context =
+      tuning::TrialContext::load(base, base.scenarioFiles(), "", sim::TrialSettings{});
+  const std::size_t n = context.scenes.size() * static_cast<std::size_t>(o.repeats);
+  std::vector<motion::MotionPrimitive> candidates;
+  util::Rng rng(7);
+  for (std::size_t j = 0; j < n; ++j)
+    candidates.push_back(random ? randomCandidate(base, rng) : base);
+
+  Row row;
+  row.primitive = name;
+  row.candidates = random ? "uniform in the box" : "expert";
+  row.evaluations = n;
+  // one core: each phase's time
+  std::vector<double> plan, execution, grasp, total;
+  int successes = 0;
+  util::Stopwatch one;
+  for (std::size_t j = 0; j < n; ++j) {
+    util::Stopwatch t;
+    const sim::TrialResult r =
+        tuning::runScenario(context, candidates[j], j % context.scenes.size(), 0.0, 0, j);
+    total.push_back(1e3 * t.seconds());
+    plan.push_back(1e3 * r.plan.seconds);
+    execution.push_back(1e3 * r.execution_seconds);
+    grasp.push_back(1e3 * r.grasp_seconds);
+    successes += r.success ? 1 : 0;
+  }
+  row.per_second_one = static_cast<double>(n) / one.seconds();
+  // all cores, the way tuning runs a generation
+  util::ThreadPool pool(o.threads);
+  util::Stopwatch all;
+  pool.parallelFor(n, [&](std::size_t j) {
+    tuning::runScenario(context, candidates[j], j % context.scenes.size(), 0.0, 0, j);
+  });
+  row.per_second_all = static_cast<double>(n) / all.seconds();
+  row.plan_ms = median(plan);
+  row.execution_ms = median(execution);
+  row.grasp_ms = median(grasp);
+  row.total_ms = median(total);
+  row.success = static_cast<double>(successes) / static_cast<double>(n);
+  return row;
+}
+
+/// One tuning trial of the grasp as thesis chapter V: CMA(1+40), 2000 evaluations, 6 scenarios.
+double fullTrialSeconds(const Options& o, double* best_success) {
+  const std::string file = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/grasp_cylinder.yaml";
+  const motion::MotionPrimitive base = motion::MotionPrimitive::fromFile(file);
+  const tuning::TrialContext context =
+      tuning::TrialContext::load(base, base.scenarioFiles(), "", sim::TrialSettings{});
+  const std::vector<motion::TunableParameter> tunables = base.tunables();
+  tuning::SearchBox box{Eigen::VectorXd(tunables.size()), Eigen::VectorXd(tunables.size())};
+  for (std::size_t i = 0; i < tunables.size(); ++i) {
+    box.lower[static_cast<Eigen::Index>(i)] = std::log10(tunables[i].min);
+    box.upper[static_cast<Eigen::Index>(i)] = std::log10(tunables[i].max);
+  }
+  tuning::TuningSettings s;
+  s.evaluations = 2000;
+  s.restarts = 1;
+  s.lambda = 40;
+  s.threads = o.threads;
+  s.scenarios = context.scenes.size();
+  s.grasp = tuning::hasGraspTest(base, context);
+  s.thresholds = tuning::thresholdsOf(base, context.scenes.front(), context.settings);
+  const tuning::ScenarioEvaluation evaluate = [&](const Eigen::VectorXd& y, std::size_t k,
+                                                  std::uint64_t seed) {
+    motion::MotionPrimitive p = base;
+    for (std::size_t i = 0; i < tunables.size(); ++i)
+      p.setPrecision(tunables[i].name, std::clamp(std::pow(10.0, y[static_cast<Eigen::Index>(i)]),
+                                                  tunables[i].min, tunables[i].max));
+    return tuning::measuresOf(tuning::runScenario(context, p, k, 0.0, 0, seed));
+  };
+  util::Stopwatch clock;
+  const tuning::TuningResult r = tuning::tune(evaluate, box, s, false, [](const auto& p) {
+    std::fprintf(stderr, "\r  full trial: %zu of %zu evaluations, best s %.2f   ", p.evaluations,
+                 p.total_evaluations, p.best_success);
+  });
+  std::fprintf(stderr, "\n");
+  *best_success = r.best().measures.s;
+  return clock.seconds();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--repeats" && i + 1 < argc)
+      o.repeats = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--threads" && i + 1 < argc)
+      o.threads = static_cast<std::size_t>(std::atoi(argv[++i]));
+    else if (a == "--full")
+      o.full = true;
+    else if (a == "--out" && i + 1 < argc)
+      o.out = argv[++i];
+    else {
+      std::fprintf(stderr,
+                   "usage: tuning_throughput [--repeats N] [--threads N] [--full] [--out DIR]\n");
+      return 2;
+    }
+  }
+  const std::size_t cores = util::ThreadPool(o.threads).size();
+  std::vector<Row> rows;
+  for (const char* p : {"grasp_cylinder", "place_cylinder", "homing"})
+    for (bool random : {false, true}) {
+      std::fprintf(stderr, "measuring %s (%s)\n", p, random ? "random candidates" : "expert");
+      rows.push_back(measure(p, random, o));
+    }
+
+  std::string md =
+      "| primitive | candidates | evaluations | plan [ms] | execution [ms] | grasp test [ms] | "
+      "total [ms] | per s, 1 core | per s, " +
+      std::to_string(cores) + " threads | success |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  std::string csv =
+      "primitive,candidates,evaluations,plan_ms,execution_ms,grasp_ms,total_ms,per_second_one,"
+      "per_second_all,threads,success\n";
+  char line[512];
+  for (const Row& r : rows) {
+    std::snprintf(
+        line, sizeof line, "| %s | %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f |\n",
+        r.primitive.c_str(), r.candidates.c_str(), r.evaluations, r.plan_ms, r.execution_ms,
+        r.grasp_ms, r.total_ms, r.per_second_one, r.per_second_all, r.success);
+    md += line;
+    std::snprintf(line, sizeof line, "%s,%s,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%zu,%.4f\n",
+                  r.primitive.c_str(), r.candidates.c_str(), r.evaluations, r.plan_ms,
+                  r.execution_ms, r.grasp_ms, r.total_ms, r.per_second_one, r.per_second_all, cores,
+                  r.success);
+    csv += line;
+  }
+  md +=
+      "\nTimes are medians of one evaluation (one scenario, one candidate) on one core; the "
+      "rates count whole evaluations.\n";
+  if (o.full) {
+    double best_s = 0.0;
+    const double seconds = fullTrialSeconds(o, &best_s);
+    std::snprintf(line, sizeof line,
+                  "\nOne full tuning trial (grasp, CMA(1+40), 2000 evaluations x 6 scenarios, "
+                  "%zu threads): %.0f s (target: under 300 s; the thesis: more than 12 h). Best "
+                  "success rate found: %.2f.\n",
+                  cores, seconds, best_s);
+    md += line;
+  }
+  std::printf("%s", md.c_str());
+  std::filesystem::create_directories(o.out);
+  util::writeFileAtomically(o.out + "/tuning_throughput.md", md);
+  util::writeFileAtomically(o.out + "/tuning_throughput.csv", csv);
+  return 0;
+}
