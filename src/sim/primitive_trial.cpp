@@ -194,8 +194,14 @@ TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Sce
   for (const ObjectOutcome& o : out.execution.objects) {
     if (o.knocked_over || o.moved) {
       out.undisturbed = false;
+      // the links that touched it: what made the action fail
+      std::string by;
+      for (const ContactRecord& c : out.execution.contacts)
+        if (c.object == o.name)
+          by += (by.empty() ? ", touched by " : ", ") + c.link;
       out.failures.push_back((o.knocked_over ? "knocked over " : "moved ") + o.name +
-                             fmt(" (by %.3f m, tilted %.2f rad)", o.max_displacement, o.max_tilt));
+                             fmt(" (by %.3f m, tilted %.2f rad", o.max_displacement, o.max_tilt) +
+                             by + ")");
     }
   }
   out.success = out.motion_success && out.outcome_observed && out.undisturbed &&

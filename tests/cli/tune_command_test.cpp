@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -106,6 +107,25 @@ TEST(TuneCommand, BothOptimizersTheTableAndTheTunedPrimitiveInPlace) {
   const auto strip = [](std::string j) { return j.substr(0, j.find("\"seconds\"")); };
   EXPECT_EQ(strip(m1.out), strip(m2.out));
   std::filesystem::remove_all(dir);
+}
+
+TEST(TuneCommand, OneAndTwoThreadsWriteTheSameLogFromPhysicsTrials) {
+  const std::string out =
+      ::testing::TempDir() + "nidplan-tune-threads-" + std::to_string(::getpid());
+  const std::string args = "tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+                           "scenarios/home_1.yaml " + kPrimitives +
+                           "scenarios/home_4.yaml --evaluations 16 --restarts 1 --lambda 5";
+  const auto one = nidplan::testing::runNidplan(args + " --threads 1 --out " + out + "-1");
+  const auto two = nidplan::testing::runNidplan(args + " --threads 2 --out " + out + "-2");
+  ASSERT_TRUE(one.code == 0 || one.code == 1) << one.err;
+  ASSERT_EQ(one.code, two.code) << two.err;
+  const std::string log = nidplan::testing::readText(out + "-1/log-cma.csv");
+  EXPECT_GT(std::count(log.begin(), log.end(), '\n'), 3);
+  EXPECT_EQ(log, nidplan::testing::readText(out + "-2/log-cma.csv"));
+  EXPECT_EQ(nidplan::testing::readText(out + "-1/precisions.yaml"),
+            nidplan::testing::readText(out + "-2/precisions.yaml"));
+  std::filesystem::remove_all(out + "-1");
+  std::filesystem::remove_all(out + "-2");
 }
 
 TEST(TuneCommand, BadInputIsAnInputError) {
