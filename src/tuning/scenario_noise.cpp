@@ -23,6 +23,19 @@ double footprint(const motion::SceneObject& o) {
   return 0.0;
 }
 
+// Half the extent of the object's footprint along the table's x and y axes (a box turned
+// about z relative to the table spans |cos| a + |sin| b).
+Eigen::Vector2d halfExtents(const motion::SceneObject& o, const motion::SceneObject& table) {
+  const Eigen::Vector3d& s = o.shape.size;
+  if (o.shape.kind != motion::CollisionShape::Kind::Box)
+    return Eigen::Vector2d(s.x(), s.x());
+  const Eigen::Matrix3d r = table.pose().linear().transpose() * o.pose().linear();
+  const Eigen::Vector3d half = 0.5 * s;
+  return Eigen::Vector2d(
+      std::abs(r(0, 0)) * half.x() + std::abs(r(0, 1)) * half.y() + std::abs(r(0, 2)) * half.z(),
+      std::abs(r(1, 0)) * half.x() + std::abs(r(1, 1)) * half.y() + std::abs(r(1, 2)) * half.z());
+}
+
 }  // namespace
 
 motion::Scene perturbScene(const motion::Scene& scene, double delta, std::uint64_t seed,
@@ -44,9 +57,9 @@ motion::Scene perturbScene(const motion::Scene& scene, double delta, std::uint64
       o.shape.origin.translation().y() += rng.uniform(-delta, delta);
       if (table != nullptr) {
         const Eigen::Vector3d c = table->pose().inverse() * o.pose().translation();
-        const double r = footprint(o);
-        ok = ok && std::fabs(c.x()) + r <= 0.5 * table->shape.size.x() &&
-             std::fabs(c.y()) + r <= 0.5 * table->shape.size.y();
+        const Eigen::Vector2d h = halfExtents(o, *table);
+        ok = ok && std::fabs(c.x()) + h.x() <= 0.5 * table->shape.size.x() &&
+             std::fabs(c.y()) + h.y() <= 0.5 * table->shape.size.y();
       }
     }
     for (std::size_t i = 0; ok && i < s.objects.size(); ++i)

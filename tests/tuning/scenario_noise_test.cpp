@@ -32,3 +32,22 @@ TEST(ScenarioNoise, MovesObjectsWithinDeltaKeepsThemApartAndOnTheTable) {
   EXPECT_THROW(tuning::perturbScene(scene, 10.0, 1, 200),
                util::InputError);  // cannot stay on the table
 }
+
+TEST(ScenarioNoise, ALongBarStaysOnTheTableByItsOwnExtentsAndAHeldObjectStaysInTheHand) {
+  // home_6's bar is 0.6 m long and 4 cm wide, across a 0.6 m deep table: its circumscribed
+  // circle never fits, its footprint does
+  const motion::Scene bar = motion::Scene::fromFile(std::string(NIDPLAN_SOURCE_DIR) +
+                                                    "/primitives/scenarios/home_6.yaml");
+  const motion::Scene s = tuning::perturbScene(bar, 0.05, 3);
+  const motion::SceneObject& moved = s.object("bar");
+  const motion::SceneObject& table = s.object("table");
+  const Eigen::Vector3d c = table.pose().inverse() * moved.pose().translation();
+  EXPECT_LE(std::abs(c.x()) + 0.02, 0.3);
+  EXPECT_LE(std::abs(c.y()) + 0.3, 0.45);
+  // a held object is where the hand is
+  const motion::Scene place = motion::Scene::fromFile(std::string(NIDPLAN_SOURCE_DIR) +
+                                                      "/primitives/scenarios/place_1.yaml");
+  const motion::Scene p = tuning::perturbScene(place, 0.1, 3);
+  EXPECT_TRUE(p.object("cyl0").pose().isApprox(place.object("cyl0").pose()));
+  EXPECT_FALSE(p.object("box1").pose().isApprox(place.object("box1").pose()));
+}
