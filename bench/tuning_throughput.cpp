@@ -173,11 +173,11 @@ int main(int argc, char** argv) {
     }
 
   std::string md =
-      "| primitive | candidates | evaluations | plan [ms] | execution [ms] | grasp test [ms] | "
+      "| primitive | candidates | scenario runs | plan [ms] | execution [ms] | grasp test [ms] | "
       "total [ms] | per s, 1 core | per s, " +
       std::to_string(cores) + " threads | success |\n|---|---|---|---|---|---|---|---|---|---|\n";
   std::string csv =
-      "primitive,candidates,evaluations,plan_ms,execution_ms,grasp_ms,total_ms,per_second_one,"
+      "primitive,candidates,scenario_runs,plan_ms,execution_ms,grasp_ms,total_ms,per_second_one,"
       "per_second_all,threads,success\n";
   char line[512];
   for (const Row& r : rows) {
@@ -193,8 +193,8 @@ int main(int argc, char** argv) {
     csv += line;
   }
   md +=
-      "\nTimes are medians of one evaluation (one scenario, one candidate) on one core; the "
-      "rates count whole evaluations.\n";
+      "\nTimes are medians of one scenario run (one scenario, one candidate) on one core; the "
+      "rates count scenario runs.\n";
   if (o.full) {
     double best_s = 0.0;
     const double seconds = fullTrialSeconds(o, &best_s);
