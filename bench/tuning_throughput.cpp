@@ -13,13 +13,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "nidplan/motion/motion_primitive.h"
-#include "nidplan/tuning/primitive_trials.h"
+#include "nidplan/tuning/primitive_tuning.h"
 #include "nidplan/tuning/tuning_run.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/random.h"
@@ -47,10 +46,11 @@ double median(std::vector<double> v) {
 
 /// A candidate drawn uniformly in the primitive's tuning box (log10 space).
 motion::MotionPrimitive randomCandidate(const motion::MotionPrimitive& base, util::Rng& rng) {
-  motion::MotionPrimitive p = base;
-  for (const motion::TunableParameter& t : base.tunables())
-    p.setPrecision(t.name, std::pow(10.0, rng.uniform(std::log10(t.min), std::log10(t.max))));
-  return p;
+  const tuning::SearchBox box = tuning::searchBox(base.tunables());
+  Eigen::VectorXd y(box.lower.size());
+  for (Eigen::Index i = 0; i < y.size(); ++i)
+    y[i] = rng.uniform(box.lower[i], box.upper[i]);
+  return tuning::withPrecisions(base, y);
 }
 
 struct Row {
@@ -112,28 +112,13 @@ double fullTrialSeconds(const Options& o, double* best_success) {
   const motion::MotionPrimitive base = motion::MotionPrimitive::fromFile(file);
   const tuning::TrialContext context =
       tuning::TrialContext::load(base, base.scenarioFiles(), "", sim::TrialSettings{});
-  const std::vector<motion::TunableParameter> tunables = base.tunables();
-  tuning::SearchBox box{Eigen::VectorXd(tunables.size()), Eigen::VectorXd(tunables.size())};
-  for (std::size_t i = 0; i < tunables.size(); ++i) {
-    box.lower[static_cast<Eigen::Index>(i)] = std::log10(tunables[i].min);
-    box.upper[static_cast<Eigen::Index>(i)] = std::log10(tunables[i].max);
-  }
-  tuning::TuningSettings s;
+  tuning::TuningSettings s = tuning::primitiveSettings(base, context);
   s.evaluations = 2000;
   s.restarts = 1;
   s.lambda = 40;
   s.threads = o.threads;
-  s.scenarios = context.scenes.size();
-  s.grasp = tuning::hasGraspTest(base, context);
-  s.thresholds = tuning::thresholdsOf(base, context.scenes.front(), context.settings);
-  const tuning::ScenarioEvaluation evaluate = [&](const Eigen::VectorXd& y, std::size_t k,
-                                                  std::uint64_t seed) {
-    motion::MotionPrimitive p = base;
-    for (std::size_t i = 0; i < tunables.size(); ++i)
-      p.setPrecision(tunables[i].name, std::clamp(std::pow(10.0, y[static_cast<Eigen::Index>(i)]),
-                                                  tunables[i].min, tunables[i].max));
-    return tuning::measuresOf(tuning::runScenario(context, p, k, 0.0, 0, seed));
-  };
+  const tuning::ScenarioEvaluation evaluate = tuning::scenarioEvaluation(context, base);
+  const tuning::SearchBox box = tuning::searchBox(base.tunables());
   util::Stopwatch clock;
   const tuning::TuningResult r = tuning::tune(evaluate, box, s, false, [](const auto& p) {
     std::fprintf(stderr, "\r  full trial: %zu of %zu evaluations, best s %.2f   ", p.evaluations,

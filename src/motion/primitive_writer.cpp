@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iterator>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <vector>
@@ -49,6 +50,9 @@ std::string tunedPrimitiveText(const MotionPrimitive& primitive, const std::stri
       lines.push_back(l);
   }
   // each task's lines: from its own line to the next task's (file lines are 1-based)
+  std::map<std::string, double> values;
+  for (const TunableParameter& p : primitive.tunables())
+    values[p.name] = p.value;
   const std::vector<TaskSpec>& tasks = primitive.tasks();
   for (std::size_t t = 0; t < tasks.size(); ++t) {
     if (tasks[t].tunable.empty())
@@ -58,11 +62,7 @@ std::string tunedPrimitiveText(const MotionPrimitive& primitive, const std::stri
                                ? static_cast<std::size_t>(std::max(tasks[t + 1].line, 1)) - 1
                                : lines.size();
     for (const auto& [field, bounds] : tasks[t].tunable) {
-      const std::string name = tasks[t].name + "." + field;
-      double value = 0.0;
-      for (const TunableParameter& p : primitive.tunables())
-        if (p.name == name)
-          value = p.value;
+      const double value = values.at(tasks[t].name + "." + field);
       bool written = false;
       const std::regex entry("(precision:\\s*\\{[^}]*\\b" + field + ":\\s*)([-+0-9.eE]+)");
       for (std::size_t i = from; i < to && i < lines.size() && !written; ++i) {
@@ -74,13 +74,17 @@ std::string tunedPrimitiveText(const MotionPrimitive& primitive, const std::stri
       }
       if (!written)
         throw util::InputError(util::SourceLocation{primitive.file(), tasks[t].line, 0},
-                               "cannot find the entry '" + field + ": value' of " + name +
-                                   " in its task's precision: map");
+                               "cannot find the entry '" + field + ": value' of " + tasks[t].name +
+                                   "." + field + " in its task's precision: map");
     }
   }
   // paths relative to the file's new folder
-  const fs::path old_folder = fs::absolute(fs::path(primitive.file()).parent_path());
-  const fs::path new_folder = fs::absolute(fs::path(folder));
+  // (an empty folder is the current one: fs::absolute("") is an error)
+  auto absoluteFolder = [](const fs::path& f) {
+    return fs::absolute(f.empty() ? fs::path(".") : f);
+  };
+  const fs::path old_folder = absoluteFolder(fs::path(primitive.file()).parent_path());
+  const fs::path new_folder = absoluteFolder(fs::path(folder));
   for (std::string& l : lines)
     for (const char* key : {"domain", "scenarios"}) {
       const std::string prefix = std::string(key) + ":";
@@ -92,7 +96,9 @@ std::string tunedPrimitiveText(const MotionPrimitive& primitive, const std::stri
       value.erase(value.find_last_not_of(" \t\"") + 1);
       const fs::path target = (old_folder / value).lexically_normal();
       // relative while the two folders share more than the root, so a tree moves as one
-      const bool near = *std::next(target.begin()) == *std::next(new_folder.begin());
+      const bool near = std::distance(target.begin(), target.end()) > 1 &&
+                        std::distance(new_folder.begin(), new_folder.end()) > 1 &&
+                        *std::next(target.begin()) == *std::next(new_folder.begin());
       const std::string relative = target.lexically_relative(new_folder).string();
       l = withValue(l, "\"" + (near && !relative.empty() ? relative : target.string()) + "\"");
     }

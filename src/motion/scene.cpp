@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <iterator>
 
 #include "nidplan/motion/kinematics.h"
 #include "nidplan/util/atomic_file.h"
@@ -164,13 +163,6 @@ Scene Scene::fromFile(const std::string& path) {
 bool Scene::hasObject(const std::string& name) const {
   return std::any_of(objects.begin(), objects.end(),
                      [&](const SceneObject& o) { return o.name == name; });
-}
-
-std::vector<SceneObject> Scene::fixedObjects() const {
-  std::vector<SceneObject> out;
-  std::copy_if(objects.begin(), objects.end(), std::back_inserter(out),
-               [](const SceneObject& o) { return o.role != ObjectRole::Held; });
-  return out;
 }
 
 const SceneObject& Scene::object(const std::string& name) const {

@@ -128,7 +128,10 @@ ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& tr
     // open the hand, still holding, then let go
     const Eigen::VectorXd from = world.configuration();
     Eigen::VectorXd open = from;
+    const std::vector<std::string> joints = world.robot().dofNames();
     for (const auto& [joint, angle] : settings.release_posture) {
+      if (std::find(joints.begin(), joints.end(), joint) == joints.end())
+        continue;  // another robot's hand: it lets go as it is
       const int i = world.robot().dofIndex(joint);
       const motion::Joint& j = world.robot().dofJoint(i);
       open[i] = std::clamp(angle, j.lower, j.upper);

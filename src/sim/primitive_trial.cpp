@@ -1,5 +1,6 @@
 #include "nidplan/sim/primitive_trial.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "nidplan/relational/coverage.h"
@@ -20,12 +21,14 @@ std::string fmt(const char* format, double a, double b) {
   return buf;
 }
 
-/// The rule of the primitive's action whose outcome is the primitive's, and that outcome.
-std::pair<std::size_t, std::vector<Literal>> desiredRule(const motion::MotionPrimitive& primitive,
-                                                         const relational::Domain& domain) {
+/// The rules of the primitive's action that have the primitive's outcome, with that outcome
+/// read in each rule's variables. util::InputError if there is none.
+std::vector<std::pair<std::size_t, std::vector<Literal>>> desiredRules(
+    const motion::MotionPrimitive& primitive, const relational::Domain& domain) {
   const auto symbol = domain.symbols.find(primitive.action());
   if (!symbol || !domain.symbols[*symbol].isAction())
     throw util::InputError("the domain has no action '" + primitive.action() + "'");
+  std::vector<std::pair<std::size_t, std::vector<Literal>>> out;
   for (std::size_t r = 0; r < domain.rules.rules.size(); ++r) {
     const relational::Rule& rule = domain.rules.rules[r];
     if (rule.is_default || rule.action.symbol != *symbol)
@@ -39,10 +42,12 @@ std::pair<std::size_t, std::vector<Literal>> desiredRule(const motion::MotionPri
         throw util::InputError(rule.where, "the outcome '" + primitive.outcome() +
                                                "' changes a function value: it cannot be "
                                                "observed in a physics trial");
-    return {r, std::move(changes)};
+    out.emplace_back(r, std::move(changes));
   }
-  throw util::InputError("no rule for " + primitive.action() + " has the primitive's outcome '" +
-                         primitive.outcome() + "'");
+  if (out.empty())
+    throw util::InputError("no rule for " + primitive.action() + " has the primitive's outcome '" +
+                           primitive.outcome() + "'");
+  return out;
 }
 
 }  // namespace
@@ -98,9 +103,12 @@ TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Sce
                      const relational::Domain& domain, const TrialSettings& settings,
                      std::uint64_t seed) {
   TrialResult out;
-  const auto [rule_index, desired] = desiredRule(primitive, domain);
-  out.domain = sceneDomain(domain, scene, settings.observation.robot_object);
-  const relational::Rule& rule = out.domain.rules.rules[rule_index];
+  // bad input fails before any planning; the motion layer alone needs no rule
+  std::vector<std::pair<std::size_t, std::vector<Literal>>> desired;
+  if (settings.physics) {
+    desired = desiredRules(primitive, domain);
+    out.domain = sceneDomain(domain, scene, settings.observation.robot_object);
+  }
 
   motion::OmplOptions ompl = settings.ompl;
   ompl.seed = seed;
@@ -121,7 +129,9 @@ TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Sce
     return out;
   }
 
-  // The ground action: the rule's arguments by variable name, bound to scene objects.
+  // The ground action: the rule's arguments by variable name (the primitive's arguments are
+  // named as the rule's variables), bound to scene objects.
+  const relational::Rule& rule = out.domain.rules.rules[desired.front().first];
   relational::GroundAction action;
   action.symbol = rule.action.symbol;
   action.arity = rule.action.arity;
@@ -167,15 +177,19 @@ TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Sce
   if (bound) {
     const relational::CoverageChecker coverage(out.domain.rules);
     const relational::Covering covering = coverage.cover(out.observed_start, action);
-    if (covering.by_default || covering.rule != rule_index) {
+    const auto match = std::find_if(desired.begin(), desired.end(), [&](const auto& d) {
+      return !covering.by_default && d.first == covering.rule;
+    });
+    if (match == desired.end()) {
       out.failures.push_back(
-          "the rule at " + rule.where.str() + " does not cover " +
+          "no rule for " + primitive.action() + " with the outcome '" + primitive.outcome() +
+          "' (as at " + rule.where.str() + ") covers " +
           relational::toString(action, out.domain.symbols, out.domain.objects) +
           " in the observed start state " +
           relational::io::writeState(out.observed_start, out.domain.symbols, out.domain.objects));
     } else {
       out.outcome_observed = true;
-      for (const Literal& l : desired) {
+      for (const Literal& l : match->second) {
         const relational::GroundAtom atom = relational::groundAtom(l, covering.sub);
         if (out.observed_end.holds(atom) != l.positive()) {
           out.outcome_observed = false;

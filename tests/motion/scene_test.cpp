@@ -66,7 +66,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadScene{"bad_held_link.yaml", 4, "thumb"},
                       BadScene{"bad_held_without_link.yaml", 4, "names the link that holds it"}));
 
-TEST(Scene, AHeldObjectSitsInItsLinkAtTheStartAndTheMotionLayerLeavesItOut) {
+TEST(Scene, AHeldObjectSitsInItsLinkAtTheStart) {
   const Scene s = Scene::fromFile(kScenes + "held_scene.yaml");
   const SceneObject& held = s.object("cyl0");
   EXPECT_EQ(held.role, ObjectRole::Held);
@@ -79,7 +79,6 @@ TEST(Scene, AHeldObjectSitsInItsLinkAtTheStartAndTheMotionLayerLeavesItOut) {
   EXPECT_NEAR(held.held_offset.translation().z(), 0.02, 1e-12);
   // its axis is the hand's y axis
   EXPECT_NEAR(held.axis().dot(kin.linkPose(held.held_by).linear().col(1)), 1.0, 1e-6);
-  EXPECT_EQ(s.fixedObjects().size(), s.objects.size() - 1);
   EXPECT_EQ(s.home.size(), s.robot->dof());
   EXPECT_DOUBLE_EQ(s.home[s.robot->dofIndex("a4")], 1.6);
 }

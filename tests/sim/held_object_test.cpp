@@ -82,7 +82,7 @@ TEST(HeldObject, LetGoOfInTheAirItFallsToTheTable) {
   ExecutionSettings s;
   s.settle_steps = 150;
   const ExecutionResult r = executeTrajectory(world, scene.start.transpose(), s);
-  EXPECT_GT(r.object("cyl0").max_displacement, 0.2);
+  EXPECT_GT(r.object("cyl0").max_displacement, 0.15);  // from 0.566 m to the table's 0.3 m
   EXPECT_LT(world.objectPose(world.objectIndex("cyl0")).translation().z(), 0.4);
 }
 

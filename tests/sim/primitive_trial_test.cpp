@@ -89,34 +89,53 @@ TEST(PrimitiveTrial, ARuleThatDoesNotCoverTheObservedStartFailsTheAction) {
   const TrialResult t = h.run();
   EXPECT_FALSE(t.outcome_observed);
   EXPECT_FALSE(t.success);
-  EXPECT_TRUE(mentions(t, "does not cover homing()"));
+  EXPECT_TRUE(mentions(t, "covers homing() in the observed start state"));
 }
 
-TEST(PrimitiveTrial, WithoutPhysicsTheTrajectoryDecides) {
+TEST(PrimitiveTrial, WithoutPhysicsTheTrajectoryDecidesAndNoRuleIsNeeded) {
   const Homing h;
   TrialSettings s;
   s.physics = false;
-  const TrialResult t = h.run(s);
+  // an empty domain: the motion layer alone needs no rule
+  const TrialResult t =
+      runTrial(h.primitive, h.scene, h.primitive.defaultBindings(h.scene), {}, s, 1);
   EXPECT_FALSE(t.executed);
-  EXPECT_EQ(t.success, t.plan.measures.s);
+  EXPECT_TRUE(t.plan.measures.s);
+  EXPECT_TRUE(t.success);
+  EXPECT_THROW(runTrial(h.primitive, h.scene, {}, {}, TrialSettings{}, 1), util::InputError);
 }
 
-TEST(PrimitiveTrial, AGraspIsTestedAndItsOutcomeChecked) {
-  const motion::MotionPrimitive grasp =
+TEST(PrimitiveTrial, AGraspThatHoldsIsObservedInTheHand) {
+  motion::MotionPrimitive grasp =
       motion::MotionPrimitive::fromFile(kPrimitives + "grasp_cylinder.yaml");
+  motion::applyPrecisionsFile(grasp, kPrimitives + "grasp_cylinder.tuned-by-hand.yaml");
   const motion::Scene scene = motion::Scene::fromFile(kPrimitives + "scenarios/grasp_1.yaml");
   const auto bindings = grasp.defaultBindings(scene);
   EXPECT_EQ(graspedObject(grasp, bindings), "cyl1");
   const TrialResult t = runTrial(grasp, scene, bindings, robotTable(), {}, 1);
   ASSERT_TRUE(t.grasp);
   EXPECT_EQ(t.grasp_object, "cyl1");
-  // the start state is the grasp rule's context; the outcome is checked literal by literal
+  // the start state is the grasp rule's context: cyl1 on the table, the arm at home
   EXPECT_TRUE(holds(t, t.observed_start, "on", {"cyl1", "table"}));
   EXPECT_TRUE(holds(t, t.observed_start, "home", {"robot"}));
-  EXPECT_EQ(t.success, t.motion_success && t.outcome_observed && t.undisturbed &&
-                           t.grasp->g >= TrialSettings{}.min_grasp_steps);
-  EXPECT_EQ(holds(t, t.observed_end, "inhand", {"cyl1"}),
-            !mentions(t, "inhand(cyl1) does not hold"));
+  // its outcome inhand(X) -on(X Y) -home(R), the obstacle untouched
+  EXPECT_EQ(t.grasp->g, 1000);
+  EXPECT_TRUE(holds(t, t.observed_end, "inhand", {"cyl1"}));
+  EXPECT_FALSE(holds(t, t.observed_end, "on", {"cyl1", "table"}));
+  EXPECT_FALSE(holds(t, t.observed_end, "home", {"robot"}));
+  EXPECT_TRUE(holds(t, t.observed_end, "on", {"cyl2", "table"}));
+  EXPECT_TRUE(t.success) << (t.failures.empty() ? "" : t.failures.front());
+}
+
+TEST(PrimitiveTrial, TheExpertGraspThatDoesNotHoldFailsTheGraspTest) {
+  const motion::MotionPrimitive grasp =
+      motion::MotionPrimitive::fromFile(kPrimitives + "grasp_cylinder.yaml");
+  const motion::Scene scene = motion::Scene::fromFile(kPrimitives + "scenarios/grasp_1.yaml");
+  const TrialResult t = runTrial(grasp, scene, grasp.defaultBindings(scene), robotTable(), {}, 1);
+  ASSERT_TRUE(t.grasp);
+  ASSERT_LT(t.grasp->g, 1000);  // the expert precisions hold cyl1 for part of the test only
+  EXPECT_FALSE(t.success);
+  EXPECT_TRUE(mentions(t, "the grasp of cyl1 held"));
 }
 
 TEST(PrimitiveTrial, OnlyAPositiveInhandNamesTheGraspedObject) {

@@ -148,20 +148,21 @@ int run(const TuneOptions& o) {
     auto progress = [&](const tuning::TuningProgress& p) {
       if (!tty)
         return;
-      if (!started) {  // a resumed run starts with evaluations already done
-        first_seen = p.total_evaluations;
+      // evaluations done in this call (a resumed run starts with some done already)
+      const std::size_t now = p.restart * o.evaluations + p.evaluations;
+      if (!started) {
+        first_seen = now;
         started = true;
       }
-      const double done = static_cast<double>(p.total_evaluations - first_seen);
+      const double done = static_cast<double>(now - first_seen);
       const double left =
-          done > 0 ? clock.seconds() / done * static_cast<double>(total - p.total_evaluations)
-                   : 0.0;
+          done > 0 ? clock.seconds() / done * static_cast<double>(total - now) : 0.0;
       std::fprintf(stderr,
                    "\r%s restart %zu/%zu  generation %zu  evaluations %zu/%zu  best gamma %.4g  "
                    "best s %.2f  left %s   ",
                    name.c_str(), p.restart + 1, o.restarts,
-                   p.evaluations / static_cast<std::size_t>(o.lambda), p.total_evaluations, total,
-                   p.best_gamma, p.best_success, minutes(left).c_str());
+                   p.evaluations / static_cast<std::size_t>(o.lambda), now, total, p.best_gamma,
+                   p.best_success, minutes(left).c_str());
     };
     // --resume: continue this optimizer's run if it has begun (with `both`, MC may not have)
     const bool resume = o.resume && (name == optimizers.front() || fs::exists(s.checkpoint));

@@ -59,8 +59,6 @@ struct Scene {
   static Scene fromFile(const std::string& path);
 
   bool hasObject(const std::string& name) const;
-  /// The objects that are not held: what the motion layer plans around.
-  std::vector<SceneObject> fixedObjects() const;
   /// util::InputError if there is no such object.
   const SceneObject& object(const std::string& name) const;
 };

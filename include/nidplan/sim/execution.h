@@ -25,8 +25,9 @@ struct ExecutionSettings {
   double tilt_threshold = 0.5;    // rad: an object tilted farther than this is knocked over
   double contact_distance = 0.0;  // m: closer than this counts as contact (0: touching)
   // Letting go of held objects at the end (a place action): the hand moves to the release
-  // posture (joint name -> angle; the lwr_sdh's fingers opened wide) in release_steps, with
-  // the objects still attached, then lets go of them before the settling steps.
+  // posture (joint name -> angle; the lwr_sdh's fingers opened; joints the robot lacks are
+  // left alone) in release_steps, with the objects still attached, then lets go of them before
+  // the settling steps.
   std::map<std::string, double> release_posture = sdhOpenHand();
   int release_steps = 50;
 };
