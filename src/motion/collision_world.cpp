@@ -362,9 +362,7 @@ double CollisionWorld::lowerBound(const BodyPair& pair, double enough) const {
   const CollisionShape& sb = bodies_[pair.b].shape;
   const Eigen::Vector3d d = ca_centre - fcl_->centre[pair.b];
   const double spheres = fcl_->radius[pair.a] + fcl_->radius[pair.b];
-  if (d.squaredNorm() >= (enough + spheres) * (enough + spheres) && enough + spheres >= 0)
-    return d.norm() - spheres;  // bounding spheres, without a square root for most pairs
-  double bound = d.norm() - spheres;
+  double bound = d.norm() - spheres;  // the bounding spheres decide most pairs
   if (bound >= enough)
     return bound;
   auto alongAxis = [&](const Eigen::Vector3d& u) {

@@ -1,6 +1,7 @@
 #include "nidplan/sim/primitive_trial.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 
 #include "nidplan/relational/coverage.h"
@@ -83,16 +84,19 @@ relational::Domain sceneDomain(const relational::Domain& domain, const motion::S
 
 std::string graspedObject(const motion::MotionPrimitive& primitive,
                           const std::map<std::string, std::string>& bindings) {
-  // The outcome's first positive inhand(V): "inhand(" not preceded by '-'.
+  // The outcome's first positive literal inhand(V): a whole word, not negated.
   const std::string& text = primitive.outcome();
   for (std::size_t at = text.find("inhand("); at != std::string::npos;
        at = text.find("inhand(", at + 1)) {
-    if (at > 0 && text[at - 1] == '-')
-      continue;
+    if (at > 0 && !std::isspace(static_cast<unsigned char>(text[at - 1])))
+      continue;  // -inhand(X), or a longer symbol's name
     const std::size_t open = at + 7, close = text.find(')', open);
     if (close == std::string::npos)
       return "";
-    const auto b = bindings.find(text.substr(open, close - open));
+    std::string v = text.substr(open, close - open);
+    v.erase(0, v.find_first_not_of(' '));
+    v.erase(v.find_last_not_of(' ') + 1);
+    const auto b = bindings.find(v);
     return b == bindings.end() ? "" : b->second;
   }
   return "";
