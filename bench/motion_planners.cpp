@@ -7,6 +7,7 @@
 // bench/results/motion_planners.csv.
 //
 //   build/bench/motion_planners [--repeats K] [--out DIR] [--only PREFIX]
+//                               [--aico NAME=VALUE]... [--planners aico]
 //
 // Each time is the median of K runs (same seed: the planners are deterministic given it), as
 // wall-clock time and as the thread's CPU time (one core; the machine is shared with builds,
@@ -85,6 +86,8 @@ int main(int argc, char** argv) {
   int repeats = 3;
   std::string out = std::string(NIDPLAN_SOURCE_DIR) + "/bench/results";
   std::string only;
+  motion::AicoOptions aico;
+  bool aico_only = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--repeats")
@@ -93,6 +96,20 @@ int main(int argc, char** argv) {
       out = argv[i + 1];
     else if (a == "--only")
       only = argv[i + 1];
+    else if (a == "--planners" && std::string(argv[i + 1]) == "aico")
+      aico_only = true;
+    else if (a == "--aico") {
+      const std::string setting = argv[i + 1];
+      const std::size_t eq = setting.find('=');
+      if (eq == std::string::npos) {
+        std::fprintf(stderr, "--aico takes NAME=VALUE\n");
+        return 2;
+      }
+      aico.set(setting.substr(0, eq), std::atof(setting.c_str() + eq + 1));
+    } else {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return 2;
+    }
   }
   const std::string dir = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
   const std::vector<std::pair<std::string, std::string>> kinds = {
@@ -126,9 +143,11 @@ int main(int argc, char** argv) {
       const auto bindings = primitive.defaultBindings(scene);
       Eigen::MatrixXd aico_trajectory;
       for (const auto& [pname, choice] : planners) {
+        if (aico_only && choice != motion::PlannerChoice::Aico)
+          continue;
         motion::MotionPlan plan;
         const Timing t = timeMedian(repeats, [&, c = choice] {
-          plan = motion::planPrimitive(primitive, scene, bindings, c, {}, ompl);
+          plan = motion::planPrimitive(primitive, scene, bindings, c, aico, ompl);
         });
         if (choice == motion::PlannerChoice::Aico) {
           aico_trajectory = plan.aico.trajectory;

@@ -30,6 +30,7 @@ struct CollisionWorld::Fcl {
   // slowly); zero if none yet. Only a direction to try in the cull: any direction gives a
   // valid bound.
   std::vector<Eigen::Vector3d> normals;
+  std::vector<char> aabb_stale;  // a link body moved since FCL last computed its AABB
 };
 
 namespace {
@@ -214,6 +215,7 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const std::vector<SceneO
     fcl_->rotation.push_back(fcl_->objects[i]->getRotation());
   }
   fcl_->normals.assign(bodies_.size() * bodies_.size(), Eigen::Vector3d::Zero());
+  fcl_->aabb_stale.assign(bodies_.size(), 0);
 
   for (int i = 0; i < bodyCount(); ++i)
     (i < link_bodies ? fcl_->link_manager : fcl_->object_manager)
@@ -244,6 +246,13 @@ void CollisionWorld::ignoreCurrentContacts(const std::string& name) {
   fcl_->manager_stale = true;
 }
 
+void CollisionWorld::refreshAabb(int i) const {
+  if (!fcl_->aabb_stale[i])
+    return;
+  fcl_->objects[i]->computeAABB();
+  fcl_->aabb_stale[i] = 0;
+}
+
 void CollisionWorld::update(const Kinematics& kin) {
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     const Body& b = bodies_[i];
@@ -251,7 +260,7 @@ void CollisionWorld::update(const Kinematics& kin) {
       continue;
     const Eigen::Isometry3d pose = kin.linkPose(b.link) * b.shape.origin;
     fcl_->objects[i]->setTransform(pose);
-    fcl_->objects[i]->computeAABB();
+    fcl_->aabb_stale[i] = 1;
     fcl_->centre[i] = pose.translation();
     fcl_->rotation[i] = pose.linear();
   }
@@ -385,6 +394,8 @@ double CollisionWorld::lowerBound(const BodyPair& pair, double enough) const {
     bound = std::max(bound, alongAxis(gap / g));
   if (bound >= enough)
     return bound;
+  refreshAabb(pair.a);
+  refreshAabb(pair.b);
   return std::max(bound,
                   fcl_->objects[pair.a]->getAABB().distance(fcl_->objects[pair.b]->getAABB()));
 }
@@ -409,6 +420,8 @@ bool CollisionWorld::anyCollision() const {
     bool hit = false;
   } data{fcl_.get()};
   if (fcl_->manager_stale) {
+    for (int i = 0; i < bodyCount(); ++i)
+      refreshAabb(i);
     fcl_->link_manager.update();
     fcl_->manager_stale = false;
   }

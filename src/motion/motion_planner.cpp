@@ -82,8 +82,9 @@ MotionPlan planPrimitive(const MotionPrimitive& primitive, const Scene& scene,
       plan.seconds = clock.seconds();
       return plan;
     }
-    // AICO's end is a good goal if it is free and reaches the target.
-    goal = plan.aico.trajectory.row(problem.horizon).transpose();
+    // AICO's end is a good goal if it is free and reaches the target (taken into the joint
+    // bounds, which AICO's soft limit cost may overstep a little).
+    goal = clampToBounds(world.robot(), plan.aico.trajectory.row(problem.horizon).transpose());
     world.setConfiguration(goal);
     have_goal = !world.collisions().anyCollision() && plan.measures.d < inst.measures.max_distance;
   }

@@ -60,7 +60,8 @@ std::string measuresJson(const MotionPlan& plan) {
       << ", \"i\": " << m.i << ", \"converged\": " << (plan.aico.converged ? "true" : "false")
       << ", \"collision_free\": " << (plan.collision_free ? "true" : "false")
       << ", \"seconds\": " << number(plan.seconds)
-      << ", \"worst_pair\": " << jsonString(m.worst_pair) << "}\n";
+      << ", \"worst_pair\": " << jsonString(m.worst_pair)
+      << ", \"fallback_message\": " << jsonString(plan.ompl.message) << "}\n";
   return out.str();
 }
 

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include "nidplan/util/random.h"
@@ -122,6 +123,27 @@ bool trajectoryIsFree(KinematicWorld& world, const Eigen::MatrixXd& trajectory, 
   return true;
 }
 
+std::string outsideBounds(const RobotModel& robot, const Eigen::VectorXd& q) {
+  for (int i = 0; i < robot.dof(); ++i) {
+    const auto [lo, hi] = bounds(robot.dofJoint(i));
+    if (q[i] < lo || q[i] > hi) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s = %.6g outside [%.6g, %.6g]",
+                    robot.dofJoint(i).name.c_str(), q[i], lo, hi);
+      return buf;
+    }
+  }
+  return "";
+}
+
+Eigen::VectorXd clampToBounds(const RobotModel& robot, Eigen::VectorXd q) {
+  for (int i = 0; i < robot.dof(); ++i) {
+    const auto [lo, hi] = bounds(robot.dofJoint(i));
+    q[i] = std::clamp(q[i], lo, hi);
+  }
+  return q;
+}
+
 OmplResult planJointPath(KinematicWorld& world, const Eigen::VectorXd& start,
                          const Eigen::VectorXd& goal, int horizon, const OmplOptions& options) {
   util::Stopwatch clock;
@@ -132,6 +154,15 @@ OmplResult planJointPath(KinematicWorld& world, const Eigen::VectorXd& start,
       options.thinnest_obstacle > 0 ? options.thinnest_obstacle : thinnestBody(world.collisions());
   const double max_step = jointStepForClearance(robot, 0.5 * thin);
 
+  // Outside the bounds RRTConnect cannot sample its trees' roots; say so rather than time out.
+  for (const char* which : {"start", "goal"}) {
+    const std::string outside = outsideBounds(robot, which[0] == 's' ? start : goal);
+    if (!outside.empty()) {
+      result.message =
+          std::string("the ") + which + " configuration is outside the joint bounds: " + outside;
+      return result;
+    }
+  }
   if (!configurationIsFree(world, start)) {
     result.message = "the start configuration collides";
     return result;

@@ -44,12 +44,16 @@ TEST(MotionReport, MeasuresJson) {
   plan.measures.s = true;
   plan.measures.i = 7;
   plan.measures.worst_pair = "palm - \"box\"";
+  plan.ompl.message = "no collision-free end configuration";
   const std::string json = measuresJson(plan);
   EXPECT_NE(json.find("\"planner\": \"ompl\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"success\": true"), std::string::npos) << json;
   EXPECT_NE(json.find("\"d\": 0.25,"), std::string::npos) << json;
   EXPECT_NE(json.find("\"i\": 7,"), std::string::npos) << json;
   EXPECT_NE(json.find("palm - \\\"box\\\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"fallback_message\": \"no collision-free end configuration\"}"),
+            std::string::npos)
+      << json;
 }
 
 TEST(MotionReport, PrecisionsFileSetsAlpha) {

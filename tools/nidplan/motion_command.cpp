@@ -117,6 +117,9 @@ int run(const MotionOptions& o) {
                 plan.collision_free ? "yes" : "no");
     if (!m.worst_pair.empty())
       std::printf("closest pair: %s\n", m.worst_pair.c_str());
+    // The fallback ran and gave nothing better: say why, so the user knows what to change.
+    if (plan.planner == "aico" && !plan.ompl.solved && !plan.ompl.message.empty())
+      std::printf("OMPL fallback: %s\n", plan.ompl.message.c_str());
     if (!o.out.empty())
       std::printf("wrote the trajectory and the measures beside %s\n", o.out.c_str());
   }

@@ -95,6 +95,8 @@ class CollisionWorld {
   /// Keeps FCL's normal of the pair for lowerBound(). Queries are therefore not safe from
   /// several threads on one world (as the broad phase's refresh was not before).
   void rememberNormal(const BodyPair& pair, const Eigen::Vector3d& normal) const;
+  /// FCL's AABB of body i, computed when first needed after the body moved.
+  void refreshAabb(int i) const;
   struct Fcl;
   std::vector<Body> bodies_;
   std::vector<BodyPair> link_object_pairs_;

@@ -49,6 +49,13 @@ bool segmentIsFree(KinematicWorld& world, const Eigen::VectorXd& a, const Eigen:
 /// between two of them, which this finds.
 bool trajectoryIsFree(KinematicWorld& world, const Eigen::MatrixXd& trajectory, double max_step);
 
+/// The planner's joint bounds are the limits, and one turn each way for continuous joints.
+/// The first joint of `q` outside them, as "a3 = 2.2 outside [-2.0944, 2.0944]"; "" if none.
+std::string outsideBounds(const RobotModel& robot, const Eigen::VectorXd& q);
+/// `q` with every joint clamped into those bounds. AICO keeps off the limits with a soft cost,
+/// so its end may lie a little beyond one.
+Eigen::VectorXd clampToBounds(const RobotModel& robot, Eigen::VectorXd q);
+
 /// Plans from `start` to `goal` and resamples the path to `horizon` + 1 states, equally spaced
 /// in joint space. Leaves the world at an arbitrary configuration.
 OmplResult planJointPath(KinematicWorld& world, const Eigen::VectorXd& start,
