@@ -124,6 +124,7 @@ int main(int argc, char** argv) {
     Timing time;
     double length;
     int iterations;
+    int evaluations;  // AICO's task messages (all its runs in the plan)
   };
   struct SameGoal {
     std::string scenario;
@@ -153,8 +154,8 @@ int main(int argc, char** argv) {
           aico_trajectory = plan.aico.trajectory;
           same_goal.push_back({name, t, {}});
         }
-        rows.push_back(
-            {name, pname, plan.planner, plan.measures.s, t, plan.measures.l, plan.measures.i});
+        rows.push_back({name, pname, plan.planner, plan.measures.s, t, plan.measures.l,
+                        plan.measures.i, plan.aico.task_evaluations});
         std::fprintf(stderr, "%-8s %-10s %-10s %s %8.1f ms (cpu %6.1f)  l %.2f  i %d\n",
                      name.c_str(), pname.c_str(), plan.planner.c_str(),
                      plan.measures.s ? "ok  " : "FAIL", 1e3 * t.wall, 1e3 * t.cpu, plan.measures.l,
@@ -229,16 +230,36 @@ int main(int argc, char** argv) {
     md += "| " + g.scenario + " | " + ms(g.aico.wall) + " | " + ms(g.rrt.wall) + " | " +
           number(ratio, "%.1f") + " |\n";
   }
+  // Where AICO's time goes: a sweep relinearises every step at least once (up to five times
+  // more while the belief moves) and once more after the sweep.
+  std::vector<double> sweeps, evaluations, per_evaluation, grasp_sweeps, grasp_evaluations;
+  for (const Row& r : rows)
+    if (r.planner == "aico" && r.evaluations > 0) {
+      sweeps.push_back(r.iterations);
+      evaluations.push_back(r.evaluations);
+      per_evaluation.push_back(r.time.cpu / r.evaluations);
+      if (r.scenario.rfind("grasp", 0) == 0) {
+        grasp_sweeps.push_back(r.iterations);
+        grasp_evaluations.push_back(r.evaluations);
+      }
+    }
+  md += "\nAICO, medians over the scenarios: " + number(median(sweeps), "%.0f") + " sweeps, " +
+        number(median(evaluations), "%.0f") +
+        " task evaluations (grasps: " + number(median(grasp_sweeps), "%.0f") + " sweeps, " +
+        number(median(grasp_evaluations), "%.0f") + " task evaluations), " +
+        number(1e6 * median(per_evaluation), "%.1f") +
+        " us of CPU per task evaluation (all of AICO's time, messages included).\n";
   md += "\nMedian ratio: " + number(median(ratios), "%.1f") + " over " +
         std::to_string(ratios.size()) +
         " scenarios; grasps: " + number(median(grasp_ratios), "%.1f") + " over " +
         std::to_string(grasp_ratios.size()) + ".\n\nPer scenario:\n\n```\n";
   for (const Row& r : rows) {
     char line[160];
-    std::snprintf(line, sizeof line, "%-8s %-10s %-10s %s %8.1f ms  cpu %8.1f ms  l %.2f  i %d\n",
+    std::snprintf(line, sizeof line,
+                  "%-8s %-10s %-10s %s %8.1f ms  cpu %8.1f ms  l %.2f  i %d  evaluations %d\n",
                   r.scenario.c_str(), r.planner.c_str(), r.produced.c_str(),
                   r.success ? "ok  " : "FAIL", 1e3 * r.time.wall, 1e3 * r.time.cpu, r.length,
-                  r.iterations);
+                  r.iterations, r.evaluations);
     md += line;
   }
   md += "```\n";
@@ -246,15 +267,17 @@ int main(int argc, char** argv) {
   if (!only.empty())
     return 0;
 
-  std::string csv = "scenario,planner,produced_by,success,seconds,length,cpu_seconds,iterations\n";
+  std::string csv =
+      "scenario,planner,produced_by,success,seconds,length,cpu_seconds,iterations,evaluations\n";
   for (const Row& r : rows)
     csv += r.scenario + "," + r.planner + "," + r.produced + "," + (r.success ? "1" : "0") + "," +
            std::to_string(r.time.wall) + "," + std::to_string(r.length) + "," +
-           std::to_string(r.time.cpu) + "," + std::to_string(r.iterations) + "\n";
+           std::to_string(r.time.cpu) + "," + std::to_string(r.iterations) + "," +
+           std::to_string(r.evaluations) + "\n";
   for (const SameGoal& g : same_goal)
     if (!std::isnan(g.rrt.wall))
       csv += g.scenario + ",rrt_to_aico_goal,ompl,1," + std::to_string(g.rrt.wall) + ",," +
-             std::to_string(g.rrt.cpu) + ",\n";
+             std::to_string(g.rrt.cpu) + ",,\n";
   try {
     util::writeFileAtomically(out + "/motion_planners.csv", csv);
     util::writeFileAtomically(out + "/motion_planners.md", md);

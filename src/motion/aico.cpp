@@ -69,6 +69,7 @@ struct Sweeper {
   Eigen::VectorXd mean, q_t, ref_t;
   TaskScratch scratch;
   double damping;
+  int evaluations = 0;  // task messages computed
 
   Sweeper(KinematicWorld& w, const MotionProblem& p, const AicoOptions& o)
       : world(w),
@@ -87,6 +88,7 @@ struct Sweeper {
   }
 
   void relinearise(int t) {
+    ++evaluations;
     q_t = q_hat.row(t).transpose();
     taskMessage(world, problem, t, q_t, R[t], r[t], &scratch);
   }
@@ -145,6 +147,7 @@ struct Sweeper {
       const Eigen::VectorXd dq = (trajectory.row(t) - trajectory.row(t - 1)).transpose();
       cost += dq.dot(problem.step_metric * dq);
       q_t = q_hat.row(t).transpose();
+      ++evaluations;
       cost += taskMessage(world, problem, t, q_t, R[t], r[t], &scratch);
     }
     return cost;
@@ -201,6 +204,7 @@ AicoResult Aico::solve(KinematicWorld& world, const MotionProblem& problem,
   }
   result.trajectory = best;
   result.cost = best_cost;
+  result.task_evaluations = sw.evaluations;
   return result;
 }
 

@@ -147,6 +147,22 @@ TEST_F(LinearGaussian, IterationLimitIsReported) {
   EXPECT_EQ(result.costs.size(), 3u);
 }
 
+// Without relocation a sweep computes no task message of its own: the T steps are linearised
+// once at the start and once after each sweep. Relocation adds one per step and move (a
+// linear problem needs one: the belief is exact at the first relinearisation).
+TEST_F(LinearGaussian, TaskEvaluationsAreCounted) {
+  AicoOptions options;
+  options.max_iterations = 4;
+  options.tolerance = 1e-14;
+  options.max_relocations = 0;
+  const AicoResult plain = Aico(options).solve(world, problem);
+  const int T = problem.horizon;
+  EXPECT_EQ(plain.task_evaluations, (plain.iterations + 1) * T);
+  options.max_relocations = 5;
+  const AicoResult relocated = Aico(options).solve(world, problem);
+  EXPECT_GT(relocated.task_evaluations, (relocated.iterations + 1) * T);
+}
+
 // A grasp-like problem on the arm: reach cyl1 with the grasp centre, hand's y along the
 // cylinder, away from obstacles and limits, close to the start posture.
 MotionProblem reachProblem(const Scene& scene, int T) {

@@ -32,6 +32,7 @@ struct AicoOptions {
 struct AicoResult {
   Eigen::MatrixXd trajectory;  // (T + 1) x n, row 0 = q_0
   int iterations = 0;          // sweeps done
+  int task_evaluations = 0;    // task messages computed (relocations and after each sweep)
   bool converged = false;      // the step fell below the tolerance before the limit
   double cost = 0.0;
   std::vector<double> costs;  // after each sweep (of the kept trajectory)
