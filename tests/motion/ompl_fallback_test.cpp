@@ -8,6 +8,7 @@
 #include <string>
 
 #include "nidplan/motion/aico.h"
+#include "nidplan/motion/motion_planner.h"
 #include "nidplan/motion/ompl_planner.h"
 #include "nidplan/motion/position_task.h"
 #include "nidplan/motion/proximity_task.h"
@@ -104,6 +105,101 @@ TEST_F(BehindTheWall, CollidingGoalIsRefused) {
       planJointPath(world, Eigen::Vector3d::Zero(), Eigen::Vector3d(-0.52, 0, 0), T, OmplOptions());
   EXPECT_FALSE(r.solved);
   EXPECT_NE(r.message.find("goal"), std::string::npos);
+}
+
+// A thick wall between the stretched arm and the target (planar_thick_wall.yaml), and a reach
+// whose costs keep AICO from jumping it (planar_reach_thick_wall.yaml): W = 200 per joint over
+// 100 steps, end precision 1e2, collision precision 1e3 over a 12 cm margin. The states come
+// down to the wall's face, where the collision cost holds them: the target pulls the tip
+// almost straight into the face, so nothing slides it round the wall's end. The last state
+// alone cannot jump to the target (planar_wall.yaml's case, with W = 1): that step of about
+// 1.1 rad would cost W |dq|^2 ~ 260, more than the end error 1e2 d^2 ~ 77 it would remove. So
+// AICO converges, free, in front of the wall: a local optimum. The fallback's goal is an IK
+// solve of the end tasks, a single step with nothing in between, which lands behind the wall;
+// RRTConnect folds the arm inside the wall's end to get there.
+struct BeforeTheThickWall : ::testing::Test {
+  Scene scene = Scene::fromFile(kScenes + "planar_thick_wall.yaml");
+  MotionPrimitive reach = MotionPrimitive::fromFile(kScenes + "planar_reach_thick_wall.yaml");
+  PrimitiveInstance inst = reach.instantiate(scene, {});
+  KinematicWorld world{scene};
+  const int tip = scene.robot->linkIndex("tip");
+  const double step = jointStepForClearance(*scene.robot, 0.01);
+
+  // The tip's distance from the wall's mid-plane, positive on the start's side.
+  double tipSide(const Eigen::VectorXd& q) {
+    world.setConfiguration(q);
+    const Eigen::Vector3d p = world.kinematics().pointPosition(tip, Eigen::Vector3d::Zero());
+    return (scene.object("wall").pose().inverse() * p).y();
+  }
+  double halfThickness() const { return 0.5 * scene.object("wall").shape.size.y(); }
+  double collisionMargin() const {
+    for (const Task& task : inst.problem.tasks)
+      if (const auto* map = dynamic_cast<const ProximityTask*>(task.map.get()))
+        return map->margin();
+    return 0.0;
+  }
+};
+
+TEST_F(BeforeTheThickWall, AicoStopsInFrontOfItInALocalOptimum) {
+  const int T = inst.problem.horizon;
+  ASSERT_EQ(T, 100);
+  ASSERT_GT(tipSide(inst.problem.start), halfThickness());
+  ASSERT_LT((scene.object("wall").pose().inverse() * inst.measures.target).y(), -halfThickness());
+
+  AicoResult aico = Aico().solve(world, inst.problem);
+  EXPECT_TRUE(aico.converged) << aico.iterations;
+  for (int t = 0; t <= T; ++t) {
+    world.setConfiguration(aico.trajectory.row(t).transpose());
+    EXPECT_FALSE(world.collisions().anyCollision()) << t;
+  }
+  // It did not cross the wall between two states either.
+  EXPECT_TRUE(trajectoryIsFree(world, aico.trajectory, step));
+  TrajectoryMeasures m = measureTrajectory(world, aico.trajectory, aico.iterations, inst.measures);
+  EXPECT_GT(m.d, 10 * inst.measures.max_distance);
+  EXPECT_FALSE(m.s);
+  // Its tip is still on the start's side, held within the collision margin of the wall.
+  const Eigen::VectorXd end = aico.trajectory.row(T).transpose();
+  EXPECT_GT(tipSide(end), halfThickness());
+  world.setConfiguration(end);
+  const int wall = world.collisions().objectBody("wall");
+  bool held = false;
+  for (const auto& [pair, p] : world.collisions().closePairs(collisionMargin())) {
+    EXPECT_GT(p.distance, 0.0);
+    held = held || pair.b == wall;
+  }
+  EXPECT_TRUE(held);
+
+  // The wall is what stops it: without it, the same problem reaches the target.
+  Scene open = scene;
+  open.objects.clear();
+  KinematicWorld free_world(open);
+  AicoResult unblocked = Aico().solve(free_world, inst.problem);
+  EXPECT_TRUE(unblocked.converged);
+  EXPECT_LT(
+      measureTrajectory(free_world, unblocked.trajectory, unblocked.iterations, inst.measures).d,
+      inst.measures.max_distance);
+}
+
+TEST_F(BeforeTheThickWall, FallbackFindsAFreePathRoundIt) {
+  OmplOptions options;
+  options.seed = 17;
+  MotionPlan plan = planPrimitive(reach, scene, {}, PlannerChoice::AicoThenOmpl, {}, options);
+  EXPECT_GT(plan.aico.iterations, 0);  // AICO ran first
+  EXPECT_TRUE(plan.planner == "ompl" || plan.planner == "ompl+aico") << plan.planner;
+  ASSERT_TRUE(plan.ompl.solved) << plan.ompl.message;
+  ASSERT_EQ(plan.trajectory.rows(), inst.problem.horizon + 1);
+  EXPECT_TRUE(plan.collision_free);
+  EXPECT_TRUE(plan.measures.s) << "d " << plan.measures.d << " c " << plan.measures.c << " "
+                               << plan.measures.worst_pair;
+  EXPECT_LT(plan.measures.d, inst.measures.max_distance);
+  EXPECT_LT(plan.measures.c, 1.0);
+  // Free between the states too, at a finer step than the planner's, and behind the wall.
+  EXPECT_TRUE(trajectoryIsFree(world, plan.trajectory, 0.25 * step));
+  EXPECT_LT(tipSide(plan.trajectory.row(inst.problem.horizon).transpose()), -halfThickness());
+  // The same seed gives the same plan.
+  MotionPlan again = planPrimitive(reach, scene, {}, PlannerChoice::AicoThenOmpl, {}, options);
+  EXPECT_EQ(again.planner, plan.planner);
+  EXPECT_EQ(again.trajectory, plan.trajectory);
 }
 
 }  // namespace
