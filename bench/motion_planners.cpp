@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
     Timing time;
     double length;
     int iterations;
-    int evaluations;  // AICO's task messages (all its runs in the plan)
+    int evaluations;  // task messages of plan.aico (the seeded run for "ompl+aico")
   };
   struct SameGoal {
     std::string scenario;

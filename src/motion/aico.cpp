@@ -27,30 +27,21 @@ std::vector<TunableParameter> AicoOptions::declared() {
 }
 
 void AicoOptions::set(const std::string& name, double value) {
-  for (const TunableParameter& p : declared()) {
-    if (p.name != name)
-      continue;
-    if (!(value >= p.min && value <= p.max) || (p.integer && value != std::floor(value)))
-      throw std::invalid_argument("AICO option " + name + " must be in [" + std::to_string(p.min) +
-                                  ", " + std::to_string(p.max) + "]" +
-                                  (p.integer ? " and whole" : ""));
-    if (name == "max_iterations")
-      max_iterations = static_cast<int>(value);
-    else if (name == "tolerance")
-      tolerance = value;
-    else if (name == "damping")
-      damping = value;
-    else if (name == "max_relocations")
-      max_relocations = static_cast<int>(value);
-    else if (name == "max_step")
-      max_step = value;
-    else if (name == "terminal_precision")
-      terminal_precision = value;
-    else if (name == "start_precision")
-      start_precision = value;
-    return;
-  }
-  throw std::invalid_argument("unknown AICO option '" + name + "'");
+  checkedParameter(declared(), "AICO", name, value);
+  if (name == "max_iterations")
+    max_iterations = static_cast<int>(value);
+  else if (name == "tolerance")
+    tolerance = value;
+  else if (name == "damping")
+    damping = value;
+  else if (name == "max_relocations")
+    max_relocations = static_cast<int>(value);
+  else if (name == "max_step")
+    max_step = value;
+  else if (name == "terminal_precision")
+    terminal_precision = value;
+  else if (name == "start_precision")
+    start_precision = value;
 }
 
 namespace {

@@ -72,6 +72,16 @@ std::vector<TunableParameter> OmplOptions::declared() {
       {"range", "RRTConnect step in joint space (0: OMPL's default)", d.range, 0.0, 10.0, false}};
 }
 
+void OmplOptions::set(const std::string& name, double value) {
+  checkedParameter(declared(), "OMPL", name, value);
+  if (name == "time_limit")
+    time_limit = value;
+  else if (name == "shortcut_attempts")
+    shortcut_attempts = static_cast<int>(value);
+  else if (name == "range")
+    range = value;
+}
+
 double jointStepForClearance(const RobotModel& robot, double clearance) {
   // reach[l]: the farthest any body beyond link l's frame can be from it, along the tree.
   std::vector<double> reach(robot.linkCount(), 0.0);

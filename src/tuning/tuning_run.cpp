@@ -40,16 +40,19 @@ BestCandidate bestFrom(const json& j) {
 }
 
 json settingsJson(const TuningSettings& s, const SearchBox& box) {
-  return {{"optimizer", s.optimizer == OptimizerKind::Cma ? "cma" : "mc"},
-          {"lambda", s.lambda},
-          {"evaluations", s.evaluations},
-          {"restarts", s.restarts},
-          {"seed", s.seed},
-          {"scenarios", s.scenarios},
-          {"grasp", s.grasp},
-          {"sigma0", s.sigma0},
-          {"lower", toJson(box.lower)},
-          {"upper", toJson(box.upper)}};
+  json j = {{"optimizer", s.optimizer == OptimizerKind::Cma ? "cma" : "mc"},
+            {"lambda", s.lambda},
+            {"evaluations", s.evaluations},
+            {"restarts", s.restarts},
+            {"seed", s.seed},
+            {"scenarios", s.scenarios},
+            {"grasp", s.grasp},
+            {"sigma0", s.sigma0},
+            {"lower", toJson(box.lower)},
+            {"upper", toJson(box.upper)}};
+  if (!s.evaluation_key.empty())  // absent otherwise: checkpoints from before it still resume
+    j["evaluation"] = s.evaluation_key;
+  return j;
 }
 
 /// The optimiser of one restart, behind one face.

@@ -36,6 +36,31 @@ TEST(MotionCommand, PlansWritesTrajectoryAndMeasures) {
   std::remove((out + ".json").c_str());
 }
 
+TEST(MotionCommand, AicoAndOmplSettingsByName) {
+  const std::string args = "motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
+                           "scenarios/grasp_1.yaml --planner aico --json ";
+  // two sweeps are not enough: AICO reports the limit, not convergence
+  auto r = nidplan::testing::runNidplan(args + "--aico max_iterations=2");
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["i"], 2);
+  EXPECT_EQ(j["converged"], false);
+  r = nidplan::testing::runNidplan(args + "--aico bogus=1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown AICO option 'bogus' (max_iterations, tolerance"), std::string::npos)
+      << r.err;
+  r = nidplan::testing::runNidplan(args + "--aico max_iterations=2.5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("whole number in [1, 1000]"), std::string::npos) << r.err;
+  r = nidplan::testing::runNidplan(args + "--ompl time_limit=0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("OMPL option time_limit must be in [0.01, 600]"), std::string::npos)
+      << r.err;
+  r = nidplan::testing::runNidplan(args + "--aico tolerance");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--aico takes NAME=VALUE"), std::string::npos) << r.err;
+}
+
 TEST(MotionCommand, BadFilesAreInputErrors) {
   auto r = nidplan::testing::runNidplan("motion " + kPrimitives + "no_such.yaml " + kPrimitives +
                                         "scenarios/grasp_1.yaml");

@@ -38,6 +38,11 @@ TEST(TuneCommand, SmallRunWritesItsFilesAndResumesToTheSameResult) {
   const auto again = nidplan::testing::runNidplan(args + " --resume");
   EXPECT_EQ(again.code, r.code) << again.err;
   EXPECT_EQ(nidplan::testing::readText(out + "/precisions.yaml"), precisions);
+  // ... but a run whose trials plan otherwise is another run: refused, the files kept
+  const auto other = nidplan::testing::runNidplan(args + " --resume --aico max_relocations=0");
+  EXPECT_EQ(other.code, 2) << other.err;
+  EXPECT_NE(other.err.find("other settings"), std::string::npos) << other.err;
+  EXPECT_EQ(nidplan::testing::readText(out + "/precisions.yaml"), precisions);
   // the tuned precisions load in nidplan motion
   const auto m = nidplan::testing::runNidplan(
       "motion " + kPrimitives + "homing.yaml " + kPrimitives +

@@ -41,6 +41,24 @@ TEST(OmplFallback, JointStepBoundsEveryPointsMotion) {
   EXPECT_DOUBLE_EQ(thinnestBody(CollisionWorld(robot, scene.objects)), 0.04);
 }
 
+TEST(OmplFallback, OptionsAreSetByNameWithinTheirRanges) {
+  OmplOptions o;
+  for (const TunableParameter& p : OmplOptions::declared()) {
+    EXPECT_LE(p.min, p.value) << p.name;
+    EXPECT_LE(p.value, p.max) << p.name;
+  }
+  o.set("time_limit", 5.0);
+  o.set("shortcut_attempts", 10);
+  o.set("range", 0.3);
+  EXPECT_EQ(o.time_limit, 5.0);
+  EXPECT_EQ(o.shortcut_attempts, 10);
+  EXPECT_EQ(o.range, 0.3);
+  EXPECT_THROW(o.set("time_limit", 0.0), std::invalid_argument);
+  EXPECT_THROW(o.set("shortcut_attempts", 1.5), std::invalid_argument);
+  EXPECT_THROW(o.set("seed", 1.0), std::invalid_argument);  // not a planner setting
+  EXPECT_EQ(o.time_limit, 5.0);                             // a refused value changes nothing
+}
+
 struct BehindTheWall : ::testing::Test {
   Scene scene = Scene::fromFile(kScenes + "planar_wall.yaml");
   KinematicWorld world{scene};

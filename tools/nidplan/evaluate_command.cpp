@@ -13,6 +13,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "motion_settings.h"
 #include "nidplan/motion/motion_report.h"
 #include "nidplan/tuning/primitive_trials.h"
 #include "nidplan/util/atomic_file.h"
@@ -39,6 +40,7 @@ struct EvaluateOptions {
   std::size_t threads = 0;
   std::vector<double> rules_at;
   std::string out;
+  MotionSettings motion;  // --aico, --ompl
 };
 
 std::vector<double> noiseLevels(const std::string& spec) {
@@ -63,6 +65,7 @@ int run(const EvaluateOptions& o) {
   sim::TrialSettings trial;
   trial.planner = motion::plannerChoiceFromName(o.planner);
   trial.physics = !o.motion_only;
+  o.motion.applyTo(trial.aico, trial.ompl);
   const tuning::TrialContext context =
       tuning::TrialContext::load(expert, o.scenarios, o.domain, trial);
   if (o.samples < 1)
@@ -128,6 +131,7 @@ Subcommand addEvaluateCommand(CLI::App& app) {
   sub->add_option("--tuned", o->tuned,
                   "tuned precisions (from nidplan tune) to compare with the expert's");
   sub->add_option("--planner", o->planner, "aico or aico+ompl")->capture_default_str();
+  o->motion.addTo(sub);
   sub->add_option("--domain", o->domain,
                   "domain folder of the action's rule (default: the primitive's domain:)");
   sub->add_flag("--motion-only", o->motion_only,

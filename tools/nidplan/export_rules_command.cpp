@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "motion_settings.h"
 #include "nidplan/motion/motion_report.h"
 #include "nidplan/relational/io/prada_files.h"
 #include "nidplan/tuning/primitive_trials.h"
@@ -36,6 +37,7 @@ struct ExportOptions {
   bool motion_only = false;
   std::string out;
   bool in_place = false;
+  MotionSettings motion;  // --aico, --ompl
 };
 
 // A primitive file names its action; precisions files beside the primitives do not.
@@ -67,6 +69,7 @@ int run(const ExportOptions& o) {
   sim::TrialSettings trial;
   trial.planner = motion::plannerChoiceFromName(o.planner);
   trial.physics = !o.motion_only;
+  o.motion.applyTo(trial.aico, trial.ompl);
   const int samples = o.samples > 0 ? o.samples : (o.noise > 0.0 ? 10 : 1);
 
   std::vector<std::string> files;
@@ -116,6 +119,7 @@ Subcommand addExportRulesCommand(CLI::App& app) {
   sub->add_option("--tuned", o->tuned,
                   "use tuned precisions for an action: ACTION=PRECISIONS_FILE");
   sub->add_option("--planner", o->planner, "aico or aico+ompl")->capture_default_str();
+  o->motion.addTo(sub);
   sub->add_option("--seed", o->seed, "random seed (noise and the OMPL fallback)")
       ->capture_default_str();
   sub->add_option("--threads", o->threads, "threads (0: all cores)")->capture_default_str();

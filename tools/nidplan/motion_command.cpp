@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "motion_settings.h"
 #include "nidplan/motion/motion_planner.h"
 #include "nidplan/motion/motion_report.h"
 #include "nidplan/relational/io/domain_folder.h"
@@ -30,7 +31,8 @@ struct MotionOptions {
   std::string out;
   bool json = false;
   bool execute = false;
-  std::string domain;  // for the observed state
+  std::string domain;     // for the observed state
+  MotionSettings motion;  // --aico, --ompl
 };
 
 // The physics trial's report: contacts, disturbed objects, the grasp test, the observed
@@ -77,6 +79,8 @@ int run(const MotionOptions& o) {
   motion::OmplOptions ompl;
   ompl.seed = o.seed;
   ompl.time_limit = o.time_limit;
+  motion::AicoOptions aico;
+  o.motion.applyTo(aico, ompl);
   const motion::PlannerChoice choice = motion::plannerChoiceFromName(o.planner);
   std::optional<sim::TrialResult> trial;
   if (o.execute) {
@@ -90,11 +94,11 @@ int run(const MotionOptions& o) {
     sim::TrialSettings settings;
     settings.planner = choice;
     settings.ompl = ompl;
+    settings.aico = aico;
     trial = sim::runTrial(primitive, scene, bindings, domain, settings, o.seed);
   }
-  const motion::MotionPlan plan = trial ? trial->plan
-                                        : motion::planPrimitive(primitive, scene, bindings, choice,
-                                                                motion::AicoOptions{}, ompl);
+  const motion::MotionPlan plan =
+      trial ? trial->plan : motion::planPrimitive(primitive, scene, bindings, choice, aico, ompl);
   const std::string json = motion::measuresJson(plan);
   if (!o.out.empty()) {
     std::string base = o.out;
@@ -143,6 +147,7 @@ Subcommand addMotionCommand(CLI::App& app) {
                   "scenario file (YAML), e.g. primitives/scenarios/grasp_1.yaml")
       ->required();
   sub->add_option("--planner", o->planner, "aico, ompl or aico+ompl")->capture_default_str();
+  o->motion.addTo(sub);
   sub->add_option("--precisions", o->precisions, "tuned precisions (YAML: TASK.FIELD: value)");
   sub->add_option("--bind", o->binds, "bind a primitive argument to a scene object, ARG=OBJECT");
   sub->add_option("--seed", o->seed, "seed of the OMPL fallback")->capture_default_str();

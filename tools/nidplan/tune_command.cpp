@@ -13,6 +13,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "motion_settings.h"
 #include "nidplan/motion/motion_planner.h"
 #include "nidplan/motion/primitive_writer.h"
 #include "nidplan/tuning/primitive_tuning.h"
@@ -41,6 +42,7 @@ struct TuneOptions {
   bool motion_only = false;
   bool resume = false;
   bool in_place = false;
+  MotionSettings motion;  // --aico, --ompl
 };
 
 std::string precisionsYaml(const std::vector<motion::TunableParameter>& tunables,
@@ -93,6 +95,7 @@ int run(const TuneOptions& o) {
   sim::TrialSettings trial;
   trial.planner = motion::plannerChoiceFromName(o.planner);
   trial.physics = !o.motion_only;
+  o.motion.applyTo(trial.aico, trial.ompl);
   const tuning::TrialContext context =
       tuning::TrialContext::load(base, o.scenarios, o.domain, trial);
   const std::vector<motion::TunableParameter> tunables = base.tunables();
@@ -116,6 +119,18 @@ int run(const TuneOptions& o) {
   s.restarts = o.restarts;
   s.seed = o.seed;
   s.threads = o.threads;
+  // What else the trials depend on, when it is not the default: a resumed run must be
+  // evaluated as it began.
+  std::string key;
+  if (o.planner != "aico")
+    key += "planner " + o.planner + ";";
+  if (o.motion_only)
+    key += "motion only;";
+  for (const std::string& a : o.motion.aico)
+    key += "aico " + a + ";";
+  for (const std::string& a : o.motion.ompl)
+    key += "ompl " + a + ";";
+  s.evaluation_key = key;
   std::fprintf(stderr,
                "nidplan tune %s: %zu precisions, %zu scenarios, %s (lambda %d), %zu evaluations x "
                "%zu restarts; %s\n",
@@ -250,6 +265,7 @@ Subcommand addTuneCommand(CLI::App& app) {
                   "threads (0: all cores); the log is the same for any number")
       ->capture_default_str();
   sub->add_option("--planner", o->planner, "aico or aico+ompl")->capture_default_str();
+  o->motion.addTo(sub);
   sub->add_option("--out", o->out, "output folder (default tune-PRIMITIVE)");
   sub->add_option("--domain", o->domain,
                   "domain folder of the action's rule (default: the primitive's domain:)");

@@ -21,6 +21,8 @@ struct OmplOptions {
   double thinnest_obstacle = 0.0;  // metres; 0: the thinnest body of the world
 
   static std::vector<TunableParameter> declared();
+  /// Sets one by name; std::invalid_argument if unknown or out of its range.
+  void set(const std::string& name, double value);
 };
 
 struct OmplResult {

@@ -16,4 +16,11 @@ struct TunableParameter {
   bool integer = false;
 };
 
+/// The declared parameter `name`, once `value` is checked against it: std::invalid_argument
+/// naming `owner` ("AICO", "OMPL") if there is none of that name (the message lists the names)
+/// or if the value is outside its range or not whole for an integer.
+const TunableParameter& checkedParameter(const std::vector<TunableParameter>& declared,
+                                         const std::string& owner, const std::string& name,
+                                         double value);
+
 }  // namespace nidplan::motion

@@ -37,6 +37,9 @@ struct TuningSettings {
   double sigma0 = 0.25;      // initial step size, as a fraction of the box's widest side
   double box_penalty = 1.0;  // gamma penalty per squared decade outside the box
   std::string checkpoint;    // file written after every generation; empty: none
+  // What the evaluations depend on beyond these settings (e.g. the planner's options), kept in
+  // the checkpoint so that --resume refuses a run evaluated otherwise; empty: nothing.
+  std::string evaluation_key;
   /// Stop (as if interrupted) after this many generations in this call; 0: run to the end.
   std::size_t stop_after_generations = 0;
 };

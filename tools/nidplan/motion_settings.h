@@ -1,0 +1,25 @@
+#pragma once
+// The motion planners' own settings on the command line, shared by the subcommands that plan
+// motions (motion, tune, evaluate, export-rules): --aico NAME=VALUE and --ompl NAME=VALUE, any
+// setting AICO or the OMPL fallback declares (listed by `nidplan planners`).
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "nidplan/motion/aico.h"
+#include "nidplan/motion/ompl_planner.h"
+
+namespace nidplan::cli {
+
+struct MotionSettings {
+  std::vector<std::string> aico, ompl;  // NAME=VALUE each
+
+  /// Registers the options on a subcommand.
+  void addTo(CLI::App* sub);
+  /// Sets them on the options; util::InputError for a malformed pair, an unknown name or a
+  /// value outside its declared range.
+  void applyTo(motion::AicoOptions& aico_options, motion::OmplOptions& ompl_options) const;
+};
+
+}  // namespace nidplan::cli
