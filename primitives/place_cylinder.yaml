@@ -1,9 +1,10 @@
-# Placing the cylinder X held in the hand on top of an object Y (thesis 5.2): the grasp centre
-# (the centre of X) to the point above Y's centre where X stands 1 cm over Y's top (0.03 + 0.075
-# + 0.01 for the 6 cm boxes and 15 cm cylinders of the scenarios), the palm level and its y axis
-# (X's axis) upright, the hand kept closed, away from obstacles and limits; the physics trial
-# then opens the hand and X drops onto Y. The motion layer leaves X out of the collision world:
-# the hand's links stand for it.
+# Placing the cylinder X held in the hand on top of an object Y (thesis 5.2): the centre of X
+# (2 cm beyond grasp_center along the palm axis, where grasp_cylinder.yaml holds it) to the
+# point above Y's centre where X stands 1 cm over Y's top (0.03 + 0.075 + 0.01 for the 6 cm
+# boxes and 15 cm cylinders of the scenarios), the palm level and its y axis (X's axis)
+# upright, the hand kept closed, away from obstacles and limits; the physics trial then opens
+# the hand and X drops onto Y. In the motion layer X is a body of the hand, kept clear of
+# obstacles like its links; its contacts with the fingers holding it are not checked.
 action: placeCylinder  # the robot_table action this primitive executes
 arguments: [X, Y]
 held: X  # the cylinder in the hand at the start (a scene object with role held)
@@ -14,7 +15,7 @@ horizon: 100
 step_metric: {diagonal: [0.1, 0.1, 0.2, 0.2, 0.2, 1, 1], default: 0.1, scale: 10}
 tasks:
   - name: reach
-    map: {type: position, link: grasp_center}
+    map: {type: position, link: grasp_center, point: [0, 0, 0.02]}
     target: {object: Y, offset: [0, 0, 0.115]}
     interpolate: true
     precision: {mid: 1e-2, end: 1e3}
@@ -50,6 +51,7 @@ tasks:
     precision: {constant: 1e-5}
 measures:
   link: grasp_center
+  point: [0, 0, 0.02]  # d from X's centre
   object: Y
   offset: [0, 0, 0.115]
   collision_margin: 0.01

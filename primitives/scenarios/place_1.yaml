@@ -6,4 +6,4 @@ robot:
 table: {size: [0.6, 0.9, 0.05], position: [0.75, 0, 0.275]}
 objects:
   - {name: box1, shape: box, size: [0.1, 0.1, 0.06], position: [0.65, 0, 0.33], rpy: [0, 0, 0], role: target}
-  - {name: cyl0, shape: cylinder, size: [0.03, 0.15], role: held, link: grasp_center, position: [0, 0, 0], rpy: [-1.5707963, 0, 0]}  # in the hand, along the hand's y axis
+  - {name: cyl0, shape: cylinder, size: [0.03, 0.15], role: held, link: grasp_center, position: [0, 0, 0.02], rpy: [-1.5707963, 0, 0]}  # in the hand, along the hand's y axis

@@ -8,4 +8,4 @@ objects:
   - {name: box1, shape: box, size: [0.1, 0.1, 0.06], position: [0.65, 0.05, 0.33], rpy: [0, 0, 0], role: target}
   - {name: cyl2, shape: cylinder, size: [0.03, 0.35], position: [0.62, 0.19, 0.475], role: obstacle}
   - {name: cyl3, shape: cylinder, size: [0.03, 0.2], position: [0.78, 0.12, 0.4], role: obstacle}
-  - {name: cyl0, shape: cylinder, size: [0.03, 0.15], role: held, link: grasp_center, position: [0, 0, 0], rpy: [-1.5707963, 0, 0]}  # in the hand, along the hand's y axis
+  - {name: cyl0, shape: cylinder, size: [0.03, 0.15], role: held, link: grasp_center, position: [0, 0, 0.02], rpy: [-1.5707963, 0, 0]}  # in the hand, along the hand's y axis

@@ -9,4 +9,4 @@ objects:
   - {name: cyl2, shape: cylinder, size: [0.03, 0.4], position: [0.7, 0.09, 0.5], role: obstacle}
   - {name: cyl3, shape: cylinder, size: [0.03, 0.4], position: [0.7, -0.09, 0.5], role: obstacle}
   - {name: cyl4, shape: cylinder, size: [0.03, 0.4], position: [0.79, 0, 0.5], role: obstacle}
-  - {name: cyl0, shape: cylinder, size: [0.03, 0.15], role: held, link: grasp_center, position: [0, 0, 0], rpy: [-1.5707963, 0, 0]}  # in the hand, along the hand's y axis
+  - {name: cyl0, shape: cylinder, size: [0.03, 0.15], role: held, link: grasp_center, position: [0, 0, 0.02], rpy: [-1.5707963, 0, 0]}  # in the hand, along the hand's y axis
