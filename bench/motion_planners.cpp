@@ -9,6 +9,9 @@
 //   build/bench/motion_planners [--repeats K] [--out DIR] [--only PREFIX]
 //                               [--aico NAME=VALUE]... [--planners aico]
 //
+// --aico sets an AICO option (nidplan planners lists them); --planners aico runs AICO alone.
+// Runs with either write their files only to an --out given with them.
+//
 // Each time is the median of K runs (same seed: the planners are deterministic given it), as
 // wall-clock time and as the thread's CPU time (one core; the machine is shared with builds,
 // which stretch the wall clock but not the CPU time). --only runs the scenarios whose name
@@ -88,29 +91,44 @@ int main(int argc, char** argv) {
   std::string only;
   motion::AicoOptions aico;
   bool aico_only = false;
+  bool custom = false, out_given = false;  // settings other than the defaults; --out given
+  std::string command = "build/bench/motion_planners";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--repeats")
       repeats = std::max(1, std::atoi(argv[i + 1]));
-    else if (a == "--out")
+    else if (a == "--out") {
       out = argv[i + 1];
-    else if (a == "--only")
+      out_given = true;
+    } else if (a == "--only")
       only = argv[i + 1];
     else if (a == "--planners" && std::string(argv[i + 1]) == "aico")
-      aico_only = true;
+      aico_only = custom = true;
     else if (a == "--aico") {
       const std::string setting = argv[i + 1];
       const std::size_t eq = setting.find('=');
-      if (eq == std::string::npos) {
-        std::fprintf(stderr, "--aico takes NAME=VALUE\n");
+      char* end = nullptr;
+      const double value =
+          eq == std::string::npos ? 0.0 : std::strtod(setting.c_str() + eq + 1, &end);
+      if (eq == std::string::npos || end == setting.c_str() + eq + 1 || *end != '\0') {
+        std::fprintf(stderr, "--aico takes NAME=VALUE, got '%s'\n", setting.c_str());
         return 2;
       }
-      aico.set(setting.substr(0, eq), std::atof(setting.c_str() + eq + 1));
+      try {
+        aico.set(setting.substr(0, eq), value);
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "--aico %s: %s\n", setting.c_str(), e.what());
+        return 2;
+      }
+      custom = true;
     } else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
       return 2;
     }
+    command += " " + a + " " + argv[i + 1];
   }
+  // The committed results are of the defaults: a run with other settings writes only to --out.
+  const bool write_files = only.empty() && (!custom || out_given);
   const std::string dir = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
   const std::vector<std::pair<std::string, std::string>> kinds = {
       {"grasp", "grasp_cylinder.yaml"}, {"place", "place_cylinder.yaml"}, {"home", "homing.yaml"}};
@@ -187,12 +205,11 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  std::string md =
-      "# Motion planners over the 18 scenarios\n\n```\nbuild/bench/motion_planners --repeats " +
-      std::to_string(repeats) + "\n```\n\nMedians of " + std::to_string(repeats) +
-      " runs per scenario; wall-clock and the thread's CPU time.\n\n"
-      "| planner | success | median time | median CPU | mean time | median time, "
-      "grasps | mean length (successes) |\n|---|---|---|---|---|---|---|\n";
+  std::string md = "# Motion planners over the 18 scenarios\n\n```\n" + command +
+                   "\n```\n\nMedians of " + std::to_string(repeats) +
+                   " runs per scenario; wall-clock and the thread's CPU time.\n\n"
+                   "| planner | success | median time | median CPU | mean time | median time, "
+                   "grasps | mean length (successes) |\n|---|---|---|---|---|---|---|\n";
   for (const auto& pl : planners) {
     std::vector<double> wall, cpu, grasp;
     int ok = 0;
@@ -230,8 +247,9 @@ int main(int argc, char** argv) {
     md += "| " + g.scenario + " | " + ms(g.aico.wall) + " | " + ms(g.rrt.wall) + " | " +
           number(ratio, "%.1f") + " |\n";
   }
-  // Where AICO's time goes: a sweep relinearises every step at least once (up to five times
-  // more while the belief moves) and once more after the sweep.
+  // Where AICO's time goes: a sweep relinearises each step while its belief moves (up to
+  // max_relocations times on the way forward and again on the way back) and every step once
+  // after the sweep.
   std::vector<double> sweeps, evaluations, per_evaluation, grasp_sweeps, grasp_evaluations;
   for (const Row& r : rows)
     if (r.planner == "aico" && r.evaluations > 0) {
@@ -264,7 +282,7 @@ int main(int argc, char** argv) {
   }
   md += "```\n";
   std::printf("%s", md.c_str());
-  if (!only.empty())
+  if (!write_files)
     return 0;
 
   std::string csv =

@@ -10,7 +10,11 @@
 namespace nidplan::motion {
 
 std::vector<TunableParameter> AicoOptions::declared() {
-  const AicoOptions d;
+  return AicoOptions().parameters();
+}
+
+std::vector<TunableParameter> AicoOptions::parameters() const {
+  const AicoOptions& d = *this;
   return {
       {"max_iterations", "sweeps before giving up", double(d.max_iterations), 1, 1000, true},
       {"tolerance", "stop when no belief moves more than this in a sweep", d.tolerance, 1e-8, 1.0,
@@ -42,6 +46,8 @@ void AicoOptions::set(const std::string& name, double value) {
     terminal_precision = value;
   else if (name == "start_precision")
     start_precision = value;
+  else
+    throw std::logic_error("AicoOptions::set: declared but not settable: " + name);
 }
 
 namespace {

@@ -41,7 +41,7 @@ double shapeReach(const CollisionShape& s) {
   return s.origin.translation().norm() + r;
 }
 
-// Joint bounds for OMPL: the limits, or one turn each way for continuous joints.
+// Joint bounds for OMPL: the limits, or half a turn each way for continuous joints.
 std::pair<double, double> bounds(const Joint& j) {
   if (!std::isfinite(j.lower) || !std::isfinite(j.upper))
     return {-M_PI, M_PI};
@@ -64,7 +64,11 @@ bool configurationIsFree(KinematicWorld& world, const Eigen::VectorXd& q) {
 }  // namespace
 
 std::vector<TunableParameter> OmplOptions::declared() {
-  const OmplOptions d;
+  return OmplOptions().parameters();
+}
+
+std::vector<TunableParameter> OmplOptions::parameters() const {
+  const OmplOptions& d = *this;
   return {
       {"time_limit", "seconds for RRTConnect", d.time_limit, 0.01, 600, false},
       {"shortcut_attempts", "random shortcuts on the path", double(d.shortcut_attempts), 0, 10000,
@@ -80,6 +84,8 @@ void OmplOptions::set(const std::string& name, double value) {
     shortcut_attempts = static_cast<int>(value);
   else if (name == "range")
     range = value;
+  else
+    throw std::logic_error("OmplOptions::set: declared but not settable: " + name);
 }
 
 double jointStepForClearance(const RobotModel& robot, double clearance) {
@@ -148,7 +154,12 @@ std::string outsideBounds(const RobotModel& robot, const Eigen::VectorXd& q) {
 
 Eigen::VectorXd clampToBounds(const RobotModel& robot, Eigen::VectorXd q) {
   for (int i = 0; i < robot.dof(); ++i) {
-    const auto [lo, hi] = bounds(robot.dofJoint(i));
+    const Joint& j = robot.dofJoint(i);
+    if (j.type == JointType::Continuous) {
+      q[i] = std::remainder(q[i], 2 * M_PI);  // the same pose, in [-pi, pi]
+      continue;
+    }
+    const auto [lo, hi] = bounds(j);
     q[i] = std::clamp(q[i], lo, hi);
   }
   return q;

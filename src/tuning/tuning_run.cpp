@@ -50,7 +50,9 @@ json settingsJson(const TuningSettings& s, const SearchBox& box) {
             {"sigma0", s.sigma0},
             {"lower", toJson(box.lower)},
             {"upper", toJson(box.upper)}};
-  if (!s.evaluation_key.empty())  // absent otherwise: checkpoints from before it still resume
+  // Absent when empty, so that a checkpoint written before the key existed by a run with
+  // default trial settings still resumes.
+  if (!s.evaluation_key.empty())
     j["evaluation"] = s.evaluation_key;
   return j;
 }
@@ -76,6 +78,31 @@ const BestCandidate& TuningResult::best() const {
   return restarts[b];
 }
 
+namespace {
+
+// The checkpoint of a run with these settings, read and checked.
+json resumableCheckpoint(const TuningSettings& s, const SearchBox& box) {
+  if (s.checkpoint.empty())
+    throw util::InputError("--resume needs a checkpoint file");
+  json cp;
+  try {
+    cp = json::parse(util::readFile(s.checkpoint));
+  } catch (const json::exception& e) {
+    throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
+                           std::string("not a checkpoint: ") + e.what());
+  }
+  if (cp.value("version", 0) != 1 || cp["settings"] != settingsJson(s, box))
+    throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
+                           "the checkpoint belongs to a run with other settings");
+  return cp;
+}
+
+}  // namespace
+
+void checkResumable(const TuningSettings& settings, const SearchBox& box) {
+  resumableCheckpoint(settings, box);
+}
+
 TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, const TuningSettings& s,
                   bool resume, const std::function<void(const TuningProgress&)>& progress) {
   const auto n = box.lower.size();
@@ -93,18 +120,7 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
   const json settings = settingsJson(s, box);
 
   if (resume) {
-    if (s.checkpoint.empty())
-      throw util::InputError("--resume needs a checkpoint file");
-    json cp;
-    try {
-      cp = json::parse(util::readFile(s.checkpoint));
-    } catch (const json::exception& e) {
-      throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
-                             std::string("not a checkpoint: ") + e.what());
-    }
-    if (cp.value("version", 0) != 1 || cp["settings"] != settings)
-      throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
-                             "the checkpoint belongs to a run with other settings");
+    const json cp = resumableCheckpoint(s, box);
     for (const auto& r : cp["log"])
       result.log.push_back({r[0].get<std::size_t>(), r[1].get<std::size_t>(), r[2].get<double>(),
                             r[3].get<double>()});

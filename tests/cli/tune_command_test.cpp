@@ -51,6 +51,39 @@ TEST(TuneCommand, SmallRunWritesItsFilesAndResumesToTheSameResult) {
   EXPECT_NE(m.out.find("\"planner\": \"aico\""), std::string::npos) << m.out;
 }
 
+// A checkpoint remembers what the trials depend on: the planner's settings by value (in any
+// order on the command line) and the contents of the scenario files.
+TEST(TuneCommand, ResumeIsRefusedWhenTheTrialsWouldDiffer) {
+  const std::string dir = ::testing::TempDir() + "nidplan-tune-key-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string scenario = dir + "/home_1.yaml";
+  std::filesystem::copy_file(kPrimitives + "scenarios/home_1.yaml", scenario,
+                             std::filesystem::copy_options::overwrite_existing);
+  // the scenario names its robot relative to itself
+  std::string text = nidplan::testing::readText(scenario);
+  const std::string robot = "../robots/lwr_sdh.urdf";
+  ASSERT_NE(text.find(robot), std::string::npos);
+  text.replace(text.find(robot), robot.size(), kPrimitives + "robots/lwr_sdh.urdf");
+  std::ofstream(scenario) << text;
+  const std::string args = "tune " + kPrimitives + "homing.yaml --scenarios " + scenario +
+                           " --evaluations 6 --restarts 1 --lambda 5 --out " + dir + "/out";
+  const auto first =
+      nidplan::testing::runNidplan(args + " --aico max_relocations=2 --aico tolerance=0.02");
+  ASSERT_TRUE(first.code == 0 || first.code == 1) << first.err;
+  const auto same = nidplan::testing::runNidplan(
+      args + " --aico tolerance=2e-2 --aico max_relocations=2 --resume");
+  EXPECT_EQ(same.code, first.code) << same.err;
+  const auto other = nidplan::testing::runNidplan(args + " --aico max_relocations=2 --resume");
+  EXPECT_EQ(other.code, 2);
+  EXPECT_NE(other.err.find("other settings"), std::string::npos) << other.err;
+  std::ofstream(scenario, std::ios::app) << "# edited\n";
+  const auto edited = nidplan::testing::runNidplan(
+      args + " --aico max_relocations=2 --aico tolerance=0.02 --resume");
+  EXPECT_EQ(edited.code, 2);
+  EXPECT_NE(edited.err.find("other settings"), std::string::npos) << edited.err;
+  std::filesystem::remove_all(dir);
+}
+
 /// "TASK.FIELD: value" lines of a precisions file.
 std::map<std::string, double> precisions(const std::string& file) {
   std::map<std::string, double> out;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "nidplan/motion/ompl_planner.h"
@@ -21,6 +22,26 @@ TEST(JointBounds, OutsideIsNamedAndClamped) {
   const Eigen::VectorXd clamped = clampToBounds(robot, Eigen::Vector3d(3.5, -2.7, 0.25));
   EXPECT_EQ(clamped, Eigen::Vector3d(2.9671, -2.618, 0.25));
   EXPECT_EQ(outsideBounds(robot, clamped), "");
+}
+
+// A continuous joint has no limits: the planner samples it in [-pi, pi], and a value beyond is
+// the same pose a turn away, wrapped rather than clamped.
+TEST(JointBounds, ContinuousJointsWrapIntoHalfATurnEachWay) {
+  const RobotModel robot =
+      RobotModel::fromFile(std::string(NIDPLAN_TEST_DATA) + "/robots/mixed_joints.urdf");
+  ASSERT_EQ(robot.dof(), 4);  // j_rev [-1.5, 1.5], j_pri [-0.2, 0.3], j_con, j_rev2 [-1.5, 1.5]
+  ASSERT_EQ(robot.dofJoint(2).name, "j_con");
+  const Eigen::Vector4d q(2.0, 0.5, 3.5, -0.25);
+  const std::string outside = outsideBounds(robot, q);
+  EXPECT_EQ(outside.rfind("j_rev = 2 outside [-1.5, 1.5]", 0), 0u) << outside;
+  const Eigen::VectorXd in = clampToBounds(robot, q);
+  EXPECT_EQ(in[0], 1.5);
+  EXPECT_EQ(in[1], 0.3);
+  EXPECT_NEAR(in[2], 3.5 - 2 * M_PI, 1e-15);
+  EXPECT_EQ(in[3], -0.25);
+  EXPECT_EQ(outsideBounds(robot, in), "");
+  EXPECT_EQ(outsideBounds(robot, Eigen::Vector4d(0, 0, 3.5, 0)),
+            "j_con = 3.5 outside [-3.14159, 3.14159]");
 }
 
 TEST(JointBounds, FallbackRefusesAGoalOutsideThemByName) {

@@ -90,6 +90,38 @@ std::string summaryTable(const std::vector<Contestant>& rows, bool grasp) {
   return out;
 }
 
+// What the trials depend on beyond the tuning settings, so that --resume refuses a run that
+// would be evaluated otherwise: the planner and its settings where they are not the defaults
+// (by value, in declared order), and the contents of the primitive and scenario files.
+std::string evaluationKey(const TuneOptions& o, const sim::TrialSettings& trial) {
+  std::string key;
+  auto nonDefault = [&key](const char* owner, const std::vector<motion::TunableParameter>& now,
+                           const std::vector<motion::TunableParameter>& defaults) {
+    for (std::size_t i = 0; i < now.size(); ++i)
+      if (now[i].value != defaults[i].value) {
+        char item[128];
+        std::snprintf(item, sizeof item, "%s %s=%.17g;", owner, now[i].name.c_str(), now[i].value);
+        key += item;
+      }
+  };
+  if (trial.planner != motion::PlannerChoice::Aico)
+    key += "planner " + o.planner + ";";
+  if (!trial.physics)
+    key += "motion only;";
+  nonDefault("aico", trial.aico.parameters(), motion::AicoOptions::declared());
+  if (trial.planner != motion::PlannerChoice::Aico)
+    nonDefault("ompl", trial.ompl.parameters(), motion::OmplOptions::declared());
+  std::vector<std::string> files = tuning::expandScenarioPaths(o.scenarios);
+  files.insert(files.begin(), o.primitive);
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
+  for (const std::string& f : files)
+    for (const unsigned char c : util::readFile(f))
+      h = (h ^ c) * 1099511628211ull;
+  char inputs[40];
+  std::snprintf(inputs, sizeof inputs, "inputs %016llx", static_cast<unsigned long long>(h));
+  return key + inputs;
+}
+
 int run(const TuneOptions& o) {
   const motion::MotionPrimitive base = motion::MotionPrimitive::fromFile(o.primitive);
   sim::TrialSettings trial;
@@ -119,18 +151,7 @@ int run(const TuneOptions& o) {
   s.restarts = o.restarts;
   s.seed = o.seed;
   s.threads = o.threads;
-  // What else the trials depend on, when it is not the default: a resumed run must be
-  // evaluated as it began.
-  std::string key;
-  if (o.planner != "aico")
-    key += "planner " + o.planner + ";";
-  if (o.motion_only)
-    key += "motion only;";
-  for (const std::string& a : o.motion.aico)
-    key += "aico " + a + ";";
-  for (const std::string& a : o.motion.ompl)
-    key += "ompl " + a + ";";
-  s.evaluation_key = key;
+  s.evaluation_key = evaluationKey(o, trial);
   std::fprintf(stderr,
                "nidplan tune %s: %zu precisions, %zu scenarios, %s (lambda %d), %zu evaluations x "
                "%zu restarts; %s\n",
@@ -140,6 +161,15 @@ int run(const TuneOptions& o) {
                : s.grasp     ? "physics trials with the grasp test (eq. 4.23)"
                              : "physics trials (eq. 4.24)");
 
+  const tuning::SearchBox box = tuning::searchBox(tunables);
+  // A run that cannot resume is refused before the expert's trials, which take a while.
+  if (o.resume) {
+    s.optimizer =
+        optimizers.front() == "mc" ? tuning::OptimizerKind::MonteCarlo : tuning::OptimizerKind::Cma;
+    s.checkpoint = out + "/checkpoint-" + optimizers.front() + ".json";
+    tuning::checkResumable(s, box);
+  }
+
   // the expert: the primitive's own precisions
   std::vector<Contestant> rows;
   {
@@ -147,7 +177,6 @@ int run(const TuneOptions& o) {
     rows.push_back({"expert", tuning::gamma(expert, s.thresholds, s.grasp), expert});
   }
   const tuning::ScenarioEvaluation evaluate = tuning::scenarioEvaluation(context, base);
-  const tuning::SearchBox box = tuning::searchBox(tunables);
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   const std::size_t total = o.evaluations * o.restarts;
   std::vector<std::pair<std::string, tuning::TuningResult>> results;

@@ -23,8 +23,10 @@ struct AicoOptions {
   double terminal_precision = 1.0;  // V_T^-1 at t = T
   double start_precision = 1e10;    // S_0^-1: q_0 is fixed
 
-  /// The settings with their ranges, for a tuner or the command line.
+  /// The settings with their ranges and defaults, for a tuner or the command line.
   static std::vector<TunableParameter> declared();
+  /// The same with this instance's values in place of the defaults.
+  std::vector<TunableParameter> parameters() const;
   /// Sets one by name; std::invalid_argument if unknown or out of its range.
   void set(const std::string& name, double value);
 };

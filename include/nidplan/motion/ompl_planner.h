@@ -21,6 +21,8 @@ struct OmplOptions {
   double thinnest_obstacle = 0.0;  // metres; 0: the thinnest body of the world
 
   static std::vector<TunableParameter> declared();
+  /// The same with this instance's values in place of the defaults.
+  std::vector<TunableParameter> parameters() const;
   /// Sets one by name; std::invalid_argument if unknown or out of its range.
   void set(const std::string& name, double value);
 };
@@ -51,11 +53,12 @@ bool segmentIsFree(KinematicWorld& world, const Eigen::VectorXd& a, const Eigen:
 /// between two of them, which this finds.
 bool trajectoryIsFree(KinematicWorld& world, const Eigen::MatrixXd& trajectory, double max_step);
 
-/// The planner's joint bounds are the limits, and one turn each way for continuous joints.
-/// The first joint of `q` outside them, as "a3 = 2.2 outside [-2.0944, 2.0944]"; "" if none.
+/// The planner's joint bounds are the limits, and half a turn each way ([-pi, pi]) for
+/// continuous joints. The first joint of `q` outside them, as "a3 = 2.2 outside [-2.0944,
+/// 2.0944]"; "" if none.
 std::string outsideBounds(const RobotModel& robot, const Eigen::VectorXd& q);
-/// `q` with every joint clamped into those bounds. AICO keeps off the limits with a soft cost,
-/// so its end may lie a little beyond one.
+/// `q` taken into those bounds: limited joints clamped (AICO keeps off the limits with a soft
+/// cost, so its end may lie a little beyond one), continuous joints wrapped (the same pose).
 Eigen::VectorXd clampToBounds(const RobotModel& robot, Eigen::VectorXd q);
 
 /// Plans from `start` to `goal` and resamples the path to `horizon` + 1 states, equally spaced
