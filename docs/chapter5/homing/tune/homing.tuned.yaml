@@ -12,15 +12,15 @@ tasks:
     map: {type: posture}
     target: [0, 0.3, 0, 1.6, 0, -0.6, 0, 0, 0, 0, 0, 0, 0, 0]
     interpolate: true
-    precision: {mid: 41.597907767626886, end: 1224.5620061135185}
+    precision: {mid: 19.712268919711786, end: 729.6158658183614}
     tunable: {mid: [1e-4, 1e2], end: [1e-1, 1e4]}
   - name: collision
     map: {type: proximity, margin: 0.03}
-    precision: {constant: 0.017496662669584554}
+    precision: {constant: 0.009611210620102513}
     tunable: {constant: [1e-4, 1e3]}
   - name: limits
     map: {type: limits, margin: 0.1}
-    precision: {constant: 369.0841814387296}
+    precision: {constant: 4.94108230023503}
     tunable: {constant: [1e-2, 1e4]}
 measures:
   link: grasp_center

@@ -1,5 +1,5 @@
 # tuned precisions (alpha), for nidplan motion --precisions
-home.end: 1224.5620061135185
-home.mid: 41.597907767626886
-collision.constant: 0.017496662669584554
-limits.constant: 369.08418143872962
+home.end: 729.61586581836139
+home.mid: 19.712268919711786
+collision.constant: 0.009611210620102513
+limits.constant: 4.9410823002350304
