@@ -140,6 +140,9 @@ bool trajectoryIsFree(KinematicWorld& world, const Eigen::MatrixXd& trajectory, 
 }
 
 std::string outsideBounds(const RobotModel& robot, const Eigen::VectorXd& q) {
+  if (q.size() != robot.dof())
+    return "the configuration has " + std::to_string(q.size()) + " joints, the robot " +
+           std::to_string(robot.dof());
   for (int i = 0; i < robot.dof(); ++i) {
     const auto [lo, hi] = bounds(robot.dofJoint(i));
     if (q[i] < lo || q[i] > hi) {
@@ -153,7 +156,7 @@ std::string outsideBounds(const RobotModel& robot, const Eigen::VectorXd& q) {
 }
 
 Eigen::VectorXd clampToBounds(const RobotModel& robot, Eigen::VectorXd q) {
-  for (int i = 0; i < robot.dof(); ++i) {
+  for (int i = 0; i < std::min<int>(robot.dof(), static_cast<int>(q.size())); ++i) {
     const Joint& j = robot.dofJoint(i);
     if (j.type == JointType::Continuous) {
       q[i] = std::remainder(q[i], 2 * M_PI);  // the same pose, in [-pi, pi]

@@ -22,6 +22,8 @@ TEST(JointBounds, OutsideIsNamedAndClamped) {
   const Eigen::VectorXd clamped = clampToBounds(robot, Eigen::Vector3d(3.5, -2.7, 0.25));
   EXPECT_EQ(clamped, Eigen::Vector3d(2.9671, -2.618, 0.25));
   EXPECT_EQ(outsideBounds(robot, clamped), "");
+  EXPECT_EQ(outsideBounds(robot, Eigen::Vector2d(0, 0)),
+            "the configuration has 2 joints, the robot 3");
 }
 
 // A continuous joint has no limits: the planner samples it in [-pi, pi], and a value beyond is
