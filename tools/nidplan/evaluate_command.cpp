@@ -62,10 +62,7 @@ int run(const EvaluateOptions& o) {
   motion::MotionPrimitive tuned = expert;
   if (!o.tuned.empty())
     motion::applyPrecisionsFile(tuned, o.tuned);
-  sim::TrialSettings trial;
-  trial.planner = motion::plannerChoiceFromName(o.planner);
-  trial.physics = !o.motion_only;
-  o.motion.applyTo(trial.aico, trial.ompl);
+  const sim::TrialSettings trial = o.motion.trialSettings(o.planner, o.motion_only);
   const tuning::TrialContext context =
       tuning::TrialContext::load(expert, o.scenarios, o.domain, trial);
   if (o.samples < 1)

@@ -66,10 +66,7 @@ int run(const ExportOptions& o) {
       throw util::InputError("--tuned takes ACTION=PRECISIONS_FILE, got '" + t + "'");
     tuned[t.substr(0, eq)] = t.substr(eq + 1);
   }
-  sim::TrialSettings trial;
-  trial.planner = motion::plannerChoiceFromName(o.planner);
-  trial.physics = !o.motion_only;
-  o.motion.applyTo(trial.aico, trial.ompl);
+  const sim::TrialSettings trial = o.motion.trialSettings(o.planner, o.motion_only);
   const int samples = o.samples > 0 ? o.samples : (o.noise > 0.0 ? 10 : 1);
 
   std::vector<std::string> files;

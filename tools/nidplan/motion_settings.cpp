@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "nidplan/motion/motion_planner.h"
 #include "nidplan/util/error.h"
 
 namespace nidplan::cli {
@@ -52,6 +53,15 @@ void MotionSettings::applyTo(motion::AicoOptions& aico_options,
                              motion::OmplOptions& ompl_options) const {
   applyAll("--aico", aico, aico_options);
   applyAll("--ompl", ompl, ompl_options);
+}
+
+sim::TrialSettings MotionSettings::trialSettings(const std::string& planner,
+                                                 bool motion_only) const {
+  sim::TrialSettings trial;
+  trial.planner = motion::plannerChoiceFromName(planner);
+  trial.physics = !motion_only;
+  applyTo(trial.aico, trial.ompl);
+  return trial;
 }
 
 }  // namespace nidplan::cli

@@ -9,6 +9,7 @@
 
 #include "nidplan/motion/aico.h"
 #include "nidplan/motion/ompl_planner.h"
+#include "nidplan/sim/primitive_trial.h"
 
 namespace nidplan::cli {
 
@@ -20,6 +21,9 @@ struct MotionSettings {
   /// Sets them on the options; util::InputError for a malformed pair, an unknown name or a
   /// value outside its declared range.
   void applyTo(motion::AicoOptions& aico_options, motion::OmplOptions& ompl_options) const;
+  /// The trials of tune, evaluate and export-rules: `planner` by name (util::InputError if
+  /// unknown), physics unless `motion_only`, these settings applied.
+  sim::TrialSettings trialSettings(const std::string& planner, bool motion_only) const;
 };
 
 }  // namespace nidplan::cli

@@ -124,10 +124,7 @@ std::string evaluationKey(const TuneOptions& o, const sim::TrialSettings& trial)
 
 int run(const TuneOptions& o) {
   const motion::MotionPrimitive base = motion::MotionPrimitive::fromFile(o.primitive);
-  sim::TrialSettings trial;
-  trial.planner = motion::plannerChoiceFromName(o.planner);
-  trial.physics = !o.motion_only;
-  o.motion.applyTo(trial.aico, trial.ompl);
+  const sim::TrialSettings trial = o.motion.trialSettings(o.planner, o.motion_only);
   const tuning::TrialContext context =
       tuning::TrialContext::load(base, o.scenarios, o.domain, trial);
   const std::vector<motion::TunableParameter> tunables = base.tunables();
