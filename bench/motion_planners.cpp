@@ -7,9 +7,10 @@
 // bench/results/motion_planners.csv.
 //
 //   build/bench/motion_planners [--repeats K] [--out DIR] [--only PREFIX]
-//                               [--aico NAME=VALUE]... [--planners aico]
+//                               [--aico NAME=VALUE]... [--ompl NAME=VALUE]... [--planners aico]
 //
-// --aico sets an AICO option (nidplan planners lists them); --planners aico runs AICO alone.
+// --aico and --ompl set a planner option (nidplan planners lists them); --planners aico runs
+// AICO alone.
 // Runs with either write their files only to an --out given with them.
 //
 // Each time is the median of K runs (same seed: the planners are deterministic given it), as
@@ -90,6 +91,8 @@ int main(int argc, char** argv) {
   std::string out = std::string(NIDPLAN_SOURCE_DIR) + "/bench/results";
   std::string only;
   motion::AicoOptions aico;
+  motion::OmplOptions ompl;
+  ompl.seed = 1;
   bool aico_only = false;
   bool custom = false, out_given = false;  // settings other than the defaults; --out given
   std::string command = "build/bench/motion_planners";
@@ -104,20 +107,23 @@ int main(int argc, char** argv) {
       only = argv[i + 1];
     else if (a == "--planners" && std::string(argv[i + 1]) == "aico")
       aico_only = custom = true;
-    else if (a == "--aico") {
+    else if (a == "--aico" || a == "--ompl") {
       const std::string setting = argv[i + 1];
       const std::size_t eq = setting.find('=');
       char* end = nullptr;
       const double value =
           eq == std::string::npos ? 0.0 : std::strtod(setting.c_str() + eq + 1, &end);
       if (eq == std::string::npos || end == setting.c_str() + eq + 1 || *end != '\0') {
-        std::fprintf(stderr, "--aico takes NAME=VALUE, got '%s'\n", setting.c_str());
+        std::fprintf(stderr, "%s takes NAME=VALUE, got '%s'\n", a.c_str(), setting.c_str());
         return 2;
       }
       try {
-        aico.set(setting.substr(0, eq), value);
+        if (a == "--aico")
+          aico.set(setting.substr(0, eq), value);
+        else
+          ompl.set(setting.substr(0, eq), value);
       } catch (const std::invalid_argument& e) {
-        std::fprintf(stderr, "--aico %s: %s\n", setting.c_str(), e.what());
+        std::fprintf(stderr, "%s %s: %s\n", a.c_str(), setting.c_str(), e.what());
         return 2;
       }
       custom = true;
@@ -150,8 +156,6 @@ int main(int argc, char** argv) {
   };
   std::vector<Row> rows;
   std::vector<SameGoal> same_goal;
-  motion::OmplOptions ompl;
-  ompl.seed = 1;
   for (const auto& [kind, file] : kinds) {
     const motion::MotionPrimitive primitive = motion::MotionPrimitive::fromFile(dir + file);
     for (int k = 1; k <= 6; ++k) {

@@ -16,41 +16,6 @@ PlannerChoice plannerChoiceFromName(const std::string& name) {
   throw util::InputError("unknown planner '" + name + "' (aico, ompl or aico+ompl)");
 }
 
-bool endConfiguration(KinematicWorld& world, const MotionProblem& problem,
-                      const AicoOptions& options, std::uint64_t seed, int restarts,
-                      Eigen::VectorXd* q) {
-  // One step, with the end precisions and targets, and a weak step metric: an IK solve.
-  MotionProblem ik;
-  ik.horizon = 1;
-  ik.start = problem.start;
-  ik.step_metric = 1e-3 * problem.step_metric;
-  const int T = problem.horizon;
-  for (const Task& task : problem.tasks) {
-    Task end = task;
-    end.targets = task.targets.row(T).replicate(2, 1);
-    end.precisions = Eigen::Vector2d(0.0, task.precisions[T]);
-    ik.tasks.push_back(end);
-  }
-  AicoOptions o = options;
-  o.max_iterations = std::max(o.max_iterations, 200);
-  util::Rng rng(seed);
-  const RobotModel& robot = world.robot();
-  for (int attempt = 0; attempt <= restarts; ++attempt) {
-    Eigen::MatrixXd init = problem.start.transpose().replicate(2, 1);
-    if (attempt > 0)
-      for (int i = 0; i < robot.dof(); ++i)
-        init(1, i) += rng.uniform(-0.5, 0.5);
-    AicoResult r = Aico(o).solve(world, ik, init);
-    *q = r.trajectory.row(1).transpose();
-    const Eigen::VectorXd lo = robot.lowerLimits(), hi = robot.upperLimits();
-    *q = q->cwiseMax(lo).cwiseMin(hi);
-    world.setConfiguration(*q);
-    if (!world.collisions().anyCollision())
-      return true;
-  }
-  return false;
-}
-
 MotionPlan planPrimitive(const MotionPrimitive& primitive, const Scene& scene,
                          const std::map<std::string, std::string>& bindings, PlannerChoice choice,
                          const AicoOptions& aico_options, const OmplOptions& ompl_options) {
@@ -82,18 +47,34 @@ MotionPlan planPrimitive(const MotionPrimitive& primitive, const Scene& scene,
       plan.seconds = clock.seconds();
       return plan;
     }
-    // AICO's end is a good goal if it is free and reaches the target (taken into the joint
-    // bounds, which AICO's soft limit cost may overstep a little).
+    // AICO's end is a good goal if it is free and reaches the target, both judged after it is
+    // taken into the joint bounds (AICO's soft limit cost may overstep them a little).
     goal = clampToBounds(world.robot(), plan.aico.trajectory.row(problem.horizon).transpose());
     world.setConfiguration(goal);
-    have_goal = !world.collisions().anyCollision() && plan.measures.d < inst.measures.max_distance;
+    have_goal = !world.collisions().anyCollision() &&
+                finalDistance(world, inst.measures) < inst.measures.max_distance;
+  }
+  // The path passes through the ends of the task windows (via_points.h), each solved from the
+  // one before; a via point without a free solution is left out.
+  std::vector<Eigen::VectorXd> way{problem.start};
+  std::vector<int> times{0};
+  for (int t : ompl_options.via_points ? viaTimes(problem) : std::vector<int>{}) {
+    Eigen::VectorXd q;
+    if (configurationAt(world, problem, t, way.back(), aico_options, ompl_options.seed + t, 10,
+                        &q)) {
+      way.push_back(q);
+      times.push_back(t);
+    }
   }
   if (!have_goal)
-    have_goal = endConfiguration(world, problem, aico_options, ompl_options.seed, 10, &goal);
+    have_goal = configurationAt(world, problem, problem.horizon, way.back(), aico_options,
+                                ompl_options.seed, 10, &goal);
   if (!have_goal) {
     plan.ompl.message = "no collision-free end configuration";
   } else {
-    plan.ompl = planJointPath(world, problem.start, goal, problem.horizon, ompl_options);
+    way.push_back(goal);
+    times.push_back(problem.horizon);
+    plan.ompl = planJointPathVia(world, way, times, ompl_options);
     if (plan.ompl.solved) {
       judge(plan.ompl.trajectory, 0);
       plan.planner = "ompl";

@@ -73,7 +73,10 @@ std::vector<TunableParameter> OmplOptions::parameters() const {
       {"time_limit", "seconds for RRTConnect", d.time_limit, 0.01, 600, false},
       {"shortcut_attempts", "random shortcuts on the path", double(d.shortcut_attempts), 0, 10000,
        true},
-      {"range", "RRTConnect step in joint space (0: OMPL's default)", d.range, 0.0, 10.0, false}};
+      {"range", "RRTConnect step in joint space (0: OMPL's default)", d.range, 0.0, 10.0, false},
+      {"via_points",
+       "pass the ends of the task windows, e.g. a pre-grasp (0: straight to the goal)",
+       d.via_points ? 1.0 : 0.0, 0, 1, true}};
 }
 
 void OmplOptions::set(const std::string& name, double value) {
@@ -84,6 +87,8 @@ void OmplOptions::set(const std::string& name, double value) {
     shortcut_attempts = static_cast<int>(value);
   else if (name == "range")
     range = value;
+  else if (name == "via_points")
+    via_points = value != 0;
   else
     throw std::logic_error("OmplOptions::set: declared but not settable: " + name);
 }

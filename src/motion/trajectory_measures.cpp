@@ -12,6 +12,14 @@ double limitMeasure(const Joint& joint, double q, double margin) {
   return std::max({0.0, (joint.lower + mr - q) / mr, (q - joint.upper + mr) / mr});
 }
 
+double finalDistance(const KinematicWorld& world, const MeasureSettings& settings) {
+  if (settings.distance_link < 0)
+    return 0.0;
+  return (world.kinematics().pointPosition(settings.distance_link, settings.distance_point) -
+          settings.target)
+      .norm();
+}
+
 TrajectoryMeasures measureTrajectory(KinematicWorld& world, const Eigen::MatrixXd& trajectory,
                                      int iterations, const MeasureSettings& settings) {
   TrajectoryMeasures out;
@@ -33,10 +41,8 @@ TrajectoryMeasures measureTrajectory(KinematicWorld& world, const Eigen::MatrixX
         out.worst_pair = cw.body(pair.a).name + " - " + cw.body(pair.b).name;
       }
     }
-    if (t == T && settings.distance_link >= 0)
-      out.d = (world.kinematics().pointPosition(settings.distance_link, settings.distance_point) -
-               settings.target)
-                  .norm();
+    if (t == T)
+      out.d = finalDistance(world, settings);
   }
   out.s = out.c < settings.max_collision && out.m < settings.max_limits &&
           out.d < settings.max_distance && out.i < settings.max_iterations;

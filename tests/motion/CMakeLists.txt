@@ -11,3 +11,4 @@ nidplan_test(test_motion_planner SOURCES motion_planner_test.cpp DEPENDS nidplan
 nidplan_test(test_motion_report SOURCES motion_report_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_primitive_writer SOURCES primitive_writer_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_joint_bounds SOURCES joint_bounds_test.cpp DEPENDS nidplan::motion)
+nidplan_test(test_motion_via_points SOURCES via_points_test.cpp DEPENDS nidplan::motion)

@@ -51,8 +51,10 @@ TEST(MotionReport, MeasuresJson) {
   EXPECT_NE(json.find("\"d\": 0.25,"), std::string::npos) << json;
   EXPECT_NE(json.find("\"i\": 7,"), std::string::npos) << json;
   EXPECT_NE(json.find("palm - \\\"box\\\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"fallback_message\": \"no collision-free end configuration\"}"),
-            std::string::npos)
+  EXPECT_NE(
+      json.find(
+          "\"fallback_message\": \"no collision-free end configuration\", \"via_times\": []}"),
+      std::string::npos)
       << json;
 }
 

@@ -124,6 +124,12 @@ int run(const MotionOptions& o) {
     // The fallback ran and gave nothing better: say why, so the user knows what to change.
     if (plan.planner == "aico" && !plan.ompl.solved && !plan.ompl.message.empty())
       std::printf("OMPL fallback: %s\n", plan.ompl.message.c_str());
+    if (plan.ompl.solved && !plan.ompl.via_times.empty()) {
+      std::printf("OMPL path via the task windows' ends at t =");
+      for (int t : plan.ompl.via_times)
+        std::printf(" %d", t);
+      std::printf("\n");
+    }
     if (!o.out.empty())
       std::printf("wrote the trajectory and the measures beside %s\n", o.out.c_str());
   }

@@ -16,6 +16,7 @@
 #include "nidplan/motion/ompl_planner.h"
 #include "nidplan/motion/scene.h"
 #include "nidplan/motion/trajectory_measures.h"
+#include "nidplan/motion/via_points.h"
 
 namespace nidplan::motion {
 
@@ -33,13 +34,6 @@ struct MotionPlan {
   OmplResult ompl;              // if OMPL ran
   double seconds = 0.0;
 };
-
-/// Solves the end tasks alone (precisions at t = T) in one step from `start`: a configuration
-/// for OMPL to plan to. Tries `restarts` seeded perturbations of the start if the first one
-/// collides; returns false if none is free.
-bool endConfiguration(KinematicWorld& world, const MotionProblem& problem,
-                      const AicoOptions& options, std::uint64_t seed, int restarts,
-                      Eigen::VectorXd* q);
 
 MotionPlan planPrimitive(const MotionPrimitive& primitive, const Scene& scene,
                          const std::map<std::string, std::string>& bindings, PlannerChoice choice,

@@ -19,6 +19,7 @@ struct OmplOptions {
   int shortcut_attempts = 200;     // random shortcuts tried on the found path
   double range = 0.0;              // RRTConnect's step in joint space; 0: OMPL's default
   double thinnest_obstacle = 0.0;  // metres; 0: the thinnest body of the world
+  bool via_points = true;          // planPrimitive: through the task windows' ends (via_points.h)
 
   static std::vector<TunableParameter> declared();
   /// The same with this instance's values in place of the defaults.
@@ -32,7 +33,8 @@ struct OmplResult {
   Eigen::MatrixXd trajectory;  // (T + 1) x n, start to goal; empty if not solved
   int waypoints = 0;           // of the simplified path, before resampling
   double seconds = 0.0;
-  std::string message;  // why it failed
+  std::string message;         // why it failed
+  std::vector<int> via_times;  // steps where the path passes a via configuration (via_points.h)
 };
 
 /// The largest joint-space (L2) step for which no point of the robot moves more than `clearance`

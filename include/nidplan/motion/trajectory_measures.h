@@ -37,6 +37,9 @@ struct TrajectoryMeasures {
 /// 0 away from the limits, 1 at a limit. Continuous joints give 0.
 double limitMeasure(const Joint& joint, double q, double margin);
 
+/// d (eq 4.13) at the world's current configuration; 0 without a distance link.
+double finalDistance(const KinematicWorld& world, const MeasureSettings& settings);
+
 /// Evaluates a (T + 1) x n trajectory; sets the world along it. The pairs checked are those of
 /// the world's CollisionWorld (contacts allowed there, e.g. hand and grasped object, are not).
 TrajectoryMeasures measureTrajectory(KinematicWorld& world, const Eigen::MatrixXd& trajectory,
