@@ -84,6 +84,35 @@ TEST(TuneCommand, ResumeIsRefusedWhenTheTrialsWouldDiffer) {
   std::filesystem::remove_all(dir);
 }
 
+// The robot and the domain's rules change the trials as much as the scenarios do.
+TEST(TuneCommand, ResumeIsRefusedWhenTheRobotOrTheDomainChanged) {
+  const std::string dir = ::testing::TempDir() + "nidplan-tune-files-" + std::to_string(::getpid());
+  // The scenario names its robot as ../robots/lwr_sdh.urdf, relative to itself.
+  std::filesystem::create_directories(dir + "/robots");
+  std::filesystem::create_directories(dir + "/scenarios");
+  std::filesystem::copy(kPrimitives + "../domains/robot_table", dir + "/domain");
+  std::filesystem::copy_file(kPrimitives + "robots/lwr_sdh.urdf", dir + "/robots/lwr_sdh.urdf");
+  std::filesystem::copy_file(kPrimitives + "scenarios/home_1.yaml", dir + "/scenarios/home_1.yaml");
+  const std::string args = "tune " + kPrimitives + "homing.yaml --scenarios " + dir +
+                           "/scenarios/home_1.yaml --domain " + dir + "/domain" +
+                           " --evaluations 6 --restarts 1 --lambda 5 --out " + dir + "/out";
+  const auto first = nidplan::testing::runNidplan(args);
+  ASSERT_TRUE(first.code == 0 || first.code == 1) << first.err;
+  EXPECT_EQ(nidplan::testing::runNidplan(args + " --resume").code, first.code);
+  std::ofstream(dir + "/robots/lwr_sdh.urdf", std::ios::app) << "<!-- edited -->\n";
+  const auto robot = nidplan::testing::runNidplan(args + " --resume");
+  EXPECT_EQ(robot.code, 2);
+  EXPECT_NE(robot.err.find("other settings"), std::string::npos) << robot.err;
+  std::filesystem::copy_file(kPrimitives + "robots/lwr_sdh.urdf", dir + "/robots/lwr_sdh.urdf",
+                             std::filesystem::copy_options::overwrite_existing);
+  EXPECT_EQ(nidplan::testing::runNidplan(args + " --resume").code, first.code);
+  std::ofstream(dir + "/domain/rules.dat", std::ios::app) << "# edited\n";
+  const auto rules = nidplan::testing::runNidplan(args + " --resume");
+  EXPECT_EQ(rules.code, 2);
+  EXPECT_NE(rules.err.find("other settings"), std::string::npos) << rules.err;
+  std::filesystem::remove_all(dir);
+}
+
 /// "TASK.FIELD: value" lines of a precisions file.
 std::map<std::string, double> precisions(const std::string& file) {
   std::map<std::string, double> out;

@@ -16,6 +16,7 @@
 #include "motion_settings.h"
 #include "nidplan/motion/motion_planner.h"
 #include "nidplan/motion/primitive_writer.h"
+#include "nidplan/relational/io/domain_folder.h"
 #include "nidplan/tuning/primitive_tuning.h"
 #include "nidplan/tuning/tuning_run.h"
 #include "nidplan/util/atomic_file.h"
@@ -93,7 +94,9 @@ std::string summaryTable(const std::vector<Contestant>& rows, bool grasp) {
 // What the trials depend on beyond the tuning settings, so that --resume refuses a run that
 // would be evaluated otherwise: the planner and its settings where they are not the defaults
 // (by value, in declared order), and the contents of the primitive and scenario files.
-std::string evaluationKey(const TuneOptions& o, const sim::TrialSettings& trial) {
+std::string evaluationKey(const TuneOptions& o, const sim::TrialSettings& trial,
+                          const motion::MotionPrimitive& primitive,
+                          const tuning::TrialContext& context) {
   std::string key;
   auto nonDefault = [&key](const char* owner, const std::vector<motion::TunableParameter>& now,
                            const std::vector<motion::TunableParameter>& defaults) {
@@ -111,8 +114,18 @@ std::string evaluationKey(const TuneOptions& o, const sim::TrialSettings& trial)
   nonDefault("aico", trial.aico.parameters(), motion::AicoOptions::declared());
   if (trial.planner != motion::PlannerChoice::Aico)
     nonDefault("ompl", trial.ompl.parameters(), motion::OmplOptions::declared());
+  // Every file the trials read: the primitive, the scenarios, their robots and, for physics
+  // trials, the domain whose rule judges the outcome.
   std::vector<std::string> files = tuning::expandScenarioPaths(o.scenarios);
   files.insert(files.begin(), o.primitive);
+  for (const motion::Scene& scene : context.scenes)
+    if (std::find(files.begin(), files.end(), scene.robot_file) == files.end())
+      files.push_back(scene.robot_file);
+  const std::string domain = o.domain.empty() ? primitive.domainFolder() : o.domain;
+  if (trial.physics && !domain.empty()) {
+    const relational::io::DomainFiles d = relational::io::DomainFiles::inFolder(domain);
+    files.insert(files.end(), {d.symbols, d.rules, d.state, d.reward});
+  }
   std::uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
   for (const std::string& f : files)
     for (const unsigned char c : util::readFile(f))
@@ -148,7 +161,7 @@ int run(const TuneOptions& o) {
   s.restarts = o.restarts;
   s.seed = o.seed;
   s.threads = o.threads;
-  s.evaluation_key = evaluationKey(o, trial);
+  s.evaluation_key = evaluationKey(o, trial, base, context);
   std::fprintf(stderr,
                "nidplan tune %s: %zu precisions, %zu scenarios, %s (lambda %d), %zu evaluations x "
                "%zu restarts; %s\n",
