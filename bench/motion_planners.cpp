@@ -18,8 +18,6 @@
 // which stretch the wall clock but not the CPU time). --only runs the scenarios whose name
 // starts with PREFIX (e.g. grasp_1, for profiling) and writes no files.
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -27,46 +25,17 @@
 #include <string>
 #include <vector>
 
+#include "bench_timing.h"
 #include "nidplan/motion/motion_planner.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/stopwatch.h"
 
 using namespace nidplan;
+using bench::median;
+using bench::timeMedian;
+using bench::Timing;
 
 namespace {
-
-double threadSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-struct Timing {
-  double wall = NAN, cpu = NAN;
-};
-
-// Runs `f` `repeats` times; the medians of both clocks.
-template <typename F>
-Timing timeMedian(int repeats, F&& f) {
-  std::vector<double> wall, cpu;
-  for (int r = 0; r < repeats; ++r) {
-    const double c0 = threadSeconds();
-    util::Stopwatch clock;
-    f();
-    wall.push_back(clock.seconds());
-    cpu.push_back(threadSeconds() - c0);
-  }
-  std::sort(wall.begin(), wall.end());
-  std::sort(cpu.begin(), cpu.end());
-  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
-}
-
-double median(std::vector<double> v) {
-  if (v.empty())
-    return NAN;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 std::string ms(double seconds) {
   if (std::isnan(seconds))

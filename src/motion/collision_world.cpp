@@ -298,6 +298,7 @@ void CollisionWorld::allowContact(const std::string& link, const std::string& ob
 }
 
 Proximity CollisionWorld::distance(const BodyPair& pair) const {
+  ++distance_queries_;
   fcl::CollisionObjectd* oa = fcl_->objects[pair.a].get();
   fcl::CollisionObjectd* ob = fcl_->objects[pair.b].get();
   Proximity p;

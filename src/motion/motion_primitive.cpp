@@ -88,6 +88,8 @@ struct PrimitiveReader : YamlReader {
       fail(n, "a task must be a map");
     TaskSpec t;
     t.line = at(n).line;
+    if (!n["name"])
+      fail(n, "a task needs a name:");
     t.name = text(n["name"], "task name");
     const YAML::Node map = n["map"];
     if (!map || !map.IsMap())
@@ -102,8 +104,11 @@ struct PrimitiveReader : YamlReader {
       fail(map, t.type + " needs a link");
     if (map["point"])
       t.point = vector3(map["point"], "point");
-    if (map["axis"])
+    if (map["axis"]) {
       t.axis = vector3(map["axis"], "axis");
+      if (t.axis.norm() < 1e-12)
+        fail(map["axis"], "axis: must not be zero");
+    }
     if (const YAML::Node w = map["world_axis"]) {
       if (w.IsMap())
         t.world_axis_object = text(w["object"], "world_axis object");
@@ -137,7 +142,7 @@ struct PrimitiveReader : YamlReader {
       }
     }
     if (n["interpolate"])
-      t.interpolate = n["interpolate"].as<bool>();
+      t.interpolate = flag(n["interpolate"], "interpolate");
     t.precision = precision(n["precision"]);
     if (const YAML::Node tun = n["tunable"]) {
       if (!tun.IsMap())
@@ -183,6 +188,10 @@ std::vector<std::string> MotionPrimitive::scenarioFiles() const {
 }
 
 MotionPrimitive MotionPrimitive::fromFile(const std::string& path) {
+  return withYamlErrors(path, [&] { return read(path); });
+}
+
+MotionPrimitive MotionPrimitive::read(const std::string& path) {
   PrimitiveReader r;
   r.file = path;
   const YAML::Node root = loadYamlMap(path, "a primitive");
@@ -219,17 +228,28 @@ MotionPrimitive MotionPrimitive::fromFile(const std::string& path) {
   if (const YAML::Node w = root["step_metric"]) {
     if (!w.IsMap())
       r.fail(w, "step_metric: expected {diagonal: [...]} or {default: v, joints: {...}}");
-    if (w["diagonal"])
-      p.step_diagonal_ = r.numbers(w["diagonal"], "diagonal");
+    // W must be positive definite: every weight positive.
+    auto positive = [&](const YAML::Node& n, const std::string& what) {
+      const double x = r.number(n, what);
+      if (!(x > 0))
+        r.fail(n, "step_metric " + what + ": must be positive");
+      return x;
+    };
+    if (const YAML::Node d = w["diagonal"]) {
+      p.step_diagonal_ = r.numbers(d, "diagonal");
+      for (const YAML::Node& x : d)
+        positive(x, "diagonal");
+    }
     if (w["default"])
-      p.step_default_ = r.number(w["default"], "default");
+      p.step_default_ = positive(w["default"], "default");
     if (w["scale"])
-      p.step_scale_ = r.number(w["scale"], "scale");
+      p.step_scale_ = positive(w["scale"], "scale");
     if (const YAML::Node j = w["joints"])
-      for (const auto& kv : j)
-        p.step_joints_[r.text(kv.first, "joint")] = r.number(kv.second, "step weight");
+      for (const auto& kv : r.map(j, "step_metric joints", "{JOINT: weight}"))
+        p.step_joints_[r.text(kv.first, "joint")] = positive(kv.second, "weight");
   }
   if (const YAML::Node ac = root["allow_contact"]) {
+    r.map(ac, "allow_contact", "{object: X, links: [...]}");
     const std::string object = r.text(ac["object"], "allow_contact object");
     if (!ac["links"] || !ac["links"].IsSequence())
       r.fail(ac, "allow_contact: expected links: [...]");
@@ -247,6 +267,7 @@ MotionPrimitive MotionPrimitive::fromFile(const std::string& path) {
     p.tasks_.push_back(spec);
   }
   if (const YAML::Node m = root["measures"]) {
+    r.map(m, "measures", "{link: ..., object: ..., max_distance: ...}");
     if (m["link"])
       p.measure_link_ = r.text(m["link"], "measures link");
     if (m["object"])
@@ -262,18 +283,25 @@ MotionPrimitive MotionPrimitive::fromFile(const std::string& path) {
     }
     if (m["configuration"])
       p.measure_configuration_ = r.numbers(m["configuration"], "configuration");
+    // Margins and thresholds must be positive: with a threshold of 0 or less nothing succeeds.
     auto num = [&](const char* key, double& out) {
-      if (m[key])
+      if (m[key]) {
         out = r.number(m[key], key);
+        if (!(out > 0))
+          r.fail(m[key], std::string(key) + ": must be positive");
+      }
     };
     num("collision_margin", p.measures_.collision_margin);
     num("limit_margin", p.measures_.limit_margin);
     num("max_distance", p.measures_.max_distance);
     num("max_collision", p.measures_.max_collision);
     num("max_limits", p.measures_.max_limits);
-    double it = p.measures_.max_iterations;
-    num("max_iterations", it);
-    p.measures_.max_iterations = static_cast<int>(it);
+    if (m["max_iterations"]) {
+      const double it = r.number(m["max_iterations"], "max_iterations");
+      if (!(it >= 1 && it <= 1e6) || it != static_cast<int>(it))
+        r.fail(m["max_iterations"], "max_iterations: a whole number from 1 to 1000000");
+      p.measures_.max_iterations = static_cast<int>(it);
+    }
   }
   return p;
 }
@@ -339,6 +367,9 @@ PrimitiveInstance MotionPrimitive::instantiate(
   auto fail = [&](int line, const std::string& msg) -> void {
     throw util::InputError(util::SourceLocation{file_, line, 0}, msg);
   };
+  if (n == 0)
+    throw util::InputError(util::SourceLocation{scene.robot_file, 0, 0},
+                           "the robot has no moving joint: there is no motion to plan");
   // An argument name resolves through the bindings; anything else is an object name.
   auto object = [&](const std::string& ref, int line) -> const SceneObject& {
     std::string name = ref;

@@ -269,6 +269,13 @@ RobotModel RobotModel::fromString(const std::string& text, const std::string& fi
                    "': only box, cylinder and sphere collision shapes are "
                    "supported");
       }
+      const int dims = s.kind == CollisionShape::Kind::Box        ? 3
+                       : s.kind == CollisionShape::Kind::Cylinder ? 2
+                                                                  : 1;
+      for (int k = 0; k < dims; ++k)
+        if (!(s.size[k] > 0 && std::isfinite(s.size[k])))
+          fail(lineOfName(text, ul->name),
+               "link '" + ul->name + "': a collision shape's sizes must be positive");
       link.shapes.push_back(s);
     }
     robot.links_.push_back(link);

@@ -59,7 +59,7 @@ struct SceneReader : YamlReader {
         fail(n["size"], "sizes must be positive");
       o.shape.size[i] = size[i];
     }
-    o.shape.origin = pose(n);
+    o.shape.origin = pose(n, "object '" + o.name + "'");
     return o;
   }
 };
@@ -85,7 +85,17 @@ const char* roleName(ObjectRole role) {
   return "?";
 }
 
+namespace {
+Scene readScene(const std::string& path);
+}
+
 Scene Scene::fromFile(const std::string& path) {
+  return withYamlErrors(path, [&] { return readScene(path); });
+}
+
+namespace {
+
+Scene readScene(const std::string& path) {
   SceneReader r;
   r.file = path;
   const YAML::Node root = loadYamlMap(path, "a scenario");
@@ -98,9 +108,13 @@ Scene Scene::fromFile(const std::string& path) {
   const std::string robot_file = r.text(robot["file"], "robot file");
   scene.robot_file =
       (!robot_file.empty() && robot_file[0] == '/') ? robot_file : folderOf(path) + robot_file;
-  scene.robot = std::make_shared<const RobotModel>(RobotModel::fromFile(scene.robot_file));
+  try {
+    scene.robot = std::make_shared<const RobotModel>(RobotModel::fromFile(scene.robot_file));
+  } catch (const util::IoError& e) {  // say which scenario names the missing robot
+    r.fail(robot["file"], e.what());
+  }
   if (robot["base"])
-    scene.robot_base = r.pose(robot["base"]);
+    scene.robot_base = r.pose(robot["base"], "base");
   // a configuration by joint name, the others 0
   auto configuration = [&](const YAML::Node& node, const std::string& what) {
     Eigen::VectorXd q = Eigen::VectorXd::Zero(scene.robot->dof());
@@ -159,6 +173,8 @@ Scene Scene::fromFile(const std::string& path) {
   }
   return scene;
 }
+
+}  // namespace
 
 bool Scene::hasObject(const std::string& name) const {
   return std::any_of(objects.begin(), objects.end(),

@@ -1,8 +1,30 @@
 #include "yaml_reader.h"
 
+#include <set>
+
 #include "nidplan/util/atomic_file.h"
 
 namespace nidplan::motion {
+
+namespace {
+
+void refuseDuplicateKeys(const YAML::Node& n, const std::string& path) {
+  if (n.IsSequence()) {
+    for (const YAML::Node& x : n)
+      refuseDuplicateKeys(x, path);
+  } else if (n.IsMap()) {
+    std::set<std::string> keys;
+    for (const auto& kv : n) {
+      if (kv.first.IsScalar() && !keys.insert(kv.first.Scalar()).second)
+        throw util::InputError(
+            util::SourceLocation{path, kv.first.Mark().line + 1, kv.first.Mark().column + 1},
+            "'" + kv.first.Scalar() + "' is given twice in this map");
+      refuseDuplicateKeys(kv.second, path);
+    }
+  }
+}
+
+}  // namespace
 
 YAML::Node loadYamlMap(const std::string& path, const std::string& what) {
   const std::string text = util::readFile(path);
@@ -14,6 +36,7 @@ YAML::Node loadYamlMap(const std::string& path, const std::string& what) {
   }
   if (!root.IsMap())
     throw util::InputError(util::SourceLocation{path, 1, 1}, what + " must be a YAML map");
+  refuseDuplicateKeys(root, path);
   return root;
 }
 

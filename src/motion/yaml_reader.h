@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -13,8 +14,21 @@ namespace nidplan::motion {
 
 /// Reads a YAML file whose top level must be a map; `what` completes "... must be a YAML map"
 /// style messages ("a primitive"). util::IoError if unreadable, util::InputError at the place
-/// of a syntax error.
+/// of a syntax error or of a key given twice in one map (yaml-cpp keeps the first silently).
 YAML::Node loadYamlMap(const std::string& path, const std::string& what);
+
+/// Runs `read` (which reads `path`), turning any yaml-cpp error its checks did not foresee
+/// (a conversion, a subscript of a scalar) into a util::InputError at the place yaml-cpp gives.
+template <typename Read>
+auto withYamlErrors(const std::string& path, Read&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const YAML::Exception& e) {
+    if (e.mark.is_null())
+      throw util::InputError(util::SourceLocation{path, 0, 0}, e.msg);
+    throw util::InputError(util::SourceLocation{path, e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+}
 
 struct YamlReader {
   std::string file;
@@ -29,11 +43,29 @@ struct YamlReader {
     throw util::InputError(at(n), msg);
   }
   double number(const YAML::Node& n, const std::string& what) const {
+    double x = 0;
     try {
-      return n.as<double>();
+      x = n.as<double>();
     } catch (const YAML::Exception&) {
       fail(n, what + ": expected a number");
     }
+    if (!std::isfinite(x))  // .nan and .inf pass every range check below
+      fail(n, what + ": expected a finite number");
+    return x;
+  }
+  bool flag(const YAML::Node& n, const std::string& what) const {
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(n, what + ": expected true or false");
+    }
+  }
+  /// `n` itself, which must be a map; `shape` says what it should hold.
+  const YAML::Node& map(const YAML::Node& n, const std::string& what,
+                        const std::string& shape) const {
+    if (!n.IsMap())
+      fail(n, what + ": expected a map, " + shape);
+    return n;
   }
   std::string text(const YAML::Node& n, const std::string& what) const {
     if (!n || !n.IsScalar())
@@ -55,7 +87,8 @@ struct YamlReader {
     return Eigen::Vector3d(v[0], v[1], v[2]);
   }
   // position and rpy (roll about x, pitch about y, yaw about z, as URDF) of a map.
-  Eigen::Isometry3d pose(const YAML::Node& n) const {
+  Eigen::Isometry3d pose(const YAML::Node& n, const std::string& what) const {
+    map(n, what, "{position: [x, y, z], rpy: [r, p, y]}");
     Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
     if (n["position"])
       x.translation() = vector3(n["position"], "position");

@@ -28,7 +28,8 @@ std::vector<std::pair<std::size_t, std::vector<Literal>>> desiredRules(
     const motion::MotionPrimitive& primitive, const relational::Domain& domain) {
   const auto symbol = domain.symbols.find(primitive.action());
   if (!symbol || !domain.symbols[*symbol].isAction())
-    throw util::InputError("the domain has no action '" + primitive.action() + "'");
+    throw util::InputError(util::SourceLocation{primitive.file(), 0, 0},
+                           "the domain has no action '" + primitive.action() + "'");
   std::vector<std::pair<std::size_t, std::vector<Literal>>> out;
   for (std::size_t r = 0; r < domain.rules.rules.size(); ++r) {
     const relational::Rule& rule = domain.rules.rules[r];
@@ -45,9 +46,13 @@ std::vector<std::pair<std::size_t, std::vector<Literal>>> desiredRules(
                                                "observed in a physics trial");
     out.emplace_back(r, std::move(changes));
   }
-  if (out.empty())
-    throw util::InputError("no rule for " + primitive.action() + " has the primitive's outcome '" +
-                           primitive.outcome() + "'");
+  if (out.empty()) {
+    const std::string rules = domain.rules.rules.empty() ? std::string("the domain's rules")
+                                                         : domain.rules.rules.front().where.file;
+    throw util::InputError(util::SourceLocation{primitive.file(), 0, 0},
+                           "no rule for " + primitive.action() + " in " + rules +
+                               " has the primitive's outcome '" + primitive.outcome() + "'");
+  }
   return out;
 }
 

@@ -24,6 +24,9 @@ std::vector<std::string> expandScenarioPaths(const std::vector<std::string>& pat
     for (const auto& e : fs::directory_iterator(p))
       if (e.path().extension() == ".yaml")
         in.push_back(e.path().string());
+    if (in.empty())
+      throw util::InputError(util::SourceLocation{p, 0, 0},
+                             "the folder holds no scenario file (*.yaml)");
     std::sort(in.begin(), in.end());
     out.insert(out.end(), in.begin(), in.end());
   }
@@ -36,8 +39,15 @@ TrialContext TrialContext::load(const motion::MotionPrimitive& primitive,
                                 const sim::TrialSettings& settings) {
   TrialContext c;
   c.settings = settings;
-  for (const std::string& f : expandScenarioPaths(scenario_paths))
+  for (const std::string& f : expandScenarioPaths(scenario_paths)) {
     c.scenes.push_back(motion::Scene::fromFile(f));
+    // The primitive must bind to every scenario: find out now, not in the middle of a run.
+    try {
+      primitive.instantiate(c.scenes.back(), primitive.defaultBindings(c.scenes.back()));
+    } catch (const util::InputError& e) {
+      throw util::InputError(e.where(), e.message() + " (in scenario " + f + ")");
+    }
+  }
   if (c.scenes.empty())
     throw util::InputError("no scenario file given for " + primitive.file());
   const std::string folder = domain_folder.empty() ? primitive.domainFolder() : domain_folder;

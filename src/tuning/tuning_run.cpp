@@ -91,7 +91,11 @@ json resumableCheckpoint(const TuningSettings& s, const SearchBox& box) {
     throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
                            std::string("not a checkpoint: ") + e.what());
   }
-  if (cp.value("version", 0) != 1 || cp["settings"] != settingsJson(s, box))
+  if (!cp.is_object() || !cp.contains("version") || !cp["version"].is_number_integer())
+    throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
+                           "not a checkpoint of nidplan tune");
+  if (cp["version"].get<int>() != 1 || !cp.contains("settings") ||
+      cp["settings"] != settingsJson(s, box))
     throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
                            "the checkpoint belongs to a run with other settings");
   return cp;
@@ -119,25 +123,31 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
   BestCandidate current;  // best of the running restart
   const json settings = settingsJson(s, box);
 
-  if (resume) {
-    const json cp = resumableCheckpoint(s, box);
-    for (const auto& r : cp["log"])
-      result.log.push_back({r[0].get<std::size_t>(), r[1].get<std::size_t>(), r[2].get<double>(),
-                            r[3].get<double>()});
-    for (const auto& b : cp["restarts"])
-      result.restarts.push_back(bestFrom(b));
-    restart = cp["restart"].get<std::size_t>();
-    evals = cp["evaluations"].get<std::size_t>();
-    if (cp.contains("current"))
-      current = bestFrom(cp["current"]);
-    if (cp.contains("search")) {
-      const std::string state = cp["search"].get<std::string>();
-      if (s.optimizer == OptimizerKind::Cma)
-        search.cma = std::make_unique<ElitistCmaEs>(ElitistCmaEs::restore(state));
-      else
-        search.mc = std::make_unique<MonteCarloSearch>(MonteCarloSearch::restore(state));
+  if (resume)
+    try {
+      const json cp = resumableCheckpoint(s, box);
+      for (const auto& r : cp["log"])
+        result.log.push_back({r[0].get<std::size_t>(), r[1].get<std::size_t>(), r[2].get<double>(),
+                              r[3].get<double>()});
+      for (const auto& b : cp["restarts"])
+        result.restarts.push_back(bestFrom(b));
+      restart = cp["restart"].get<std::size_t>();
+      evals = cp["evaluations"].get<std::size_t>();
+      if (cp.contains("current"))
+        current = bestFrom(cp["current"]);
+      if (cp.contains("search")) {
+        const std::string state = cp["search"].get<std::string>();
+        if (s.optimizer == OptimizerKind::Cma)
+          search.cma = std::make_unique<ElitistCmaEs>(ElitistCmaEs::restore(state));
+        else
+          search.mc = std::make_unique<MonteCarloSearch>(MonteCarloSearch::restore(state));
+      }
+    } catch (const util::InputError&) {
+      throw;
+    } catch (const std::exception& e) {  // right settings, but a damaged body
+      throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
+                             std::string("damaged checkpoint: ") + e.what());
     }
-  }
 
   // gamma of candidates (evaluation numbers first, first + 1, ...), all scenarios in parallel
   auto evaluateBatch = [&](const std::vector<Eigen::VectorXd>& ys, std::size_t first,

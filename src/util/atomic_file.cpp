@@ -20,7 +20,14 @@ std::string reason() {
 }
 }  // namespace
 
-void writeFileAtomically(const std::string& path, const std::string& contents) {
+namespace {
+
+// Writes `contents` to a new temporary file beside `path`, flushed to disk, with the usual
+// permissions of a new file; returns its name. IoError (and no temporary left) on failure.
+std::string writeTemporary(const std::string& path, const std::string& contents) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw IoError("cannot write " + path + ": it is a folder");
   std::string temp = path + ".tmp.XXXXXX";
   const int fd = ::mkstemp(temp.data());
   if (fd < 0)
@@ -49,6 +56,10 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
   const mode_t mask = ::umask(0);
   ::umask(mask);
   ::chmod(temp.c_str(), 0666 & ~mask);
+  return temp;
+}
+
+void renameOver(const std::string& temp, const std::string& path) {
   if (std::rename(temp.c_str(), path.c_str()) != 0) {
     const std::string why = reason();
     ::unlink(temp.c_str());
@@ -56,7 +67,50 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
   }
 }
 
+}  // namespace
+
+void writeFileAtomically(const std::string& path, const std::string& contents) {
+  renameOver(writeTemporary(path, contents), path);
+}
+
+void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::string> temps;
+  try {
+    for (const auto& [path, contents] : files)
+      temps.push_back(writeTemporary(path, contents));
+  } catch (const IoError&) {
+    for (const std::string& t : temps)
+      ::unlink(t.c_str());
+    throw;
+  }
+  for (std::size_t i = 0; i < files.size(); ++i)
+    renameOver(temps[i], files[i].first);
+}
+
+void checkWritable(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw IoError("cannot write " + path + ": it is a folder");
+  // The nearest folder above that exists must be a folder we may write in.
+  std::string dir = path;
+  while (true) {
+    const std::size_t slash = dir.find_last_of('/');
+    dir = slash == std::string::npos ? "." : slash == 0 ? "/" : dir.substr(0, slash);
+    if (::stat(dir.c_str(), &st) == 0)
+      break;
+    if (dir == "." || dir == "/")
+      break;
+  }
+  if (!S_ISDIR(st.st_mode))
+    throw IoError("cannot write " + path + ": " + dir + " is not a folder");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw IoError("cannot write " + path + ": " + dir + ": " + reason());
+}
+
 std::string readFile(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw IoError("cannot read " + path + ": it is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw IoError("cannot read " + path + ": " + reason());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -39,4 +40,21 @@ TEST(EvaluateCommand, BadNoiseSpecIsAnInputError) {
                                    kPrimitives + "scenarios/home_1.yaml --noise 0.5:0.1:0.1");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--noise takes FROM:TO:STEP"), std::string::npos) << r.err;
+}
+
+TEST(EvaluateCommand, TrailingTextLevelsThatAreNotAskedForAndFailedRunsLeaveNoFolder) {
+  const std::string out = ::testing::TempDir() + "nidplan-eval-bad-" + std::to_string(::getpid());
+  const std::string args = "evaluate " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+                           "scenarios/home_1.yaml --samples 1 --out " + out;
+  auto r = nidplan::testing::runNidplan(args + " --noise 0:0.1:0.1junk");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--noise takes FROM:TO:STEP"), std::string::npos) << r.err;
+  r = nidplan::testing::runNidplan(args + " --noise 0:0.1:0.1 --rules-at 0.3");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is not one of the --noise levels"), std::string::npos) << r.err;
+  // no arrangement of the objects fits this noise: the run fails, and leaves no folder
+  r = nidplan::testing::runNidplan(args + " --noise 0:5:5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no arrangement"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -39,4 +40,42 @@ TEST(ExportRulesCommand, NeedsOneTarget) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("give either -o FILE or --in-place"), std::string::npos) << r.err;
   EXPECT_EQ(nidplan::testing::readText(kSource + "/domains/robot_table/rules.dat"), rules);
+}
+
+TEST(ExportRulesCommand, BadPrimitivesFolderTunedActionSamplesAndTargetAreRefusedFirst) {
+  const std::string rules = nidplan::testing::readText(kSource + "/domains/robot_table/rules.dat");
+  const std::string dir = ::testing::TempDir() + "nidplan-export-bad-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir + "/primitives");
+  const std::string call = "export-rules " + kSource + "/domains/robot_table";
+  auto r =
+      nidplan::testing::runNidplan(call + " --primitives " + dir + "/none -o " + dir + "/r.dat");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("not a folder"), std::string::npos) << r.err;
+  r = nidplan::testing::runNidplan(call + " --primitives " + kSource +
+                                   "/primitives --tuned homng=" + kSource +
+                                   "/primitives/homing.yaml -o " + dir + "/r.dat");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("executes the action 'homng'"), std::string::npos) << r.err;
+  r = nidplan::testing::runNidplan(call + " --primitives " + kSource +
+                                   "/primitives --samples -3 -o " + dir + "/r.dat");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--samples"), std::string::npos) << r.err;
+  // an unwritable target is found before the trials
+  std::ofstream(dir + "/plain") << "x";
+  r = nidplan::testing::runNidplan(call + " --primitives " + kSource + "/primitives -o " + dir +
+                                   "/plain/r.dat");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is not a folder"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("graspCylinder"), std::string::npos) << r.out;  // no trial ran
+  // a primitive whose action key is misspelt is not skipped in silence
+  std::string homing = nidplan::testing::readText(kSource + "/primitives/homing.yaml");
+  homing.replace(homing.find("action:"), 7, "acton:");
+  std::ofstream(dir + "/primitives/homing.yaml") << homing;
+  r = nidplan::testing::runNidplan(call + " --primitives " + dir + "/primitives -o " + dir +
+                                   "/r.dat");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("missing action"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/r.dat"));
+  EXPECT_EQ(nidplan::testing::readText(kSource + "/domains/robot_table/rules.dat"), rules);
+  std::filesystem::remove_all(dir);
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -72,7 +73,23 @@ TEST(MotionCommand, BadFilesAreInputErrors) {
   r = nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
                                    "scenarios/grasp_1.yaml --bind X=nothing");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("nothing"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("has no object 'nothing'"), std::string::npos) << r.err;
+  r = nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
+                                   "scenarios/grasp_1.yaml --bind Z=cyl1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("has no argument 'Z' (its arguments: X)"), std::string::npos) << r.err;
+}
+
+TEST(MotionCommand, OutputIsBothFilesOrNeither) {
+  const std::string dir = ::testing::TempDir() + "nidplan-motion-out-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir + "/plan.json");  // a folder where the JSON goes
+  const auto r =
+      nidplan::testing::runNidplan("motion " + kPrimitives + "homing.yaml " + kPrimitives +
+                                   "scenarios/home_1.yaml -o " + dir + "/plan.csv");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("plan.json: it is a folder"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/plan.csv"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MotionCommand, ExecuteReportsContactsTheGraspTestAndTheObservedState) {

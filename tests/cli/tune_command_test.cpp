@@ -195,6 +195,61 @@ TEST(TuneCommand, OneAndTwoThreadsWriteTheSameLogFromPhysicsTrials) {
   std::filesystem::remove_all(out + "-2");
 }
 
+TEST(TuneCommand, BadOptionsAndUnwritableOutputsAreRefusedBeforeAnyTrial) {
+  const std::string dir =
+      ::testing::TempDir() + "nidplan-tune-refuse-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string args = "tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+                           "scenarios/home_1.yaml --evaluations 3 --restarts 1 --lambda 3";
+  // a negative thread count used to wrap round to SIZE_MAX threads
+  auto r = nidplan::testing::runNidplan(args + " --threads -1 --out " + dir + "/t");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--threads: must be a whole number from 0"), std::string::npos) << r.err;
+  // --out under a plain file
+  std::ofstream(dir + "/plain") << "x";
+  r = nidplan::testing::runNidplan(args + " --out " + dir + "/plain/t");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is not a folder"), std::string::npos) << r.err;
+  // --resume without a checkpoint leaves no empty folder behind
+  r = nidplan::testing::runNidplan(args + " --resume --out " + dir + "/none");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/none"));
+  // a folder where the summary goes: refused before the trials, nothing written
+  std::filesystem::create_directories(dir + "/busy/summary.md");
+  r = nidplan::testing::runNidplan(args + " --out " + dir + "/busy");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("summary.md: it is a folder"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/busy/precisions.yaml"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/busy/checkpoint-cma.json"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TuneCommand, DamagedCheckpointIsAnInputError) {
+  const std::string dir =
+      ::testing::TempDir() + "nidplan-tune-damaged-" + std::to_string(::getpid());
+  const std::string args = "tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+                           "scenarios/home_1.yaml --evaluations 3 --restarts 1 --lambda 3 --out " +
+                           dir;
+  const auto first = nidplan::testing::runNidplan(args);
+  ASSERT_TRUE(first.code == 0 || first.code == 1) << first.err;
+  const std::string checkpoint = dir + "/checkpoint-cma.json";
+  const std::string good = nidplan::testing::readText(checkpoint);
+  std::ofstream(checkpoint) << "[1]";
+  auto r = nidplan::testing::runNidplan(args + " --resume");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("not a checkpoint of nidplan tune"), std::string::npos) << r.err;
+  // the right settings, a damaged log
+  std::string bad = good;
+  const std::size_t log = bad.find("\"log\":[[");
+  ASSERT_NE(log, std::string::npos) << good;
+  bad.insert(log + 8, "\"x\",");
+  std::ofstream(checkpoint) << bad;
+  r = nidplan::testing::runNidplan(args + " --resume");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("damaged checkpoint"), std::string::npos) << r.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TuneCommand, BadInputIsAnInputError) {
   auto r = nidplan::testing::runNidplan("tune " + kPrimitives + "nothing.yaml --scenarios " +
                                         kPrimitives + "scenarios/home_1.yaml");

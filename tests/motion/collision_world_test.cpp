@@ -52,6 +52,20 @@ TEST_F(PlanarWorld, CylinderBoxAndCylinderCylinderDistances) {
   EXPECT_NEAR(world.distance(pair("link1", "post")).distance, 0.6 - 0.03 - 0.04, 1e-6);
 }
 
+// The count of narrow-phase queries, which bench/fcl_distance reads: the cull spares the pairs
+// it proves farther than the margin, and passes on every pair under a large one.
+TEST_F(PlanarWorld, DistanceQueriesAreCountedAndTheCullSparesFarPairs) {
+  EXPECT_EQ(world.distanceQueries(), 0u);
+  world.distance(pair("tip", "ball"));
+  world.distance(pair("link2", "crate"));
+  EXPECT_EQ(world.distanceQueries(), 2u);
+  EXPECT_TRUE(world.closePairs(1e-3).empty());  // the nearest pair is 0.12 m apart
+  EXPECT_EQ(world.distanceQueries(), 2u);
+  const std::size_t pairs = world.linkObjectPairs().size() + world.linkLinkPairs().size();
+  EXPECT_EQ(world.closePairs(100.0).size(), pairs);
+  EXPECT_EQ(world.distanceQueries(), 2u + pairs);
+}
+
 TEST_F(PlanarWorld, WitnessPointsAreInTheWorldFrameAfterMoving) {
   kin.update(Eigen::Vector3d(M_PI / 2, 0, 0));  // the arm points along +y, tip at (0, 1.2)
   world.update(kin);

@@ -21,6 +21,19 @@ struct PlanarReach : ::testing::Test {
   void SetUp() override { ompl.seed = 5; }
 };
 
+TEST_F(PlanarReach, RobotWithoutMovingJointsIsAnInputError) {
+  const Scene fixed = Scene::fromFile(kScenes + "planar_fixed.yaml");
+  for (PlannerChoice c : {PlannerChoice::Aico, PlannerChoice::Ompl, PlannerChoice::AicoThenOmpl}) {
+    try {
+      planPrimitive(reach, fixed, {}, c, {}, ompl);
+      FAIL() << "no error";
+    } catch (const util::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("no moving joint"), std::string::npos) << e.what();
+      EXPECT_NE(e.where().file.find("planar3_fixed.urdf"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST_F(PlanarReach, AicoAloneCrossesTheWall) {
   MotionPlan plan = planPrimitive(reach, wall, {}, PlannerChoice::Aico, {}, ompl);
   EXPECT_EQ(plan.planner, "aico");

@@ -140,11 +140,21 @@ TEST_P(BadPrimitiveFile, GivesFileLineAndReason) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, BadPrimitiveFile,
-                         ::testing::Values(BadPrimitive{"bad_map_type.yaml", 9, "wiggle"},
-                                           BadPrimitive{"bad_tunable.yaml", 8, "constant"},
-                                           BadPrimitive{"unknown_link.yaml", 4, "thumb_tip"},
-                                           BadPrimitive{"bad_window.yaml", 11, "from <= to"}));
+INSTANTIATE_TEST_SUITE_P(
+    Files, BadPrimitiveFile,
+    ::testing::Values(BadPrimitive{"bad_map_type.yaml", 9, "wiggle"},
+                      BadPrimitive{"bad_tunable.yaml", 8, "constant"},
+                      BadPrimitive{"unknown_link.yaml", 4, "thumb_tip"},
+                      BadPrimitive{"bad_window.yaml", 11, "from <= to"},
+                      // .nan and .inf pass range checks: refused as such
+                      BadPrimitive{"nan_precision.yaml", 7, "finite number"},
+                      BadPrimitive{"bad_interpolate.yaml", 7, "true or false"},
+                      BadPrimitive{"measures_scalar.yaml", 8, "expected a map"},
+                      BadPrimitive{"negative_scale.yaml", 3, "positive"},
+                      BadPrimitive{"zero_axis.yaml", 5, "must not be zero"},
+                      BadPrimitive{"duplicate_key.yaml", 4, "given twice"},
+                      BadPrimitive{"bad_max_iterations.yaml", 9, "whole number"},
+                      BadPrimitive{"unnamed_task.yaml", 4, "needs a name"}));
 
 }  // namespace
 }  // namespace nidplan::motion

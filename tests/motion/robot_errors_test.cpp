@@ -37,13 +37,14 @@ TEST_P(BrokenRobotFile, GivesFileLineAndReason) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, BrokenRobotFile,
-                         ::testing::Values(BrokenRobot{"missing_parent.urdf", 12, "nowhere"},
-                                           BrokenRobot{"unknown_joint_type.urdf", 12, "hinge"},
-                                           BrokenRobot{"missing_limits.urdf", 12, "j_nolimit"},
-                                           BrokenRobot{"loop.urdf", 20, "loop"},
-                                           BrokenRobot{"cycle.urdf", 0, "root"},
-                                           BrokenRobot{"unreadable.urdf", 12, "XML"}));
+INSTANTIATE_TEST_SUITE_P(
+    Files, BrokenRobotFile,
+    ::testing::Values(BrokenRobot{"missing_parent.urdf", 12, "nowhere"},
+                      BrokenRobot{"unknown_joint_type.urdf", 12, "hinge"},
+                      BrokenRobot{"missing_limits.urdf", 12, "j_nolimit"},
+                      BrokenRobot{"loop.urdf", 20, "loop"}, BrokenRobot{"cycle.urdf", 0, "root"},
+                      BrokenRobot{"unreadable.urdf", 12, "XML"},
+                      BrokenRobot{"negative_radius.urdf", 11, "must be positive"}));
 
 TEST(RobotModel, MissingFileIsAnIoError) {
   EXPECT_THROW(RobotModel::fromFile(kData + "no_such_robot.urdf"), util::IoError);

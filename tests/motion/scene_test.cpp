@@ -64,7 +64,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(BadScene{"bad_role.yaml", 8, "enemy"}, BadScene{"bad_start.yaml", 5, "elbow"},
                       BadScene{"bad_size.yaml", 3, "3 numbers"}, BadScene{"bad_yaml.yaml", 4, ""},
                       BadScene{"bad_held_link.yaml", 4, "thumb"},
-                      BadScene{"bad_held_without_link.yaml", 4, "names the link that holds it"}));
+                      BadScene{"bad_held_without_link.yaml", 4, "names the link that holds it"},
+                      BadScene{"bad_nan_start.yaml", 3, "finite number"},
+                      BadScene{"bad_base.yaml", 3, "expected a map"},
+                      BadScene{"bad_robot_file.yaml", 3, "no_such_robot.urdf"}));
 
 TEST(Scene, AHeldObjectSitsInItsLinkAtTheStart) {
   const Scene s = Scene::fromFile(kScenes + "held_scene.yaml");

@@ -53,3 +53,33 @@ TEST(AtomicFile, MissingFolderIsAnIoError) {
   EXPECT_THROW(writeFileAtomically("/nonexistent-nidplan-dir/x.dat", "x"), IoError);
   EXPECT_THROW(readFile("/nonexistent-nidplan-dir/x.dat"), IoError);
 }
+
+TEST(AtomicFile, SeveralFilesAreAllWrittenOrNoneChanged) {
+  const fs::path d = tempDir();
+  const std::string a = (d / "a.csv").string(), b = (d / "b.json").string();
+  writeFileAtomically(a, "old a");
+  fs::create_directory(d / "c.svg");  // a folder where the last file should go
+  EXPECT_THROW(writeFilesAtomically({{a, "new a"}, {b, "new b"}, {(d / "c.svg").string(), "c"}}),
+               IoError);
+  EXPECT_EQ(readFile(a), "old a");
+  EXPECT_FALSE(fs::exists(b));
+  EXPECT_EQ(filesIn(d), 2u);  // a.csv and the folder: no temporaries
+  writeFilesAtomically({{a, "new a"}, {b, "new b"}});
+  EXPECT_EQ(readFile(a), "new a");
+  EXPECT_EQ(readFile(b), "new b");
+  EXPECT_EQ(filesIn(d), 3u);
+  fs::remove_all(d);
+}
+
+TEST(AtomicFile, CheckWritableFindsWhatWritingWouldLater) {
+  const fs::path d = tempDir();
+  std::ofstream(d / "plain") << "x";
+  fs::create_directory(d / "folder");
+  EXPECT_NO_THROW(checkWritable((d / "new.csv").string()));
+  EXPECT_NO_THROW(checkWritable((d / "not" / "yet" / "made.csv").string()));  // created later
+  EXPECT_THROW(checkWritable((d / "folder").string()), IoError);              // it is a folder
+  EXPECT_THROW(checkWritable((d / "plain" / "x.csv").string()), IoError);     // under a file
+  EXPECT_THROW(readFile((d / "folder").string()), IoError);
+  EXPECT_EQ(filesIn(d), 2u);  // checking writes nothing
+  fs::remove_all(d);
+}

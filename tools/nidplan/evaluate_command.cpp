@@ -6,6 +6,7 @@
 // per level, as CSV, an SVG plot (thesis figure 5.5) and the rule with the measured
 // probabilities at chosen levels (thesis table 5.3).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -20,6 +21,7 @@
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
 #include "nidplan/util/svg_plot.h"
+#include "option_checks.h"
 
 namespace nidplan::cli {
 
@@ -48,7 +50,7 @@ std::vector<double> noiseLevels(const std::string& spec) {
   char c1 = 0, c2 = 0;
   std::istringstream in(spec);
   if (!(in >> from >> c1 >> to >> c2 >> step) || c1 != ':' || c2 != ':' || step <= 0 || to < from ||
-      from < 0)
+      from < 0 || !std::isfinite(to) || (in >> std::ws, !in.eof()))
     throw util::InputError("--noise takes FROM:TO:STEP with 0 <= FROM <= TO and STEP > 0, got '" +
                            spec + "'");
   std::vector<double> out;
@@ -68,9 +70,15 @@ int run(const EvaluateOptions& o) {
   if (o.samples < 1)
     throw util::InputError("--samples must be at least 1");
   const std::vector<double> levels = noiseLevels(o.noise);
+  for (double at : o.rules_at)
+    if (std::none_of(levels.begin(), levels.end(),
+                     [at](double l) { return std::fabs(at - l) < 1e-9; }))
+      throw util::InputError("--rules-at " + std::to_string(at) + " is not one of the --noise " +
+                             "levels (" + o.noise + ")");
   const std::string out =
       o.out.empty() ? "evaluate-" + fs::path(o.primitive).stem().string() : o.out;
-  fs::create_directories(out);
+  util::checkWritable(out + "/success_by_noise.csv");
+  util::checkWritable(out + "/success_by_noise.svg");
 
   // both precisions at every level, the same perturbed scenes for both (same seeds)
   std::vector<tuning::SuccessCount> by_expert, by_tuned;
@@ -102,12 +110,13 @@ int run(const EvaluateOptions& o) {
                     levels[l], expert.action().c_str(), expert.outcome().c_str(), re, rt, 1 - re,
                     1 - rt);
   }
-  util::writeFileAtomically(out + "/success_by_noise.csv", csv);
   util::PlotOptions po;
   po.title = expert.action() + ": success rate under noise";
   po.x_label = "noise delta [m]";
   po.y_label = "success rate";
-  util::writeFileAtomically(out + "/success_by_noise.svg", util::renderLinePlot({se, st}, po));
+  fs::create_directories(out);  // only now: a failed run leaves no empty folder
+  util::writeFilesAtomically({{out + "/success_by_noise.csv", csv},
+                              {out + "/success_by_noise.svg", util::renderLinePlot({se, st}, po)}});
   std::printf("wrote %s/success_by_noise.{csv,svg} (%s)\n", out.c_str(),
               o.motion_only ? "success from the trajectory's measures alone" : "physics trials");
   return kSolved;
@@ -134,7 +143,8 @@ Subcommand addEvaluateCommand(CLI::App& app) {
   sub->add_flag("--motion-only", o->motion_only,
                 "success from the trajectory's measures alone: no physics, no grasp test");
   sub->add_option("--seed", o->seed, "random seed")->capture_default_str();
-  sub->add_option("--threads", o->threads, "threads (0: all cores)")->capture_default_str();
+  addThreadsOption(sub, &o->threads,
+                   "threads (0: all cores); the results are the same for any number");
   sub->add_option("--rules-at", o->rules_at,
                   "print the rule's probabilities at these noise levels");
   sub->add_option("--out", o->out, "output folder (default evaluate-PRIMITIVE)");

@@ -18,6 +18,7 @@
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
+#include "option_checks.h"
 
 namespace nidplan::cli {
 
@@ -40,11 +41,12 @@ struct ExportOptions {
   MotionSettings motion;  // --aico, --ompl
 };
 
-// A primitive file names its action; precisions files beside the primitives do not.
+// A primitive file names its action and its tasks; precisions files beside the primitives do
+// not. A file with tasks but no action is a broken primitive, and its reader says so.
 bool isPrimitiveFile(const std::string& path) {
   try {
     const YAML::Node root = YAML::LoadFile(path);
-    return root.IsMap() && root["action"];
+    return root.IsMap() && (root["action"] || root["tasks"]);
   } catch (const YAML::Exception&) {
     return true;  // let the primitive reader report where the file is broken
   }
@@ -68,12 +70,24 @@ int run(const ExportOptions& o) {
   }
   const sim::TrialSettings trial = o.motion.trialSettings(o.planner, o.motion_only);
   const int samples = o.samples > 0 ? o.samples : (o.noise > 0.0 ? 10 : 1);
+  const std::string target = o.in_place ? rules_file : o.out;
+  util::checkWritable(target);  // before the trials, which take a while
+  if (!fs::is_directory(o.primitives))
+    throw util::InputError("--primitives " + o.primitives + ": not a folder");
 
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(o.primitives))
     if (e.path().extension() == ".yaml" && isPrimitiveFile(e.path().string()))
       files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
+  for (const auto& [action, file] : tuned) {
+    bool found = false;
+    for (const std::string& f : files)
+      found = found || motion::MotionPrimitive::fromFile(f).action() == action;
+    if (!found)
+      throw util::InputError("--tuned " + action + "=" + file + ": no primitive in " +
+                             o.primitives + " executes the action '" + action + "'");
+  }
   std::vector<tuning::SuccessRate> rates;
   std::printf("%-16s %-36s %8s %6s\n", "action", "desired outcome", "runs", "s");
   for (std::size_t i = 0; i < files.size(); ++i) {
@@ -94,7 +108,6 @@ int run(const ExportOptions& o) {
   if (rates.empty())
     throw util::InputError(o.primitives + ": no primitive executes an action of " + symbols_file);
   tuning::applySuccessRates(rules, symbols, rates);
-  const std::string target = o.in_place ? rules_file : o.out;
   util::writeFileAtomically(target, relational::io::writeRules(rules, symbols, objects));
   std::printf("wrote %s (noise %g; %s)\n", target.c_str(), o.noise,
               o.motion_only ? "success from the trajectory's measures alone" : "physics trials");
@@ -111,15 +124,17 @@ Subcommand addExportRulesCommand(CLI::App& app) {
   sub->add_option("--primitives", o->primitives, "folder of primitive files")->required();
   sub->add_option("--noise", o->noise, "uniform noise on objects' x and y, in metres")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--samples", o->samples, "runs per scenario (default 1, or 10 with noise)");
+      ->check(kNonNegative);
+  sub->add_option("--samples", o->samples, "runs per scenario (default 1, or 10 with noise)")
+      ->check(kNonNegative);
   sub->add_option("--tuned", o->tuned,
                   "use tuned precisions for an action: ACTION=PRECISIONS_FILE");
   sub->add_option("--planner", o->planner, "aico or aico+ompl")->capture_default_str();
   o->motion.addTo(sub);
   sub->add_option("--seed", o->seed, "random seed (noise and the OMPL fallback)")
       ->capture_default_str();
-  sub->add_option("--threads", o->threads, "threads (0: all cores)")->capture_default_str();
+  addThreadsOption(sub, &o->threads,
+                   "threads (0: all cores); the results are the same for any number");
   sub->add_flag("--motion-only", o->motion_only,
                 "success from the trajectory's measures alone: no physics, no grasp test");
   sub->add_option("-o,--out", o->out, "write the rules here");

@@ -11,6 +11,7 @@
 #include "nidplan/planning/registry.h"
 #include "nidplan/relational/io/ppddl.h"
 #include "nidplan/relational/io/ppddl_to_nid.h"
+#include "option_checks.h"
 #include "planner_options.h"
 
 namespace nidplan::cli {
@@ -170,11 +171,11 @@ Subcommand addIppcClientCommand(CLI::App& app) {
   sub->add_option("--seed", o->seed, "random seed (round k seeds the planner with derive(seed, k))")
       ->capture_default_str();
   sub->add_option("--time-limit", o->time_limit, "seconds per decision (default: no limit)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   sub->add_option("--io-timeout", o->io_timeout,
                   "seconds to wait for the server's next message before giving up")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   sub->add_option("--name", o->name, "the client's name, as the server logs it")
       ->capture_default_str();
   sub->add_flag("--json", o->json, "print the results as JSON");

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
@@ -39,6 +40,9 @@ int main(int argc, char** argv) {
     std::cerr << e.what() << "\n";
     return kInputError;
   } catch (const nidplan::util::IoError& e) {
+    std::cerr << "nidplan: " << e.what() << "\n";
+    return kInputError;
+  } catch (const std::filesystem::filesystem_error& e) {  // a path the user gave
     std::cerr << "nidplan: " << e.what() << "\n";
     return kInputError;
   } catch (const std::exception& e) {

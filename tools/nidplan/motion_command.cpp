@@ -1,6 +1,7 @@
 // nidplan motion PRIMITIVE SCENARIO: plan one motion primitive in one scenario, print its
 // measures (thesis 4.3.1), write the trajectory (CSV) and the measures (JSON).
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -16,6 +17,7 @@
 #include "nidplan/sim/primitive_trial.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
+#include "option_checks.h"
 
 namespace nidplan::cli {
 
@@ -74,7 +76,18 @@ int run(const MotionOptions& o) {
     const auto eq = b.find('=');
     if (eq == std::string::npos || eq == 0)
       throw util::InputError("--bind takes ARGUMENT=OBJECT, got '" + b + "'");
-    bindings[b.substr(0, eq)] = b.substr(eq + 1);
+    const std::string argument = b.substr(0, eq), object = b.substr(eq + 1);
+    const std::vector<std::string>& arguments = primitive.arguments();
+    if (std::find(arguments.begin(), arguments.end(), argument) == arguments.end()) {
+      std::string list;
+      for (const std::string& a : arguments)
+        list += (list.empty() ? "" : ", ") + a;
+      throw util::InputError("--bind " + b + ": " + o.primitive + " has no argument '" + argument +
+                             "' (its arguments: " + (list.empty() ? "none" : list) + ")");
+    }
+    if (!scene.hasObject(object))
+      throw util::InputError("--bind " + b + ": " + o.scenario + " has no object '" + object + "'");
+    bindings[argument] = object;
   }
   motion::OmplOptions ompl;
   ompl.seed = o.seed;
@@ -104,8 +117,9 @@ int run(const MotionOptions& o) {
     std::string base = o.out;
     if (base.size() > 4 && base.compare(base.size() - 4, 4, ".csv") == 0)
       base.resize(base.size() - 4);
-    util::writeFileAtomically(base + ".csv", motion::trajectoryCsv(*scene.robot, plan.trajectory));
-    util::writeFileAtomically(base + ".json", json + "\n");
+    util::writeFilesAtomically(
+        {{base + ".csv", motion::trajectoryCsv(*scene.robot, plan.trajectory)},
+         {base + ".json", json + "\n"}});
   }
   if (o.json) {
     std::cout << json << "\n";
@@ -159,7 +173,7 @@ Subcommand addMotionCommand(CLI::App& app) {
   sub->add_option("--seed", o->seed, "seed of the OMPL fallback")->capture_default_str();
   sub->add_option("--time-limit", o->time_limit, "seconds for RRTConnect")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   sub->add_option("-o,--out", o->out,
                   "write FILE.csv (trajectory, a row per time step) and FILE.json (measures)");
   sub->add_flag("--json", o->json, "print the measures as JSON");

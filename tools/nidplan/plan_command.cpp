@@ -11,6 +11,7 @@
 #include "nidplan/planning/registry.h"
 #include "nidplan/planning/trials.h"
 #include "nidplan/relational/io/prada_files.h"
+#include "option_checks.h"
 #include "planner_options.h"
 #include "problem_input.h"
 
@@ -162,13 +163,13 @@ Subcommand addPlanCommand(CLI::App& app) {
   sub->add_option("--reward", o->input.reward, "reward (goal) file (default DIR/reward.dat)");
   o->planner.addTo(sub);
   sub->add_option("--time-limit", o->time_limit, "seconds per decision (default: no limit)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   sub->add_option("--trials", o->trials, "number of trials")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   sub->add_option("--max-steps", o->max_steps, "steps per trial before it counts as failed")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   sub->add_option("--seed", o->seed, "random seed")->capture_default_str();
   sub->add_flag("--json", o->json, "print the results as JSON");
   sub->add_flag("-q,--quiet", o->quiet, "print only the summary");

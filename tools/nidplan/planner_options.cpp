@@ -2,6 +2,7 @@
 
 #include "nidplan/planning/registry.h"
 #include "nidplan/util/error.h"
+#include "option_checks.h"
 
 namespace nidplan::cli {
 
@@ -9,11 +10,11 @@ void PlannerOptions::addTo(CLI::App* sub) {
   sub->add_option("--planner", planner, "planner: " + planning::plannerNames("|"))
       ->capture_default_str();
   sub->add_option("--horizon", horizon, "planning horizon (default: the planner's)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   sub->add_option(
          "--samples", samples,
          "PRADA: sampled sequences; UCT: episodes; SST: branching factor; replan: expansions")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   sub->add_option("--discount", discount, "discount factor in [0, 1]")->check(CLI::Range(0.0, 1.0));
   sub->add_option("--set", sets, "any planner parameter, NAME=VALUE (see `nidplan planners`)");
 }

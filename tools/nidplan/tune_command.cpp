@@ -23,6 +23,7 @@
 #include "nidplan/util/error.h"
 #include "nidplan/util/stopwatch.h"
 #include "nidplan/util/svg_plot.h"
+#include "option_checks.h"
 
 namespace nidplan::cli {
 
@@ -153,7 +154,18 @@ int run(const TuneOptions& o) {
   if (o.lambda < 1)
     throw util::InputError("--lambda must be at least 1");
   const std::string out = o.out.empty() ? "tune-" + fs::path(o.primitive).stem().string() : o.out;
-  fs::create_directories(out);
+  const std::string tuned_file =
+      o.in_place ? o.primitive : out + "/" + fs::path(o.primitive).stem().string() + ".tuned.yaml";
+  // Every file the run writes, checked before its trials; the results are written together
+  // at the end, all or none.
+  std::vector<std::string> outputs = {out + "/precisions.yaml", tuned_file, out + "/gamma.svg",
+                                      out + "/success.svg", out + "/summary.md"};
+  for (const std::string& name : optimizers) {
+    outputs.push_back(out + "/log-" + name + ".csv");
+    outputs.push_back(out + "/checkpoint-" + name + ".json");
+  }
+  for (const std::string& f : outputs)
+    util::checkWritable(f);
 
   tuning::TuningSettings s = tuning::primitiveSettings(base, context);
   s.lambda = o.lambda;
@@ -179,6 +191,7 @@ int run(const TuneOptions& o) {
     s.checkpoint = out + "/checkpoint-" + optimizers.front() + ".json";
     tuning::checkResumable(s, box);
   }
+  fs::create_directories(out);  // only now: a refused run leaves no empty folder
 
   // the expert: the primitive's own precisions
   std::vector<Contestant> rows;
@@ -190,6 +203,7 @@ int run(const TuneOptions& o) {
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   const std::size_t total = o.evaluations * o.restarts;
   std::vector<std::pair<std::string, tuning::TuningResult>> results;
+  std::vector<std::pair<std::string, std::string>> written;  // (file, contents), at the end
   Eigen::VectorXd best_y = tuning::currentY(base);
   double best_gamma = rows.front().gamma;
   tuning::Measures best_measures = rows.front().measures;
@@ -223,7 +237,7 @@ int run(const TuneOptions& o) {
     tuning::TuningResult r = tuning::tune(evaluate, box, s, resume, progress);
     if (tty)
       std::fprintf(stderr, "\n");
-    util::writeFileAtomically(out + "/log-" + name + ".csv", tuning::logCsv(r));
+    written.emplace_back(out + "/log-" + name + ".csv", tuning::logCsv(r));
     const tuning::BestCandidate& best = r.best();
     rows.push_back({name == "mc" ? "MC" : "CMA(1+" + std::to_string(o.lambda) + ")", best.gamma,
                     best.measures});
@@ -237,12 +251,9 @@ int run(const TuneOptions& o) {
 
   // the tuned primitive: the best candidate over the optimizers (the expert if none is better)
   const motion::MotionPrimitive tuned = tuning::withPrecisions(base, best_y);
-  util::writeFileAtomically(out + "/precisions.yaml", precisionsYaml(tunables, best_y));
-  const std::string tuned_file =
-      o.in_place ? o.primitive : out + "/" + fs::path(o.primitive).stem().string() + ".tuned.yaml";
-  const std::string text =
-      motion::tunedPrimitiveText(tuned, fs::path(tuned_file).parent_path().string());
-  util::writeFileAtomically(tuned_file, text);
+  written.emplace_back(out + "/precisions.yaml", precisionsYaml(tunables, best_y));
+  written.emplace_back(
+      tuned_file, motion::tunedPrimitiveText(tuned, fs::path(tuned_file).parent_path().string()));
 
   // the curves of thesis figure 5.2, and table 5.2
   std::vector<util::PlotSeries> gamma_plot, success_plot;
@@ -262,17 +273,18 @@ int run(const TuneOptions& o) {
   po.title = base.action() + ": best gamma (mean of " + std::to_string(o.restarts) + " restarts)";
   po.y_label = "gamma";
   po.log_y = true;
-  util::writeFileAtomically(out + "/gamma.svg", util::renderLinePlot(gamma_plot, po));
+  written.emplace_back(out + "/gamma.svg", util::renderLinePlot(gamma_plot, po));
   po.title = base.action() + ": success rate of the best candidate";
   po.y_label = "success rate";
   po.log_y = false;
-  util::writeFileAtomically(out + "/success.svg", util::renderLinePlot(success_plot, po));
+  written.emplace_back(out + "/success.svg", util::renderLinePlot(success_plot, po));
   std::rotate(rows.begin(), rows.begin() + 1, rows.end());  // the expert last, as table 5.2
   const std::string table = summaryTable(rows, s.grasp);
-  util::writeFileAtomically(out + "/summary.md",
-                            "# " + base.action() + ": " + std::to_string(context.scenes.size()) +
-                                " scenarios, " + std::to_string(o.evaluations) + " evaluations x " +
-                                std::to_string(o.restarts) + " restarts\n\n" + table);
+  written.emplace_back(out + "/summary.md",
+                       "# " + base.action() + ": " + std::to_string(context.scenes.size()) +
+                           " scenarios, " + std::to_string(o.evaluations) + " evaluations x " +
+                           std::to_string(o.restarts) + " restarts\n\n" + table);
+  util::writeFilesAtomically(written);
   std::printf("%s", table.c_str());
   std::printf("wrote %s, and %s/{precisions.yaml,summary.md,gamma.svg,success.svg,log-*.csv}\n",
               tuned_file.c_str(), out.c_str());
@@ -292,17 +304,15 @@ Subcommand addTuneCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--evaluations", o->evaluations, "evaluations per restart")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   sub->add_option("--restarts", o->restarts, "independent restarts")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   sub->add_option("--lambda", o->lambda, "offspring per generation")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   sub->add_option("--seed", o->seed, "random seed")->capture_default_str();
-  sub->add_option("--threads", o->threads,
-                  "threads (0: all cores); the log is the same for any number")
-      ->capture_default_str();
+  addThreadsOption(sub, &o->threads, "threads (0: all cores); the log is the same for any number");
   sub->add_option("--planner", o->planner, "aico or aico+ompl")->capture_default_str();
   o->motion.addTo(sub);
   sub->add_option("--out", o->out, "output folder (default tune-PRIMITIVE)");

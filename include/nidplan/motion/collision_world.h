@@ -4,6 +4,7 @@
 // headers are slow to compile).
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -76,6 +77,9 @@ class CollisionWorld {
 
   /// Signed distance with witness points (FCL, GJK/EPA via libccd).
   Proximity distance(const BodyPair& pair) const;
+  /// How many distance() queries this world has answered: FCL narrow-phase calls, the main
+  /// cost of a motion plan (bench/fcl_distance.cpp).
+  std::uint64_t distanceQueries() const { return distance_queries_; }
   bool inCollision(const BodyPair& pair) const;
   /// A lower bound of the distance from the bodies' bounding spheres, bounding capsules and
   /// axis-aligned bounding boxes, and the gap between their extents along the pair's last
@@ -103,6 +107,7 @@ class CollisionWorld {
   std::vector<BodyPair> link_link_pairs_;
   std::unique_ptr<Fcl> fcl_;
   double distance_tolerance_ = 1e-7;
+  mutable std::uint64_t distance_queries_ = 0;
 };
 
 }  // namespace nidplan::motion

@@ -123,6 +123,7 @@ class MotionPrimitive {
   std::map<std::string, std::string> defaultBindings(const Scene& scene) const;
 
  private:
+  static MotionPrimitive read(const std::string& path);  // fromFile without the YAML guard
   std::string file_;
   std::string action_;
   std::vector<std::string> arguments_;

@@ -1,0 +1,3 @@
+robot:
+  file: ../../../primitives/robots/planar3.urdf
+  start: {j1: .nan}

@@ -1,0 +1,3 @@
+# names a robot file that does not exist
+robot:
+  file: ../../../primitives/robots/no_such_robot.urdf

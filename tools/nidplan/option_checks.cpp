@@ -1,0 +1,45 @@
+#include "option_checks.h"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace nidplan::cli {
+
+namespace {
+
+// The value, if the whole text is a finite number.
+bool parseNumber(const std::string& text, double* x) {
+  char* end = nullptr;
+  *x = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size() && std::isfinite(*x);
+}
+
+}  // namespace
+
+const CLI::Validator kPositive(
+    [](std::string& text) -> std::string {
+      double x = 0;
+      return parseNumber(text, &x) && x > 0 ? "" : "must be a positive number, got " + text;
+    },
+    "POSITIVE");
+
+const CLI::Validator kNonNegative(
+    [](std::string& text) -> std::string {
+      double x = 0;
+      return parseNumber(text, &x) && x >= 0 ? "" : "must be a number of 0 or more, got " + text;
+    },
+    "NONNEGATIVE");
+
+CLI::Option* addThreadsOption(CLI::App* sub, std::size_t* threads, const std::string& what) {
+  const CLI::Validator count(
+      [](std::string& text) -> std::string {
+        double x = 0;
+        return parseNumber(text, &x) && x >= 0 && x <= 1024 && x == std::floor(x)
+                   ? ""
+                   : "must be a whole number from 0 (all cores) to 1024, got " + text;
+      },
+      "0..1024");
+  return sub->add_option("--threads", *threads, what)->check(count)->capture_default_str();
+}
+
+}  // namespace nidplan::cli
