@@ -260,4 +260,8 @@ TEST(TuneCommand, BadInputIsAnInputError) {
                                    ::testing::TempDir() + "nidplan-tune-bad");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--optimizer is cma, mc or both"), std::string::npos) << r.err;
+  r = nidplan::testing::runNidplan("tune " + kPrimitives + "homing.yaml --scenarios " +
+                                   kPrimitives + "scenarios/home_1.yaml --planner ompl");
+  EXPECT_EQ(r.code, 2);  // OMPL alone would not use the precisions it tunes
+  EXPECT_NE(r.err.find("--planner"), std::string::npos) << r.err;
 }

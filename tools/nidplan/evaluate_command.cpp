@@ -136,7 +136,7 @@ Subcommand addEvaluateCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--tuned", o->tuned,
                   "tuned precisions (from nidplan tune) to compare with the expert's");
-  sub->add_option("--planner", o->planner, "aico or aico+ompl")->capture_default_str();
+  sub->add_option("--planner", o->planner, "aico, ompl or aico+ompl")->capture_default_str();
   o->motion.addTo(sub);
   sub->add_option("--domain", o->domain,
                   "domain folder of the action's rule (default: the primitive's domain:)");

@@ -129,7 +129,7 @@ Subcommand addExportRulesCommand(CLI::App& app) {
       ->check(kNonNegative);
   sub->add_option("--tuned", o->tuned,
                   "use tuned precisions for an action: ACTION=PRECISIONS_FILE");
-  sub->add_option("--planner", o->planner, "aico or aico+ompl")->capture_default_str();
+  sub->add_option("--planner", o->planner, "aico, ompl or aico+ompl")->capture_default_str();
   o->motion.addTo(sub);
   sub->add_option("--seed", o->seed, "random seed (noise and the OMPL fallback)")
       ->capture_default_str();

@@ -313,7 +313,10 @@ Subcommand addTuneCommand(CLI::App& app) {
       ->check(kPositive);
   sub->add_option("--seed", o->seed, "random seed")->capture_default_str();
   addThreadsOption(sub, &o->threads, "threads (0: all cores); the log is the same for any number");
-  sub->add_option("--planner", o->planner, "aico or aico+ompl")->capture_default_str();
+  // OMPL alone would ignore the precisions being tuned (but for its IK goal).
+  sub->add_option("--planner", o->planner, "aico or aico+ompl")
+      ->check(CLI::IsMember({"aico", "aico+ompl"}))
+      ->capture_default_str();
   o->motion.addTo(sub);
   sub->add_option("--out", o->out, "output folder (default tune-PRIMITIVE)");
   sub->add_option("--domain", o->domain,
