@@ -10,7 +10,8 @@
 // 2. AICO on the six grasp scenarios with the expert precisions, in the world planPrimitive
 //    builds: task evaluations, FCL distance queries, and those queries' cost at the measured
 //    per-query time (libccd at 1e-7, the project's setting), beside AICO's own CPU time (the
-//    median of three runs).
+//    median of three runs); and what those task evaluations cost without any distance query
+//    (the same problem without its proximity task, per evaluation, times the plan's count).
 //
 //   build/bench/fcl_distance [--out DIR]
 //
@@ -33,6 +34,7 @@
 #include "bench_timing.h"
 #include "nidplan/motion/aico.h"
 #include "nidplan/motion/motion_primitive.h"
+#include "nidplan/motion/proximity_task.h"
 #include "nidplan/util/atomic_file.h"
 
 using namespace nidplan;
@@ -171,12 +173,13 @@ int main(int argc, char** argv) {
       "the queries' cost at " +
       fmt("%.2f", per_query) +
       " us each (libccd, 1e-7, cylinder - cylinder above):\n\n"
-      "| scenario | sweeps | task evaluations | distance queries | queries' cost | AICO CPU |\n"
-      "|---|---|---|---|---|---|\n";
+      "| scenario | sweeps | task evaluations | distance queries | queries' cost | "
+      "evaluation without distances | the plan's evaluations without distances | AICO CPU |\n"
+      "|---|---|---|---|---|---|---|---|\n";
   const std::string dir = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
   const motion::MotionPrimitive grasp =
       motion::MotionPrimitive::fromFile(dir + "grasp_cylinder.yaml");
-  std::vector<double> floors, totals;
+  std::vector<double> floors, totals, rest;
   for (int k = 1; k <= 6; ++k) {
     const std::string name = "grasp_" + std::to_string(k);
     const motion::Scene scene = motion::Scene::fromFile(dir + "scenarios/" + name + ".yaml");
@@ -189,15 +192,33 @@ int main(int argc, char** argv) {
     const double queries = static_cast<double>(world.collisions().distanceQueries() - before);
     const double cpu =
         bench::timeMedian(3, [&] { r = motion::Aico().solve(world, inst.problem); }).cpu;
+    // Everything but the distances: the same problem without its proximity task, per task
+    // evaluation, times the evaluations of the real plan.
+    motion::MotionProblem free = inst.problem;
+    free.tasks.erase(
+        std::remove_if(free.tasks.begin(), free.tasks.end(),
+                       [](const motion::Task& t) {
+                         return dynamic_cast<const motion::ProximityTask*>(t.map.get()) != nullptr;
+                       }),
+        free.tasks.end());
+    motion::AicoResult rf;
+    const double cpu_free =
+        bench::timeMedian(3, [&] { rf = motion::Aico().solve(world, free); }).cpu;
+    const double per_evaluation = cpu_free / rf.task_evaluations;
     floors.push_back(1e-6 * per_query * queries);
     totals.push_back(cpu);
+    rest.push_back(per_evaluation * r.task_evaluations);
     md += "| " + name + " | " + std::to_string(r.iterations) + " | " +
           std::to_string(r.task_evaluations) + " | " + fmt("%.0f", queries) + " | " +
-          fmt("%.1f ms", 1e3 * floors.back()) + " | " + fmt("%.1f ms", 1e3 * cpu) + " |\n";
+          fmt("%.1f ms", 1e3 * floors.back()) + " | " + fmt("%.1f", 1e6 * per_evaluation) +
+          " us | " + fmt("%.1f ms", 1e3 * rest.back()) + " | " + fmt("%.1f ms", 1e3 * cpu) + " |\n";
   }
   md += "\nMedians: the queries cost " + fmt("%.1f ms", 1e3 * bench::median(floors)) +
         " of AICO's " + fmt("%.1f ms", 1e3 * bench::median(totals)) +
-        " a grasp plan (the issue's target: 20 ms for all of it).\n";
+        " a grasp plan, and the plan's task evaluations without any distance " +
+        fmt("%.1f ms", 1e3 * bench::median(rest)) +
+        " (kinematics, the other task maps, messages: the same problem without its proximity "
+        "task, per evaluation); the issue's target is 20 ms for all of it.\n";
   std::printf("%s", md.c_str());
   try {
     util::writeFileAtomically(out + "/fcl_distance.md", md);
