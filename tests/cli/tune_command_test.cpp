@@ -32,6 +32,11 @@ TEST(TuneCommand, SmallRunWritesItsFilesAndResumesToTheSameResult) {
   while (std::getline(log, line))
     ++rows;
   EXPECT_EQ(rows, 1 + 2 * 5);
+  // stderr is not a terminal here: a progress line at the end of each restart, as into a log
+  EXPECT_NE(r.err.find("cma restart 1/2  generation 4  evaluations 21/42"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("cma restart 2/2  generation 4  evaluations 42/42"), std::string::npos)
+      << r.err;
   EXPECT_NE(nidplan::testing::readText(out + "/gamma.svg").find("<svg"), std::string::npos);
   // resuming the finished run changes nothing
   const std::string precisions = nidplan::testing::readText(out + "/precisions.yaml");

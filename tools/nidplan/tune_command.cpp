@@ -213,9 +213,14 @@ int run(const TuneOptions& o) {
     util::Stopwatch clock;
     std::size_t first_seen = 0;
     bool started = false;
+    double last_line = -1e9;  // when the last progress line went to a log (not a terminal)
     auto progress = [&](const tuning::TuningProgress& p) {
-      if (!tty)
+      // On a terminal the line is rewritten in place; into a log (nohup, a batch job) a line
+      // goes at most every 30 s and at the end of each restart.
+      const bool restart_done = p.evaluations >= o.evaluations;
+      if (!tty && !restart_done && clock.seconds() - last_line < 30.0)
         return;
+      last_line = clock.seconds();
       // evaluations done in this call (a resumed run starts with some done already)
       const std::size_t now = p.restart * o.evaluations + p.evaluations;
       if (!started) {
@@ -226,11 +231,13 @@ int run(const TuneOptions& o) {
       const double left =
           done > 0 ? clock.seconds() / done * static_cast<double>(total - now) : 0.0;
       std::fprintf(stderr,
-                   "\r%s restart %zu/%zu  generation %zu  evaluations %zu/%zu  best gamma %.4g  "
-                   "best s %.2f  left %s   ",
-                   name.c_str(), p.restart + 1, o.restarts,
+                   "%s%s restart %zu/%zu  generation %zu  evaluations %zu/%zu  best gamma %.4g  "
+                   "best s %.2f  left %s%s",
+                   tty ? "\r" : "", name.c_str(), p.restart + 1, o.restarts,
                    p.evaluations / static_cast<std::size_t>(o.lambda), now, total, p.best_gamma,
-                   p.best_success, minutes(left).c_str());
+                   p.best_success, minutes(left).c_str(), tty ? "   " : "\n");
+      if (!tty)
+        std::fflush(stderr);
     };
     // --resume: continue this optimizer's run if it has begun (with `both`, MC may not have)
     const bool resume = o.resume && (name == optimizers.front() || fs::exists(s.checkpoint));
