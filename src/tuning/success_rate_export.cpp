@@ -1,6 +1,9 @@
 #include "nidplan/tuning/success_rate_export.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
 
 #include "nidplan/relational/io/outcome_text.h"
 #include "nidplan/relational/io/prada_files.h"
@@ -54,6 +57,47 @@ void exportSuccessRates(const std::string& symbols_file, const std::string& rule
   RuleSet rules = io::readRules(util::readFile(rules_file), rules_file, symbols, objects);
   applySuccessRates(rules, symbols, rates);
   util::writeFileAtomically(out_file, io::writeRules(rules, symbols, objects));
+}
+
+std::string rulesWithSuccessRate(const RuleSet& rules, const SymbolTable& symbols,
+                                 const ObjectTable& objects, const SuccessRate& rate) {
+  RuleSet changed = rules;
+  RuleSet only;
+  for (std::size_t i : applySuccessRates(changed, symbols, {rate})) {
+    only.rules.push_back(changed.rules[i]);
+    only.rules.back().comments.clear();
+  }
+  only.reindex();
+  return io::writeRules(only, symbols, objects);
+}
+
+std::string ruleOnOneLine(const std::string& rule_text) {
+  // Sections ACTION:, CONTEXT:, OUTCOMES:, each followed by indented lines.
+  std::string action, context, outcomes, *section = nullptr;
+  std::istringstream in(rule_text);
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#')
+      continue;
+    const std::string text = line.substr(first);
+    if (text == "ACTION:")
+      section = &action;
+    else if (text == "CONTEXT:")
+      section = &context;
+    else if (text == "OUTCOMES:")
+      section = &outcomes;
+    else if (section == &outcomes) {
+      // the probability with two decimals, as the thesis's tables give it
+      char p[32];
+      std::snprintf(p, sizeof p, "%.2f", std::strtod(text.c_str(), nullptr));
+      const std::size_t space = text.find(' ');
+      outcomes += (outcomes.empty() ? "" : "; ") + std::string(p) +
+                  (space == std::string::npos ? "" : text.substr(space));
+    } else if (section) {
+      *section += (section->empty() ? "" : " ") + text;
+    }
+  }
+  return action + ": " + (context == "--" ? "" : context) + " -> " + outcomes;
 }
 
 }  // namespace nidplan::tuning

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -40,6 +41,31 @@ TEST(EvaluateCommand, BadNoiseSpecIsAnInputError) {
                                    kPrimitives + "scenarios/home_1.yaml --noise 0.5:0.1:0.1");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--noise takes FROM:TO:STEP"), std::string::npos) << r.err;
+}
+
+// Thesis table 5.5: the homing rule at the rates measured at the asked levels, from the CSV.
+TEST(EvaluateCommand, RulesAtTheAskedLevelsCarryTheMeasuredRates) {
+  const std::string out = ::testing::TempDir() + "nidplan-eval-rules-" + std::to_string(::getpid());
+  const auto r = nidplan::testing::runNidplan(
+      "evaluate " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+      "scenarios/home_1.yaml " + kPrimitives +
+      "scenarios/home_2.yaml --noise 0:0.1:0.1 --samples 1 --rules-at 0.1 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(out + "/success_by_noise.csv");
+  std::string line, at_01;
+  while (std::getline(in, line))
+    if (line.rfind("0.1,", 0) == 0)
+      at_01 = line;
+  ASSERT_FALSE(at_01.empty());
+  const double expert = std::stod(at_01.substr(at_01.find(',', 4) + 1));
+  char cell[96];
+  std::snprintf(cell, sizeof cell,
+                "| 0.1 | `homing(): -home(R) robot(R) -> %.2f home(R); %.2f <noise>` |", expert,
+                1 - expert);
+  const std::string md = nidplan::testing::readText(out + "/rules.md");
+  EXPECT_NE(md.find(cell), std::string::npos) << md << "\n" << cell;
+  EXPECT_EQ(md.find("| 0 |"), std::string::npos) << md;  // only the asked level
+  std::filesystem::remove_all(out);
 }
 
 TEST(EvaluateCommand, TrailingTextLevelsThatAreNotAskedForAndFailedRunsLeaveNoFolder) {

@@ -87,3 +87,29 @@ TEST(SuccessRateExport, UnknownActionOrOutcomeIsAnError) {
       (std::vector<std::size_t>{2}));
   EXPECT_EQ(rules.rules[2].outcomes[0].probability, 0.68);
 }
+
+// The rule of thesis tables 5.4 and 5.5: the action's rule alone, at the measured rate, in the
+// rules file's format and on one line.
+TEST(SuccessRateExport, TheActionsRuleAtARateAloneAndOnOneLine) {
+  const relational::SymbolTable symbols =
+      relational::io::readSymbols(util::readFile(kDomain + "symbols.dat"), "symbols");
+  relational::ObjectTable objects;
+  const relational::RuleSet rules =
+      relational::io::readRules(util::readFile(kDomain + "rules.dat"), "rules", symbols, objects);
+  const std::string text = rulesWithSuccessRate(
+      rules, symbols, objects, {"placeCylinder", "on(X Y) -inhand(X) -home(R)", 0.68});
+  EXPECT_NE(text.find("  0.68 on(X Y) -inhand(X) -home(R)\n"), std::string::npos) << text;
+  // it reads back as one rule with the rate, the same rule as in the file otherwise
+  relational::ObjectTable again;
+  const relational::RuleSet one = relational::io::readRules(text, "one", symbols, again);
+  ASSERT_EQ(one.rules.size(), 1u);
+  EXPECT_EQ(one.rules[0].outcomes[0].probability, 0.68);
+  EXPECT_NEAR(one.rules[0].noise_probability, 0.32, 1e-12);
+  EXPECT_EQ(text.rfind('#'), 0u);  // the "#rules = 1" header, no comments
+  EXPECT_EQ(ruleOnOneLine(text),
+            "placeCylinder(X Y): inhand(X) on(Y Z) table(Z) cylinder(X) robot(R) -> "
+            "0.68 on(X Y) -inhand(X) -home(R); 0.32 <noise>");
+  EXPECT_EQ(ruleOnOneLine("ACTION:\n  homing()\nCONTEXT:\n  --\nOUTCOMES:\n  1 home(R)\n  0 "
+                          "<noise>\n"),
+            "homing():  -> 1.00 home(R); 0.00 <noise>");
+}

@@ -17,6 +17,7 @@
 #include "motion_settings.h"
 #include "nidplan/motion/motion_report.h"
 #include "nidplan/tuning/primitive_trials.h"
+#include "nidplan/tuning/success_rate_export.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
@@ -79,6 +80,7 @@ int run(const EvaluateOptions& o) {
       o.out.empty() ? "evaluate-" + fs::path(o.primitive).stem().string() : o.out;
   util::checkWritable(out + "/success_by_noise.csv");
   util::checkWritable(out + "/success_by_noise.svg");
+  util::checkWritable(out + "/rules.md");
 
   // both precisions at every level, the same perturbed scenes for both (same seeds)
   std::vector<tuning::SuccessCount> by_expert, by_tuned;
@@ -90,6 +92,8 @@ int run(const EvaluateOptions& o) {
         tuning::measureSuccess(context, tuned, levels[l], o.samples, seed, o.threads));
   }
   std::string csv = "noise,runs,expert_success,tuned_success\n";
+  const relational::Domain& domain = context.domain;
+  std::string rules_md;  // rows of the rules table, for the --rules-at levels
   util::PlotSeries se{"expert", {}, {}, true},
       st{o.tuned.empty() ? "tuned (= expert)" : "tuned", {}, {}, false};
   std::printf("%8s %6s %8s %8s\n", "noise", "runs", "expert", "tuned");
@@ -105,19 +109,40 @@ int run(const EvaluateOptions& o) {
     st.x.push_back(levels[l]);
     st.y.push_back(rt);
     for (double at : o.rules_at)
-      if (std::fabs(at - levels[l]) < 1e-9)
+      if (std::fabs(at - levels[l]) < 1e-9) {
         std::printf("  rule at noise %g: %s: %s  -> expert %.2f / tuned %.2f, noise %.2f / %.2f\n",
                     levels[l], expert.action().c_str(), expert.outcome().c_str(), re, rt, 1 - re,
                     1 - rt);
+        if (!domain.rules.rules.empty()) {
+          // thesis tables 5.4 and 5.5: the action's rule with the rates measured at this level
+          auto rule = [&](double rate) {
+            return tuning::ruleOnOneLine(
+                tuning::rulesWithSuccessRate(domain.rules, domain.symbols, domain.objects,
+                                             {expert.action(), expert.outcome(), rate}));
+          };
+          char level[32];
+          std::snprintf(level, sizeof level, "%g", levels[l]);
+          rules_md += std::string("| ") + level + " | `" + rule(re) + "` | `" + rule(rt) + "` |\n";
+        }
+      }
   }
   util::PlotOptions po;
   po.title = expert.action() + ": success rate under noise";
   po.x_label = "noise delta [m]";
   po.y_label = "success rate";
+  std::vector<std::pair<std::string, std::string>> files = {
+      {out + "/success_by_noise.csv", csv},
+      {out + "/success_by_noise.svg", util::renderLinePlot({se, st}, po)}};
+  if (!rules_md.empty())
+    files.emplace_back(
+        out + "/rules.md",
+        "# " + expert.action() + ": the rule at the measured success rates\n\n" +
+            "| noise | with the expert's precisions | with the tuned precisions |\n" +
+            "|---|---|---|\n" + rules_md);
   fs::create_directories(out);  // only now: a failed run leaves no empty folder
-  util::writeFilesAtomically({{out + "/success_by_noise.csv", csv},
-                              {out + "/success_by_noise.svg", util::renderLinePlot({se, st}, po)}});
-  std::printf("wrote %s/success_by_noise.{csv,svg} (%s)\n", out.c_str(),
+  util::writeFilesAtomically(files);
+  std::printf("wrote %s/success_by_noise.{csv,svg}%s (%s)\n", out.c_str(),
+              rules_md.empty() ? "" : " and rules.md",
               o.motion_only ? "success from the trajectory's measures alone" : "physics trials");
   return kSolved;
 }

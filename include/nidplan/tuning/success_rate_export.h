@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "nidplan/relational/object.h"
 #include "nidplan/relational/rule.h"
 #include "nidplan/relational/symbol.h"
 
@@ -30,5 +31,15 @@ std::vector<std::size_t> applySuccessRates(relational::RuleSet& rules,
 /// same file) atomically.
 void exportSuccessRates(const std::string& symbols_file, const std::string& rules_file,
                         const std::vector<SuccessRate>& rates, const std::string& out_file);
+
+/// The rules a rate changes, with it applied, as a rules file holds them (libPRADA's format,
+/// without comments): what the planner would believe of the action at that success rate.
+std::string rulesWithSuccessRate(const relational::RuleSet& rules,
+                                 const relational::SymbolTable& symbols,
+                                 const relational::ObjectTable& objects, const SuccessRate& rate);
+
+/// A rule in that format on one line, probabilities with two decimals, as thesis tables 5.4
+/// and 5.5 show them: "placeCylinder(X Y): inhand(X) ... -> 0.67 on(X Y) ...; 0.33 <noise>".
+std::string ruleOnOneLine(const std::string& rule_text);
 
 }  // namespace nidplan::tuning
