@@ -1,5 +1,7 @@
 #include "nidplan/motion/motion_planner.h"
 
+#include <algorithm>
+
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
 #include "nidplan/util/stopwatch.h"
@@ -54,14 +56,17 @@ MotionPlan planPrimitive(const MotionPrimitive& primitive, const Scene& scene,
     have_goal = !world.collisions().anyCollision() &&
                 finalDistance(world, inst.measures) < inst.measures.max_distance;
   }
-  // The path passes through the ends of the task windows (via_points.h), each solved from the
-  // one before; a via point without a free solution is left out.
+  // The path passes through the ends of the task windows (via_points.h). Each is solved from
+  // AICO's state at that step when AICO's end is the goal (the same solution branch as the
+  // goal), else from the via point before; one without a free solution is left out.
+  const bool from_aico = have_goal;
   std::vector<Eigen::VectorXd> way{problem.start};
   std::vector<int> times{0};
   for (int t : ompl_options.via_points ? viaTimes(problem) : std::vector<int>{}) {
+    const Eigen::VectorXd from =
+        from_aico ? Eigen::VectorXd(plan.aico.trajectory.row(t).transpose()) : way.back();
     Eigen::VectorXd q;
-    if (configurationAt(world, problem, t, way.back(), aico_options, ompl_options.seed + t, 10,
-                        &q)) {
+    if (configurationAt(world, problem, t, from, aico_options, ompl_options.seed + t, 10, &q)) {
       way.push_back(q);
       times.push_back(t);
     }
@@ -75,6 +80,15 @@ MotionPlan planPrimitive(const MotionPrimitive& primitive, const Scene& scene,
     way.push_back(goal);
     times.push_back(problem.horizon);
     plan.ompl = planJointPathVia(world, way, times, ompl_options);
+    if (!plan.ompl.solved && way.size() > 2) {
+      // A via point RRTConnect could not reach: straight to the goal in the time left.
+      OmplOptions rest = ompl_options;
+      rest.time_limit = std::max(0.01, ompl_options.time_limit - plan.ompl.seconds);
+      const std::string why = plan.ompl.message;
+      plan.ompl = planJointPathVia(world, {problem.start, goal}, {0, problem.horizon}, rest);
+      if (!plan.ompl.solved)
+        plan.ompl.message = why + "; straight to the goal: " + plan.ompl.message;
+    }
     if (plan.ompl.solved) {
       judge(plan.ompl.trajectory, 0);
       plan.planner = "ompl";

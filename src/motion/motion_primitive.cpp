@@ -112,8 +112,11 @@ struct PrimitiveReader : YamlReader {
     if (const YAML::Node w = map["world_axis"]) {
       if (w.IsMap())
         t.world_axis_object = text(w["object"], "world_axis object");
-      else
+      else {
         t.world_axis = vector3(w, "world_axis");
+        if (t.world_axis.norm() < 1e-12)
+          fail(w, "world_axis: must not be zero");
+      }
     }
     if (map["joints"]) {
       if (!map["joints"].IsSequence())

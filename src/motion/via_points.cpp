@@ -70,10 +70,15 @@ OmplResult planJointPathVia(KinematicWorld& world,
   OmplResult result;
   result.trajectory.resize(times.back() + 1, configurations[0].size());
   result.trajectory.row(0) = configurations[0].transpose();
+  const std::size_t stretches = configurations.size() - 1;
+  // Each stretch after this one keeps a share of the limit, so that a hard early stretch
+  // cannot leave the later ones no time at all.
+  const double reserve = options.time_limit / (2.0 * static_cast<double>(stretches));
   for (std::size_t k = 1; k < configurations.size(); ++k) {
     OmplOptions o = options;
     o.seed = options.seed + (k - 1);
-    o.time_limit = std::max(0.0, options.time_limit - clock.seconds());
+    const double left = options.time_limit - clock.seconds();
+    o.time_limit = std::max(0.0, left - reserve * static_cast<double>(stretches - k));
     const OmplResult stretch =
         planJointPath(world, configurations[k - 1], configurations[k], times[k] - times[k - 1], o);
     if (!stretch.solved) {

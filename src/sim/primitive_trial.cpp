@@ -47,8 +47,12 @@ std::vector<std::pair<std::size_t, std::vector<Literal>>> desiredRules(
     out.emplace_back(r, std::move(changes));
   }
   if (out.empty()) {
-    const std::string rules = domain.rules.rules.empty() ? std::string("the domain's rules")
-                                                         : domain.rules.rules.front().where.file;
+    std::string rules = "the domain's rules";  // a generated default rule has no file
+    for (const relational::Rule& rule : domain.rules.rules)
+      if (!rule.where.file.empty()) {
+        rules = rule.where.file;
+        break;
+      }
     throw util::InputError(util::SourceLocation{primitive.file(), 0, 0},
                            "no rule for " + primitive.action() + " in " + rules +
                                " has the primitive's outcome '" + primitive.outcome() + "'");

@@ -28,15 +28,23 @@ Eigen::VectorXd vectorFrom(const json& j) {
 json toJson(const Measures& m) {
   return {m.d, m.c, m.m, m.l, m.i, m.g, m.s};
 }
+// The readers use at(): on a const json, operator[] with a missing key or index only asserts.
 Measures measuresFrom(const json& j) {
-  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>(), j[3].get<double>(),
-          j[4].get<double>(), j[5].get<double>(), j[6].get<double>()};
+  if (!j.is_array() || j.size() != 7)
+    throw std::runtime_error("measures: expected 7 numbers");
+  return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>(),
+          j.at(3).get<double>(), j.at(4).get<double>(), j.at(5).get<double>(),
+          j.at(6).get<double>()};
 }
 json toJson(const BestCandidate& b) {
   return {{"y", toJson(b.y)}, {"gamma", b.gamma}, {"measures", toJson(b.measures)}};
 }
-BestCandidate bestFrom(const json& j) {
-  return {vectorFrom(j["y"]), j["gamma"].get<double>(), measuresFrom(j["measures"])};
+BestCandidate bestFrom(const json& j, Eigen::Index dimension) {
+  BestCandidate b{vectorFrom(j.at("y")), j.at("gamma").get<double>(),
+                  measuresFrom(j.at("measures"))};
+  if (b.y.size() != dimension)
+    throw std::runtime_error("a candidate of the wrong dimension");
+  return b;
 }
 
 json settingsJson(const TuningSettings& s, const SearchBox& box) {
@@ -126,17 +134,23 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
   if (resume)
     try {
       const json cp = resumableCheckpoint(s, box);
-      for (const auto& r : cp["log"])
-        result.log.push_back({r[0].get<std::size_t>(), r[1].get<std::size_t>(), r[2].get<double>(),
-                              r[3].get<double>()});
-      for (const auto& b : cp["restarts"])
-        result.restarts.push_back(bestFrom(b));
-      restart = cp["restart"].get<std::size_t>();
-      evals = cp["evaluations"].get<std::size_t>();
+      const auto dimension = static_cast<Eigen::Index>(n);
+      for (const auto& r : cp.at("log")) {
+        if (!r.is_array() || r.size() != 4)
+          throw std::runtime_error("a log row is not [restart, evaluation, gamma, s]");
+        result.log.push_back({r.at(0).get<std::size_t>(), r.at(1).get<std::size_t>(),
+                              r.at(2).get<double>(), r.at(3).get<double>()});
+      }
+      for (const auto& b : cp.at("restarts"))
+        result.restarts.push_back(bestFrom(b, dimension));
+      restart = cp.at("restart").get<std::size_t>();
+      evals = cp.at("evaluations").get<std::size_t>();
+      if (restart > s.restarts || evals > s.evaluations || result.restarts.size() != restart)
+        throw std::runtime_error("restart or evaluation counts beyond the run's budget");
       if (cp.contains("current"))
-        current = bestFrom(cp["current"]);
+        current = bestFrom(cp.at("current"), dimension);
       if (cp.contains("search")) {
-        const std::string state = cp["search"].get<std::string>();
+        const std::string state = cp.at("search").get<std::string>();
         if (s.optimizer == OptimizerKind::Cma)
           search.cma = std::make_unique<ElitistCmaEs>(ElitistCmaEs::restore(state));
         else

@@ -75,31 +75,44 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
 
 void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files) {
   std::vector<std::string> temps;
+  temps.reserve(files.size());
+  bool renaming = false;
+  std::size_t renamed = 0;
   try {
     for (const auto& [path, contents] : files)
       temps.push_back(writeTemporary(path, contents));
-  } catch (const IoError&) {
-    for (const std::string& t : temps)
-      ::unlink(t.c_str());
+    renaming = true;
+    for (; renamed < files.size(); ++renamed)
+      renameOver(temps[renamed], files[renamed].first);
+  } catch (...) {
+    // No temporary is left behind: while writing, all so far; while renaming, those after the
+    // one that failed (renameOver removed that one). Files renamed already stay replaced.
+    for (std::size_t i = renaming ? renamed + 1 : 0; i < temps.size(); ++i)
+      ::unlink(temps[i].c_str());
     throw;
   }
-  for (std::size_t i = 0; i < files.size(); ++i)
-    renameOver(temps[i], files[i].first);
 }
 
-void checkWritable(const std::string& path) {
+void checkWritable(const std::string& path, bool folders_made_first) {
   struct stat st {};
+  if (!path.empty() && path.back() == '/')
+    throw IoError("cannot write " + path + ": it names a folder");
   if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     throw IoError("cannot write " + path + ": it is a folder");
-  // The nearest folder above that exists must be a folder we may write in.
+  // The folder that will hold the file (or, if the writer makes the missing ones first, the
+  // nearest folder above that exists) must be a folder we may write in.
   std::string dir = path;
   while (true) {
     const std::size_t slash = dir.find_last_of('/');
     dir = slash == std::string::npos ? "." : slash == 0 ? "/" : dir.substr(0, slash);
     if (::stat(dir.c_str(), &st) == 0)
       break;
+    if (errno != ENOENT && errno != ENOTDIR)  // ENOTDIR: a file above; found further up
+      throw IoError("cannot write " + path + ": " + dir + ": " + reason());
+    if (!folders_made_first)
+      throw IoError("cannot write " + path + ": the folder " + dir + " does not exist");
     if (dir == "." || dir == "/")
-      break;
+      throw IoError("cannot write " + path + ": " + dir + ": " + reason());
   }
   if (!S_ISDIR(st.st_mode))
     throw IoError("cannot write " + path + ": " + dir + " is not a folder");

@@ -59,7 +59,14 @@ TEST(ExportRulesCommand, BadPrimitivesFolderTunedActionSamplesAndTargetAreRefuse
   r = nidplan::testing::runNidplan(call + " --primitives " + kSource +
                                    "/primitives --samples -3 -o " + dir + "/r.dat");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("--samples"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--samples: must be a number of 0 or more, got -3"), std::string::npos)
+      << r.err;
+  // -o into a folder that does not exist: found before the trials (export-rules makes none)
+  r = nidplan::testing::runNidplan(call + " --primitives " + kSource + "/primitives -o " + dir +
+                                   "/none/r.dat");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("graspCylinder"), std::string::npos) << r.out;  // no trial ran
   // an unwritable target is found before the trials
   std::ofstream(dir + "/plain") << "x";
   r = nidplan::testing::runNidplan(call + " --primitives " + kSource + "/primitives -o " + dir +

@@ -224,6 +224,7 @@ TEST(TuneCommand, BadOptionsAndUnwritableOutputsAreRefusedBeforeAnyTrial) {
   r = nidplan::testing::runNidplan(args + " --out " + dir + "/busy");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("summary.md: it is a folder"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("physics trials"), std::string::npos) << r.err;  // refused before them
   EXPECT_FALSE(std::filesystem::exists(dir + "/busy/precisions.yaml"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/busy/checkpoint-cma.json"));
   std::filesystem::remove_all(dir);

@@ -154,7 +154,10 @@ INSTANTIATE_TEST_SUITE_P(
                       BadPrimitive{"zero_axis.yaml", 5, "must not be zero"},
                       BadPrimitive{"duplicate_key.yaml", 4, "given twice"},
                       BadPrimitive{"bad_max_iterations.yaml", 9, "whole number"},
-                      BadPrimitive{"unnamed_task.yaml", 4, "needs a name"}));
+                      BadPrimitive{"unnamed_task.yaml", 4, "needs a name"},
+                      BadPrimitive{"zero_weight.yaml", 3, "must be positive"},
+                      BadPrimitive{"zero_threshold.yaml", 8, "must be positive"},
+                      BadPrimitive{"zero_world_axis.yaml", 5, "must not be zero"}));
 
 }  // namespace
 }  // namespace nidplan::motion

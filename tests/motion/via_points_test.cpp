@@ -118,8 +118,10 @@ TEST(ViaPoints, GraspFallbackPathPassesThePreGraspPoints) {
   const MotionPrimitive grasp = MotionPrimitive::fromFile(kPrimitives + "grasp_cylinder.yaml");
   const Scene scene = Scene::fromFile(kPrimitives + "scenarios/grasp_1.yaml");
   const PrimitiveInstance inst = grasp.instantiate(scene, grasp.defaultBindings(scene));
+  OmplOptions ompl;
+  ompl.time_limit = 30;  // RRTConnect takes well under a second; room for a loaded machine
   const MotionPlan plan =
-      planPrimitive(grasp, scene, grasp.defaultBindings(scene), PlannerChoice::Ompl, {}, {});
+      planPrimitive(grasp, scene, grasp.defaultBindings(scene), PlannerChoice::Ompl, {}, ompl);
   ASSERT_EQ(plan.planner, "ompl") << plan.ompl.message;
   EXPECT_EQ(plan.ompl.via_times, (std::vector<int>{75, 90}));
   EXPECT_TRUE(plan.collision_free);

@@ -76,9 +76,13 @@ TEST(AtomicFile, CheckWritableFindsWhatWritingWouldLater) {
   std::ofstream(d / "plain") << "x";
   fs::create_directory(d / "folder");
   EXPECT_NO_THROW(checkWritable((d / "new.csv").string()));
-  EXPECT_NO_THROW(checkWritable((d / "not" / "yet" / "made.csv").string()));  // created later
-  EXPECT_THROW(checkWritable((d / "folder").string()), IoError);              // it is a folder
-  EXPECT_THROW(checkWritable((d / "plain" / "x.csv").string()), IoError);     // under a file
+  // a missing folder: refused, unless the writer makes it first
+  EXPECT_THROW(checkWritable((d / "not" / "yet" / "made.csv").string()), IoError);
+  EXPECT_NO_THROW(checkWritable((d / "not" / "yet" / "made.csv").string(), true));
+  EXPECT_THROW(checkWritable((d / "plain" / "x.csv").string(), true), IoError);
+  EXPECT_THROW(checkWritable((d / "folder").string()), IoError);           // it is a folder
+  EXPECT_THROW(checkWritable((d / "new").string() + "/"), IoError);        // names a folder
+  EXPECT_THROW(checkWritable((d / "plain" / "x.csv").string()), IoError);  // under a file
   EXPECT_THROW(readFile((d / "folder").string()), IoError);
   EXPECT_EQ(filesIn(d), 2u);  // checking writes nothing
   fs::remove_all(d);

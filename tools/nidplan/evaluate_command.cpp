@@ -78,9 +78,9 @@ int run(const EvaluateOptions& o) {
                              "levels (" + o.noise + ")");
   const std::string out =
       o.out.empty() ? "evaluate-" + fs::path(o.primitive).stem().string() : o.out;
-  util::checkWritable(out + "/success_by_noise.csv");
-  util::checkWritable(out + "/success_by_noise.svg");
-  util::checkWritable(out + "/rules.md");
+  util::checkWritable(out + "/success_by_noise.csv", true);  // the folder is made at the end
+  util::checkWritable(out + "/success_by_noise.svg", true);
+  util::checkWritable(out + "/rules.md", true);
 
   // both precisions at every level, the same perturbed scenes for both (same seeds)
   std::vector<tuning::SuccessCount> by_expert, by_tuned;

@@ -89,6 +89,14 @@ int run(const MotionOptions& o) {
       throw util::InputError("--bind " + b + ": " + o.scenario + " has no object '" + object + "'");
     bindings[argument] = object;
   }
+  // -o FILE[.csv]: FILE.csv and FILE.json, checked before the planning
+  std::string base = o.out;
+  if (base.size() > 4 && base.compare(base.size() - 4, 4, ".csv") == 0)
+    base.resize(base.size() - 4);
+  if (!o.out.empty()) {
+    util::checkWritable(base + ".csv");
+    util::checkWritable(base + ".json");
+  }
   motion::OmplOptions ompl;
   ompl.seed = o.seed;
   ompl.time_limit = o.time_limit;
@@ -114,9 +122,6 @@ int run(const MotionOptions& o) {
       trial ? trial->plan : motion::planPrimitive(primitive, scene, bindings, choice, aico, ompl);
   const std::string json = motion::measuresJson(plan);
   if (!o.out.empty()) {
-    std::string base = o.out;
-    if (base.size() > 4 && base.compare(base.size() - 4, 4, ".csv") == 0)
-      base.resize(base.size() - 4);
     util::writeFilesAtomically(
         {{base + ".csv", motion::trajectoryCsv(*scene.robot, plan.trajectory)},
          {base + ".json", json + "\n"}});
@@ -139,7 +144,8 @@ int run(const MotionOptions& o) {
     if (plan.planner == "aico" && !plan.ompl.solved && !plan.ompl.message.empty())
       std::printf("OMPL fallback: %s\n", plan.ompl.message.c_str());
     if (plan.ompl.solved && !plan.ompl.via_times.empty()) {
-      std::printf("OMPL path via the task windows' ends at t =");
+      std::printf("%s via the task windows' ends at t =",
+                  plan.planner == "ompl" ? "OMPL path" : "OMPL path (AICO's seed)");
       for (int t : plan.ompl.via_times)
         std::printf(" %d", t);
       std::printf("\n");

@@ -93,28 +93,26 @@ std::string summaryTable(const std::vector<Contestant>& rows, bool grasp) {
 }
 
 // What the trials depend on beyond the tuning settings, so that --resume refuses a run that
-// would be evaluated otherwise: the planner and its settings where they are not the defaults
-// (by value, in declared order), and the contents of the primitive and scenario files.
+// would be evaluated otherwise: the planner and all its settings by value, in declared order
+// (so that a changed default is noticed too), and the contents of every file the trials read.
 std::string evaluationKey(const TuneOptions& o, const sim::TrialSettings& trial,
                           const motion::MotionPrimitive& primitive,
                           const tuning::TrialContext& context) {
   std::string key;
-  auto nonDefault = [&key](const char* owner, const std::vector<motion::TunableParameter>& now,
-                           const std::vector<motion::TunableParameter>& defaults) {
-    for (std::size_t i = 0; i < now.size(); ++i)
-      if (now[i].value != defaults[i].value) {
-        char item[128];
-        std::snprintf(item, sizeof item, "%s %s=%.17g;", owner, now[i].name.c_str(), now[i].value);
-        key += item;
-      }
+  auto settings = [&key](const char* owner, const std::vector<motion::TunableParameter>& now) {
+    for (const motion::TunableParameter& p : now) {
+      char item[128];
+      std::snprintf(item, sizeof item, "%s %s=%.17g;", owner, p.name.c_str(), p.value);
+      key += item;
+    }
   };
   if (trial.planner != motion::PlannerChoice::Aico)
     key += "planner " + o.planner + ";";
   if (!trial.physics)
     key += "motion only;";
-  nonDefault("aico", trial.aico.parameters(), motion::AicoOptions::declared());
+  settings("aico", trial.aico.parameters());
   if (trial.planner != motion::PlannerChoice::Aico)
-    nonDefault("ompl", trial.ompl.parameters(), motion::OmplOptions::declared());
+    settings("ompl", trial.ompl.parameters());
   // Every file the trials read: the primitive, the scenarios, their robots and, for physics
   // trials, the domain whose rule judges the outcome.
   std::vector<std::string> files = tuning::expandScenarioPaths(o.scenarios);
@@ -128,9 +126,13 @@ std::string evaluationKey(const TuneOptions& o, const sim::TrialSettings& trial,
     files.insert(files.end(), {d.symbols, d.rules, d.state, d.reward});
   }
   std::uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
-  for (const std::string& f : files)
-    for (const unsigned char c : util::readFile(f))
+  for (const std::string& f : files) {
+    const std::string text = util::readFile(f);
+    // each file's length first, so that bytes moved from one file to the next are noticed
+    const std::string length = std::to_string(text.size()) + ":";
+    for (const unsigned char c : length + text)
       h = (h ^ c) * 1099511628211ull;
+  }
   char inputs[40];
   std::snprintf(inputs, sizeof inputs, "inputs %016llx", static_cast<unsigned long long>(h));
   return key + inputs;
@@ -156,8 +158,8 @@ int run(const TuneOptions& o) {
   const std::string out = o.out.empty() ? "tune-" + fs::path(o.primitive).stem().string() : o.out;
   const std::string tuned_file =
       o.in_place ? o.primitive : out + "/" + fs::path(o.primitive).stem().string() + ".tuned.yaml";
-  // Every file the run writes, checked before its trials; the results are written together
-  // at the end, all or none.
+  // Every file the run writes, checked before its trials; the results are written together at
+  // the end (writeFilesAtomically), the checkpoints as the run goes.
   std::vector<std::string> outputs = {out + "/precisions.yaml", tuned_file, out + "/gamma.svg",
                                       out + "/success.svg", out + "/summary.md"};
   for (const std::string& name : optimizers) {
@@ -165,7 +167,7 @@ int run(const TuneOptions& o) {
     outputs.push_back(out + "/checkpoint-" + name + ".json");
   }
   for (const std::string& f : outputs)
-    util::checkWritable(f);
+    util::checkWritable(f, !(o.in_place && f == tuned_file));  // out/ is made before the run
 
   tuning::TuningSettings s = tuning::primitiveSettings(base, context);
   s.lambda = o.lambda;

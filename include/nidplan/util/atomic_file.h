@@ -12,15 +12,17 @@ namespace nidplan::util {
 /// as it was, the temporary file is removed, and IoError is thrown.
 void writeFileAtomically(const std::string& path, const std::string& contents);
 
-/// Writes several files (path, contents) so that a failure leaves none of them changed: all
-/// are written to temporaries first, and only then renamed over their targets. (A rename that
-/// fails after others succeeded, which needs the folder to change meanwhile, is not undone.)
+/// Writes several files (path, contents): all are written to temporaries first and only then
+/// renamed over their targets, so a failure to write any (a full disk, a folder in the way)
+/// changes none of them. A rename that fails after others succeeded (the folder changed
+/// meanwhile) leaves those replaced; no temporary file is left behind either way.
 void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files);
 
-/// Throws IoError now if `path` could not be written later: it is a folder, or the nearest
-/// existing folder above it is not a folder or not writable. For commands that would
-/// otherwise find out only after their work.
-void checkWritable(const std::string& path);
+/// Throws IoError now if `path` could not be written later: it is a folder, or its folder
+/// does not exist or is not writable. With `folders_made_first` (the writer creates missing
+/// folders), the nearest existing folder above it must be writable instead. For commands that
+/// would otherwise find out only after their work.
+void checkWritable(const std::string& path, bool folders_made_first = false);
 
 /// The whole contents of a text file; IoError if it cannot be read.
 std::string readFile(const std::string& path);
