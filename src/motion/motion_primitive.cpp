@@ -94,7 +94,7 @@ struct PrimitiveReader : YamlReader {
     const YAML::Node map = n["map"];
     if (!map || !map.IsMap())
       fail(n, "task '" + t.name + "' has no map: {type: ...}");
-    t.type = text(map["type"], "map type");
+    t.type = text(need(map, "type", "task '" + t.name + "' map"), "map type");
     if (std::find(std::begin(kTaskTypes), std::end(kTaskTypes), t.type) == std::end(kTaskTypes))
       fail(map["type"], "unknown task map type '" + t.type +
                             "' (position, alignment, posture, proximity, limits)");
@@ -111,7 +111,7 @@ struct PrimitiveReader : YamlReader {
     }
     if (const YAML::Node w = map["world_axis"]) {
       if (w.IsMap())
-        t.world_axis_object = text(w["object"], "world_axis object");
+        t.world_axis_object = text(need(w, "object", "world_axis"), "world_axis object");
       else {
         t.world_axis = vector3(w, "world_axis");
         if (t.world_axis.norm() < 1e-12)
@@ -133,7 +133,7 @@ struct PrimitiveReader : YamlReader {
     }
     if (const YAML::Node target = n["target"]) {
       if (target.IsMap()) {
-        t.target_object = text(target["object"], "target object");
+        t.target_object = text(need(target, "object", "target"), "target object");
         if (target["offset"])
           t.target_offset = vector3(target["offset"], "offset");
       } else if (target.IsScalar() && target.Scalar() == "start") {
@@ -253,7 +253,8 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
   }
   if (const YAML::Node ac = root["allow_contact"]) {
     r.map(ac, "allow_contact", "{object: X, links: [...]}");
-    const std::string object = r.text(ac["object"], "allow_contact object");
+    const std::string object =
+        r.text(r.need(ac, "object", "allow_contact"), "allow_contact object");
     if (!ac["links"] || !ac["links"].IsSequence())
       r.fail(ac, "allow_contact: expected links: [...]");
     for (const YAML::Node& l : ac["links"])

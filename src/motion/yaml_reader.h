@@ -42,6 +42,14 @@ struct YamlReader {
   [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const {
     throw util::InputError(at(n), msg);
   }
+  /// parent[key], which must be there: missing, it is reported at the parent's place (a
+  /// missing key has none of its own).
+  YAML::Node need(const YAML::Node& parent, const char* key, const std::string& what) const {
+    const YAML::Node n = parent[key];
+    if (!n)
+      fail(parent, what + ": missing " + key + ":");
+    return n;
+  }
   double number(const YAML::Node& n, const std::string& what) const {
     double x = 0;
     try {

@@ -157,7 +157,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadPrimitive{"unnamed_task.yaml", 4, "needs a name"},
                       BadPrimitive{"zero_weight.yaml", 3, "must be positive"},
                       BadPrimitive{"zero_threshold.yaml", 8, "must be positive"},
-                      BadPrimitive{"zero_world_axis.yaml", 5, "must not be zero"}));
+                      BadPrimitive{"zero_world_axis.yaml", 5, "must not be zero"},
+                      BadPrimitive{"missing_map_type.yaml", 5, "missing type:"}));
 
 }  // namespace
 }  // namespace nidplan::motion
