@@ -79,16 +79,8 @@ MotionPlan planPrimitive(const MotionPrimitive& primitive, const Scene& scene,
   } else {
     way.push_back(goal);
     times.push_back(problem.horizon);
-    plan.ompl = planJointPathVia(world, way, times, ompl_options);
-    if (!plan.ompl.solved && way.size() > 2) {
-      // A via point RRTConnect could not reach: straight to the goal in the time left.
-      OmplOptions rest = ompl_options;
-      rest.time_limit = std::max(0.01, ompl_options.time_limit - plan.ompl.seconds);
-      const std::string why = plan.ompl.message;
-      plan.ompl = planJointPathVia(world, {problem.start, goal}, {0, problem.horizon}, rest);
-      if (!plan.ompl.solved)
-        plan.ompl.message = why + "; straight to the goal: " + plan.ompl.message;
-    }
+    // through the via points, or straight to the goal if one cannot be reached
+    plan.ompl = planJointPathThrough(world, way, times, ompl_options);
     if (plan.ompl.solved) {
       judge(plan.ompl.trajectory, 0);
       plan.planner = "ompl";

@@ -99,4 +99,20 @@ OmplResult planJointPathVia(KinematicWorld& world,
   return result;
 }
 
+OmplResult planJointPathThrough(KinematicWorld& world,
+                                const std::vector<Eigen::VectorXd>& configurations,
+                                const std::vector<int>& times, const OmplOptions& options) {
+  OmplResult via = planJointPathVia(world, configurations, times, options);
+  if (via.solved || configurations.size() <= 2)
+    return via;
+  OmplOptions rest = options;
+  rest.time_limit = std::max(0.01, options.time_limit - via.seconds);
+  OmplResult direct = planJointPathVia(world, {configurations.front(), configurations.back()},
+                                       {0, times.back()}, rest);
+  direct.seconds += via.seconds;
+  if (!direct.solved)
+    direct.message = via.message + "; straight to the goal: " + direct.message;
+  return direct;
+}
+
 }  // namespace nidplan::motion

@@ -112,6 +112,27 @@ TEST_F(PlanarVia, ConfigurationAtSolvesTheTasksOfThatStep) {
   EXPECT_TRUE(q.isApprox(Eigen::Vector3d(0.1, 0.1, 0.1), 1e-9)) << q.transpose();
 }
 
+// A via configuration that is free but cannot be reached: the stretched arm's tip in a cage
+// that only link3, thinner than the tip, enters. The path through it fails, and the direct one
+// to the goal is taken in the time left.
+TEST(ViaPoints, UnreachableViaConfigurationFallsBackToTheDirectPath) {
+  const Scene scene = Scene::fromFile(kScenes + "planar_tip_cage.yaml");
+  KinematicWorld world(scene);
+  const Eigen::Vector3d start(1.0, 0, 0), caged(0, 0, 0), goal(2.0, 0, 0);
+  world.setConfiguration(caged);
+  ASSERT_FALSE(world.collisions().anyCollision());  // free, in a free pocket of its own
+  OmplOptions o;
+  o.time_limit = 0.4;
+  const OmplResult via = planJointPathVia(world, {start, caged, goal}, {0, 10, 20}, o);
+  EXPECT_FALSE(via.solved);
+  EXPECT_NE(via.message.find("(steps 0 to 10)"), std::string::npos) << via.message;
+  const OmplResult r = planJointPathThrough(world, {start, caged, goal}, {0, 10, 20}, o);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(r.via_times.empty());
+  ASSERT_EQ(r.trajectory.rows(), 21);
+  EXPECT_TRUE(r.trajectory.row(20).transpose().isApprox(goal, 1e-12));
+}
+
 // OMPL alone on a grasp: its path passes the pre-grasp points at the ends of their windows, and
 // so the hand comes in along its axis instead of sweeping sideways into the cylinder.
 TEST(ViaPoints, GraspFallbackPathPassesThePreGraspPoints) {

@@ -37,4 +37,10 @@ OmplResult planJointPathVia(KinematicWorld& world,
                             const std::vector<Eigen::VectorXd>& configurations,
                             const std::vector<int>& times, const OmplOptions& options);
 
+/// planJointPathVia, and if a stretch fails (a via configuration RRTConnect cannot reach),
+/// the direct path from the start to the goal in the time left; the message then says both.
+OmplResult planJointPathThrough(KinematicWorld& world,
+                                const std::vector<Eigen::VectorXd>& configurations,
+                                const std::vector<int>& times, const OmplOptions& options);
+
 }  // namespace nidplan::motion
