@@ -158,8 +158,8 @@ int run(const TuneOptions& o) {
   const std::string out = o.out.empty() ? "tune-" + fs::path(o.primitive).stem().string() : o.out;
   const std::string tuned_file =
       o.in_place ? o.primitive : out + "/" + fs::path(o.primitive).stem().string() + ".tuned.yaml";
-  // Every file the run writes, checked before its trials; the results are written together at
-  // the end (writeFilesAtomically), the checkpoints as the run goes.
+  // Every file the run writes, checked before its trials. The checkpoints go as the run goes,
+  // each optimizer's log when it is done, the rest together at the end (writeFilesAtomically).
   std::vector<std::string> outputs = {out + "/precisions.yaml", tuned_file, out + "/gamma.svg",
                                       out + "/success.svg", out + "/summary.md"};
   for (const std::string& name : optimizers) {
@@ -246,7 +246,8 @@ int run(const TuneOptions& o) {
     tuning::TuningResult r = tuning::tune(evaluate, box, s, resume, progress);
     if (tty)
       std::fprintf(stderr, "\n");
-    written.emplace_back(out + "/log-" + name + ".csv", tuning::logCsv(r));
+    // each optimizer's log as soon as it is done: with `both`, CMA's while MC runs
+    util::writeFileAtomically(out + "/log-" + name + ".csv", tuning::logCsv(r));
     const tuning::BestCandidate& best = r.best();
     rows.push_back({name == "mc" ? "MC" : "CMA(1+" + std::to_string(o.lambda) + ")", best.gamma,
                     best.measures});
