@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "support/run_nidplan.h"
@@ -78,9 +79,49 @@ TEST(EvaluateCommand, TrailingTextLevelsThatAreNotAskedForAndFailedRunsLeaveNoFo
   r = nidplan::testing::runNidplan(args + " --noise 0:0.1:0.1 --rules-at 0.3");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("is not one of the --noise levels"), std::string::npos) << r.err;
-  // no arrangement of the objects fits this noise: the run fails, and leaves no folder
-  r = nidplan::testing::runNidplan(args + " --noise 0:5:5");
+  // a level no arrangement of the objects fits: refused at the first level, no folder left
+  r = nidplan::testing::runNidplan(args + " --noise 5:5:5");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("no arrangement"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
+  // ... at the second: the first level's checkpoint stays (to resume from), no results
+  r = nidplan::testing::runNidplan(args + " --noise 0:5:5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(std::filesystem::exists(out + "/checkpoint-evaluate.json"));
+  EXPECT_FALSE(std::filesystem::exists(out + "/success_by_noise.csv"));
+  std::filesystem::remove_all(out);
+}
+
+// An interrupted evaluation (here: its checkpoint cut back to the first level) resumes to the
+// same CSV as the uninterrupted run; a resume with other settings is refused.
+TEST(EvaluateCommand, ResumedRunEndsAsTheUninterruptedOne) {
+  const std::string out =
+      ::testing::TempDir() + "nidplan-eval-resume-" + std::to_string(::getpid());
+  const std::string args = "evaluate " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+                           "scenarios/home_1.yaml " + kPrimitives +
+                           "scenarios/home_2.yaml --noise 0:0.2:0.1 --samples 2 --out " + out;
+  const auto whole = nidplan::testing::runNidplan(args);
+  ASSERT_EQ(whole.code, 0) << whole.err;
+  const std::string csv = nidplan::testing::readText(out + "/success_by_noise.csv");
+  const std::string checkpoint = out + "/checkpoint-evaluate.json";
+  nlohmann::json cp = nlohmann::json::parse(nidplan::testing::readText(checkpoint));
+  ASSERT_EQ(cp["levels"].size(), 3u);
+  cp["levels"].erase(1);
+  cp["levels"].erase(1);
+  std::ofstream(checkpoint) << cp.dump();
+  std::filesystem::remove(out + "/success_by_noise.csv");
+  const auto resumed = nidplan::testing::runNidplan(args + " --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(nidplan::testing::readText(out + "/success_by_noise.csv"), csv);
+  EXPECT_EQ(nlohmann::json::parse(nidplan::testing::readText(checkpoint))["levels"].size(), 3u);
+  const auto other = nidplan::testing::runNidplan(
+      "evaluate " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+      "scenarios/home_1.yaml --noise 0:0.2:0.1 --samples 2 --resume --out " + out);
+  EXPECT_EQ(other.code, 2);
+  EXPECT_NE(other.err.find("other settings"), std::string::npos) << other.err;
+  std::ofstream(checkpoint) << "[1]";
+  const auto damaged = nidplan::testing::runNidplan(args + " --resume");
+  EXPECT_EQ(damaged.code, 2);
+  EXPECT_NE(damaged.err.find("not a checkpoint"), std::string::npos) << damaged.err;
+  std::filesystem::remove_all(out);
 }

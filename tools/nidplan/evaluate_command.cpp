@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "commands.h"
@@ -23,6 +24,7 @@
 #include "nidplan/util/random.h"
 #include "nidplan/util/svg_plot.h"
 #include "option_checks.h"
+#include "trial_inputs_key.h"
 
 namespace nidplan::cli {
 
@@ -43,6 +45,7 @@ struct EvaluateOptions {
   std::size_t threads = 0;
   std::vector<double> rules_at;
   std::string out;
+  bool resume = false;
   MotionSettings motion;  // --aico, --ompl
 };
 
@@ -58,6 +61,23 @@ std::vector<double> noiseLevels(const std::string& spec) {
   for (int k = 0; from + k * step <= to + 1e-9; ++k)
     out.push_back(from + k * step);
   return out;
+}
+
+// The levels of an evaluation with this key, from its checkpoint; util::InputError if it is
+// missing, damaged or of an evaluation with other settings.
+nlohmann::json readCheckpoint(const std::string& file, const std::string& key) {
+  const util::SourceLocation at{file, 0, 0};
+  try {
+    const nlohmann::json cp = nlohmann::json::parse(util::readFile(file));
+    if (!cp.is_object() || cp.value("version", 0) != 1 || !cp.contains("levels") ||
+        !cp["levels"].is_array())
+      throw util::InputError(at, "not a checkpoint of nidplan evaluate");
+    if (cp.value("key", std::string()) != key)
+      throw util::InputError(at, "the checkpoint belongs to an evaluation with other settings");
+    return cp;
+  } catch (const nlohmann::json::exception& e) {
+    throw util::InputError(at, std::string("not a checkpoint: ") + e.what());
+  }
 }
 
 int run(const EvaluateOptions& o) {
@@ -81,15 +101,48 @@ int run(const EvaluateOptions& o) {
   util::checkWritable(out + "/success_by_noise.csv", true);  // the folder is made at the end
   util::checkWritable(out + "/success_by_noise.svg", true);
   util::checkWritable(out + "/rules.md", true);
+  const std::string checkpoint = out + "/checkpoint-evaluate.json";
+  util::checkWritable(checkpoint, true);
 
-  // both precisions at every level, the same perturbed scenes for both (same seeds)
+  // A checkpoint after every level; --resume takes the levels it holds. Each level's runs are
+  // seeded from (seed, level) alone, so a resumed evaluation ends as an uninterrupted one.
+  std::vector<std::string> extra;
+  if (!o.tuned.empty())
+    extra.push_back(o.tuned);
+  const std::string key = trialInputsKey({o.planner, o.primitive, o.scenarios, o.domain, extra},
+                                         trial, expert, context) +
+                          ";noise " + o.noise + ";samples " + std::to_string(o.samples) + ";seed " +
+                          std::to_string(o.seed);
   std::vector<tuning::SuccessCount> by_expert, by_tuned;
-  for (std::size_t l = 0; l < levels.size(); ++l) {
+  if (o.resume) {
+    const nlohmann::json cp = readCheckpoint(checkpoint, key);
+    for (const auto& level : cp.at("levels")) {
+      if (!level.is_array() || level.size() != 4 || by_expert.size() >= levels.size())
+        throw util::InputError(util::SourceLocation{checkpoint, 0, 0},
+                               "damaged checkpoint: a level is not [runs, successes] x 2");
+      try {
+        by_expert.push_back({level.at(0).get<std::size_t>(), level.at(1).get<std::size_t>()});
+        by_tuned.push_back({level.at(2).get<std::size_t>(), level.at(3).get<std::size_t>()});
+      } catch (const nlohmann::json::exception& e) {
+        throw util::InputError(util::SourceLocation{checkpoint, 0, 0},
+                               std::string("damaged checkpoint: ") + e.what());
+      }
+    }
+  }
+  // both precisions at every level, the same perturbed scenes for both (same seeds)
+  for (std::size_t l = by_expert.size(); l < levels.size(); ++l) {
     const std::uint64_t seed = util::Rng::derive(o.seed, l);
     by_expert.push_back(
         tuning::measureSuccess(context, expert, levels[l], o.samples, seed, o.threads));
     by_tuned.push_back(
         tuning::measureSuccess(context, tuned, levels[l], o.samples, seed, o.threads));
+    nlohmann::json done = nlohmann::json::array();
+    for (std::size_t k = 0; k < by_expert.size(); ++k)
+      done.push_back(
+          {by_expert[k].runs, by_expert[k].successes, by_tuned[k].runs, by_tuned[k].successes});
+    fs::create_directories(out);
+    util::writeFileAtomically(
+        checkpoint, nlohmann::json{{"version", 1}, {"key", key}, {"levels", done}}.dump());
   }
   std::string csv = "noise,runs,expert_success,tuned_success\n";
   const relational::Domain& domain = context.domain;
@@ -173,6 +226,8 @@ Subcommand addEvaluateCommand(CLI::App& app) {
   sub->add_option("--rules-at", o->rules_at,
                   "print the rule's probabilities at these noise levels");
   sub->add_option("--out", o->out, "output folder (default evaluate-PRIMITIVE)");
+  sub->add_flag("--resume", o->resume,
+                "continue from the checkpoint in --out; ends as an uninterrupted run would");
   return {sub, [o]() { return run(*o); }};
 }
 

@@ -16,7 +16,6 @@
 #include "motion_settings.h"
 #include "nidplan/motion/motion_planner.h"
 #include "nidplan/motion/primitive_writer.h"
-#include "nidplan/relational/io/domain_folder.h"
 #include "nidplan/tuning/primitive_tuning.h"
 #include "nidplan/tuning/tuning_run.h"
 #include "nidplan/util/atomic_file.h"
@@ -24,6 +23,7 @@
 #include "nidplan/util/stopwatch.h"
 #include "nidplan/util/svg_plot.h"
 #include "option_checks.h"
+#include "trial_inputs_key.h"
 
 namespace nidplan::cli {
 
@@ -92,52 +92,6 @@ std::string summaryTable(const std::vector<Contestant>& rows, bool grasp) {
   return out;
 }
 
-// What the trials depend on beyond the tuning settings, so that --resume refuses a run that
-// would be evaluated otherwise: the planner and all its settings by value, in declared order
-// (so that a changed default is noticed too), and the contents of every file the trials read.
-std::string evaluationKey(const TuneOptions& o, const sim::TrialSettings& trial,
-                          const motion::MotionPrimitive& primitive,
-                          const tuning::TrialContext& context) {
-  std::string key;
-  auto settings = [&key](const char* owner, const std::vector<motion::TunableParameter>& now) {
-    for (const motion::TunableParameter& p : now) {
-      char item[128];
-      std::snprintf(item, sizeof item, "%s %s=%.17g;", owner, p.name.c_str(), p.value);
-      key += item;
-    }
-  };
-  if (trial.planner != motion::PlannerChoice::Aico)
-    key += "planner " + o.planner + ";";
-  if (!trial.physics)
-    key += "motion only;";
-  settings("aico", trial.aico.parameters());
-  if (trial.planner != motion::PlannerChoice::Aico)
-    settings("ompl", trial.ompl.parameters());
-  // Every file the trials read: the primitive, the scenarios, their robots and, for physics
-  // trials, the domain whose rule judges the outcome.
-  std::vector<std::string> files = tuning::expandScenarioPaths(o.scenarios);
-  files.insert(files.begin(), o.primitive);
-  for (const motion::Scene& scene : context.scenes)
-    if (std::find(files.begin(), files.end(), scene.robot_file) == files.end())
-      files.push_back(scene.robot_file);
-  const std::string domain = o.domain.empty() ? primitive.domainFolder() : o.domain;
-  if (trial.physics && !domain.empty()) {
-    const relational::io::DomainFiles d = relational::io::DomainFiles::inFolder(domain);
-    files.insert(files.end(), {d.symbols, d.rules, d.state, d.reward});
-  }
-  std::uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
-  for (const std::string& f : files) {
-    const std::string text = util::readFile(f);
-    // each file's length first, so that bytes moved from one file to the next are noticed
-    const std::string length = std::to_string(text.size()) + ":";
-    for (const unsigned char c : length + text)
-      h = (h ^ c) * 1099511628211ull;
-  }
-  char inputs[40];
-  std::snprintf(inputs, sizeof inputs, "inputs %016llx", static_cast<unsigned long long>(h));
-  return key + inputs;
-}
-
 int run(const TuneOptions& o) {
   const motion::MotionPrimitive base = motion::MotionPrimitive::fromFile(o.primitive);
   const sim::TrialSettings trial = o.motion.trialSettings(o.planner, o.motion_only);
@@ -175,7 +129,8 @@ int run(const TuneOptions& o) {
   s.restarts = o.restarts;
   s.seed = o.seed;
   s.threads = o.threads;
-  s.evaluation_key = evaluationKey(o, trial, base, context);
+  s.evaluation_key =
+      trialInputsKey({o.planner, o.primitive, o.scenarios, o.domain, {}}, trial, base, context);
   std::fprintf(stderr,
                "nidplan tune %s: %zu precisions, %zu scenarios, %s (lambda %d), %zu evaluations x "
                "%zu restarts; %s\n",

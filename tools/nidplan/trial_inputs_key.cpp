@@ -1,0 +1,54 @@
+#include "trial_inputs_key.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+
+#include "nidplan/relational/io/domain_folder.h"
+#include "nidplan/util/atomic_file.h"
+
+namespace nidplan::cli {
+
+std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& trial,
+                           const motion::MotionPrimitive& primitive,
+                           const tuning::TrialContext& context) {
+  std::string key;
+  auto settings = [&key](const char* owner, const std::vector<motion::TunableParameter>& now) {
+    for (const motion::TunableParameter& p : now) {
+      char item[128];
+      std::snprintf(item, sizeof item, "%s %s=%.17g;", owner, p.name.c_str(), p.value);
+      key += item;
+    }
+  };
+  if (trial.planner != motion::PlannerChoice::Aico)
+    key += "planner " + inputs.planner + ";";
+  if (!trial.physics)
+    key += "motion only;";
+  settings("aico", trial.aico.parameters());
+  if (trial.planner != motion::PlannerChoice::Aico)
+    settings("ompl", trial.ompl.parameters());
+  std::vector<std::string> files = tuning::expandScenarioPaths(inputs.scenario_paths);
+  files.insert(files.begin(), inputs.primitive_file);
+  for (const motion::Scene& scene : context.scenes)
+    if (std::find(files.begin(), files.end(), scene.robot_file) == files.end())
+      files.push_back(scene.robot_file);
+  files.insert(files.end(), inputs.extra_files.begin(), inputs.extra_files.end());
+  const std::string domain =
+      inputs.domain_option.empty() ? primitive.domainFolder() : inputs.domain_option;
+  if (trial.physics && !domain.empty()) {
+    const relational::io::DomainFiles d = relational::io::DomainFiles::inFolder(domain);
+    files.insert(files.end(), {d.symbols, d.rules, d.state, d.reward});
+  }
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
+  for (const std::string& f : files) {
+    const std::string text = util::readFile(f);
+    const std::string length = std::to_string(text.size()) + ":";
+    for (const unsigned char c : length + text)
+      h = (h ^ c) * 1099511628211ull;
+  }
+  char hash[40];
+  std::snprintf(hash, sizeof hash, "inputs %016llx", static_cast<unsigned long long>(h));
+  return key + hash;
+}
+
+}  // namespace nidplan::cli

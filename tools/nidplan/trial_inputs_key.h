@@ -1,0 +1,30 @@
+#pragma once
+// What physics (or motion-only) trials depend on beyond a command's own settings, as one
+// string: a checkpoint records it, and --resume refuses a run whose trials would differ.
+
+#include <string>
+#include <vector>
+
+#include "nidplan/motion/motion_primitive.h"
+#include "nidplan/sim/primitive_trial.h"
+#include "nidplan/tuning/primitive_trials.h"
+
+namespace nidplan::cli {
+
+struct TrialInputs {
+  std::string planner;  // the --planner name
+  std::string primitive_file;
+  std::vector<std::string> scenario_paths;  // files or folders, as given
+  std::string domain_option;                // --domain; "" for the primitive's own
+  std::vector<std::string> extra_files;     // read by the command too, e.g. --tuned
+};
+
+/// The planner and all its settings by value, in declared order (so that a changed default is
+/// noticed too), and an FNV-1a hash of every file the trials read (each file's length, then its
+/// bytes): the primitive, the scenarios, their robots, the extra files and, for physics trials,
+/// the domain whose rule judges the outcome.
+std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& trial,
+                           const motion::MotionPrimitive& primitive,
+                           const tuning::TrialContext& context);
+
+}  // namespace nidplan::cli
