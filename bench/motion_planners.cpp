@@ -27,6 +27,7 @@
 
 #include "bench_timing.h"
 #include "nidplan/motion/motion_planner.h"
+#include "nidplan/motion/parameter.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/stopwatch.h"
 
@@ -77,22 +78,17 @@ int main(int argc, char** argv) {
     else if (a == "--planners" && std::string(argv[i + 1]) == "aico")
       aico_only = custom = true;
     else if (a == "--aico" || a == "--ompl") {
-      const std::string setting = argv[i + 1];
-      const std::size_t eq = setting.find('=');
-      char* end = nullptr;
-      const double value =
-          eq == std::string::npos ? 0.0 : std::strtod(setting.c_str() + eq + 1, &end);
-      if (eq == std::string::npos || end == setting.c_str() + eq + 1 || *end != '\0') {
-        std::fprintf(stderr, "%s takes NAME=VALUE, got '%s'\n", a.c_str(), setting.c_str());
-        return 2;
-      }
+      std::pair<std::string, double> setting;
       try {
+        setting = motion::parseSetting(argv[i + 1]);
         if (a == "--aico")
-          aico.set(setting.substr(0, eq), value);
+          aico.set(setting.first, setting.second);
         else
-          ompl.set(setting.substr(0, eq), value);
+          ompl.set(setting.first, setting.second);
       } catch (const std::invalid_argument& e) {
-        std::fprintf(stderr, "%s %s: %s\n", a.c_str(), setting.c_str(), e.what());
+        // a malformed setting's message names it already; a refused one's does not
+        std::fprintf(stderr, "%s %s%s%s\n", a.c_str(), setting.first.empty() ? "" : argv[i + 1],
+                     setting.first.empty() ? "" : ": ", e.what());
         return 2;
       }
       custom = true;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "nidplan/motion/via_points.h"
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
 #include "nidplan/util/stopwatch.h"

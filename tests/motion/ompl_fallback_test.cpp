@@ -10,6 +10,7 @@
 #include "nidplan/motion/aico.h"
 #include "nidplan/motion/motion_planner.h"
 #include "nidplan/motion/ompl_planner.h"
+#include "nidplan/motion/parameter.h"
 #include "nidplan/motion/position_task.h"
 #include "nidplan/motion/proximity_task.h"
 #include "nidplan/motion/trajectory_measures.h"
@@ -57,6 +58,19 @@ TEST(OmplFallback, OptionsAreSetByNameWithinTheirRanges) {
   EXPECT_THROW(o.set("shortcut_attempts", 1.5), std::invalid_argument);
   EXPECT_THROW(o.set("seed", 1.0), std::invalid_argument);  // not a planner setting
   EXPECT_EQ(o.time_limit, 5.0);                             // a refused value changes nothing
+}
+
+// NAME=VALUE as the command line and the benchmark give settings.
+TEST(OmplFallback, SettingsAreReadAsNameEqualsNumber) {
+  EXPECT_EQ(parseSetting("time_limit=2.5"), (std::pair<std::string, double>{"time_limit", 2.5}));
+  EXPECT_EQ(parseSetting("range=1e-2"), (std::pair<std::string, double>{"range", 0.01}));
+  for (const char* bad : {"time_limit", "=2", "time_limit=", "time_limit=2s", "range=abc"})
+    EXPECT_THROW(parseSetting(bad), std::invalid_argument) << bad;
+  try {
+    parseSetting("range=abc");
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "range=abc: 'abc' is not a number");
+  }
 }
 
 struct BehindTheWall : ::testing::Test {

@@ -16,7 +16,6 @@
 #include "nidplan/motion/ompl_planner.h"
 #include "nidplan/motion/scene.h"
 #include "nidplan/motion/trajectory_measures.h"
-#include "nidplan/motion/via_points.h"
 
 namespace nidplan::motion {
 

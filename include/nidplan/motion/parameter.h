@@ -3,6 +3,7 @@
 // that CMA-ES or a command line can list and set it.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace nidplan::motion {
@@ -22,5 +23,10 @@ struct TunableParameter {
 const TunableParameter& checkedParameter(const std::vector<TunableParameter>& declared,
                                          const std::string& owner, const std::string& name,
                                          double value);
+
+/// A setting given as text, "NAME=VALUE", split into its name and number (the whole value must
+/// be a number); std::invalid_argument otherwise, its message to follow the option's name:
+/// "takes NAME=VALUE, got 'x'" or "tolerance=abc: 'abc' is not a number".
+std::pair<std::string, double> parseSetting(const std::string& text);
 
 }  // namespace nidplan::motion
