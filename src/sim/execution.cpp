@@ -47,6 +47,29 @@ std::map<std::string, double> sdhOpenHand() {
   return q;
 }
 
+void movePosture(PhysicsWorld& world, const std::map<std::string, double>& posture, int steps,
+                 const std::function<void()>& after_step) {
+  if (steps < 1)
+    throw util::InputError("a posture change needs at least one step");
+  const Eigen::VectorXd from = world.configuration();
+  Eigen::VectorXd to = from;
+  const std::vector<std::string> joints = world.robot().dofNames();
+  for (const auto& [joint, angle] : posture) {
+    if (std::find(joints.begin(), joints.end(), joint) == joints.end())
+      continue;  // another robot's hand: it stays as it is
+    const int i = world.robot().dofIndex(joint);
+    const motion::Joint& j = world.robot().dofJoint(i);
+    to[i] = std::clamp(angle, j.lower, j.upper);
+  }
+  for (int k = 1; k <= steps; ++k) {
+    const double f = static_cast<double>(k) / steps;
+    world.setConfiguration((1.0 - f) * from + f * to);
+    world.step();
+    if (after_step)
+      after_step();
+  }
+}
+
 Eigen::VectorXd interpolateTrajectory(const Eigen::MatrixXd& trajectory, double u) {
   const int last = static_cast<int>(trajectory.rows()) - 1;
   if (last < 0)
@@ -124,24 +147,9 @@ ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& tr
   for (int o : dynamic)
     if (world.isHeld(o))
       held.push_back(o);
-  if (!held.empty()) {
+  if (!held.empty() && settings.release_held) {
     // open the hand, still holding, then let go
-    const Eigen::VectorXd from = world.configuration();
-    Eigen::VectorXd open = from;
-    const std::vector<std::string> joints = world.robot().dofNames();
-    for (const auto& [joint, angle] : settings.release_posture) {
-      if (std::find(joints.begin(), joints.end(), joint) == joints.end())
-        continue;  // another robot's hand: it lets go as it is
-      const int i = world.robot().dofIndex(joint);
-      const motion::Joint& j = world.robot().dofJoint(i);
-      open[i] = std::clamp(angle, j.lower, j.upper);
-    }
-    for (int k = 1; k <= settings.release_steps; ++k) {
-      const double f = static_cast<double>(k) / settings.release_steps;
-      world.setConfiguration((1.0 - f) * from + f * open);
-      world.step();
-      observe(++step);
-    }
+    movePosture(world, settings.release_posture, settings.release_steps, [&] { observe(++step); });
     // from now on a released object's displacement and tilt count from where it was let go
     for (int o : held)
       world.release(o);

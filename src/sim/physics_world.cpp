@@ -317,6 +317,36 @@ void PhysicsWorld::release(int object) {
   b.held[object] = false;
 }
 
+void PhysicsWorld::hold(int object, int link) {
+  if (object < 0 || object >= objectCount())
+    throw util::InputError("no object " + std::to_string(object) + " to hold");
+  if (link < 0 || link >= robot_->linkCount())
+    throw util::InputError("the robot has no link " + std::to_string(link) + " to hold with");
+  if (isHeld(object) || isStatic(object))
+    throw util::InputError("object '" + objects_[object].name +
+                           "' cannot be taken hold of: it is " +
+                           (isHeld(object) ? "held already" : "static"));
+  Bullet& b = *bullet_;
+  btRigidBody& body = *b.object_bodies[object];
+  objects_[object].held_by = link;
+  objects_[object].held_offset =
+      (base_ * kinematics_.linkPose(link)).inverse() * objectPose(object);
+  // as release() in reverse: out, made kinematic and massless, back in
+  b.world.removeRigidBody(&body);
+  body.setCollisionFlags(body.getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  body.setMassProps(0, btVector3(0, 0, 0));
+  body.updateInertiaTensor();
+  body.setLinearVelocity(btVector3(0, 0, 0));
+  body.setAngularVelocity(btVector3(0, 0, 0));
+  body.clearForces();
+  for (const auto& l : b.link_bodies)
+    if (l)
+      body.setIgnoreCollisionCheck(l.get(), true);
+  b.world.addRigidBody(&body);
+  b.held[object] = true;
+  moveHeldObjects(false);
+}
+
 void PhysicsWorld::setConfiguration(const Eigen::VectorXd& q) {
   if (q.size() != robot_->dof() || !q.allFinite())
     throw util::InputError("a configuration needs " + std::to_string(robot_->dof()) +

@@ -167,3 +167,19 @@ TEST(PradaFiles, LoadDomainRejectsRuleObjectsOutsideTheState) {
     EXPECT_EQ(std::string(e.what()), d + "rules.dat:19:21: unknown object '60' (not in the state)");
   }
 }
+
+TEST(StateChange, IsWrittenAsAnOutcomeAndReadsBackAsOne) {
+  const std::string dir = kDomains + "/robot_table";
+  const Loaded d =
+      load(dir + "/symbols.dat", dir + "/rules.dat", dir + "/state.dat", dir + "/reward.dat");
+  ObjectTable objects = d.objects;
+  const State grasped = readState(
+      "cylinder(a) cylinder(b) cylinder(c) table(table) robot(robot) inhand(a) on(b table) "
+      "on(c table)",
+      "grasped", d.symbols, objects, NewObjects::Reject);
+  EXPECT_EQ(writeStateChange(d.state, grasped, d.symbols, d.objects),
+            "-on(a table) inhand(a) -home(robot)");
+  EXPECT_EQ(writeStateChange(grasped, d.state, d.symbols, d.objects),
+            "on(a table) -inhand(a) home(robot)");
+  EXPECT_EQ(writeStateChange(d.state, d.state, d.symbols, d.objects), "<no-change>");
+}

@@ -8,7 +8,9 @@
 #include "nidplan/sim/observed_state.h"
 #include "nidplan/sim/physics_world.h"
 #include "nidplan/sim/primitive_trial.h"
+#include "nidplan/sim/world_scene.h"
 #include "nidplan/util/error.h"
+#include "support/state_literals.h"
 
 namespace nidplan::sim {
 namespace {
@@ -23,14 +25,7 @@ relational::Domain robotTable(const motion::Scene& scene) {
                      scene, "robot");
 }
 
-bool holds(const relational::Domain& d, const relational::State& s, const char* symbol,
-           std::vector<const char*> args) {
-  std::vector<relational::ObjectIndex> o;
-  for (const char* a : args)
-    o.push_back(*d.objects.find(a));
-  return s.holds(
-      relational::makeAtom(*d.symbols.find(symbol), o.data(), static_cast<int>(o.size())));
-}
+using nidplan::testing::holds;
 
 TEST(HeldObject, MovesWithItsLinkWithoutFallingAndIsInTheHand) {
   const motion::Scene scene = heldUpright();
@@ -84,6 +79,42 @@ TEST(HeldObject, LetGoOfInTheAirItFallsToTheTable) {
   const ExecutionResult r = executeTrajectory(world, scene.start.transpose(), s);
   EXPECT_GT(r.object("cyl0").max_displacement, 0.15);  // from 0.566 m to the table's 0.3 m
   EXPECT_LT(world.objectPose(world.objectIndex("cyl0")).translation().z(), 0.4);
+}
+
+TEST(HeldObject, TakenHoldOfItKeepsItsOffsetAndTheSceneOfTheWorldHoldsIt) {
+  motion::Scene scene = heldUpright();
+  PhysicsWorld world(scene);
+  const int cyl = world.objectIndex("cyl0"), box = world.objectIndex("box1");
+  executeTrajectory(world, scene.start.transpose());  // lets go of cyl0 onto the box
+  ASSERT_FALSE(world.isHeld(cyl));
+  const int link = scene.robot->linkIndex("grasp_center");
+  const Eigen::Isometry3d offset = world.linkPose(link).inverse() * world.objectPose(cyl);
+  world.hold(cyl, link);
+  EXPECT_TRUE(world.isHeld(cyl));
+  EXPECT_THROW(world.hold(cyl, link), util::InputError);                         // held already
+  EXPECT_THROW(world.hold(world.objectIndex("table"), link), util::InputError);  // static
+  EXPECT_THROW(world.hold(box, scene.robot->linkCount()), util::InputError);     // no link
+  Eigen::VectorXd q = world.configuration();
+  q[scene.robot->dofIndex("a1")] += 0.4;  // swing the arm: the cylinder comes along
+  for (int k = 1; k <= 40; ++k) {
+    world.setConfiguration(world.configuration() + (q - world.configuration()) / (41 - k));
+    world.step();
+  }
+  EXPECT_TRUE(world.objectPose(cyl).isApprox(world.linkPose(link) * offset, 1e-4));
+  EXPECT_GT((world.objectPose(cyl).translation() - world.objectPose(box).translation()).norm(),
+            0.2);
+
+  const motion::Scene now = sceneOfWorld(world, scene);
+  EXPECT_TRUE(now.start.isApprox(world.configuration()));
+  EXPECT_EQ(now.object("cyl0").role, motion::ObjectRole::Held);
+  EXPECT_EQ(now.object("cyl0").held_by, link);
+  EXPECT_TRUE(now.object("cyl0").held_offset.isApprox(offset, 1e-4));
+  EXPECT_TRUE(now.object("box1").pose().isApprox(world.objectPose(box)));
+  world.release(cyl);
+  EXPECT_EQ(sceneOfWorld(world, scene).object("cyl0").role, motion::ObjectRole::Target);
+  motion::Scene other = scene;
+  other.objects.pop_back();
+  EXPECT_THROW(sceneOfWorld(world, other), util::InputError);
 }
 
 }  // namespace

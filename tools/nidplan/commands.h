@@ -20,5 +20,6 @@ Subcommand addTuneCommand(CLI::App& app);
 Subcommand addExportRulesCommand(CLI::App& app);
 Subcommand addEvaluateCommand(CLI::App& app);
 Subcommand addIppcClientCommand(CLI::App& app);
+Subcommand addRunCommand(CLI::App& app);
 
 }  // namespace nidplan::cli

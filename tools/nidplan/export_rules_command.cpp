@@ -2,10 +2,7 @@
 // scenarios (optionally perturbed by noise, thesis chapter V) and write it into the rule of the
 // action it executes: the desired outcome gets s, noise 1 - s (thesis table 5.3).
 
-#include <yaml-cpp/yaml.h>
-
 #include <cstdio>
-#include <filesystem>
 #include <map>
 
 #include "commands.h"
@@ -19,12 +16,11 @@
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
 #include "option_checks.h"
+#include "primitive_folder.h"
 
 namespace nidplan::cli {
 
 namespace {
-
-namespace fs = std::filesystem;
 
 struct ExportOptions {
   std::string domain;
@@ -41,17 +37,6 @@ struct ExportOptions {
   MotionSettings motion;  // --aico, --ompl
 };
 
-// A primitive file names its action and its tasks; precisions files beside the primitives do
-// not. A file with tasks but no action is a broken primitive, and its reader says so.
-bool isPrimitiveFile(const std::string& path) {
-  try {
-    const YAML::Node root = YAML::LoadFile(path);
-    return root.IsMap() && (root["action"] || root["tasks"]);
-  } catch (const YAML::Exception&) {
-    return true;  // let the primitive reader report where the file is broken
-  }
-}
-
 int run(const ExportOptions& o) {
   if (o.in_place == !o.out.empty())
     throw util::InputError("give either -o FILE or --in-place");
@@ -61,46 +46,21 @@ int run(const ExportOptions& o) {
   relational::ObjectTable objects;
   relational::RuleSet rules =
       relational::io::readRules(util::readFile(rules_file), rules_file, symbols, objects);
-  std::map<std::string, std::string> tuned;
-  for (const std::string& t : o.tuned) {
-    const auto eq = t.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw util::InputError("--tuned takes ACTION=PRECISIONS_FILE, got '" + t + "'");
-    tuned[t.substr(0, eq)] = t.substr(eq + 1);
-  }
+  const std::map<std::string, std::string> tuned = parseTunedOptions(o.tuned);
   const sim::TrialSettings trial = o.motion.trialSettings(o.planner, o.motion_only);
   const int samples = o.samples > 0 ? o.samples : (o.noise > 0.0 ? 10 : 1);
   const std::string target = o.in_place ? rules_file : o.out;
   util::checkWritable(target);  // before the trials, which take a while
-  if (!fs::is_directory(o.primitives))
-    throw util::InputError("--primitives " + o.primitives + ": not a folder");
-
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(o.primitives))
-    if (e.path().extension() == ".yaml" && isPrimitiveFile(e.path().string()))
-      files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  for (const auto& [action, file] : tuned) {
-    bool found = false;
-    for (const std::string& f : files)
-      found = found || motion::MotionPrimitive::fromFile(f).action() == action;
-    if (!found)
-      throw util::InputError("--tuned " + action + "=" + file + ": no primitive in " +
-                             o.primitives + " executes the action '" + action + "'");
-  }
+  const std::vector<FolderPrimitive> primitives = loadPrimitiveFolder(o.primitives, tuned, symbols);
   std::vector<tuning::SuccessRate> rates;
   std::printf("%-16s %-36s %8s %6s\n", "action", "desired outcome", "runs", "s");
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    motion::MotionPrimitive p = motion::MotionPrimitive::fromFile(files[i]);
-    if (!symbols.find(p.action()))
-      continue;  // a primitive of another domain
-    if (tuned.count(p.action()))
-      motion::applyPrecisionsFile(p, tuned.at(p.action()));
+  for (const FolderPrimitive& fp : primitives) {
+    const motion::MotionPrimitive& p = fp.primitive;
     // the action's rule is the one in DOMAIN_DIR, whatever domain the primitive names
     const tuning::TrialContext context =
         tuning::TrialContext::load(p, p.scenarioFiles(), o.domain, trial);
-    const tuning::SuccessCount c = tuning::measureSuccess(context, p, o.noise, samples,
-                                                          util::Rng::derive(o.seed, i), o.threads);
+    const tuning::SuccessCount c = tuning::measureSuccess(
+        context, p, o.noise, samples, util::Rng::derive(o.seed, fp.file_index), o.threads);
     rates.push_back({p.action(), p.outcome(), c.rate()});
     std::printf("%-16s %-36s %8zu %6.3f\n", p.action().c_str(), p.outcome().c_str(), c.runs,
                 c.rate());

@@ -152,15 +152,7 @@ Subcommand addPlanCommand(CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
   CLI::App* sub = app.add_subcommand(
       "plan", "Run closed-loop trials of a planner on a relational problem (libPRADA files)");
-  sub->add_option("PROBLEM", o->input.paths,
-                  "a folder with symbols.dat, rules.dat, state.dat, reward.dat; or PPDDL files: "
-                  "domain.pddl [problem.pddl]")
-      ->required()
-      ->expected(1, 2);
-  sub->add_option("--symbols", o->input.symbols, "symbols file (default DIR/symbols.dat)");
-  sub->add_option("--rules", o->input.rules, "rules file (default DIR/rules.dat)");
-  sub->add_option("--state", o->input.state, "start state file (default DIR/state.dat)");
-  sub->add_option("--reward", o->input.reward, "reward (goal) file (default DIR/reward.dat)");
+  o->input.addTo(sub);
   o->planner.addTo(sub);
   sub->add_option("--time-limit", o->time_limit, "seconds per decision (default: no limit)")
       ->check(kPositive);

@@ -12,6 +12,18 @@ bool endsWith(const std::string& s, const std::string& tail) {
 }
 }  // namespace
 
+void ProblemInput::addTo(CLI::App* sub) {
+  sub->add_option("PROBLEM", paths,
+                  "a folder with symbols.dat, rules.dat, state.dat, reward.dat; or PPDDL files: "
+                  "domain.pddl [problem.pddl]")
+      ->required()
+      ->expected(1, 2);
+  sub->add_option("--symbols", symbols, "symbols file (default DIR/symbols.dat)");
+  sub->add_option("--rules", rules, "rules file (default DIR/rules.dat)");
+  sub->add_option("--state", state, "start state file (default DIR/state.dat)");
+  sub->add_option("--reward", reward, "reward (goal) file (default DIR/reward.dat)");
+}
+
 bool ProblemInput::isPpddl() const {
   return !paths.empty() && (endsWith(paths[0], ".pddl") || endsWith(paths[0], ".ppddl"));
 }

@@ -2,6 +2,7 @@
 // The problem a subcommand works on: a folder of libPRADA files, or PPDDL domain and problem
 // files (converted to NID rules on reading).
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,8 @@ struct ProblemInput {
   std::vector<std::string> paths;             // DOMAIN_DIR, or domain.pddl [problem.pddl]
   std::string symbols, rules, state, reward;  // overrides for a libPRADA folder
 
+  /// Registers PROBLEM and the overrides on a subcommand (plan, run).
+  void addTo(CLI::App* sub);
   bool isPpddl() const;
   std::string describe() const;
 };

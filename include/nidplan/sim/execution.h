@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -30,6 +31,9 @@ struct ExecutionSettings {
   // the settling steps.
   std::map<std::string, double> release_posture = sdhOpenHand();
   int release_steps = 50;
+  // false: held objects stay in the hand (an action that carries an object but does not put
+  // it down, such as homing with a cylinder in the hand)
+  bool release_held = true;
 };
 
 /// Everything that happened between one link and one object.
@@ -75,6 +79,12 @@ struct ExecutionResult {
 /// steps).
 ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& trajectory,
                                   const ExecutionSettings& settings = {});
+
+/// Moves the joints named in `posture` (others stay; joints the robot lacks are skipped; the
+/// angles are clamped to the limits) linearly to their angles over `steps` physics steps,
+/// calling `after_step` after each: how the hand opens at release, or after a failed grasp.
+void movePosture(PhysicsWorld& world, const std::map<std::string, double>& posture, int steps,
+                 const std::function<void()>& after_step = {});
 
 /// The configuration at parameter u in [0, T] of a (T + 1) x n trajectory, linear between rows.
 Eigen::VectorXd interpolateTrajectory(const Eigen::MatrixXd& trajectory, double u);

@@ -79,7 +79,8 @@ class PhysicsWorld {
   long stepCount() const { return step_count_; }
 
   int objectCount() const { return static_cast<int>(objects_.size()); }
-  /// The object as built (its shape and start pose); `pose()` there is not updated.
+  /// The object as built (its shape and start pose); `pose()` there is not updated, its
+  /// held_by and held_offset are (hold()).
   const motion::SceneObject& object(int i) const { return objects_[i]; }
   /// util::InputError if there is no such object.
   int objectIndex(const std::string& name) const;
@@ -90,6 +91,10 @@ class PhysicsWorld {
   /// Lets go of a held object: from the next step on it is a dynamic body with its mass, at
   /// rest, colliding with everything. util::InputError if it is not held.
   void release(int object);
+  /// Takes hold of a dynamic object (a grasp that held): from now on it moves with `link` at
+  /// its present pose relative to it, as a held object of the scene does. util::InputError
+  /// for a static or already held object, or an unknown link.
+  void hold(int object, int link);
   double objectMass(int object) const;
   Eigen::Isometry3d objectPose(int object) const;
   Eigen::Vector3d objectLinearVelocity(int object) const;

@@ -81,6 +81,19 @@ State readState(const std::string& text, const std::string& file, const SymbolTa
   return state;
 }
 
+namespace {
+
+Literal atomLiteral(GroundAtom a, const SymbolTable& symbols) {
+  Literal l;
+  l.symbol = atomSymbol(a);
+  l.arity = static_cast<std::uint8_t>(symbols[l.symbol].arity);
+  for (int i = 0; i < l.arity; ++i)
+    l.args[i] = Term::object(atomArg(a, i));
+  return l;
+}
+
+}  // namespace
+
 std::string writeState(const State& state, const SymbolTable& symbols, const ObjectTable& objects) {
   std::string out = "[";
   for (std::size_t i = 0; i < objects.size(); ++i)
@@ -88,18 +101,10 @@ std::string writeState(const State& state, const SymbolTable& symbols, const Obj
   out += "]\n";
   const State p = state.primitivePart(symbols);
   std::vector<std::string> lits;
-  auto atomLiteral = [&](GroundAtom a) {
-    Literal l;
-    l.symbol = atomSymbol(a);
-    l.arity = static_cast<std::uint8_t>(symbols[l.symbol].arity);
-    for (int i = 0; i < l.arity; ++i)
-      l.args[i] = Term::object(atomArg(a, i));
-    return l;
-  };
   for (GroundAtom a : p.facts())
-    lits.push_back(formatLiteral(atomLiteral(a), symbols, objects, {}));
+    lits.push_back(formatLiteral(atomLiteral(a, symbols), symbols, objects, {}));
   for (const auto& [a, v] : p.values()) {
-    Literal l = atomLiteral(a);
+    Literal l = atomLiteral(a, symbols);
     l.relation = Relation::Equal;
     l.value = v;
     lits.push_back(formatLiteral(l, symbols, objects, {}));
@@ -108,6 +113,36 @@ std::string writeState(const State& state, const SymbolTable& symbols, const Obj
     out += (i ? " " : "") + lits[i];
   out += "\n";
   return out;
+}
+
+std::string writeStateChange(const State& before, const State& after, const SymbolTable& symbols,
+                             const ObjectTable& objects) {
+  const State b = before.primitivePart(symbols), a = after.primitivePart(symbols);
+  std::vector<std::string> lits;
+  // both fact lists are sorted: a merge finds what became true and what became false
+  std::size_t i = 0, j = 0;
+  while (i < b.facts().size() || j < a.facts().size()) {
+    if (j == a.facts().size() || (i < b.facts().size() && b.facts()[i] < a.facts()[j])) {
+      Literal l = atomLiteral(b.facts()[i++], symbols);
+      l.relation = Relation::False;
+      lits.push_back(formatLiteral(l, symbols, objects, {}));
+    } else if (i == b.facts().size() || a.facts()[j] < b.facts()[i]) {
+      lits.push_back(formatLiteral(atomLiteral(a.facts()[j++], symbols), symbols, objects, {}));
+    } else {
+      ++i, ++j;
+    }
+  }
+  for (const auto& [atom, v] : a.values())
+    if (!b.hasValue(atom) || b.value(atom) != v) {
+      Literal l = atomLiteral(atom, symbols);
+      l.relation = Relation::Equal;
+      l.value = v;
+      lits.push_back(formatLiteral(l, symbols, objects, {}));
+    }
+  std::string out;
+  for (std::size_t k = 0; k < lits.size(); ++k)
+    out += (k ? " " : "") + lits[k];
+  return out.empty() ? "<no-change>" : out;
 }
 
 Goal readGoal(const std::string& text, const std::string& file, const SymbolTable& symbols,

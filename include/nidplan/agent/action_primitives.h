@@ -1,0 +1,38 @@
+#pragma once
+// Which motion primitive executes which action of a relational domain (DESIGN.md: a primitive
+// file names the action symbol it implements; that is the link between the two worlds), and
+// how a ground action's objects bind the primitive's arguments.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "nidplan/motion/motion_primitive.h"
+#include "nidplan/relational/domain.h"
+
+namespace nidplan::agent {
+
+class ActionPrimitives {
+ public:
+  /// util::InputError, at the primitive's file, for a primitive whose action the domain lacks
+  /// or takes another number of arguments, and for two primitives of the same action.
+  ActionPrimitives(std::vector<motion::MotionPrimitive> primitives,
+                   const relational::Domain& domain);
+
+  /// The primitive of an action symbol, nullptr if none.
+  const motion::MotionPrimitive* find(const std::string& action) const;
+  const std::vector<motion::MotionPrimitive>& all() const { return primitives_; }
+  /// The domain's action symbols that rules are about and no primitive executes, sorted.
+  std::vector<std::string> withoutPrimitive(const relational::Domain& domain) const;
+
+  /// The primitive's arguments bound, by position, to the names of the ground action's
+  /// objects: graspCylinder(a) binds X (arguments: [X]) to a.
+  static std::map<std::string, std::string> bind(const motion::MotionPrimitive& primitive,
+                                                 const relational::GroundAction& action,
+                                                 const relational::Domain& domain);
+
+ private:
+  std::vector<motion::MotionPrimitive> primitives_;
+};
+
+}  // namespace nidplan::agent

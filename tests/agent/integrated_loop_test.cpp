@@ -1,0 +1,158 @@
+// The integrated loop on the robot_table world: the planner's actions run as primitives in
+// Bullet, the states come from the geometry, and what the rules did not promise is seen.
+
+#include "nidplan/agent/integrated_loop.h"
+
+#include <gtest/gtest.h>
+
+#include "nidplan/motion/motion_report.h"
+#include "nidplan/planning/registry.h"
+#include "nidplan/relational/io/domain_folder.h"
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/error.h"
+#include "support/state_literals.h"
+
+namespace nidplan::agent {
+namespace {
+
+const std::string kSource = NIDPLAN_SOURCE_DIR;
+
+relational::Domain robotTable(const std::string& reward) {
+  relational::io::DomainFiles files =
+      relational::io::DomainFiles::inFolder(kSource + "/domains/robot_table");
+  files.reward = kSource + "/domains/robot_table/" + reward;
+  return relational::io::loadDomain(files);
+}
+
+std::vector<motion::MotionPrimitive> robotTablePrimitives() {
+  motion::MotionPrimitive grasp =
+      motion::MotionPrimitive::fromFile(kSource + "/primitives/grasp_cylinder.yaml");
+  motion::applyPrecisionsFile(grasp, kSource + "/primitives/grasp_cylinder.tuned-by-hand.yaml");
+  return {grasp, motion::MotionPrimitive::fromFile(kSource + "/primitives/place_cylinder.yaml"),
+          motion::MotionPrimitive::fromFile(kSource + "/primitives/homing.yaml")};
+}
+
+motion::Scene world() {
+  return motion::Scene::fromFile(kSource + "/primitives/worlds/robot_table.yaml");
+}
+
+// The loop on the robot_table world with PRADA and AICO falling back to OMPL.
+struct LoopRun {
+  relational::Domain domain;
+  LoopResult result;
+  std::size_t reported = 0;
+
+  explicit LoopRun(const std::string& reward) : domain(robotTable(reward)) {
+    const planning::PlanningTask task(domain);
+    auto planner = planning::makePlanner("prada", task);
+    LoopSettings settings;
+    settings.trial.planner = motion::PlannerChoice::AicoThenOmpl;
+    settings.max_steps = 6;
+    result = runIntegratedLoop(*planner, ActionPrimitives(robotTablePrimitives(), domain), world(),
+                               settings, [&](const LoopStep&) { ++reported; });
+  }
+};
+
+using nidplan::testing::holds;
+
+TEST(IntegratedLoop, GraspsAndPlacesACylinderOnTheBoxThroughPhysics) {
+  const LoopRun run("reward-stack.dat");  // on(a b)
+  const relational::Domain& domain = run.domain;
+  const LoopResult& r = run.result;
+  ASSERT_EQ(r.status, LoopStatus::GoalReached) << r.reason;
+  ASSERT_EQ(r.steps.size(), 2u);
+  EXPECT_EQ(run.reported, 2u);
+  // b is a box: the state file's cylinder(b) is not what the geometry shows
+  EXPECT_EQ(r.start_difference, "-cylinder(b)");
+  const LoopStep& grasp = r.steps[0];
+  EXPECT_EQ(grasp.action_text, "graspCylinder(a)");
+  EXPECT_EQ(grasp.bindings.at("X"), "a");
+  ASSERT_TRUE(grasp.grasp.has_value());
+  EXPECT_EQ(grasp.grasp->g, 1000);
+  EXPECT_TRUE(grasp.took_hold);
+  EXPECT_TRUE(holds(domain, grasp.after, "inhand", {"a"}));
+  EXPECT_FALSE(holds(domain, grasp.after, "on", {"a", "table"}));
+  EXPECT_EQ(grasp.observed_outcome, 0);
+  EXPECT_TRUE(grasp.succeeded());
+
+  const LoopStep& place = r.steps[1];
+  EXPECT_EQ(place.action_text, "placeCylinder(a b)");
+  EXPECT_EQ(place.bindings.at("Y"), "b");
+  EXPECT_TRUE(place.before == grasp.after);  // the loop plans from what it observed
+  EXPECT_FALSE(place.grasp.has_value());
+  EXPECT_EQ(place.observed_change, "on(a b) -inhand(a)");
+  EXPECT_TRUE(place.succeeded());
+  EXPECT_TRUE(holds(domain, r.final_state, "on", {"a", "b"}));
+  EXPECT_TRUE(holds(domain, r.final_state, "on", {"c", "table"}));  // c was not disturbed
+}
+
+TEST(IntegratedLoop, AnOutcomeTheRulesDidNotPromiseIsObservedAsNoise) {
+  // With home(robot) in the goal the arm goes home after placing; the expert homing primitive
+  // (tuned on scenarios without an object at the hand) sweeps a finger through the cylinder
+  // just put down. The state the planner then sees is the knocked-over world's.
+  const LoopRun run("reward.dat");  // on(a b) home(robot)
+  const relational::Domain& domain = run.domain;
+  const LoopResult& r = run.result;
+  ASSERT_GE(r.steps.size(), 3u);
+  const LoopStep& home = r.steps[2];
+  EXPECT_EQ(home.action_text, "homing()");
+  EXPECT_EQ(home.observed_outcome, -1);
+  EXPECT_FALSE(home.succeeded());
+  EXPECT_NE(std::find(home.notes.begin(), home.notes.end(), "knocked over a"), home.notes.end());
+  EXPECT_FALSE(holds(domain, home.after, "on", {"a", "b"}));
+  EXPECT_TRUE(holds(domain, home.after, "home", {"robot"}));
+  // nothing can bring a back on b (a lies on the table, not on it): the planner gives up
+  EXPECT_EQ(r.status, LoopStatus::PlannerStopped);
+  EXPECT_TRUE(r.final_state == home.after);
+}
+
+TEST(IntegratedLoop, RefusesAWorldWithoutTheDomainsObjectsAndActionsWithoutPrimitives) {
+  const relational::Domain domain = robotTable("reward.dat");
+  const planning::PlanningTask task(domain);
+  auto planner = planning::makePlanner("prada", task);
+  LoopSettings settings;
+  motion::Scene no_c = world();
+  no_c.objects.pop_back();
+  try {
+    runIntegratedLoop(*planner, ActionPrimitives(robotTablePrimitives(), domain), no_c, settings);
+    FAIL() << "a world without c was accepted";
+  } catch (const util::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'c' is not in the world"), std::string::npos) << e.what();
+  }
+  std::vector<motion::MotionPrimitive> two = robotTablePrimitives();
+  two.pop_back();  // no homing
+  try {
+    runIntegratedLoop(*planner, ActionPrimitives(two, domain), world(), settings);
+    FAIL() << "an action without a primitive was accepted";
+  } catch (const util::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no primitive executes the action homing"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ActionPrimitives, RefusesTwoPrimitivesForOneActionAndAWrongArgumentCount) {
+  const relational::Domain domain = robotTable("reward.dat");
+  std::vector<motion::MotionPrimitive> twice = robotTablePrimitives();
+  twice.push_back(twice.front());
+  EXPECT_THROW(ActionPrimitives(twice, domain), util::InputError);
+  // placeCylinder's primitive (arguments X, Y) as if it were graspCylinder's (one argument)
+  const std::string wrong = ::testing::TempDir() + "place_as_grasp.yaml";
+  {
+    std::string text = util::readFile(kSource + "/primitives/place_cylinder.yaml");
+    text.replace(text.find("action: placeCylinder"), 21, "action: graspCylinder");
+    util::writeFileAtomically(wrong, text);
+  }
+  try {
+    ActionPrimitives({motion::MotionPrimitive::fromFile(wrong)}, domain);
+    FAIL() << "two arguments for a one-argument action were accepted";
+  } catch (const util::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("takes 1 argument, the primitive names 2"),
+              std::string::npos)
+        << e.what();
+  }
+  std::remove(wrong.c_str());
+}
+
+}  // namespace
+}  // namespace nidplan::agent

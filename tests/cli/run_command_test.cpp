@@ -1,0 +1,71 @@
+// `nidplan run`: the integrated loop from the command line, its exit codes and its JSON.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_nidplan.h"
+
+namespace {
+
+const std::string kSource = std::string(NIDPLAN_SOURCE_DIR);
+
+std::string runArgs(const std::string& extra) {
+  return "run " + kSource + "/domains/robot_table --world " + kSource +
+         "/primitives/worlds/robot_table.yaml --primitives " + kSource +
+         "/primitives --tuned graspCylinder=" + kSource +
+         "/primitives/grasp_cylinder.tuned-by-hand.yaml " + extra;
+}
+
+TEST(RunCommand, StacksTheCylinderAndSaysSo) {
+  const auto r = nidplan::testing::runNidplan(
+      runArgs("--reward " + kSource + "/domains/robot_table/reward-stack.dat"));
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("graspCylinder(a)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("placeCylinder(a b)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("goal reached after 2 actions (2 with the desired outcome)"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(RunCommand, JsonHasEveryStep) {
+  const auto r = nidplan::testing::runNidplan(
+      runArgs("--json --reward " + kSource + "/domains/robot_table/reward-stack.dat"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "goal reached");
+  ASSERT_EQ(j["steps"].size(), 2u);
+  EXPECT_EQ(j["steps"][0]["grasp"]["g"], 1000);
+  EXPECT_EQ(j["steps"][0]["observed_change"], "-on(a table) inhand(a) -home(robot)");
+  EXPECT_EQ(j["steps"][1]["bindings"]["Y"], "b");
+  EXPECT_TRUE(j["steps"][1]["succeeded"].get<bool>());
+}
+
+TEST(RunCommand, OutOfStepsIsNotSolved) {
+  const auto r = nidplan::testing::runNidplan(runArgs("--max-steps 1"));
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.out.find("out of steps after 1 actions"), std::string::npos) << r.out;
+}
+
+TEST(RunCommand, BadInputIsAnInputError) {
+  auto r = nidplan::testing::runNidplan("run " + kSource + "/domains/robot_table --world " +
+                                        kSource + "/tests/data/worlds/robot_table_without_c.yaml" +
+                                        " --primitives " + kSource + "/primitives");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("robot_table_without_c.yaml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the domain's object 'c' is not in the world"), std::string::npos) << r.err;
+  r = nidplan::testing::runNidplan("run " + kSource +
+                                   "/domains/robot_table --world /nonexistent/world.yaml "
+                                   "--primitives " +
+                                   kSource + "/primitives");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/world.yaml"), std::string::npos) << r.err;
+  r = nidplan::testing::runNidplan(runArgs("--motion-planner rrt"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("rrt"), std::string::npos) << r.err;
+  r = nidplan::testing::runNidplan(runArgs("--tuned nosuchaction=x.yaml"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("nosuchaction"), std::string::npos) << r.err;
+}
+
+}  // namespace

@@ -1,0 +1,220 @@
+// nidplan run DOMAIN --world WORLD --primitives DIR: the integrated loop (DESIGN.md "run"):
+// the relational planner chooses an action for the state read off the physics world, the
+// action's motion primitive is planned and executed there, the state is read again, replan.
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "motion_settings.h"
+#include "nidplan/agent/integrated_loop.h"
+#include "nidplan/relational/io/prada_files.h"
+#include "nidplan/util/error.h"
+#include "option_checks.h"
+#include "planner_options.h"
+#include "primitive_folder.h"
+#include "problem_input.h"
+
+namespace nidplan::cli {
+
+namespace {
+
+struct RunOptions {
+  ProblemInput input;
+  PlannerOptions planner;
+  std::string world;
+  std::string primitives;
+  std::vector<std::string> tuned;  // ACTION=PRECISIONS_FILE
+  std::string motion_planner = "aico+ompl";
+  MotionSettings motion;
+  double time_limit = 0;  // seconds per decision, 0: none
+  int max_steps = 20;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+std::string stateText(const relational::State& s, const relational::Domain& d) {
+  std::string text = relational::io::writeState(s, d.symbols, d.objects);
+  text = text.substr(text.find('\n') + 1);  // without the object list
+  while (!text.empty() && text.back() == '\n')
+    text.pop_back();
+  return text;
+}
+
+std::string outcomeText(const agent::LoopStep& s) {
+  if (s.observed_outcome < 0)
+    return "noise";
+  return "outcome " + std::to_string(s.observed_outcome + 1) +
+         (s.succeeded() ? " (desired)" : " (not the desired one)");
+}
+
+nlohmann::json toJson(const agent::LoopResult& r, const relational::Domain& d,
+                      const planning::Planner& planner, const RunOptions& o) {
+  using nlohmann::json;
+  json params = json::object();
+  for (const auto& p : planner.parameters().all())
+    params[p.name] = p.value;
+  json steps = json::array();
+  for (const agent::LoopStep& s : r.steps) {
+    const motion::TrajectoryMeasures& m = s.plan.measures;
+    json step = {
+        {"action", s.action_text},
+        {"primitive", s.primitive_file},
+        {"bindings", s.bindings},
+        {"planner_value", s.decision.value},
+        {"motion_planner", s.plan.planner},
+        {"measures", {{"d", m.d}, {"c", m.c}, {"m", m.m}, {"l", m.l}, {"i", m.i}, {"s", m.s}}},
+        {"motion_success", s.motion_success},
+        {"executed", s.executed},
+        {"observed_change", s.observed_change},
+        {"observed_outcome", s.observed_outcome},
+        {"desired_outcome", s.desired_outcome},
+        {"succeeded", s.succeeded()},
+        {"took_hold", s.took_hold},
+        {"notes", s.notes},
+        {"before", stateText(s.before, d)},
+        {"after", stateText(s.after, d)},
+        {"decision_seconds", s.decision_seconds},
+        {"motion_seconds", s.plan.seconds},
+        {"physics_seconds", s.physics_seconds}};
+    if (s.executed)
+      step["execution"] = s.execution.reportLines();
+    if (s.grasp)
+      step["grasp"] = {{"object", s.grasp_object}, {"g", s.grasp->g}, {"drift", s.grasp->drift}};
+    steps.push_back(step);
+  }
+  return {{"domain", o.input.describe()},
+          {"world", o.world},
+          {"planner", planner.name()},
+          {"parameters", params},
+          {"motion_planner", o.motion_planner},
+          {"seed", o.seed},
+          {"status", agent::toString(r.status)},
+          {"reason", r.reason},
+          {"goal_reached", r.status == agent::LoopStatus::GoalReached},
+          {"start", stateText(r.start, d)},
+          {"start_difference", r.start_difference},
+          {"unmapped_objects", r.unmapped_objects},
+          {"final", stateText(r.final_state, d)},
+          {"steps", steps}};
+}
+
+void printStep(const agent::LoopStep& s, std::size_t k) {
+  std::string grasp = "";
+  if (s.grasp)
+    grasp = "g " + std::to_string(s.grasp->g);
+  std::printf("  %2zu. %-22s %-10s %6.0f ms  %-4s %-7s %-40s %s\n", k, s.action_text.c_str(),
+              s.plan.planner.c_str(), 1e3 * s.plan.seconds, s.motion_success ? "ok" : "fail",
+              grasp.c_str(), s.observed_change.c_str(), outcomeText(s).c_str());
+  for (const std::string& n : s.notes)
+    std::printf("      %s\n", n.c_str());
+}
+
+int run(const RunOptions& o) {
+  const LoadedProblem loaded = loadProblem(o.input);
+  const relational::Domain& domain = loaded.domain;
+  const planning::PlanningTask task(domain);
+  auto planner = o.planner.make(task);
+
+  agent::LoopSettings settings;
+  settings.trial = o.motion.trialSettings(o.motion_planner, false);
+  settings.max_steps = o.max_steps;
+  settings.seed = o.seed;
+  if (o.time_limit > 0)
+    settings.budget.seconds = o.time_limit;
+  const motion::Scene world = motion::Scene::fromFile(o.world);
+  std::vector<motion::MotionPrimitive> primitives;
+  for (FolderPrimitive& p :
+       loadPrimitiveFolder(o.primitives, parseTunedOptions(o.tuned), domain.symbols))
+    primitives.push_back(std::move(p.primitive));
+  const agent::ActionPrimitives actions(std::move(primitives), domain);
+
+  if (!o.json) {
+    std::printf("nidplan run %s: world %s, planner %s, motion %s, seed %llu\n",
+                o.input.describe().c_str(), o.world.c_str(), planner->name().c_str(),
+                o.motion_planner.c_str(), static_cast<unsigned long long>(o.seed));
+    for (const motion::MotionPrimitive& p : actions.all())
+      std::printf("  %-16s %s\n", p.action().c_str(), p.file().c_str());
+  }
+  const bool progress = isatty(STDERR_FILENO) != 0 && o.json;
+  std::size_t k = 0;
+  bool header = false;
+  auto after = [&](const agent::LoopStep& s) {
+    ++k;
+    if (progress)
+      std::fprintf(stderr, "\rstep %zu ", k);
+    if (o.json)
+      return;
+    if (!header) {
+      std::printf("\n  %2s  %-22s %-10s %9s  %-4s %-7s %-40s %s\n", "", "action", "motion", "time",
+                  "eq.", "grasp", "observed change", "rule outcome");
+      header = true;
+    }
+    printStep(s, k);
+    std::fflush(stdout);
+  };
+  const agent::LoopResult r = agent::runIntegratedLoop(*planner, actions, world, settings, after);
+  if (progress)
+    std::fprintf(stderr, "\r%20s\r", "");
+
+  if (o.json) {
+    std::cout << toJson(r, domain, *planner, o).dump(2) << "\n";
+  } else {
+    std::printf("\nobserved start: %s\n", stateText(r.start, domain).c_str());
+    if (r.start_difference != "<no-change>")
+      std::printf("  (the state file's start differs by: %s)\n", r.start_difference.c_str());
+    if (!r.unmapped_objects.empty()) {
+      std::printf("  not in the domain, physics only:");
+      for (const std::string& n : r.unmapped_objects)
+        std::printf(" %s", n.c_str());
+      std::printf("\n");
+    }
+    std::printf("final state:    %s\n", stateText(r.final_state, domain).c_str());
+    std::size_t as_promised = 0;
+    double decide = 0, plan = 0, physics = 0;
+    for (const agent::LoopStep& s : r.steps) {
+      as_promised += s.succeeded();
+      decide += s.decision_seconds;
+      plan += s.plan.seconds;
+      physics += s.physics_seconds;
+    }
+    std::printf(
+        "%s after %zu actions (%zu with the desired outcome)%s%s; %.2f s deciding, "
+        "%.2f s planning motions, %.2f s physics\n",
+        agent::toString(r.status), r.steps.size(), as_promised, r.reason.empty() ? "" : ": ",
+        r.reason.c_str(), decide, plan, physics);
+  }
+  return r.status == agent::LoopStatus::GoalReached ? kSolved : kNotSolved;
+}
+
+}  // namespace
+
+Subcommand addRunCommand(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "run", "The integrated loop: plan symbolically, execute primitives in physics, replan");
+  o->input.addTo(sub);
+  sub->add_option("--world", o->world, "the scene the robot acts in (scenario YAML)")->required();
+  sub->add_option("--primitives", o->primitives, "folder of primitive files")->required();
+  sub->add_option("--tuned", o->tuned,
+                  "use tuned precisions for an action: ACTION=PRECISIONS_FILE");
+  o->planner.addTo(sub);
+  sub->add_option("--motion-planner", o->motion_planner, "aico, ompl or aico+ompl")
+      ->capture_default_str();
+  o->motion.addTo(sub);
+  sub->add_option("--time-limit", o->time_limit, "seconds per decision (default: no limit)")
+      ->check(kPositive);
+  sub->add_option("--max-steps", o->max_steps, "actions before the run counts as failed")
+      ->capture_default_str()
+      ->check(kNonNegative);
+  sub->add_option("--seed", o->seed, "random seed (the planner, the OMPL fallback)")
+      ->capture_default_str();
+  sub->add_flag("--json", o->json, "print every step and the summary as JSON");
+  return {sub, [o] { return run(*o); }};
+}
+
+}  // namespace nidplan::cli
