@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "nidplan/sim/primitive_trial.h"
 #include "nidplan/util/error.h"
 
 namespace nidplan::agent {
@@ -21,6 +22,14 @@ ActionPrimitives::ActionPrimitives(std::vector<motion::MotionPrimitive> primitiv
                                      (arity == 1 ? " argument" : " arguments") +
                                      ", the primitive names " +
                                      std::to_string(p.arguments().size()));
+    try {
+      desired_.push_back(sim::desiredRules(p, domain));
+    } catch (const util::InputError& e) {
+      const std::string message = e.what();  // an outcome that does not read names only itself
+      if (message.find(p.file()) != std::string::npos)
+        throw;
+      throw util::InputError(at, message);
+    }
     for (std::size_t j = 0; j < i; ++j)
       if (primitives_[j].action() == p.action())
         throw util::InputError(at, "a second primitive for " + p.action() + " (the first is " +
@@ -28,18 +37,18 @@ ActionPrimitives::ActionPrimitives(std::vector<motion::MotionPrimitive> primitiv
   }
 }
 
-const motion::MotionPrimitive* ActionPrimitives::find(const std::string& action) const {
-  for (const motion::MotionPrimitive& p : primitives_)
-    if (p.action() == action)
-      return &p;
-  return nullptr;
+std::optional<std::size_t> ActionPrimitives::indexOf(const std::string& action) const {
+  for (std::size_t i = 0; i < primitives_.size(); ++i)
+    if (primitives_[i].action() == action)
+      return i;
+  return std::nullopt;
 }
 
 std::vector<std::string> ActionPrimitives::withoutPrimitive(
     const relational::Domain& domain) const {
   std::vector<std::string> out;
   for (relational::SymbolId s : domain.actionSymbols())
-    if (!find(domain.symbols[s].name))
+    if (!indexOf(domain.symbols[s].name))
       out.push_back(domain.symbols[s].name);
   std::sort(out.begin(), out.end());
   return out;

@@ -48,9 +48,11 @@ void checkInputs(const relational::Domain& domain, const ActionPrimitives& primi
 }
 
 // The outcome of the covering rule whose successor is the observed state, and the rule's
-// outcome that is the primitive's.
-void identifyOutcome(const planning::PlanningTask& task, const motion::MotionPrimitive& primitive,
-                     LoopStep& step) {
+// outcome that is the primitive's (`desired`: the rules of the action that have it).
+void identifyOutcome(
+    const planning::PlanningTask& task,
+    const std::vector<std::pair<std::size_t, std::vector<relational::Literal>>>& desired,
+    LoopStep& step) {
   const relational::Domain& domain = task.domain();
   const relational::Covering covering = task.coverage().cover(step.before, step.action);
   if (covering.by_default)
@@ -60,10 +62,10 @@ void identifyOutcome(const planning::PlanningTask& task, const motion::MotionPri
     if (relational::applyOutcome(step.before, rule.outcomes[k], covering.sub, domain.symbols) ==
         step.after)
       step.observed_outcome = static_cast<int>(k);
-  const auto desired = relational::io::findOutcome(
-      rule, relational::io::readOutcomeOf(rule, primitive.outcome(), domain.symbols));
-  if (desired)
-    step.desired_outcome = static_cast<int>(*desired);
+  for (const auto& [index, changes] : desired)
+    if (index == covering.rule)
+      if (const auto k = relational::io::findOutcome(rule, changes))
+        step.desired_outcome = static_cast<int>(*k);
 }
 
 }  // namespace
@@ -115,8 +117,9 @@ LoopResult runIntegratedLoop(planning::Planner& planner, const ActionPrimitives&
     }
     step.action = *step.decision.action;
     step.action_text = task.actionName(step.action);
-    const motion::MotionPrimitive& primitive =
-        *primitives.find(domain.symbols[step.action.symbol].name);
+    // every action of the rules has a primitive (checkInputs)
+    const std::size_t which = *primitives.indexOf(domain.symbols[step.action.symbol].name);
+    const motion::MotionPrimitive& primitive = primitives.all()[which];
     step.primitive_file = primitive.file();
     step.bindings = ActionPrimitives::bind(primitive, step.action, domain);
 
@@ -167,7 +170,7 @@ LoopResult runIntegratedLoop(planning::Planner& planner, const ActionPrimitives&
     step.after = observe();
     step.observed_change =
         relational::io::writeStateChange(step.before, step.after, domain.symbols, domain.objects);
-    identifyOutcome(task, primitive, step);
+    identifyOutcome(task, primitives.desiredRules(which), step);
     state = step.after;
     result.steps.push_back(std::move(step));
     if (on_step)

@@ -22,24 +22,24 @@ std::string fmt(const char* format, double a, double b) {
   return buf;
 }
 
-/// The rules of the primitive's action that have the primitive's outcome, with that outcome
-/// read in each rule's variables. util::InputError if there is none.
-std::vector<std::pair<std::size_t, std::vector<Literal>>> desiredRules(
+}  // namespace
+
+std::vector<std::pair<std::size_t, std::vector<relational::Literal>>> desiredRules(
     const motion::MotionPrimitive& primitive, const relational::Domain& domain) {
   const auto symbol = domain.symbols.find(primitive.action());
   if (!symbol || !domain.symbols[*symbol].isAction())
     throw util::InputError(util::SourceLocation{primitive.file(), 0, 0},
                            "the domain has no action '" + primitive.action() + "'");
-  std::vector<std::pair<std::size_t, std::vector<Literal>>> out;
+  std::vector<std::pair<std::size_t, std::vector<relational::Literal>>> out;
   for (std::size_t r = 0; r < domain.rules.rules.size(); ++r) {
     const relational::Rule& rule = domain.rules.rules[r];
     if (rule.is_default || rule.action.symbol != *symbol)
       continue;
-    std::vector<Literal> changes =
+    std::vector<relational::Literal> changes =
         relational::io::readOutcomeOf(rule, primitive.outcome(), domain.symbols);
     if (!relational::io::findOutcome(rule, changes))
       continue;
-    for (const Literal& l : changes)
+    for (const relational::Literal& l : changes)
       if (!l.isBinary())
         throw util::InputError(rule.where, "the outcome '" + primitive.outcome() +
                                                "' changes a function value: it cannot be "
@@ -59,8 +59,6 @@ std::vector<std::pair<std::size_t, std::vector<Literal>>> desiredRules(
   }
   return out;
 }
-
-}  // namespace
 
 relational::Domain sceneDomain(const relational::Domain& domain, const motion::Scene& scene,
                                const std::string& robot_object) {

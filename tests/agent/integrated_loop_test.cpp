@@ -151,6 +151,21 @@ TEST(ActionPrimitives, RefusesTwoPrimitivesForOneActionAndAWrongArgumentCount) {
               std::string::npos)
         << e.what();
   }
+  // an outcome that no rule of the action has is refused before any action, at its file
+  {
+    std::string text = util::readFile(kSource + "/primitives/grasp_cylinder.yaml");
+    const std::string promised = "\"inhand(X) -on(X Y) -home(R)\"";
+    text.replace(text.find(promised), promised.size(), "\"inhand(X) -on(X Y)\"");
+    util::writeFileAtomically(wrong, text);
+  }
+  try {
+    ActionPrimitives({motion::MotionPrimitive::fromFile(wrong)}, domain);
+    FAIL() << "an outcome no rule has was accepted";
+  } catch (const util::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(wrong), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("has the primitive's outcome"), std::string::npos)
+        << e.what();
+  }
   std::remove(wrong.c_str());
 }
 

@@ -3,7 +3,9 @@
 // file names the action symbol it implements; that is the link between the two worlds), and
 // how a ground action's objects bind the primitive's arguments.
 
+#include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,13 +17,20 @@ namespace nidplan::agent {
 class ActionPrimitives {
  public:
   /// util::InputError, at the primitive's file, for a primitive whose action the domain lacks
-  /// or takes another number of arguments, and for two primitives of the same action.
+  /// or takes another number of arguments, whose outcome no rule of the action has (or that
+  /// does not read), and for two primitives of the same action.
   ActionPrimitives(std::vector<motion::MotionPrimitive> primitives,
                    const relational::Domain& domain);
 
-  /// The primitive of an action symbol, nullptr if none.
-  const motion::MotionPrimitive* find(const std::string& action) const;
+  /// The index in all() of an action symbol's primitive, if it has one.
+  std::optional<std::size_t> indexOf(const std::string& action) const;
   const std::vector<motion::MotionPrimitive>& all() const { return primitives_; }
+  /// The rules of the primitive's action that have its outcome: (rule index, that outcome read
+  /// in the rule's variables), as sim::desiredRules gives them; parallel to all().
+  const std::vector<std::pair<std::size_t, std::vector<relational::Literal>>>& desiredRules(
+      std::size_t primitive) const {
+    return desired_[primitive];
+  }
   /// The domain's action symbols that rules are about and no primitive executes, sorted.
   std::vector<std::string> withoutPrimitive(const relational::Domain& domain) const;
 
@@ -33,6 +42,7 @@ class ActionPrimitives {
 
  private:
   std::vector<motion::MotionPrimitive> primitives_;
+  std::vector<std::vector<std::pair<std::size_t, std::vector<relational::Literal>>>> desired_;
 };
 
 }  // namespace nidplan::agent

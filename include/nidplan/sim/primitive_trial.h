@@ -71,6 +71,12 @@ relational::Domain sceneDomain(const relational::Domain& domain, const motion::S
 std::string graspedObject(const motion::MotionPrimitive& primitive,
                           const std::map<std::string, std::string>& bindings);
 
+/// The rules of the primitive's action that have the primitive's outcome (rule index, and that
+/// outcome read in the rule's variables). util::InputError, at the primitive's file, if the
+/// domain lacks the action or no rule of it has the outcome, or the outcome does not read.
+std::vector<std::pair<std::size_t, std::vector<relational::Literal>>> desiredRules(
+    const motion::MotionPrimitive& primitive, const relational::Domain& domain);
+
 /// Runs one trial. `domain` gives the symbols and the rule of the primitive's action (its
 /// objects are not used). Deterministic for a given seed. util::InputError when the domain has
 /// no rule for the action with the primitive's outcome, or when an action argument is bound to

@@ -139,6 +139,13 @@ std::string writeStateChange(const State& before, const State& after, const Symb
       l.value = v;
       lits.push_back(formatLiteral(l, symbols, objects, {}));
     }
+  for (const auto& [atom, v] : b.values())
+    if (!a.hasValue(atom)) {  // unset: 0, libPRADA's convention
+      Literal l = atomLiteral(atom, symbols);
+      l.relation = Relation::Equal;
+      l.value = 0.0;
+      lits.push_back(formatLiteral(l, symbols, objects, {}));
+    }
   std::string out;
   for (std::size_t k = 0; k < lits.size(); ++k)
     out += (k ? " " : "") + lits[k];
