@@ -30,6 +30,18 @@ ActionPrimitives::ActionPrimitives(std::vector<motion::MotionPrimitive> primitiv
         throw;
       throw util::InputError(at, message);
     }
+    for (const auto& [index, changes] : desired_.back()) {
+      const relational::Rule& rule = domain.rules.rules[index];
+      for (int k = 0; k < rule.action.arity; ++k) {
+        if (!rule.action.args[k].variable)
+          continue;
+        const std::string& name = rule.variable_names[rule.action.args[k].index];
+        if (std::find(p.arguments().begin(), p.arguments().end(), name) == p.arguments().end())
+          throw util::InputError(at, "the rule at " + rule.where.str() + " calls argument " +
+                                         std::to_string(k + 1) + " of " + p.action() + " " + name +
+                                         ", which is not one of the primitive's arguments");
+      }
+    }
     for (std::size_t j = 0; j < i; ++j)
       if (primitives_[j].action() == p.action())
         throw util::InputError(at, "a second primitive for " + p.action() + " (the first is " +
@@ -54,13 +66,14 @@ std::vector<std::string> ActionPrimitives::withoutPrimitive(
   return out;
 }
 
-std::map<std::string, std::string> ActionPrimitives::bind(const motion::MotionPrimitive& primitive,
+std::map<std::string, std::string> ActionPrimitives::bind(std::size_t primitive,
                                                           const relational::GroundAction& action,
-                                                          const relational::Domain& domain) {
+                                                          const relational::Domain& domain) const {
+  const relational::Rule& rule = domain.rules.rules[desired_[primitive].front().first];
   std::map<std::string, std::string> b;
-  const std::vector<std::string>& args = primitive.arguments();
-  for (std::size_t i = 0; i < args.size() && static_cast<int>(i) < action.arity; ++i)
-    b[args[i]] = domain.objects.name(action.args[i]);
+  for (int k = 0; k < rule.action.arity && k < action.arity; ++k)
+    if (rule.action.args[k].variable)
+      b[rule.variable_names[rule.action.args[k].index]] = domain.objects.name(action.args[k]);
   return b;
 }
 

@@ -121,7 +121,7 @@ LoopResult runIntegratedLoop(planning::Planner& planner, const ActionPrimitives&
     const std::size_t which = *primitives.indexOf(domain.symbols[step.action.symbol].name);
     const motion::MotionPrimitive& primitive = primitives.all()[which];
     step.primitive_file = primitive.file();
-    step.bindings = ActionPrimitives::bind(primitive, step.action, domain);
+    step.bindings = primitives.bind(which, step.action, domain);
 
     motion::OmplOptions ompl = trial.ompl;
     ompl.seed = util::Rng::derive(settings.seed, static_cast<std::uint64_t>(s) + 1);

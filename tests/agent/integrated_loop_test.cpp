@@ -166,6 +166,20 @@ TEST(ActionPrimitives, RefusesTwoPrimitivesForOneActionAndAWrongArgumentCount) {
     EXPECT_NE(std::string(e.what()).find("has the primitive's outcome"), std::string::npos)
         << e.what();
   }
+  // arguments named otherwise than the rule's variables cannot be bound
+  {
+    std::string text = util::readFile(kSource + "/primitives/grasp_cylinder.yaml");
+    text.replace(text.find("arguments: [X]"), 14, "arguments: [Q]");
+    util::writeFileAtomically(wrong, text);
+  }
+  try {
+    ActionPrimitives({motion::MotionPrimitive::fromFile(wrong)}, domain);
+    FAIL() << "an argument the rule does not name was accepted";
+  } catch (const util::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("X, which is not one of the primitive's arguments"),
+              std::string::npos)
+        << e.what();
+  }
   std::remove(wrong.c_str());
 }
 

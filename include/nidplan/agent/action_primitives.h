@@ -18,7 +18,8 @@ class ActionPrimitives {
  public:
   /// util::InputError, at the primitive's file, for a primitive whose action the domain lacks
   /// or takes another number of arguments, whose outcome no rule of the action has (or that
-  /// does not read), and for two primitives of the same action.
+  /// does not read), whose arguments lack a variable of the action in such a rule, and for two
+  /// primitives of the same action.
   ActionPrimitives(std::vector<motion::MotionPrimitive> primitives,
                    const relational::Domain& domain);
 
@@ -34,11 +35,12 @@ class ActionPrimitives {
   /// The domain's action symbols that rules are about and no primitive executes, sorted.
   std::vector<std::string> withoutPrimitive(const relational::Domain& domain) const;
 
-  /// The primitive's arguments bound, by position, to the names of the ground action's
-  /// objects: graspCylinder(a) binds X (arguments: [X]) to a.
-  static std::map<std::string, std::string> bind(const motion::MotionPrimitive& primitive,
-                                                 const relational::GroundAction& action,
-                                                 const relational::Domain& domain);
+  /// The primitive's arguments bound to the names of the ground action's objects through the
+  /// variables of the action in its rule (the primitive names its arguments as the rule's
+  /// variables, as a physics trial reads them): graspCylinder(a) binds X to a.
+  std::map<std::string, std::string> bind(std::size_t primitive,
+                                          const relational::GroundAction& action,
+                                          const relational::Domain& domain) const;
 
  private:
   std::vector<motion::MotionPrimitive> primitives_;
