@@ -1,3 +1,3 @@
 nidplan_module(agent
-  SOURCES action_primitives.cpp integrated_loop.cpp
-  DEPENDS nidplan::planning nidplan::motion nidplan::sim nidplan::relational)
+  SOURCES action_primitives.cpp integrated_loop.cpp loop_trials.cpp
+  DEPENDS nidplan::planning nidplan::motion nidplan::sim nidplan::tuning nidplan::relational)

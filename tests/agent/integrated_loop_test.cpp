@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "nidplan/agent/loop_trials.h"
 #include "nidplan/motion/motion_report.h"
 #include "nidplan/planning/registry.h"
 #include "nidplan/relational/io/domain_folder.h"
@@ -129,6 +130,65 @@ TEST(IntegratedLoop, RefusesAWorldWithoutTheDomainsObjectsAndActionsWithoutPrimi
               std::string::npos)
         << e.what();
   }
+}
+
+TEST(LoopTrials, NoisyWorldsAreSeededPerTrialAndTallied) {
+  const relational::Domain domain = robotTable("reward-stack.dat");
+  const planning::PlanningTask task(domain);
+  auto planner = planning::makePlanner("prada", task);
+  const ActionPrimitives primitives(robotTablePrimitives(), domain);
+  LoopSettings settings;
+  settings.trial.planner = motion::PlannerChoice::AicoThenOmpl;
+  settings.max_steps = 6;
+  int reported = 0;
+  const std::vector<LoopTrial> a = runLoopTrials(*planner, primitives, world(), settings, 2, 0.02,
+                                                 [&](const LoopTrial&, int) { ++reported; });
+  EXPECT_EQ(reported, 2);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_NE(a[0].seed, a[1].seed);
+  // the same seed gives the same trials: actions, outcomes, grasp test
+  const std::vector<LoopTrial> b = runLoopTrials(*planner, primitives, world(), settings, 2, 0.02);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].result.steps.size(), b[k].result.steps.size());
+    for (std::size_t i = 0; i < a[k].result.steps.size(); ++i) {
+      EXPECT_EQ(a[k].result.steps[i].action_text, b[k].result.steps[i].action_text);
+      EXPECT_EQ(a[k].result.steps[i].observed_change, b[k].result.steps[i].observed_change);
+      EXPECT_TRUE(a[k].result.steps[i].plan.trajectory == b[k].result.steps[i].plan.trajectory);
+    }
+  }
+  // the tally is the steps': every action counted once, its desired outcomes among them
+  const LoopTrialsSummary s = summarize(a, domain);
+  EXPECT_EQ(s.trials, 2);
+  int taken = 0, desired = 0, goals = 0;
+  std::size_t steps = 0;
+  for (const LoopTrial& t : a) {
+    goals += t.result.status == LoopStatus::GoalReached;
+    steps += t.result.steps.size();
+    for (const LoopStep& step : t.result.steps)
+      desired += step.succeeded();
+  }
+  for (const ActionTally& t : s.actions) {
+    taken += t.taken;
+    EXPECT_LE(t.desired, t.taken);
+  }
+  EXPECT_EQ(s.goals, goals);
+  EXPECT_EQ(taken, static_cast<int>(steps));
+  int tallied = 0;
+  for (const ActionTally& t : s.actions)
+    tallied += t.desired;
+  EXPECT_EQ(tallied, desired);
+  EXPECT_DOUBLE_EQ(s.mean_actions, static_cast<double>(steps) / 2);
+  // each trial's world is the given one with a, b and c moved by at most 2 cm in x and y
+  for (const LoopTrial& t : a)
+    for (const char* name : {"a", "b", "c"}) {
+      const Eigen::Vector3d d =
+          t.world.object(name).pose().translation() - world().object(name).pose().translation();
+      EXPECT_GT(d.head<2>().norm(), 0.0) << name;
+      EXPECT_LE(d.head<2>().cwiseAbs().maxCoeff(), 0.02) << name;
+      EXPECT_EQ(d.z(), 0.0) << name;
+    }
+  EXPECT_THROW(runLoopTrials(*planner, primitives, world(), settings, 1, -0.1), util::InputError);
+  EXPECT_THROW(runLoopTrials(*planner, primitives, world(), settings, 0, 0.0), util::InputError);
 }
 
 TEST(ActionPrimitives, RefusesTwoPrimitivesForOneActionAndAWrongArgumentCount) {

@@ -33,12 +33,29 @@ TEST(RunCommand, JsonHasEveryStep) {
       runArgs("--json --reward " + kSource + "/domains/robot_table/reward-stack.dat"));
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["status"], "goal reached");
-  ASSERT_EQ(j["steps"].size(), 2u);
-  EXPECT_EQ(j["steps"][0]["grasp"]["g"], 1000);
-  EXPECT_EQ(j["steps"][0]["observed_change"], "-on(a table) inhand(a) -home(robot)");
-  EXPECT_EQ(j["steps"][1]["bindings"]["Y"], "b");
-  EXPECT_TRUE(j["steps"][1]["succeeded"].get<bool>());
+  ASSERT_EQ(j["trials"].size(), 1u);
+  const auto& t = j["trials"][0];
+  EXPECT_EQ(t["status"], "goal reached");
+  ASSERT_EQ(t["steps"].size(), 2u);
+  EXPECT_EQ(t["steps"][0]["grasp"]["g"], 1000);
+  EXPECT_EQ(t["steps"][0]["observed_change"], "-on(a table) inhand(a) -home(robot)");
+  EXPECT_EQ(t["steps"][1]["bindings"]["Y"], "b");
+  EXPECT_TRUE(t["steps"][1]["succeeded"].get<bool>());
+  EXPECT_EQ(t["objects"]["a"][0], 0.65);  // no noise: the world file's positions
+  EXPECT_EQ(j["summary"]["goal_reached"], 1);
+  EXPECT_EQ(j["summary"]["actions"].size(), 2u);
+}
+
+TEST(RunCommand, TrialsOnNoisyWorldsGetATallyEach) {
+  const auto r = nidplan::testing::runNidplan(runArgs(
+      "--trials 2 --noise 0.02 --reward " + kSource + "/domains/robot_table/reward-stack.dat"));
+  EXPECT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  EXPECT_NE(r.out.find("trial 1: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("trial 2: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(noise 0.02 m)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("graspCylinder"), std::string::npos) << r.out;
+  const auto bad = nidplan::testing::runNidplan(runArgs("--trials 0"));
+  EXPECT_EQ(bad.code, 2);
 }
 
 TEST(RunCommand, OutOfStepsIsNotSolved) {

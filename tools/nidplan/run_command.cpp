@@ -11,7 +11,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "motion_settings.h"
-#include "nidplan/agent/integrated_loop.h"
+#include "nidplan/agent/loop_trials.h"
 #include "nidplan/relational/io/prada_files.h"
 #include "nidplan/util/error.h"
 #include "option_checks.h"
@@ -33,6 +33,8 @@ struct RunOptions {
   MotionSettings motion;
   double time_limit = 0;  // seconds per decision, 0: none
   int max_steps = 20;
+  int trials = 1;
+  double noise = 0.0;
   std::uint64_t seed = 1;
   bool json = false;
 };
@@ -52,12 +54,9 @@ std::string outcomeText(const agent::LoopStep& s) {
          (s.succeeded() ? " (desired)" : " (not the desired one)");
 }
 
-nlohmann::json toJson(const agent::LoopResult& r, const relational::Domain& d,
-                      const planning::Planner& planner, const RunOptions& o) {
+nlohmann::json trialJson(const agent::LoopTrial& t, const relational::Domain& d) {
   using nlohmann::json;
-  json params = json::object();
-  for (const auto& p : planner.parameters().all())
-    params[p.name] = p.value;
+  const agent::LoopResult& r = t.result;
   json steps = json::array();
   for (const agent::LoopStep& s : r.steps) {
     const motion::TrajectoryMeasures& m = s.plan.measures;
@@ -87,12 +86,13 @@ nlohmann::json toJson(const agent::LoopResult& r, const relational::Domain& d,
       step["grasp"] = {{"object", s.grasp_object}, {"g", s.grasp->g}, {"drift", s.grasp->drift}};
     steps.push_back(step);
   }
-  return {{"domain", o.input.describe()},
-          {"world", o.world},
-          {"planner", planner.name()},
-          {"parameters", params},
-          {"motion_planner", o.motion_planner},
-          {"seed", o.seed},
+  json objects = json::object();  // where each object started
+  for (const motion::SceneObject& o : t.world.objects) {
+    const Eigen::Vector3d p = o.pose().translation();
+    objects[o.name] = {p.x(), p.y(), p.z()};
+  }
+  return {{"seed", t.seed},
+          {"objects", objects},
           {"status", agent::toString(r.status)},
           {"reason", r.reason},
           {"goal_reached", r.status == agent::LoopStatus::GoalReached},
@@ -101,6 +101,34 @@ nlohmann::json toJson(const agent::LoopResult& r, const relational::Domain& d,
           {"unmapped_objects", r.unmapped_objects},
           {"final", stateText(r.final_state, d)},
           {"steps", steps}};
+}
+
+nlohmann::json toJson(const std::vector<agent::LoopTrial>& trials,
+                      const agent::LoopTrialsSummary& summary, const relational::Domain& d,
+                      const planning::Planner& planner, const RunOptions& o) {
+  using nlohmann::json;
+  json params = json::object();
+  for (const auto& p : planner.parameters().all())
+    params[p.name] = p.value;
+  json all = json::array();
+  for (const agent::LoopTrial& t : trials)
+    all.push_back(trialJson(t, d));
+  json actions = json::array();
+  for (const agent::ActionTally& a : summary.actions)
+    actions.push_back({{"action", a.action}, {"taken", a.taken}, {"desired", a.desired}});
+  return {{"domain", o.input.describe()},
+          {"world", o.world},
+          {"planner", planner.name()},
+          {"parameters", params},
+          {"motion_planner", o.motion_planner},
+          {"seed", o.seed},
+          {"noise", o.noise},
+          {"trials", all},
+          {"summary",
+           {{"trials", summary.trials},
+            {"goal_reached", summary.goals},
+            {"mean_actions", summary.mean_actions},
+            {"actions", actions}}}};
 }
 
 void printStep(const agent::LoopStep& s, std::size_t k) {
@@ -112,6 +140,15 @@ void printStep(const agent::LoopStep& s, std::size_t k) {
               grasp.c_str(), s.observed_change.c_str(), outcomeText(s).c_str());
   for (const std::string& n : s.notes)
     std::printf("      %s\n", n.c_str());
+}
+
+void printSteps(const agent::LoopResult& r) {
+  if (r.steps.empty())
+    return;
+  std::printf("\n  %2s  %-22s %-10s %9s  %-4s %-7s %-40s %s\n", "", "action", "motion", "time",
+              "eq.", "grasp", "observed change", "rule outcome");
+  for (std::size_t k = 0; k < r.steps.size(); ++k)
+    printStep(r.steps[k], k + 1);
 }
 
 int run(const RunOptions& o) {
@@ -140,40 +177,33 @@ int run(const RunOptions& o) {
     for (const motion::MotionPrimitive& p : actions.all())
       std::printf("  %-16s %s\n", p.action().c_str(), p.file().c_str());
   }
-  const bool progress = isatty(STDERR_FILENO) != 0 && o.json;
-  std::size_t k = 0;
-  bool header = false;
-  auto after = [&](const agent::LoopStep& s) {
-    ++k;
+  const bool progress = isatty(STDERR_FILENO) != 0 && (o.json || o.trials > 1);
+  const bool detailed = !o.json && o.trials == 1;  // one run: every step; more: a line each
+  auto printTrial = [&](const agent::LoopTrial& t, int k) {
     if (progress)
-      std::fprintf(stderr, "\rstep %zu ", k);
+      std::fprintf(stderr, "\rtrial %d/%d ", k + 1, o.trials);
     if (o.json)
       return;
-    if (!header) {
-      std::printf("\n  %2s  %-22s %-10s %9s  %-4s %-7s %-40s %s\n", "", "action", "motion", "time",
-                  "eq.", "grasp", "observed change", "rule outcome");
-      header = true;
+    const agent::LoopResult& r = t.result;
+    if (detailed) {
+      printSteps(r);
+      std::printf("\nobserved start: %s\n", stateText(r.start, domain).c_str());
+      if (r.start_difference != "<no-change>")
+        std::printf("  (the state file's start differs by: %s)\n", r.start_difference.c_str());
+      if (!r.unmapped_objects.empty()) {
+        std::printf("  not in the domain, physics only:");
+        for (const std::string& n : r.unmapped_objects)
+          std::printf(" %s", n.c_str());
+        std::printf("\n");
+      }
+      std::printf("final state:    %s\n", stateText(r.final_state, domain).c_str());
+    } else {
+      std::string sequence;
+      for (const agent::LoopStep& s : r.steps)
+        sequence += " " + s.action_text + (s.succeeded() ? "" : "!");
+      std::printf("trial %d: %s after %zu actions:%s\n", k + 1, agent::toString(r.status),
+                  r.steps.size(), sequence.c_str());
     }
-    printStep(s, k);
-    std::fflush(stdout);
-  };
-  const agent::LoopResult r = agent::runIntegratedLoop(*planner, actions, world, settings, after);
-  if (progress)
-    std::fprintf(stderr, "\r%20s\r", "");
-
-  if (o.json) {
-    std::cout << toJson(r, domain, *planner, o).dump(2) << "\n";
-  } else {
-    std::printf("\nobserved start: %s\n", stateText(r.start, domain).c_str());
-    if (r.start_difference != "<no-change>")
-      std::printf("  (the state file's start differs by: %s)\n", r.start_difference.c_str());
-    if (!r.unmapped_objects.empty()) {
-      std::printf("  not in the domain, physics only:");
-      for (const std::string& n : r.unmapped_objects)
-        std::printf(" %s", n.c_str());
-      std::printf("\n");
-    }
-    std::printf("final state:    %s\n", stateText(r.final_state, domain).c_str());
     std::size_t as_promised = 0;
     double decide = 0, plan = 0, physics = 0;
     for (const agent::LoopStep& s : r.steps) {
@@ -182,13 +212,32 @@ int run(const RunOptions& o) {
       plan += s.plan.seconds;
       physics += s.physics_seconds;
     }
-    std::printf(
-        "%s after %zu actions (%zu with the desired outcome)%s%s; %.2f s deciding, "
-        "%.2f s planning motions, %.2f s physics\n",
-        agent::toString(r.status), r.steps.size(), as_promised, r.reason.empty() ? "" : ": ",
-        r.reason.c_str(), decide, plan, physics);
+    if (detailed)
+      std::printf(
+          "%s after %zu actions (%zu with the desired outcome)%s%s; %.2f s deciding, "
+          "%.2f s planning motions, %.2f s physics\n",
+          agent::toString(r.status), r.steps.size(), as_promised, r.reason.empty() ? "" : ": ",
+          r.reason.c_str(), decide, plan, physics);
+    std::fflush(stdout);
+  };
+  const std::vector<agent::LoopTrial> trials =
+      agent::runLoopTrials(*planner, actions, world, settings, o.trials, o.noise, printTrial);
+  if (progress)
+    std::fprintf(stderr, "\r%20s\r", "");
+  const agent::LoopTrialsSummary summary = agent::summarize(trials, domain);
+  if (o.json) {
+    std::cout << toJson(trials, summary, domain, *planner, o).dump(2) << "\n";
+  } else if (!detailed) {
+    std::printf("\n%8s %8s %13s   (noise %g m)\n", "trials", "goal", "mean actions", o.noise);
+    std::printf("%8d %7.1f%% %13.2f\n", summary.trials, 100.0 * summary.goals / summary.trials,
+                summary.mean_actions);
+    std::printf("\n%-16s %6s %16s %6s   (! above: not the desired outcome)\n", "action", "taken",
+                "desired outcome", "rate");
+    for (const agent::ActionTally& a : summary.actions)
+      std::printf("%-16s %6d %16d %6.2f\n", a.action.c_str(), a.taken, a.desired,
+                  a.taken ? static_cast<double>(a.desired) / a.taken : 0.0);
   }
-  return r.status == agent::LoopStatus::GoalReached ? kSolved : kNotSolved;
+  return summary.goals == summary.trials ? kSolved : kNotSolved;
 }
 
 }  // namespace
@@ -211,7 +260,15 @@ Subcommand addRunCommand(CLI::App& app) {
   sub->add_option("--max-steps", o->max_steps, "actions before the run counts as failed")
       ->capture_default_str()
       ->check(kNonNegative);
-  sub->add_option("--seed", o->seed, "random seed (the planner, the OMPL fallback)")
+  sub->add_option("--trials", o->trials, "loops to run, each on its own copy of the world")
+      ->capture_default_str()
+      ->check(kPositive);
+  sub->add_option("--noise", o->noise,
+                  "uniform noise on the objects' x and y in each trial's world, in metres")
+      ->capture_default_str()
+      ->check(kNonNegative);
+  sub->add_option("--seed", o->seed,
+                  "random seed; trial k seeds its world, planner and OMPL from (seed, k)")
       ->capture_default_str();
   sub->add_flag("--json", o->json, "print every step and the summary as JSON");
   return {sub, [o] { return run(*o); }};

@@ -1,0 +1,176 @@
+// The integrated loop on noisy worlds (`nidplan run --trials --noise`): how many actions the
+// robot needs to stack the cylinder a on the box b (domains/robot_table, goal on(a b)), and
+// how often each grasp it tries holds, with the expert grasp precisions, the hand-tuned ones
+// and the CMA-ES ones of docs/chapter5 (reduced budget). Replanning recovers from failed
+// grasps, so a weaker primitive shows as more actions, not only as fewer goals: the thesis's
+// point that better primitives make the symbolic plans more feasible, measured in the loop.
+//
+//   build/bench/integrated_loop [--trials N] [--noise a,b,...] [--out DIR]
+
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "nidplan/agent/loop_trials.h"
+#include "nidplan/motion/motion_report.h"
+#include "nidplan/planning/registry.h"
+#include "nidplan/relational/io/domain_folder.h"
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/error.h"
+#include "nidplan/util/stopwatch.h"
+#include "nidplan/util/svg_plot.h"
+
+using namespace nidplan;
+
+namespace {
+
+const std::string kSource = NIDPLAN_SOURCE_DIR;
+
+struct Options {
+  int trials = 20;
+  std::vector<double> noise = {0.0, 0.02, 0.04, 0.06};
+  std::string out = kSource + "/bench/results";
+};
+
+struct Variant {
+  std::string name;
+  std::string grasp_precisions;  // empty: the expert's
+};
+
+struct Row {
+  std::string variant;
+  double noise = 0;
+  agent::LoopTrialsSummary summary;
+  double seconds = 0;
+};
+
+std::vector<double> parseList(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    out.push_back(std::stod(item));
+  return out;
+}
+
+const agent::ActionTally* tally(const agent::LoopTrialsSummary& s, const std::string& action) {
+  for (const agent::ActionTally& a : s.actions)
+    if (a.action == action)
+      return &a;
+  return nullptr;
+}
+
+double graspRate(const agent::LoopTrialsSummary& s) {
+  const agent::ActionTally* g = tally(s, "graspCylinder");
+  return g && g->taken ? static_cast<double>(g->desired) / g->taken : 0.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--trials" && i + 1 < argc)
+      o.trials = std::atoi(argv[++i]);
+    else if (a == "--noise" && i + 1 < argc)
+      o.noise = parseList(argv[++i]);
+    else if (a == "--out" && i + 1 < argc)
+      o.out = argv[++i];
+    else {
+      std::fprintf(stderr, "usage: integrated_loop [--trials N] [--noise a,b,...] [--out DIR]\n");
+      return 2;
+    }
+  }
+  try {
+    relational::io::DomainFiles files =
+        relational::io::DomainFiles::inFolder(kSource + "/domains/robot_table");
+    files.reward = kSource + "/domains/robot_table/reward-stack.dat";
+    const relational::Domain domain = relational::io::loadDomain(files);
+    const planning::PlanningTask task(domain);
+    auto planner = planning::makePlanner("prada", task);
+    const motion::Scene world =
+        motion::Scene::fromFile(kSource + "/primitives/worlds/robot_table.yaml");
+    agent::LoopSettings settings;
+    settings.trial.planner = motion::PlannerChoice::AicoThenOmpl;
+    settings.max_steps = 8;
+
+    const std::vector<Variant> variants = {
+        {"expert", ""},
+        {"hand-tuned grasp", kSource + "/primitives/grasp_cylinder.tuned-by-hand.yaml"},
+        {"CMA grasp", kSource + "/docs/chapter5/grasp_cylinder/tune/precisions.yaml"}};
+    std::vector<Row> rows;
+    for (const Variant& v : variants) {
+      motion::MotionPrimitive grasp =
+          motion::MotionPrimitive::fromFile(kSource + "/primitives/grasp_cylinder.yaml");
+      if (!v.grasp_precisions.empty())
+        motion::applyPrecisionsFile(grasp, v.grasp_precisions);
+      const agent::ActionPrimitives primitives(
+          {grasp, motion::MotionPrimitive::fromFile(kSource + "/primitives/place_cylinder.yaml"),
+           motion::MotionPrimitive::fromFile(kSource + "/primitives/homing.yaml")},
+          domain);
+      for (double noise : o.noise) {
+        util::Stopwatch clock;
+        const auto trials =
+            agent::runLoopTrials(*planner, primitives, world, settings, o.trials, noise);
+        rows.push_back({v.name, noise, agent::summarize(trials, domain), clock.seconds()});
+        const Row& r = rows.back();
+        std::fprintf(stderr, "%-26s noise %.2f: goal %d/%d, %.2f actions, grasp rate %.2f\n",
+                     v.name.c_str(), noise, r.summary.goals, r.summary.trials,
+                     r.summary.mean_actions, graspRate(r.summary));
+      }
+    }
+
+    std::string csv = "variant,noise,trials,goals,mean_actions,grasps_taken,grasps_held,seconds\n";
+    std::string md =
+        "Integrated loop, goal on(a b) in primitives/worlds/robot_table.yaml, " +
+        std::to_string(o.trials) +
+        " trials per cell (PRADA, AICO with the OMPL fallback, at most 8 actions; "
+        "`build/bench/integrated_loop`). CMA grasp: the precisions of "
+        "docs/chapter5/grasp_cylinder (the reduced budget).\n\n"
+        "| grasp precisions | noise (m) | goal reached | mean actions | grasps held / tried |\n"
+        "|---|---|---|---|---|\n";
+    std::vector<util::PlotSeries> actions_plot, rate_plot;
+    for (const Variant& v : variants) {
+      actions_plot.push_back({v.name, {}, {}, false});
+      rate_plot.push_back({v.name, {}, {}, false});
+    }
+    for (const Row& r : rows) {
+      const agent::ActionTally* g = tally(r.summary, "graspCylinder");
+      const int taken = g ? g->taken : 0, held = g ? g->desired : 0;
+      char line[256];
+      std::snprintf(line, sizeof line, "%s,%g,%d,%d,%.4f,%d,%d,%.1f\n", r.variant.c_str(), r.noise,
+                    r.summary.trials, r.summary.goals, r.summary.mean_actions, taken, held,
+                    r.seconds);
+      csv += line;
+      std::snprintf(line, sizeof line, "| %s | %.2f | %d/%d | %.2f | %d/%d (%.2f) |\n",
+                    r.variant.c_str(), r.noise, r.summary.goals, r.summary.trials,
+                    r.summary.mean_actions, held, taken, graspRate(r.summary));
+      md += line;
+      for (std::size_t k = 0; k < variants.size(); ++k)
+        if (variants[k].name == r.variant) {
+          actions_plot[k].x.push_back(r.noise);
+          actions_plot[k].y.push_back(r.summary.mean_actions);
+          rate_plot[k].x.push_back(r.noise);
+          rate_plot[k].y.push_back(graspRate(r.summary));
+        }
+    }
+    util::PlotOptions actions_options{"Integrated loop: actions to stack a on b", "noise (m)",
+                                      "mean actions per trial"};
+    util::PlotOptions rate_options{"Integrated loop: grasps that held", "noise (m)",
+                                   "held / tried"};
+    util::writeFilesAtomically(
+        {{o.out + "/integrated_loop.csv", csv},
+         {o.out + "/integrated_loop.md", md},
+         {o.out + "/integrated_loop_actions.svg",
+          util::renderLinePlot(actions_plot, actions_options)},
+         {o.out + "/integrated_loop_grasps.svg", util::renderLinePlot(rate_plot, rate_options)}});
+    std::printf("%s", md.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "integrated_loop: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

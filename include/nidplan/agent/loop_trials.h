@@ -1,0 +1,47 @@
+#pragma once
+// Trials of the integrated loop (as `nidplan plan --trials` for the rule simulator): the loop
+// run on the world, or on copies of it with the objects moved by uniform noise on x and y
+// (thesis chapter V's perturbation, tuning::perturbScene), each trial seeded from (seed, k),
+// and how often the goal was reached and each action had its desired outcome.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "nidplan/agent/integrated_loop.h"
+
+namespace nidplan::agent {
+
+struct LoopTrial {
+  std::uint64_t seed = 0;  // the trial's: its world, its planner and OMPL seeds derive from it
+  motion::Scene world;     // the world it started in (perturbed with noise > 0)
+  LoopResult result;
+};
+
+/// Per action symbol: how often it was taken and how often its desired outcome was observed,
+/// the success rate the robot really had in these trials.
+struct ActionTally {
+  std::string action;
+  int taken = 0;
+  int desired = 0;
+};
+
+struct LoopTrialsSummary {
+  int trials = 0;
+  int goals = 0;  // trials that ended with the goal reached
+  double mean_actions = 0.0;
+  std::vector<ActionTally> actions;  // sorted by action name
+};
+
+/// Runs `trials` loops. With noise > 0 each trial's world is the given one perturbed by
+/// U(-noise, noise) on every object's x and y (util::InputError if no admissible arrangement
+/// exists). `on_trial` is called after each. The planner is reseeded for every trial.
+std::vector<LoopTrial> runLoopTrials(
+    planning::Planner& planner, const ActionPrimitives& primitives, const motion::Scene& world,
+    const LoopSettings& settings, int trials, double noise,
+    const std::function<void(const LoopTrial&, int)>& on_trial = {});
+
+LoopTrialsSummary summarize(const std::vector<LoopTrial>& trials, const relational::Domain& domain);
+
+}  // namespace nidplan::agent

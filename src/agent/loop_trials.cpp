@@ -1,0 +1,58 @@
+#include "nidplan/agent/loop_trials.h"
+
+#include <map>
+
+#include "nidplan/tuning/scenario_noise.h"
+#include "nidplan/util/error.h"
+#include "nidplan/util/random.h"
+
+namespace nidplan::agent {
+
+std::vector<LoopTrial> runLoopTrials(planning::Planner& planner, const ActionPrimitives& primitives,
+                                     const motion::Scene& world, const LoopSettings& settings,
+                                     int trials, double noise,
+                                     const std::function<void(const LoopTrial&, int)>& on_trial) {
+  if (trials < 1)
+    throw util::InputError("the loop needs at least one trial");
+  if (!(noise >= 0.0))
+    throw util::InputError("the noise must be a non-negative number of metres");
+  std::vector<LoopTrial> out;
+  for (int k = 0; k < trials; ++k) {
+    LoopTrial t;
+    t.seed = util::Rng::derive(settings.seed, static_cast<std::uint64_t>(k));
+    LoopSettings s = settings;
+    s.seed = t.seed;
+    // the world's noise draws from a stream of its own, apart from the planner's and OMPL's
+    t.world = noise > 0.0 ? tuning::perturbScene(world, noise, util::Rng::derive(t.seed, 1u << 20))
+                          : world;
+    t.result = runIntegratedLoop(planner, primitives, t.world, s);
+    out.push_back(std::move(t));
+    if (on_trial)
+      on_trial(out.back(), k);
+  }
+  return out;
+}
+
+LoopTrialsSummary summarize(const std::vector<LoopTrial>& trials,
+                            const relational::Domain& domain) {
+  LoopTrialsSummary s;
+  s.trials = static_cast<int>(trials.size());
+  std::map<std::string, ActionTally> tally;
+  std::size_t actions = 0;
+  for (const LoopTrial& t : trials) {
+    s.goals += t.result.status == LoopStatus::GoalReached;
+    actions += t.result.steps.size();
+    for (const LoopStep& step : t.result.steps) {
+      ActionTally& a = tally[domain.symbols[step.action.symbol].name];
+      a.action = domain.symbols[step.action.symbol].name;
+      ++a.taken;
+      a.desired += step.succeeded();
+    }
+  }
+  s.mean_actions = trials.empty() ? 0.0 : static_cast<double>(actions) / trials.size();
+  for (auto& [name, a] : tally)
+    s.actions.push_back(a);
+  return s;
+}
+
+}  // namespace nidplan::agent
