@@ -24,29 +24,6 @@ const char* toString(LoopStatus s) {
 
 namespace {
 
-void checkInputs(const relational::Domain& domain, const ActionPrimitives& primitives,
-                 const motion::Scene& world, const LoopSettings& settings) {
-  if (!settings.trial.physics)
-    throw util::InputError("the integrated loop needs the physics world");
-  if (settings.max_steps < 0)
-    throw util::InputError("max_steps must not be negative");
-  const std::string& robot = settings.trial.observation.robot_object;
-  for (std::size_t i = 0; i < domain.objects.size(); ++i) {
-    const std::string& name = domain.objects.name(static_cast<relational::ObjectIndex>(i));
-    if (name != robot && !world.hasObject(name))
-      throw util::InputError(util::SourceLocation{world.file, 0, 0},
-                             "the domain's object '" + name + "' is not in the world");
-  }
-  const std::vector<std::string> missing = primitives.withoutPrimitive(domain);
-  if (!missing.empty()) {
-    std::string list;
-    for (const std::string& m : missing)
-      list += (list.empty() ? "" : ", ") + m;
-    throw util::InputError("no primitive executes the action" +
-                           std::string(missing.size() > 1 ? "s " : " ") + list);
-  }
-}
-
 // The outcome of the covering rule whose successor is the observed state, and the rule's
 // outcome that is the primitive's (`desired`: the rules of the action that have it).
 void identifyOutcome(
@@ -70,12 +47,35 @@ void identifyOutcome(
 
 }  // namespace
 
+void checkLoopInputs(const relational::Domain& domain, const ActionPrimitives& primitives,
+                     const motion::Scene& world, const LoopSettings& settings) {
+  if (!settings.trial.physics)
+    throw util::InputError("the integrated loop needs the physics world");
+  if (settings.max_steps < 0)
+    throw util::InputError("max_steps must not be negative");
+  const std::string& robot = settings.trial.observation.robot_object;
+  for (std::size_t i = 0; i < domain.objects.size(); ++i) {
+    const std::string& name = domain.objects.name(static_cast<relational::ObjectIndex>(i));
+    if (name != robot && !world.hasObject(name))
+      throw util::InputError(util::SourceLocation{world.file, 0, 0},
+                             "the domain's object '" + name + "' is not in the world");
+  }
+  const std::vector<std::string> missing = primitives.withoutPrimitive(domain);
+  if (!missing.empty()) {
+    std::string list;
+    for (const std::string& m : missing)
+      list += (list.empty() ? "" : ", ") + m;
+    throw util::InputError("no primitive executes the action" +
+                           std::string(missing.size() > 1 ? "s " : " ") + list);
+  }
+}
+
 LoopResult runIntegratedLoop(planning::Planner& planner, const ActionPrimitives& primitives,
                              const motion::Scene& world_scene, const LoopSettings& settings,
                              const std::function<void(const LoopStep&)>& on_step) {
   const planning::PlanningTask& task = planner.task();
   const relational::Domain& domain = task.domain();
-  checkInputs(domain, primitives, world_scene, settings);
+  checkLoopInputs(domain, primitives, world_scene, settings);
   const sim::TrialSettings& trial = settings.trial;
   sim::ObservationSettings observation = trial.observation;
   if (observation.home_posture.size() == 0)
@@ -117,7 +117,7 @@ LoopResult runIntegratedLoop(planning::Planner& planner, const ActionPrimitives&
     }
     step.action = *step.decision.action;
     step.action_text = task.actionName(step.action);
-    // every action of the rules has a primitive (checkInputs)
+    // every action of the rules has a primitive (checkLoopInputs)
     const std::size_t which = *primitives.indexOf(domain.symbols[step.action.symbol].name);
     const motion::MotionPrimitive& primitive = primitives.all()[which];
     step.primitive_file = primitive.file();

@@ -11,7 +11,8 @@ namespace nidplan::agent {
 std::vector<LoopTrial> runLoopTrials(planning::Planner& planner, const ActionPrimitives& primitives,
                                      const motion::Scene& world, const LoopSettings& settings,
                                      int trials, double noise,
-                                     const std::function<void(const LoopTrial&, int)>& on_trial) {
+                                     const std::function<void(const LoopTrial&, int)>& on_trial,
+                                     const std::function<void(const LoopStep&, int)>& on_step) {
   if (trials < 1)
     throw util::InputError("the loop needs at least one trial");
   if (!(noise >= 0.0))
@@ -25,7 +26,10 @@ std::vector<LoopTrial> runLoopTrials(planning::Planner& planner, const ActionPri
     // the world's noise draws from a stream of its own, apart from the planner's and OMPL's
     t.world = noise > 0.0 ? tuning::perturbScene(world, noise, util::Rng::derive(t.seed, 1u << 20))
                           : world;
-    t.result = runIntegratedLoop(planner, primitives, t.world, s);
+    t.result = runIntegratedLoop(planner, primitives, t.world, s, [&](const LoopStep& step) {
+      if (on_step)
+        on_step(step, k);
+    });
     out.push_back(std::move(t));
     if (on_trial)
       on_trial(out.back(), k);

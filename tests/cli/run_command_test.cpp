@@ -58,6 +58,26 @@ TEST(RunCommand, TrialsOnNoisyWorldsGetATallyEach) {
   EXPECT_EQ(bad.code, 2);
 }
 
+TEST(RunCommand, WritesTheObservedExperience) {
+  const std::string file = ::testing::TempDir() + "nidplan-run-experience.dat";
+  std::remove(file.c_str());
+  const auto r = nidplan::testing::runNidplan(runArgs(
+      "--experience " + file + " --reward " + kSource + "/domains/robot_table/reward-stack.dat"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string text = nidplan::testing::readText(file);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "[a b c table robot]");
+  EXPECT_NE(text.find("# trial 1, step 1: -on(a table) inhand(a) -home(robot)\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\ngraspCylinder(a)\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\nplaceCylinder(a b)\n"), std::string::npos) << text;
+  std::remove(file.c_str());
+  // an experience file that cannot be written is refused before the loop runs
+  const auto bad = nidplan::testing::runNidplan(runArgs("--experience /nonexistent/dir/x.dat"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.out, "");
+}
+
 TEST(RunCommand, OutOfStepsIsNotSolved) {
   const auto r = nidplan::testing::runNidplan(runArgs("--max-steps 1"));
   EXPECT_EQ(r.code, 1) << r.err;

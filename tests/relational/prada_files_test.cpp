@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "nidplan/relational/io/domain_folder.h"
+#include "nidplan/relational/io/experience_file.h"
 #include "nidplan/util/atomic_file.h"
 
 using namespace nidplan::relational;
@@ -182,4 +183,59 @@ TEST(StateChange, IsWrittenAsAnOutcomeAndReadsBackAsOne) {
   EXPECT_EQ(writeStateChange(grasped, d.state, d.symbols, d.objects),
             "on(a table) -inhand(a) home(robot)");
   EXPECT_EQ(writeStateChange(d.state, d.state, d.symbols, d.objects), "<no-change>");
+}
+
+TEST(ExperienceFile, RoundTripsAndNamesTheLineOfABrokenTriple) {
+  const std::string dir = kDomains + "/robot_table";
+  const Loaded d =
+      load(dir + "/symbols.dat", dir + "/rules.dat", dir + "/state.dat", dir + "/reward.dat");
+  ObjectTable objects = d.objects;
+  const State grasped = readState(
+      "cylinder(a) cylinder(b) cylinder(c) table(table) robot(robot) inhand(a) on(b table) "
+      "on(c table)",
+      "grasped", d.symbols, objects, NewObjects::Reject);
+  GroundAction grasp;
+  grasp.symbol = *d.symbols.find("graspCylinder");
+  grasp.arity = 1;
+  grasp.args[0] = *d.objects.find("a");
+  GroundAction home;
+  home.symbol = *d.symbols.find("homing");
+  const std::vector<Experience> written = {{d.state, grasp, grasped, "trial 1, step 1"},
+                                           {grasped, home, grasped, "trial 1, step 2"}};
+  const std::string text = writeExperiences(written, d.symbols, d.objects);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "[a b c table robot]");
+  EXPECT_NE(text.find("\n# trial 1, step 2\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\ngraspCylinder(a)\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\nhoming()\n"), std::string::npos) << text;
+
+  ObjectTable read_objects;
+  const std::vector<Experience> read =
+      readExperiences(text, "experience.dat", d.symbols, read_objects);
+  EXPECT_EQ(read_objects.names(), d.objects.names());
+  ASSERT_EQ(read.size(), 2u);
+  for (std::size_t i = 0; i < read.size(); ++i) {
+    EXPECT_TRUE(read[i].before == written[i].before) << i;
+    EXPECT_TRUE(read[i].action == written[i].action) << i;
+    EXPECT_TRUE(read[i].after == written[i].after) << i;
+    EXPECT_EQ(read[i].comment, written[i].comment);
+  }
+  EXPECT_EQ(writeExperiences(read, d.symbols, read_objects), text);
+
+  auto errorOf = [&](const std::string& broken) {
+    ObjectTable o;
+    try {
+      readExperiences(broken, "experience.dat", d.symbols, o);
+    } catch (const nidplan::util::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // cut short after the action (line 4 is the last), a state where the action belongs, an
+  // object the list does not have
+  EXPECT_NE(errorOf("[a b]\n# x\non(a b)\ngraspCylinder(a)\n").find("experience.dat:4:"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[a b]\non(a b)\non(b a)\non(a b)\n").find("experience.dat:3:"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[a b]\non(a b)\ngraspCylinder(q)\non(a b)\n").find("unknown object 'q'"),
+            std::string::npos);
 }

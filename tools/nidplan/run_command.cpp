@@ -12,7 +12,9 @@
 #include "exit_codes.h"
 #include "motion_settings.h"
 #include "nidplan/agent/loop_trials.h"
+#include "nidplan/relational/io/experience_file.h"
 #include "nidplan/relational/io/prada_files.h"
+#include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 #include "option_checks.h"
 #include "planner_options.h"
@@ -37,6 +39,7 @@ struct RunOptions {
   double noise = 0.0;
   std::uint64_t seed = 1;
   bool json = false;
+  std::string experience;  // write the observed (state, action, next state) triples here
 };
 
 std::string stateText(const relational::State& s, const relational::Domain& d) {
@@ -142,13 +145,9 @@ void printStep(const agent::LoopStep& s, std::size_t k) {
     std::printf("      %s\n", n.c_str());
 }
 
-void printSteps(const agent::LoopResult& r) {
-  if (r.steps.empty())
-    return;
+void printStepHeader() {
   std::printf("\n  %2s  %-22s %-10s %9s  %-4s %-7s %-40s %s\n", "", "action", "motion", "time",
               "eq.", "grasp", "observed change", "rule outcome");
-  for (std::size_t k = 0; k < r.steps.size(); ++k)
-    printStep(r.steps[k], k + 1);
 }
 
 int run(const RunOptions& o) {
@@ -169,6 +168,9 @@ int run(const RunOptions& o) {
        loadPrimitiveFolder(o.primitives, parseTunedOptions(o.tuned), domain.symbols))
     primitives.push_back(std::move(p.primitive));
   const agent::ActionPrimitives actions(std::move(primitives), domain);
+  agent::checkLoopInputs(domain, actions, world, settings);  // before anything is printed
+  if (!o.experience.empty())
+    util::checkWritable(o.experience);
 
   if (!o.json) {
     std::printf("nidplan run %s: world %s, planner %s, motion %s, seed %llu\n",
@@ -186,7 +188,6 @@ int run(const RunOptions& o) {
       return;
     const agent::LoopResult& r = t.result;
     if (detailed) {
-      printSteps(r);
       std::printf("\nobserved start: %s\n", stateText(r.start, domain).c_str());
       if (r.start_difference != "<no-change>")
         std::printf("  (the state file's start differs by: %s)\n", r.start_difference.c_str());
@@ -220,11 +221,32 @@ int run(const RunOptions& o) {
           r.reason.c_str(), decide, plan, physics);
     std::fflush(stdout);
   };
-  const std::vector<agent::LoopTrial> trials =
-      agent::runLoopTrials(*planner, actions, world, settings, o.trials, o.noise, printTrial);
+  std::size_t printed = 0;  // one trial, for people: every step as it ends
+  auto printOneStep = [&](const agent::LoopStep& step, int) {
+    if (!detailed)
+      return;
+    if (printed++ == 0)
+      printStepHeader();
+    printStep(step, printed);
+    std::fflush(stdout);
+  };
+  const std::vector<agent::LoopTrial> trials = agent::runLoopTrials(
+      *planner, actions, world, settings, o.trials, o.noise, printTrial, printOneStep);
   if (progress)
     std::fprintf(stderr, "\r%20s\r", "");
   const agent::LoopTrialsSummary summary = agent::summarize(trials, domain);
+  if (!o.experience.empty()) {
+    std::vector<relational::io::Experience> experiences;
+    for (std::size_t k = 0; k < trials.size(); ++k)
+      for (std::size_t i = 0; i < trials[k].result.steps.size(); ++i) {
+        const agent::LoopStep& s = trials[k].result.steps[i];
+        experiences.push_back({s.before, s.action, s.after,
+                               "trial " + std::to_string(k + 1) + ", step " +
+                                   std::to_string(i + 1) + ": " + s.observed_change});
+      }
+    util::writeFileAtomically(o.experience, relational::io::writeExperiences(
+                                                experiences, domain.symbols, domain.objects));
+  }
   if (o.json) {
     std::cout << toJson(trials, summary, domain, *planner, o).dump(2) << "\n";
   } else if (!detailed) {
@@ -271,6 +293,9 @@ Subcommand addRunCommand(CLI::App& app) {
                   "random seed; trial k seeds its world, planner and OMPL from (seed, k)")
       ->capture_default_str();
   sub->add_flag("--json", o->json, "print every step and the summary as JSON");
+  sub->add_option("--experience", o->experience,
+                  "write the observed (state, action, next state) triples to FILE, for rule "
+                  "learning");
   return {sub, [o] { return run(*o); }};
 }
 

@@ -79,6 +79,11 @@ struct LoopResult {
   std::string start_difference;
 };
 
+/// The checks runIntegratedLoop makes before any action (below), for callers that want to know
+/// before they start: util::InputError as described there.
+void checkLoopInputs(const relational::Domain& domain, const ActionPrimitives& primitives,
+                     const motion::Scene& world, const LoopSettings& settings);
+
 /// Runs the loop on `world` (its objects named as the domain's; the robot is the domain's
 /// object `trial.observation.robot_object`). `planner` plans over `planner.task()`, whose
 /// domain gives the symbols, rules, objects and goal. `on_step` is called after each action.

@@ -36,11 +36,13 @@ struct LoopTrialsSummary {
 
 /// Runs `trials` loops. With noise > 0 each trial's world is the given one perturbed by
 /// U(-noise, noise) on every object's x and y (util::InputError if no admissible arrangement
-/// exists). `on_trial` is called after each. The planner is reseeded for every trial.
+/// exists). `on_step` is called after each action (with the trial's number), `on_trial` after
+/// each trial. The planner is reseeded for every trial.
 std::vector<LoopTrial> runLoopTrials(
     planning::Planner& planner, const ActionPrimitives& primitives, const motion::Scene& world,
     const LoopSettings& settings, int trials, double noise,
-    const std::function<void(const LoopTrial&, int)>& on_trial = {});
+    const std::function<void(const LoopTrial&, int)>& on_trial = {},
+    const std::function<void(const LoopStep&, int)>& on_step = {});
 
 LoopTrialsSummary summarize(const std::vector<LoopTrial>& trials, const relational::Domain& domain);
 

@@ -13,10 +13,10 @@ using util::SourceLocation;
 using util::Token;
 
 State readState(const std::string& text, const std::string& file, const SymbolTable& symbols,
-                ObjectTable& objects, NewObjects policy) {
+                ObjectTable& objects, NewObjects policy, int first_line) {
   std::istringstream in(text);
   std::string line;
-  int number = 0;
+  int number = first_line - 1;
   bool listed = false;  // an object list was given: every object must be on it
   bool any_literal = false;
   struct Pending {

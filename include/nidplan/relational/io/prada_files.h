@@ -26,8 +26,9 @@ std::string writeRules(const RuleSet& rules, const SymbolTable& symbols,
                        const ObjectTable& objects);
 
 /// The state with its derived symbols computed. Objects of an object list `[...]` come first.
+/// `first_line`: the line number of the text's first line in `file` (for messages).
 State readState(const std::string& text, const std::string& file, const SymbolTable& symbols,
-                ObjectTable& objects, NewObjects policy = NewObjects::Add);
+                ObjectTable& objects, NewObjects policy = NewObjects::Add, int first_line = 1);
 /// The object list and the primitive literals that hold (derived ones are recomputed on read).
 std::string writeState(const State& state, const SymbolTable& symbols, const ObjectTable& objects);
 /// What changed from `before` to `after` in their primitive parts, as an outcome is written:

@@ -1,0 +1,110 @@
+// Experience data: an object list, then (comment, state, action, state) per triple.
+
+#include "nidplan/relational/io/experience_file.h"
+
+#include <sstream>
+
+#include "nidplan/relational/io/prada_files.h"
+#include "prada_syntax.h"
+
+namespace nidplan::relational::io {
+
+namespace {
+
+// A state file's text is its object list line, then its literals line.
+std::string literalsLine(const State& s, const SymbolTable& symbols, const ObjectTable& objects) {
+  std::string text = writeState(s, symbols, objects);
+  text = text.substr(text.find('\n') + 1);
+  while (!text.empty() && text.back() == '\n')
+    text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+std::string writeExperiences(const std::vector<Experience>& experiences, const SymbolTable& symbols,
+                             const ObjectTable& objects) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    out += (i ? " " : "") + objects.name(static_cast<ObjectIndex>(i));
+  out += "]\n";
+  for (const Experience& e : experiences) {
+    std::string comment = e.comment;
+    for (char& c : comment)
+      if (c == '\n' || c == '\r')
+        c = ' ';
+    out += "# " + comment + "\n";
+    out += literalsLine(e.before, symbols, objects) + "\n";
+    out += toString(e.action, symbols, objects) + "\n";
+    out += literalsLine(e.after, symbols, objects) + "\n";
+  }
+  return out;
+}
+
+std::vector<Experience> readExperiences(const std::string& text, const std::string& file,
+                                        const SymbolTable& symbols, ObjectTable& objects) {
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  std::vector<Experience> out;
+  Experience current;
+  int part = 0;  // 0: the state before, 1: the action, 2: the state after
+  bool listed = false;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
+    const std::size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos)
+      continue;
+    util::LineLexer lex(line, util::SourceLocation{file, number, 0});
+    if (line[first] == '#') {
+      if (part != 0)
+        lex.fail("a comment in the middle of a triple (state, action, next state)");
+      current.comment = line.substr(first + 1);
+      current.comment.erase(0, current.comment.find_first_not_of(' '));
+      continue;
+    }
+    if (lex.peek().is("[")) {
+      if (listed || !out.empty() || part != 0)
+        lex.fail("the object list comes once, before the experiences");
+      readState(line, file, symbols, objects, NewObjects::Add, number);
+      listed = true;
+      continue;
+    }
+    const NewObjects policy = listed ? NewObjects::Reject : NewObjects::Add;
+    if (part == 1) {
+      LiteralSyntax syn{symbols, objects, policy == NewObjects::Add, nullptr};
+      const Literal a = parseLiteral(lex, syn, LiteralRole::Action);
+      if (!lex.atEnd())
+        lex.fail("one action a line, found more after it");
+      if (a.relation == Relation::False)
+        lex.fail("an action cannot be negated");
+      current.action.symbol = a.symbol;
+      current.action.arity = a.arity;
+      for (int i = 0; i < a.arity; ++i)
+        current.action.args[i] = a.args[i].index;
+    } else {
+      State s = readState(line, file, symbols, objects, policy, number);
+      (part == 0 ? current.before : current.after) = std::move(s);
+    }
+    if (++part == 3) {
+      out.push_back(std::move(current));
+      current = Experience{};
+      part = 0;
+    }
+  }
+  if (part != 0)
+    throw util::InputError(util::SourceLocation{file, number, 0},
+                           "the last experience is cut short: a triple is a state, an action "
+                           "and the next state, a line each");
+  // objects named after a state was read enlarge the states read before them
+  for (Experience& e : out)
+    for (State* s : {&e.before, &e.after}) {
+      s->setObjectCount(objects.size());
+      s->derive(symbols);
+    }
+  return out;
+}
+
+}  // namespace nidplan::relational::io
