@@ -169,15 +169,27 @@ TEST(PradaFiles, LoadDomainRejectsRuleObjectsOutsideTheState) {
   }
 }
 
-TEST(StateChange, IsWrittenAsAnOutcomeAndReadsBackAsOne) {
+namespace {
+
+// domains/robot_table, and its start state after a grasp of a
+Loaded robotTable() {
   const std::string dir = kDomains + "/robot_table";
-  const Loaded d =
-      load(dir + "/symbols.dat", dir + "/rules.dat", dir + "/state.dat", dir + "/reward.dat");
+  return load(dir + "/symbols.dat", dir + "/rules.dat", dir + "/state.dat", dir + "/reward.dat");
+}
+
+State afterGraspingA(const Loaded& d) {
   ObjectTable objects = d.objects;
-  const State grasped = readState(
+  return readState(
       "cylinder(a) cylinder(b) cylinder(c) table(table) robot(robot) inhand(a) on(b table) "
       "on(c table)",
       "grasped", d.symbols, objects, NewObjects::Reject);
+}
+
+}  // namespace
+
+TEST(StateChange, IsWrittenAsAnOutcomeAndReadsBackAsOne) {
+  const Loaded d = robotTable();
+  const State grasped = afterGraspingA(d);
   EXPECT_EQ(writeStateChange(d.state, grasped, d.symbols, d.objects),
             "-on(a table) inhand(a) -home(robot)");
   EXPECT_EQ(writeStateChange(grasped, d.state, d.symbols, d.objects),
@@ -186,14 +198,8 @@ TEST(StateChange, IsWrittenAsAnOutcomeAndReadsBackAsOne) {
 }
 
 TEST(ExperienceFile, RoundTripsAndNamesTheLineOfABrokenTriple) {
-  const std::string dir = kDomains + "/robot_table";
-  const Loaded d =
-      load(dir + "/symbols.dat", dir + "/rules.dat", dir + "/state.dat", dir + "/reward.dat");
-  ObjectTable objects = d.objects;
-  const State grasped = readState(
-      "cylinder(a) cylinder(b) cylinder(c) table(table) robot(robot) inhand(a) on(b table) "
-      "on(c table)",
-      "grasped", d.symbols, objects, NewObjects::Reject);
+  const Loaded d = robotTable();
+  const State grasped = afterGraspingA(d);
   GroundAction grasp;
   grasp.symbol = *d.symbols.find("graspCylinder");
   grasp.arity = 1;
