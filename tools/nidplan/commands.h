@@ -21,5 +21,6 @@ Subcommand addExportRulesCommand(CLI::App& app);
 Subcommand addEvaluateCommand(CLI::App& app);
 Subcommand addIppcClientCommand(CLI::App& app);
 Subcommand addRunCommand(CLI::App& app);
+Subcommand addLearnCommand(CLI::App& app);
 
 }  // namespace nidplan::cli

@@ -14,10 +14,11 @@ int main(int argc, char** argv) {
   CLI::App app{"nidplan: plan with NID rules, execute with motion primitives"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "nidplan 0.1.0");
-  const Subcommand commands[] = {
-      addPlanCommand(app),        addConvertCommand(app),  addPlannersCommand(app),
-      addIppcClientCommand(app),  addMotionCommand(app),   addTuneCommand(app),
-      addExportRulesCommand(app), addEvaluateCommand(app), addRunCommand(app)};
+  const Subcommand commands[] = {addPlanCommand(app),        addConvertCommand(app),
+                                 addPlannersCommand(app),    addIppcClientCommand(app),
+                                 addMotionCommand(app),      addTuneCommand(app),
+                                 addExportRulesCommand(app), addEvaluateCommand(app),
+                                 addRunCommand(app),         addLearnCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,3 @@
+nidplan_module(learning
+  SOURCES rule_learner.cpp
+  DEPENDS nidplan::relational)

@@ -1,0 +1,51 @@
+// `nidplan learn`: rules learned from the loop's experience, written in libPRADA's format, and
+// bad input refused with its line.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "support/run_nidplan.h"
+
+namespace {
+
+const std::string kSource = std::string(NIDPLAN_SOURCE_DIR);
+
+TEST(LearnCommand, LearnsRulesThatPlan) {
+  const std::string out =
+      ::testing::TempDir() + "nidplan-learned-" + std::to_string(::getpid()) + ".dat";
+  const auto r = nidplan::testing::runNidplan(
+      "learn " + kSource + "/tests/data/experience/robot_table_stacking.dat --symbols " + kSource +
+      "/domains/robot_table/symbols.dat -o " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("31 experiences"), std::string::npos) << r.out;
+  const std::string rules = nidplan::testing::readText(out);
+  EXPECT_NE(rules.find("graspCylinder(X)"), std::string::npos) << rules;
+  EXPECT_NE(rules.find("placeCylinder(X Y)"), std::string::npos) << rules;
+  // the learned rules load and plan the stacking
+  const auto p = nidplan::testing::runNidplan("plan " + kSource + "/domains/robot_table --rules " +
+                                              out + " --reward " + kSource +
+                                              "/domains/robot_table/reward-stack.dat --trials 3");
+  EXPECT_EQ(p.code, 0) << p.out << p.err;
+  std::remove(out.c_str());
+}
+
+TEST(LearnCommand, BadExperienceIsAnInputErrorAndWritesNothing) {
+  const std::string out =
+      ::testing::TempDir() + "nidplan-learned-bad-" + std::to_string(::getpid()) + ".dat";
+  auto r = nidplan::testing::runNidplan("learn " + kSource +
+                                        "/tests/data/experience/cut_short.dat --symbols " +
+                                        kSource + "/domains/robot_table/symbols.dat -o " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("cut_short.dat:4:"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::ifstream(out).good());
+  r = nidplan::testing::runNidplan(
+      "learn " + kSource + "/tests/data/experience/robot_table_stacking.dat --symbols " + kSource +
+      "/domains/robot_table/symbols.dat -o /nonexistent/dir/rules.dat");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "");  // refused before the search
+}
+
+}  // namespace
