@@ -158,18 +158,32 @@ class Learner {
   double fitOutcomes(Rule& rule, const std::vector<Covered>& covered) const {
     std::vector<std::pair<Changes, int>> groups;
     int unexplained = 0;
+    std::vector<int> own(covered.size(), -1);  // each experience's group, -1: not expressible
     Changes c;
-    for (const Covered& k : covered) {
-      if (!abstractChanges(diffs_[k.experience], k.sub, symbols_, c)) {
+    for (std::size_t k = 0; k < covered.size(); ++k) {
+      if (!abstractChanges(diffs_[covered[k].experience], covered[k].sub, symbols_, c)) {
         ++unexplained;
         continue;
       }
       auto g =
           std::find_if(groups.begin(), groups.end(), [&](const auto& p) { return p.first == c; });
+      own[k] = static_cast<int>(g - groups.begin());
       if (g == groups.end())
         groups.emplace_back(c, 1);
       else
         ++g->second;
+    }
+    // An outcome explains an experience when applying it to the state gives the next state:
+    // its own change, and any other whose extra literals already held (e.g. -home(Z) when
+    // home(Z) was false).
+    std::vector<std::vector<std::size_t>> explains(covered.size());
+    for (std::size_t k = 0; k < covered.size(); ++k) {
+      const Experience& e = ex_[covered[k].experience];
+      for (std::size_t g = 0; g < groups.size(); ++g)
+        if (static_cast<int>(g) == own[k] ||
+            relational::applyOutcome(e.before, relational::Outcome{0.0, groups[g].first, {}},
+                                     covered[k].sub, symbols_) == e.after)
+          explains[k].push_back(g);
     }
     const double n = static_cast<double>(covered.size());
     std::vector<char> kept(groups.size(), 1);
@@ -181,11 +195,13 @@ class Learner {
         else
           complexity += static_cast<double>(groups[g].first.size());
       double log_l = 0.0;
-      for (std::size_t g = 0; g < groups.size(); ++g)
-        log_l += groups[g].second *
-                 std::log(kept[g] ? groups[g].second / n + s_.p_min * noise : s_.p_min * noise);
-      if (unexplained > 0)
-        log_l += unexplained * std::log(s_.p_min * noise);
+      for (std::size_t k = 0; k < covered.size(); ++k) {
+        double l = s_.p_min * noise;
+        for (std::size_t g : explains[k])
+          if (kept[g])
+            l += groups[g].second / n;
+        log_l += std::log(l);
+      }
       return log_l - s_.alpha * complexity;
     };
     double best = contribution();
@@ -429,7 +445,7 @@ class Learner {
       case SearchOperator::ExplainExamples: {
         const CoverageChecker cc(fitted);
         for (std::size_t i = 0; i < ex_.size(); ++i)
-          if (cc.cover(ex_[i].before, ex_[i].action).by_default && !diffs_[i].empty())
+          if (cc.cover(ex_[i].before, ex_[i].action).by_default)
             out.push_back(withRule(rules, none, explain(i)));
         break;
       }
@@ -562,6 +578,7 @@ LearnedRules learnRules(const std::vector<Experience>& experiences, const Symbol
         on_step(out);
     } else {
       failed[k] = 1;
+      bonus[k] = 0.0;  // the bonus is for recent successes
     }
   }
   return out;

@@ -83,6 +83,12 @@ TEST(RuleLearner, ScoreIsTheLikelihoodLessTheComplexity) {
   const double noise = 2.0 / 3;
   EXPECT_NEAR(scoreRules({}, {grasped, grasped, failed}, t.d.symbols, s),
               2 * std::log(noise * 1e-11) + std::log((1 - noise) * 100 * 1e-11), 1e-9);
+  // an outcome explains what applying it gives: -home(Z) explains also a grasp that changed
+  // nothing when home(robot) was false already, so that one has L = 1/2 + 1/2
+  const Experience left_home{t.start(), t.action("graspCylinder", {"a"}), t.away(), ""};
+  const Experience nothing{t.away(), t.action("graspCylinder", {"a"}), t.away(), ""};
+  EXPECT_NEAR(scoreRules({rule}, {left_home, nothing}, t.d.symbols, s),
+              std::log(0.5) + std::log(1.0) - 0.5 * (2 + 1), 1e-12);
   // a rule that covers nothing is dropped: the same as no rule
   relational::Rule never = rule;
   never.context.push_back(t.literal("inhand", {0}));

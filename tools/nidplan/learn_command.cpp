@@ -79,7 +79,8 @@ Subcommand addLearnCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(kNonNegative);
   sub->add_option("--seed", o->settings.seed, "random seed (the choice of search operators)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kNonNegative);
   return {sub, [o] { return run(*o); }};
 }
 

@@ -5,8 +5,10 @@
 // accepting the best proposal when it raises the score
 //   sum_i log L_i - alpha * sum over rules (#context literals + #outcome literals),
 // with each rule's outcomes fit to the experiences it covers (their changes abstracted into the
-// rule's variables, distinct ones merged, probabilities their frequencies; outcomes whose
-// removal to noise raises the score removed greedily) and the default rule's noise refit.
+// rule's variables, distinct ones merged, probabilities their frequencies, the note's p_min = 0
+// fit, not libPRADA's penalised optimisation; outcomes whose removal to noise raises the score
+// removed greedily) and the default rule's noise refit. An outcome explains an experience when
+// applying it to the state gives the next state.
 // Binary symbols only: a change of a function value counts as noise.
 
 #include <cstdint>
