@@ -10,6 +10,15 @@ namespace nidplan::agent {
 ActionPrimitives::ActionPrimitives(std::vector<motion::MotionPrimitive> primitives,
                                    const relational::Domain& domain)
     : primitives_(std::move(primitives)) {
+  // a primitive of an action no rule is about is never chosen: left out (learned rules may
+  // lack an action the experience never showed)
+  primitives_.erase(std::remove_if(primitives_.begin(), primitives_.end(),
+                                   [&](const motion::MotionPrimitive& p) {
+                                     const auto s = domain.symbols.find(p.action());
+                                     return s && domain.symbols[*s].isAction() &&
+                                            domain.rules.rulesFor(*s).empty();
+                                   }),
+                    primitives_.end());
   for (std::size_t i = 0; i < primitives_.size(); ++i) {
     const motion::MotionPrimitive& p = primitives_[i];
     const util::SourceLocation at{p.file(), 0, 0};

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <optional>
+#include <utility>
 
 #include "nidplan/relational/coverage.h"
 #include "nidplan/relational/io/outcome_text.h"
@@ -31,14 +33,26 @@ std::vector<std::pair<std::size_t, std::vector<relational::Literal>>> desiredRul
     throw util::InputError(util::SourceLocation{primitive.file(), 0, 0},
                            "the domain has no action '" + primitive.action() + "'");
   std::vector<std::pair<std::size_t, std::vector<relational::Literal>>> out;
+  std::optional<util::InputError> parse_error;
+  bool read_somewhere = false;
   for (std::size_t r = 0; r < domain.rules.rules.size(); ++r) {
     const relational::Rule& rule = domain.rules.rules[r];
     if (rule.is_default || rule.action.symbol != *symbol)
       continue;
-    std::vector<relational::Literal> changes =
-        relational::io::readOutcomeOf(rule, primitive.outcome(), domain.symbols);
-    if (!relational::io::findOutcome(rule, changes))
+    // deictic references may be named otherwise than in the rule (a learned rule's Z for the
+    // primitive's R); a rule under which the text does not read is not the one
+    std::optional<std::pair<std::size_t, std::vector<relational::Literal>>> match;
+    try {
+      match = relational::io::matchOutcome(rule, primitive.outcome(), domain.symbols);
+      read_somewhere = true;
+    } catch (const util::InputError& e) {
+      if (!parse_error)
+        parse_error = e;
       continue;
+    }
+    if (!match)
+      continue;
+    std::vector<relational::Literal> changes = std::move(match->second);
     for (const relational::Literal& l : changes)
       if (!l.isBinary())
         throw util::InputError(rule.where, "the outcome '" + primitive.outcome() +
@@ -46,6 +60,8 @@ std::vector<std::pair<std::size_t, std::vector<relational::Literal>>> desiredRul
                                                "observed in a physics trial");
     out.emplace_back(r, std::move(changes));
   }
+  if (out.empty() && parse_error && !read_somewhere)
+    throw *parse_error;  // the outcome text itself is broken
   if (out.empty()) {
     std::string rules = "the domain's rules";  // a generated default rule has no file
     for (const relational::Rule& rule : domain.rules.rules)

@@ -31,10 +31,10 @@ std::vector<std::size_t> applySuccessRates(RuleSet& rules, const SymbolTable& sy
         continue;
       if (rule.action.arity > 0 && !rule.action.args[0].variable)
         continue;  // ground rules: skip
-      const std::optional<std::size_t> o =
-          io::findOutcome(rule, io::readOutcomeOf(rule, r.outcome, symbols));
-      if (!o)
+      const auto match = io::matchOutcome(rule, r.outcome, symbols);
+      if (!match)
         continue;
+      const std::optional<std::size_t> o = match->first;
       if (rule.outcomes.size() != 1)
         throw util::InputError(rule.where, "the rule for " + r.action +
                                                " has outcomes besides the desired one and noise; "

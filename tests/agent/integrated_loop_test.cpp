@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "nidplan/agent/loop_trials.h"
 #include "nidplan/motion/motion_report.h"
 #include "nidplan/planning/registry.h"
@@ -189,6 +191,23 @@ TEST(LoopTrials, NoisyWorldsAreSeededPerTrialAndTallied) {
     }
   EXPECT_THROW(runLoopTrials(*planner, primitives, world(), settings, 1, -0.1), util::InputError);
   EXPECT_THROW(runLoopTrials(*planner, primitives, world(), settings, 0, 0.0), util::InputError);
+}
+
+TEST(ActionPrimitives, LeavesOutPrimitivesOfActionsNoRuleIsAbout) {
+  relational::Domain domain = robotTable("reward.dat");
+  auto& rules = domain.rules.rules;  // as learned rules would be without homing experience
+  rules.erase(std::remove_if(rules.begin(), rules.end(),
+                             [&](const relational::Rule& r) {
+                               return !r.is_default &&
+                                      domain.symbols[r.action.symbol].name == "homing";
+                             }),
+              rules.end());
+  domain.rules.reindex();
+  const ActionPrimitives primitives(robotTablePrimitives(), domain);
+  EXPECT_EQ(primitives.all().size(), 2u);
+  EXPECT_FALSE(primitives.indexOf("homing").has_value());
+  EXPECT_TRUE(primitives.indexOf("placeCylinder").has_value());
+  EXPECT_TRUE(primitives.withoutPrimitive(domain).empty());
 }
 
 TEST(ActionPrimitives, RefusesTwoPrimitivesForOneActionAndAWrongArgumentCount) {

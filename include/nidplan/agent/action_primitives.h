@@ -19,7 +19,7 @@ class ActionPrimitives {
   /// util::InputError, at the primitive's file, for a primitive whose action the domain lacks
   /// or takes another number of arguments, whose outcome no rule of the action has (or that
   /// does not read), whose arguments lack a variable of the action in such a rule, and for two
-  /// primitives of the same action.
+  /// primitives of the same action. Primitives of actions that no rule is about are left out.
   ActionPrimitives(std::vector<motion::MotionPrimitive> primitives,
                    const relational::Domain& domain);
 

@@ -1,8 +1,12 @@
 #include "nidplan/relational/io/outcome_text.h"
 
 #include <algorithm>
+#include <cctype>
+#include <functional>
 
 #include "nidplan/relational/io/prada_files.h"
+#include "nidplan/util/error.h"
+#include "prada_syntax.h"
 
 namespace nidplan::relational::io {
 
@@ -35,6 +39,105 @@ std::optional<std::size_t> findOutcome(const Rule& rule, const std::vector<Liter
         }))
       return i;
   }
+  return std::nullopt;
+}
+
+namespace {
+
+bool wordChar(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+
+// Calls f(piece, is_word) for the text cut into words and what lies between them.
+template <class F>
+void forEachWord(const std::string& text, F&& f) {
+  for (std::size_t i = 0; i < text.size();) {
+    std::size_t j = i;
+    const bool word = wordChar(text[i]);
+    while (j < text.size() && wordChar(text[j]) == word)
+      ++j;
+    f(text.substr(i, j - i), word);
+    i = j;
+  }
+}
+
+// The variable names of an outcome text, in order of first appearance.
+std::vector<std::string> variablesOf(const std::string& text) {
+  std::vector<std::string> names;
+  forEachWord(text, [&](const std::string& w, bool word) {
+    if (word && isVariableName(w) && std::find(names.begin(), names.end(), w) == names.end())
+      names.push_back(w);
+  });
+  return names;
+}
+
+// The text with the names `from` replaced by `to`.
+std::string renamed(const std::string& text, const std::vector<std::string>& from,
+                    const std::vector<std::string>& to) {
+  std::string out;
+  forEachWord(text, [&](const std::string& w, bool word) {
+    const auto at = word ? std::find(from.begin(), from.end(), w) : from.end();
+    out += at == from.end() ? w : to[static_cast<std::size_t>(at - from.begin())];
+  });
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::pair<std::size_t, std::vector<Literal>>> matchOutcome(
+    const Rule& rule, const std::string& text, const SymbolTable& symbols) {
+  std::vector<std::string> action_names, deictic_names;
+  for (int v : rule.actionVariables())
+    action_names.push_back(rule.variable_names[v]);
+  for (int v : rule.deicticVariables())
+    deictic_names.push_back(rule.variable_names[v]);
+  // the text's variables that are not the action's: to be matched to the rule's references
+  std::vector<std::string> free;
+  for (const std::string& v : variablesOf(text))
+    if (std::find(action_names.begin(), action_names.end(), v) == action_names.end())
+      free.push_back(v);
+  std::optional<util::InputError> first_error;  // of the text as written
+  bool any_read = false;
+  auto attempt = [&](const std::string& candidate)
+      -> std::optional<std::pair<std::size_t, std::vector<Literal>>> {
+    try {
+      std::vector<Literal> changes = readOutcomeOf(rule, candidate, symbols);
+      any_read = true;
+      if (const auto k = findOutcome(rule, changes))
+        return std::make_pair(*k, std::move(changes));
+    } catch (const util::InputError& e) {
+      if (!first_error)
+        first_error = e;
+    }
+    return std::nullopt;
+  };
+  if (auto m = attempt(text))  // the names as they are
+    return m;
+  // injective assignments of the free variables to the rule's references, in order
+  std::vector<int> pick(free.size(), 0);
+  std::function<std::optional<std::pair<std::size_t, std::vector<Literal>>>(std::size_t)> assign =
+      [&](std::size_t i) -> std::optional<std::pair<std::size_t, std::vector<Literal>>> {
+    if (i == free.size()) {
+      std::vector<std::string> to;
+      for (int p : pick)
+        to.push_back(deictic_names[static_cast<std::size_t>(p)]);
+      return attempt(renamed(text, free, to));
+    }
+    for (std::size_t d = 0; d < deictic_names.size(); ++d) {
+      if (std::find(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(i),
+                    static_cast<int>(d)) != pick.begin() + static_cast<std::ptrdiff_t>(i))
+        continue;
+      pick[i] = static_cast<int>(d);
+      if (auto m = assign(i + 1))
+        return m;
+    }
+    return std::nullopt;
+  };
+  if (!free.empty() && free.size() <= deictic_names.size())
+    if (auto m = assign(0))
+      return m;
+  if (!any_read && first_error)
+    throw *first_error;  // no renaming reads: the text itself is broken
   return std::nullopt;
 }
 

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nidplan/relational/rule.h"
@@ -19,5 +20,13 @@ std::vector<Literal> readOutcomeOf(const Rule& rule, const std::string& text,
 
 /// The index of the rule's outcome with exactly these changes (in any order), if any.
 std::optional<std::size_t> findOutcome(const Rule& rule, const std::vector<Literal>& changes);
+
+/// The rule's outcome that `text` names, with the changes read in the rule's variables. The
+/// text's names for the action's arguments are the rule's; its other variables may name the
+/// rule's deictic references differently, one to one (a learned rule calls the robot Z where a
+/// primitive written for the hand-made rule says R): every renaming is tried, the first that
+/// finds an outcome wins. util::InputError if the text reads under no renaming.
+std::optional<std::pair<std::size_t, std::vector<Literal>>> matchOutcome(
+    const Rule& rule, const std::string& text, const SymbolTable& symbols);
 
 }  // namespace nidplan::relational::io

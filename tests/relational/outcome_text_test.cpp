@@ -1,0 +1,54 @@
+// An outcome named as text (a primitive's `outcome:`) found among a rule's outcomes, with the
+// rule's deictic references named differently (a learned rule's Z for the hand-made rule's R).
+
+#include "nidplan/relational/io/outcome_text.h"
+
+#include <gtest/gtest.h>
+
+#include "nidplan/relational/io/prada_files.h"
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/error.h"
+
+namespace nidplan::relational::io {
+namespace {
+
+struct Learned {
+  SymbolTable symbols = readSymbols(
+      util::readFile(NIDPLAN_SOURCE_DIR "/domains/robot_table/symbols.dat"), "symbols.dat");
+  ObjectTable objects;
+  // as `nidplan learn` writes it: the robot is Z, the table Y
+  RuleSet rules = readRules(
+      "ACTION:\n  graspCylinder(X)\nCONTEXT:\n  table(Y) home(Z)\nOUTCOMES:\n"
+      "  0.6 -on(X Y) inhand(X) -home(Z)\n  0.4 -home(Z)\n  0 <noise>\n",
+      "learned.dat", symbols, objects);
+  const Rule& rule() const {
+    for (const Rule& r : rules.rules)
+      if (!r.is_default)
+        return r;
+    throw std::logic_error("no rule");
+  }
+};
+
+TEST(OutcomeText, MatchesUpToTheNamesOfReferences) {
+  const Learned l;
+  // the primitive's text, in the hand-made rule's variables (Y the table, R the robot)
+  const auto m = matchOutcome(l.rule(), "inhand(X) -on(X Y) -home(R)", l.symbols);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_EQ(m->first, 0u);
+  EXPECT_EQ(m->second.size(), 3u);
+  // the names may be swapped too: W for the table, V for the robot
+  const auto swapped = matchOutcome(l.rule(), "-home(V) inhand(X) -on(X W)", l.symbols);
+  ASSERT_TRUE(swapped.has_value());
+  EXPECT_EQ(swapped->first, 0u);
+  // the other outcome
+  EXPECT_EQ(matchOutcome(l.rule(), "-home(R)", l.symbols)->first, 1u);
+  // reads, but is no outcome of the rule
+  EXPECT_FALSE(matchOutcome(l.rule(), "inhand(X)", l.symbols).has_value());
+  // the action's argument keeps its name: X is the grasped cylinder, not a reference
+  EXPECT_FALSE(matchOutcome(l.rule(), "inhand(Y) -on(Y X) -home(R)", l.symbols).has_value());
+  // a broken text is an input error
+  EXPECT_THROW(matchOutcome(l.rule(), "inhandd(X)", l.symbols), util::InputError);
+}
+
+}  // namespace
+}  // namespace nidplan::relational::io
