@@ -5,7 +5,8 @@
 // grasps, so a weaker primitive shows as more actions, not only as fewer goals: the thesis's
 // point that better primitives make the symbolic plans more feasible, measured in the loop.
 //
-//   build/bench/integrated_loop [--trials N] [--noise a,b,...] [--out DIR]
+//   build/bench/integrated_loop [--trials N] [--noise a,b,...] [--variant NAME=PRECISIONS]...
+//                               [--out DIR]
 
 #include <cstdio>
 #include <cstdlib>
@@ -32,6 +33,7 @@ struct Options {
   int trials = 20;
   std::vector<double> noise = {0.0, 0.02, 0.04, 0.06};
   std::string out = kSource + "/bench/results";
+  std::vector<std::pair<std::string, std::string>> variants;  // more grasp precisions to try
 };
 
 struct Variant {
@@ -79,8 +81,14 @@ int main(int argc, char** argv) {
       o.noise = parseList(argv[++i]);
     else if (a == "--out" && i + 1 < argc)
       o.out = argv[++i];
-    else {
-      std::fprintf(stderr, "usage: integrated_loop [--trials N] [--noise a,b,...] [--out DIR]\n");
+    else if (a == "--variant" && i + 1 < argc &&
+             std::string(argv[i + 1]).find('=') != std::string::npos) {
+      const std::string v = argv[++i];
+      o.variants.emplace_back(v.substr(0, v.find('=')), v.substr(v.find('=') + 1));
+    } else {
+      std::fprintf(stderr,
+                   "usage: integrated_loop [--trials N] [--noise a,b,...] "
+                   "[--variant NAME=PRECISIONS]... [--out DIR]\n");
       return 2;
     }
   }
@@ -97,7 +105,7 @@ int main(int argc, char** argv) {
     settings.trial.planner = motion::PlannerChoice::AicoThenOmpl;
     settings.max_steps = 8;
 
-    const std::vector<Variant> variants = {
+    std::vector<Variant> variants = {
         {"expert", ""},
         {"hand-tuned grasp", kSource + "/primitives/grasp_cylinder.tuned-by-hand.yaml"},
         {"CMA grasp", kSource + "/docs/chapter5/grasp_cylinder/tune/precisions.yaml"}};
