@@ -197,6 +197,19 @@ TEST(StateChange, IsWrittenAsAnOutcomeAndReadsBackAsOne) {
   EXPECT_EQ(writeStateChange(d.state, d.state, d.symbols, d.objects), "<no-change>");
 }
 
+TEST(StateChange, FunctionValuesThatChangeOrDisappear) {
+  const Loaded c = load(kData + "/coins/symbols.dat", kData + "/coins/rules.dat",
+                        kData + "/coins/state.dat", kData + "/coins/reward.dat");
+  ObjectTable objects = c.objects;
+  // count(a) from 1 to 2, count(b) newly 3; then count(a) unset (libPRADA's 0)
+  const State more = readState("coin(a) coin(b) coin(c) heads(b) count(a)=2 count(b)=3", "more",
+                               c.symbols, objects, NewObjects::Reject);
+  const State none =
+      readState("coin(a) coin(b) coin(c) heads(b)", "none", c.symbols, objects, NewObjects::Reject);
+  EXPECT_EQ(writeStateChange(c.state, more, c.symbols, c.objects), "count(a)=2 count(b)=3");
+  EXPECT_EQ(writeStateChange(c.state, none, c.symbols, c.objects), "count(a)=0");
+}
+
 TEST(ExperienceFile, RoundTripsAndNamesTheLineOfABrokenTriple) {
   const Loaded d = robotTable();
   const State grasped = afterGraspingA(d);
