@@ -34,11 +34,12 @@ int run(const LearnOptions& o) {
     for (relational::io::Experience& e :
          relational::io::readExperiences(util::readFile(f), f, symbols, objects))
       experiences.push_back(std::move(e));
-  for (relational::io::Experience& e : experiences)  // later files may add objects
-    for (relational::State* s : {&e.before, &e.after}) {
-      s->setObjectCount(objects.size());
-      s->derive(symbols);
-    }
+  if (o.experience.size() > 1)  // a later file may have added objects to the earlier states
+    for (relational::io::Experience& e : experiences)
+      for (relational::State* s : {&e.before, &e.after}) {
+        s->setObjectCount(objects.size());
+        s->derive(symbols);
+      }
   std::printf("nidplan learn: %zu experiences, %zu objects, alpha %g, seed %llu\n",
               experiences.size(), objects.size(), o.settings.alpha,
               static_cast<unsigned long long>(o.settings.seed));

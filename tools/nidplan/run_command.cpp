@@ -43,11 +43,7 @@ struct RunOptions {
 };
 
 std::string stateText(const relational::State& s, const relational::Domain& d) {
-  std::string text = relational::io::writeState(s, d.symbols, d.objects);
-  text = text.substr(text.find('\n') + 1);  // without the object list
-  while (!text.empty() && text.back() == '\n')
-    text.pop_back();
-  return text;
+  return relational::io::writeStateLiterals(s, d.symbols, d.objects);
 }
 
 std::string outcomeText(const agent::LoopStep& s) {

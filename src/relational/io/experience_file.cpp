@@ -9,19 +9,6 @@
 
 namespace nidplan::relational::io {
 
-namespace {
-
-// A state file's text is its object list line, then its literals line.
-std::string literalsLine(const State& s, const SymbolTable& symbols, const ObjectTable& objects) {
-  std::string text = writeState(s, symbols, objects);
-  text = text.substr(text.find('\n') + 1);
-  while (!text.empty() && text.back() == '\n')
-    text.pop_back();
-  return text;
-}
-
-}  // namespace
-
 std::string writeExperiences(const std::vector<Experience>& experiences, const SymbolTable& symbols,
                              const ObjectTable& objects) {
   std::string out = "[";
@@ -34,9 +21,9 @@ std::string writeExperiences(const std::vector<Experience>& experiences, const S
       if (c == '\n' || c == '\r')
         c = ' ';
     out += "# " + comment + "\n";
-    out += literalsLine(e.before, symbols, objects) + "\n";
+    out += writeStateLiterals(e.before, symbols, objects) + "\n";
     out += toString(e.action, symbols, objects) + "\n";
-    out += literalsLine(e.after, symbols, objects) + "\n";
+    out += writeStateLiterals(e.after, symbols, objects) + "\n";
   }
   return out;
 }

@@ -94,11 +94,8 @@ Literal atomLiteral(GroundAtom a, const SymbolTable& symbols) {
 
 }  // namespace
 
-std::string writeState(const State& state, const SymbolTable& symbols, const ObjectTable& objects) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < objects.size(); ++i)
-    out += (i ? " " : "") + objects.name(static_cast<ObjectIndex>(i));
-  out += "]\n";
+std::string writeStateLiterals(const State& state, const SymbolTable& symbols,
+                               const ObjectTable& objects) {
   const State p = state.primitivePart(symbols);
   std::vector<std::string> lits;
   for (GroundAtom a : p.facts())
@@ -109,10 +106,17 @@ std::string writeState(const State& state, const SymbolTable& symbols, const Obj
     l.value = v;
     lits.push_back(formatLiteral(l, symbols, objects, {}));
   }
+  std::string out;
   for (std::size_t i = 0; i < lits.size(); ++i)
     out += (i ? " " : "") + lits[i];
-  out += "\n";
   return out;
+}
+
+std::string writeState(const State& state, const SymbolTable& symbols, const ObjectTable& objects) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    out += (i ? " " : "") + objects.name(static_cast<ObjectIndex>(i));
+  return out + "]\n" + writeStateLiterals(state, symbols, objects) + "\n";
 }
 
 std::string writeStateChange(const State& before, const State& after, const SymbolTable& symbols,

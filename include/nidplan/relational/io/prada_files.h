@@ -31,6 +31,9 @@ State readState(const std::string& text, const std::string& file, const SymbolTa
                 ObjectTable& objects, NewObjects policy = NewObjects::Add, int first_line = 1);
 /// The object list and the primitive literals that hold (derived ones are recomputed on read).
 std::string writeState(const State& state, const SymbolTable& symbols, const ObjectTable& objects);
+/// The primitive literals that hold, on one line (a state file's second line).
+std::string writeStateLiterals(const State& state, const SymbolTable& symbols,
+                               const ObjectTable& objects);
 /// What changed from `before` to `after` in their primitive parts, as an outcome is written:
 /// "inhand(a) -on(a table)" (sorted by atom), or "<no-change>".
 std::string writeStateChange(const State& before, const State& after, const SymbolTable& symbols,
