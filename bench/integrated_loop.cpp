@@ -1,12 +1,16 @@
 // The integrated loop on noisy worlds (`nidplan run --trials --noise`): how many actions the
-// robot needs to stack the cylinder a on the box b (domains/robot_table, goal on(a b)), and
+// robot needs to stack the cylinder a on the box b (domains/robot_table, goal on(a b); with
+// --goal full, the domain's own goal, on(a b) and home(robot)), and
 // how often each grasp it tries holds, with the expert grasp precisions, the hand-tuned ones
 // and the CMA-ES ones of docs/chapter5 (reduced budget). Replanning recovers from failed
 // grasps, so a weaker primitive shows as more actions, not only as fewer goals: the thesis's
 // point that better primitives make the symbolic plans more feasible, measured in the loop.
 //
 //   build/bench/integrated_loop [--trials N] [--noise a,b,...] [--variant NAME=PRECISIONS]...
-//                               [--out DIR]
+//                               [--goal stack|full] [--out DIR]
+//
+// Writes DIR/integrated_loop{.csv,.md,_actions.svg,_grasps.svg} (integrated_loop_full* for
+// --goal full).
 
 #include <cstdio>
 #include <cstdlib>
@@ -33,6 +37,7 @@ struct Options {
   int trials = 20;
   std::vector<double> noise = {0.0, 0.02, 0.04, 0.06};
   std::string out = kSource + "/bench/results";
+  bool full_goal = false;  // the domain's reward.dat instead of reward-stack.dat
   std::vector<std::pair<std::string, std::string>> variants;  // more grasp precisions to try
 };
 
@@ -81,6 +86,9 @@ int main(int argc, char** argv) {
       o.noise = parseList(argv[++i]);
     else if (a == "--out" && i + 1 < argc)
       o.out = argv[++i];
+    else if (a == "--goal" && i + 1 < argc &&
+             (std::string(argv[i + 1]) == "stack" || std::string(argv[i + 1]) == "full"))
+      o.full_goal = std::string(argv[++i]) == "full";
     else if (a == "--variant" && i + 1 < argc &&
              std::string(argv[i + 1]).find('=') != std::string::npos) {
       const std::string v = argv[++i];
@@ -88,14 +96,17 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: integrated_loop [--trials N] [--noise a,b,...] "
-                   "[--variant NAME=PRECISIONS]... [--out DIR]\n");
+                   "[--variant NAME=PRECISIONS]... [--goal stack|full] [--out DIR]\n");
       return 2;
     }
   }
   try {
     relational::io::DomainFiles files =
         relational::io::DomainFiles::inFolder(kSource + "/domains/robot_table");
-    files.reward = kSource + "/domains/robot_table/reward-stack.dat";
+    files.reward =
+        kSource + "/domains/robot_table/" + (o.full_goal ? "reward.dat" : "reward-stack.dat");
+    const std::string goal = o.full_goal ? "on(a b) and home(robot)" : "on(a b)";
+    const std::string stem = o.out + (o.full_goal ? "/integrated_loop_full" : "/integrated_loop");
     const relational::Domain domain = relational::io::loadDomain(files);
     const planning::PlanningTask task(domain);
     auto planner = planning::makePlanner("prada", task);
@@ -133,10 +144,12 @@ int main(int argc, char** argv) {
 
     std::string csv = "variant,noise,trials,goals,mean_actions,grasps_taken,grasps_held,seconds\n";
     std::string md =
-        "Integrated loop, goal on(a b) in primitives/worlds/robot_table.yaml, " +
+        "Integrated loop, goal " + goal + " in primitives/worlds/robot_table.yaml, " +
         std::to_string(o.trials) +
         " trials per cell (PRADA, AICO with the OMPL fallback, at most 8 actions; "
-        "`build/bench/integrated_loop`). CMA grasp: the precisions of "
+        "`build/bench/integrated_loop" +
+        std::string(o.full_goal ? " --goal full" : "") +
+        "`). CMA grasp: the precisions of "
         "docs/chapter5/grasp_cylinder (the reduced budget).\n\n"
         "| grasp precisions | noise (m) | goal reached | mean actions | grasps held / tried |\n"
         "|---|---|---|---|---|\n";
@@ -165,16 +178,15 @@ int main(int argc, char** argv) {
           rate_plot[k].y.push_back(graspRate(r.summary));
         }
     }
-    util::PlotOptions actions_options{"Integrated loop: actions to stack a on b", "noise (m)",
+    util::PlotOptions actions_options{"Integrated loop: actions to reach " + goal, "noise (m)",
                                       "mean actions per trial"};
     util::PlotOptions rate_options{"Integrated loop: grasps that held", "noise (m)",
                                    "held / tried"};
     util::writeFilesAtomically(
-        {{o.out + "/integrated_loop.csv", csv},
-         {o.out + "/integrated_loop.md", md},
-         {o.out + "/integrated_loop_actions.svg",
-          util::renderLinePlot(actions_plot, actions_options)},
-         {o.out + "/integrated_loop_grasps.svg", util::renderLinePlot(rate_plot, rate_options)}});
+        {{stem + ".csv", csv},
+         {stem + ".md", md},
+         {stem + "_actions.svg", util::renderLinePlot(actions_plot, actions_options)},
+         {stem + "_grasps.svg", util::renderLinePlot(rate_plot, rate_options)}});
     std::printf("%s", md.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "integrated_loop: %s\n", e.what());

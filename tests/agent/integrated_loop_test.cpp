@@ -35,8 +35,10 @@ std::vector<motion::MotionPrimitive> robotTablePrimitives() {
           motion::MotionPrimitive::fromFile(kSource + "/primitives/homing.yaml")};
 }
 
-motion::Scene world() {
-  return motion::Scene::fromFile(kSource + "/primitives/worlds/robot_table.yaml");
+const std::string kWorld = kSource + "/primitives/worlds/robot_table.yaml";
+
+motion::Scene world(const std::string& file = kWorld) {
+  return motion::Scene::fromFile(file);
 }
 
 // The loop on the robot_table world with PRADA and AICO falling back to OMPL.
@@ -45,14 +47,15 @@ struct LoopRun {
   LoopResult result;
   std::size_t reported = 0;
 
-  explicit LoopRun(const std::string& reward) : domain(robotTable(reward)) {
+  explicit LoopRun(const std::string& reward, const std::string& world_file = kWorld)
+      : domain(robotTable(reward)) {
     const planning::PlanningTask task(domain);
     auto planner = planning::makePlanner("prada", task);
     LoopSettings settings;
     settings.trial.planner = motion::PlannerChoice::AicoThenOmpl;
     settings.max_steps = 6;
-    result = runIntegratedLoop(*planner, ActionPrimitives(robotTablePrimitives(), domain), world(),
-                               settings, [&](const LoopStep&) { ++reported; });
+    result = runIntegratedLoop(*planner, ActionPrimitives(robotTablePrimitives(), domain),
+                               world(world_file), settings, [&](const LoopStep&) { ++reported; });
   }
 };
 
@@ -89,24 +92,44 @@ TEST(IntegratedLoop, GraspsAndPlacesACylinderOnTheBoxThroughPhysics) {
   EXPECT_TRUE(holds(domain, r.final_state, "on", {"c", "table"}));  // c was not disturbed
 }
 
-TEST(IntegratedLoop, AnOutcomeTheRulesDidNotPromiseIsObservedAsNoise) {
-  // With home(robot) in the goal the arm goes home after placing; the expert homing primitive
-  // (tuned on scenarios without an object at the hand) sweeps a finger through the cylinder
-  // just put down. The state the planner then sees is the knocked-over world's.
-  const LoopRun run("reward.dat");  // on(a b) home(robot)
+TEST(IntegratedLoop, ReachesTheDomainsFullGoalAndGoesHomeWithoutDisturbingThePlacedCylinder) {
+  // on(a b) and home(robot): after the place the open hand goes home past the cylinder it has
+  // just put down, which must still stand on b (it walked off b on its rim before the objects
+  // had rolling friction, sim::PhysicsSettings::object_rolling_friction).
+  const LoopRun run("reward.dat");
   const relational::Domain& domain = run.domain;
   const LoopResult& r = run.result;
-  ASSERT_GE(r.steps.size(), 3u);
+  ASSERT_EQ(r.status, LoopStatus::GoalReached) << r.reason;
+  ASSERT_EQ(r.steps.size(), 3u);
+  EXPECT_EQ(r.steps[0].action_text, "graspCylinder(a)");
+  EXPECT_EQ(r.steps[1].action_text, "placeCylinder(a b)");
   const LoopStep& home = r.steps[2];
   EXPECT_EQ(home.action_text, "homing()");
-  EXPECT_EQ(home.observed_outcome, -1);
-  EXPECT_FALSE(home.succeeded());
-  EXPECT_NE(std::find(home.notes.begin(), home.notes.end(), "knocked over a"), home.notes.end());
-  EXPECT_FALSE(holds(domain, home.after, "on", {"a", "b"}));
-  EXPECT_TRUE(holds(domain, home.after, "home", {"robot"}));
-  // nothing can bring a back on b (a lies on the table, not on it): the planner gives up
-  EXPECT_EQ(r.status, LoopStatus::PlannerStopped);
-  EXPECT_TRUE(r.final_state == home.after);
+  for (const LoopStep& step : r.steps)
+    EXPECT_TRUE(step.succeeded()) << step.action_text << ": " << step.observed_change;
+  EXPECT_EQ(home.observed_change, "home(robot)");
+  EXPECT_FALSE(home.execution.anyKnockedOver());
+  EXPECT_TRUE(holds(domain, r.final_state, "on", {"a", "b"}));
+  EXPECT_TRUE(holds(domain, r.final_state, "home", {"robot"}));
+}
+
+TEST(IntegratedLoop, AnOutcomeTheRulesDidNotPromiseIsObservedAsNoise) {
+  // c stands beside the hand's way to a: the grasp knocks it over, which no outcome of the
+  // grasp rule describes. The planner goes on from the world as it now is.
+  const LoopRun run("reward-stack.dat", NIDPLAN_TEST_DATA "/worlds/robot_table_crowded.yaml");
+  const relational::Domain& domain = run.domain;
+  const LoopResult& r = run.result;
+  ASSERT_GE(r.steps.size(), 1u);
+  const LoopStep& grasp = r.steps[0];
+  EXPECT_EQ(grasp.action_text, "graspCylinder(a)");
+  EXPECT_EQ(grasp.observed_outcome, -1);
+  EXPECT_FALSE(grasp.succeeded());
+  EXPECT_NE(std::find(grasp.notes.begin(), grasp.notes.end(), "knocked over c"), grasp.notes.end());
+  EXPECT_TRUE(holds(domain, grasp.before, "on", {"c", "table"}));
+  EXPECT_FALSE(holds(domain, grasp.after, "on", {"c", "table"}));
+  if (r.steps.size() > 1) {
+    EXPECT_TRUE(r.steps[1].before == grasp.after);  // the next decision sees the knocked-over c
+  }
 }
 
 TEST(IntegratedLoop, RefusesAWorldWithoutTheDomainsObjectsAndActionsWithoutPrimitives) {

@@ -29,6 +29,15 @@ TEST(LearnCommand, LearnsRulesThatPlan) {
                                               out + " --reward " + kSource +
                                               "/domains/robot_table/reward-stack.dat --trials 3");
   EXPECT_EQ(p.code, 0) << p.out << p.err;
+  // and drive the loop: the learned place outcome lacks the primitive's -home(R) (the arm
+  // never placed from home), and the primitive is still taken for it
+  const auto run = nidplan::testing::runNidplan(
+      "run " + kSource + "/domains/robot_table --rules " + out + " --world " + kSource +
+      "/primitives/worlds/robot_table.yaml --primitives " + kSource + "/primitives --reward " +
+      kSource + "/domains/robot_table/reward-stack.dat --max-steps 2");
+  EXPECT_NE(run.code, 2) << run.out << run.err;
+  EXPECT_NE(run.out.find("placeCylinder    "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("graspCylinder    "), std::string::npos) << run.out;
   std::remove(out.c_str());
 }
 

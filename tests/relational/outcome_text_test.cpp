@@ -1,5 +1,6 @@
 // An outcome named as text (a primitive's `outcome:`) found among a rule's outcomes, with the
-// rule's deictic references named differently (a learned rule's Z for the hand-made rule's R).
+// rule's deictic references named differently (a learned rule's Z for the hand-made rule's R),
+// or missing (a learned rule that says nothing of the robot).
 
 #include "nidplan/relational/io/outcome_text.h"
 
@@ -48,6 +49,42 @@ TEST(OutcomeText, MatchesUpToTheNamesOfReferences) {
   EXPECT_FALSE(matchOutcome(l.rule(), "inhand(Y) -on(Y X) -home(R)", l.symbols).has_value());
   // a broken text is an input error
   EXPECT_THROW(matchOutcome(l.rule(), "inhandd(X)", l.symbols), util::InputError);
+}
+
+TEST(OutcomeText, LeavesOutWhatALearnedRuleSaysNothingOf) {
+  const SymbolTable symbols = readSymbols(
+      util::readFile(NIDPLAN_SOURCE_DIR "/domains/robot_table/symbols.dat"), "symbols.dat");
+  ObjectTable objects;
+  // as `nidplan learn` wrote them from the stacking experience: the arm never placed from home,
+  // so the place rule has no robot at all; the grasp away from home keeps the robot away
+  const RuleSet rules = readRules(
+      "ACTION:\n  placeCylinder(X Y)\nCONTEXT:\n  --\nOUTCOMES:\n  1 on(X Y) -inhand(X)\n"
+      "  0 <noise>\n\n"
+      "ACTION:\n  graspCylinder(X)\nCONTEXT:\n  table(Y) robot(Z) -home(Z)\nOUTCOMES:\n"
+      "  0.64 <no-change>\n  0.36 -on(X Y) inhand(X)\n  0 <noise>\n\n"
+      "ACTION:\n  homing()\nCONTEXT:\n  --\nOUTCOMES:\n  1 <no-change>\n  0 <noise>\n",
+      "learned.dat", symbols, objects);
+  std::vector<const Rule*> rule;
+  for (const Rule& r : rules.rules)
+    if (!r.is_default)
+      rule.push_back(&r);
+  ASSERT_EQ(rule.size(), 3u);
+  // the primitive's -home(R) is left out with R, which the place rule does not have
+  const auto place = matchOutcome(*rule[0], "on(X Y) -inhand(X) -home(R)", symbols);
+  ASSERT_TRUE(place.has_value());
+  EXPECT_EQ(place->first, 0u);
+  EXPECT_EQ(place->second.size(), 2u);  // the rule's changes, not the text's
+  // R is left out, Y (the table) kept: the grasp, not the <no-change> outcome
+  const auto grasp = matchOutcome(*rule[1], "inhand(X) -on(X Y) -home(R)", symbols);
+  ASSERT_TRUE(grasp.has_value());
+  EXPECT_EQ(grasp->first, 1u);
+  EXPECT_EQ(grasp->second.size(), 2u);
+  // nothing may be left of a text whose every literal is about references, else it would name
+  // the <no-change> outcome: R does not read in this rule, an input error as for any rule
+  // without R
+  EXPECT_THROW(matchOutcome(*rule[2], "home(R)", symbols), util::InputError);
+  // literals over the action's arguments are never left out
+  EXPECT_FALSE(matchOutcome(*rule[0], "on(X Y) -inhand(X) inhand(Y) -home(R)", symbols));
 }
 
 }  // namespace

@@ -220,7 +220,7 @@ Subcommand addEvaluateCommand(CLI::App& app) {
                   "domain folder of the action's rule (default: the primitive's domain:)");
   sub->add_flag("--motion-only", o->motion_only,
                 "success from the trajectory's measures alone: no physics, no grasp test");
-  sub->add_option("--seed", o->seed, "random seed")->capture_default_str();
+  addSeedOption(sub, &o->seed, "random seed");
   addThreadsOption(sub, &o->threads,
                    "threads (0: all cores); the results are the same for any number");
   sub->add_option("--rules-at", o->rules_at,

@@ -91,8 +91,7 @@ Subcommand addExportRulesCommand(CLI::App& app) {
                   "use tuned precisions for an action: ACTION=PRECISIONS_FILE");
   sub->add_option("--planner", o->planner, "aico, ompl or aico+ompl")->capture_default_str();
   o->motion.addTo(sub);
-  sub->add_option("--seed", o->seed, "random seed (noise and the OMPL fallback)")
-      ->capture_default_str();
+  addSeedOption(sub, &o->seed, "random seed (noise and the OMPL fallback)");
   addThreadsOption(sub, &o->threads,
                    "threads (0: all cores); the results are the same for any number");
   sub->add_flag("--motion-only", o->motion_only,

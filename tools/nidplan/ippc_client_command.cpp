@@ -168,8 +168,7 @@ Subcommand addIppcClientCommand(CLI::App& app) {
   sub->add_option("--problem", o->problem,
                   "the problem's name on the server (default: the name inside the file)");
   o->planner.addTo(sub);
-  sub->add_option("--seed", o->seed, "random seed (round k seeds the planner with derive(seed, k))")
-      ->capture_default_str();
+  addSeedOption(sub, &o->seed, "random seed (round k seeds the planner with derive(seed, k))");
   sub->add_option("--time-limit", o->time_limit, "seconds per decision (default: no limit)")
       ->check(kPositive);
   sub->add_option("--io-timeout", o->io_timeout,

@@ -79,9 +79,7 @@ Subcommand addLearnCommand(CLI::App& app) {
   sub->add_option("--max-steps", o->settings.max_steps, "search steps at most")
       ->capture_default_str()
       ->check(kNonNegative);
-  sub->add_option("--seed", o->settings.seed, "random seed (the choice of search operators)")
-      ->capture_default_str()
-      ->check(kNonNegative);
+  addSeedOption(sub, &o->settings.seed, "random seed (the choice of search operators)");
   return {sub, [o] { return run(*o); }};
 }
 

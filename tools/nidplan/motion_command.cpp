@@ -176,7 +176,7 @@ Subcommand addMotionCommand(CLI::App& app) {
   o->motion.addTo(sub);
   sub->add_option("--precisions", o->precisions, "tuned precisions (YAML: TASK.FIELD: value)");
   sub->add_option("--bind", o->binds, "bind a primitive argument to a scene object, ARG=OBJECT");
-  sub->add_option("--seed", o->seed, "seed of the OMPL fallback")->capture_default_str();
+  addSeedOption(sub, &o->seed, "seed of the OMPL fallback");
   sub->add_option("--time-limit", o->time_limit, "seconds for RRTConnect")
       ->capture_default_str()
       ->check(kPositive);

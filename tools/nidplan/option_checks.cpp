@@ -1,5 +1,6 @@
 #include "option_checks.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 
@@ -40,6 +41,21 @@ CLI::Option* addThreadsOption(CLI::App* sub, std::size_t* threads, const std::st
       },
       "0..1024");
   return sub->add_option("--threads", *threads, what)->check(count)->capture_default_str();
+}
+
+CLI::Option* addSeedOption(CLI::App* sub, std::uint64_t* seed, const std::string& what) {
+  const CLI::Validator whole(
+      [](std::string& text) -> std::string {
+        const bool digits =
+            !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        errno = 0;
+        if (digits)
+          std::strtoull(text.c_str(), nullptr, 10);
+        return digits && errno != ERANGE ? ""
+                                         : "must be a whole number from 0 to 2^64 - 1, got " + text;
+      },
+      "0..2^64-1");
+  return sub->add_option("--seed", *seed, what)->check(whole)->capture_default_str();
 }
 
 }  // namespace nidplan::cli

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace nidplan::cli {
@@ -16,5 +17,8 @@ extern const CLI::Validator kNonNegative;
 
 /// --threads N: 0 for all cores, at most 1024; `what` is the help text.
 CLI::Option* addThreadsOption(CLI::App* sub, std::size_t* threads, const std::string& what);
+
+/// --seed N: a whole number from 0 to 2^64 - 1 (CLI11 alone would wrap -1 to 2^64 - 1).
+CLI::Option* addSeedOption(CLI::App* sub, std::uint64_t* seed, const std::string& what);
 
 }  // namespace nidplan::cli

@@ -162,7 +162,7 @@ Subcommand addPlanCommand(CLI::App& app) {
   sub->add_option("--max-steps", o->max_steps, "steps per trial before it counts as failed")
       ->capture_default_str()
       ->check(kPositive);
-  sub->add_option("--seed", o->seed, "random seed")->capture_default_str();
+  addSeedOption(sub, &o->seed, "random seed");
   sub->add_flag("--json", o->json, "print the results as JSON");
   sub->add_flag("-q,--quiet", o->quiet, "print only the summary");
   return {sub, [o]() { return run(*o); }};

@@ -285,9 +285,8 @@ Subcommand addRunCommand(CLI::App& app) {
                   "uniform noise on the objects' x and y in each trial's world, in metres")
       ->capture_default_str()
       ->check(kNonNegative);
-  sub->add_option("--seed", o->seed,
-                  "random seed; trial k seeds its world, planner and OMPL from (seed, k)")
-      ->capture_default_str();
+  addSeedOption(sub, &o->seed,
+                "random seed; trial k seeds its world, planner and OMPL from (seed, k)");
   sub->add_flag("--json", o->json, "print every step and the summary as JSON");
   sub->add_option("--experience", o->experience,
                   "write the observed (state, action, next state) triples to FILE, for rule "

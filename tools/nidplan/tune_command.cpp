@@ -276,7 +276,7 @@ Subcommand addTuneCommand(CLI::App& app) {
   sub->add_option("--lambda", o->lambda, "offspring per generation")
       ->capture_default_str()
       ->check(kPositive);
-  sub->add_option("--seed", o->seed, "random seed")->capture_default_str();
+  addSeedOption(sub, &o->seed, "random seed");
   addThreadsOption(sub, &o->threads, "threads (0: all cores); the log is the same for any number");
   // OMPL alone would ignore the precisions being tuned (but for its IK goal).
   sub->add_option("--planner", o->planner, "aico or aico+ompl")

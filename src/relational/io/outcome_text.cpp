@@ -30,15 +30,21 @@ std::vector<Literal> readOutcomeOf(const Rule& rule, const std::string& text,
   return one.rules.at(0).outcomes.at(0).changes;
 }
 
+namespace {
+
+// The same changes, in any order (an outcome lists each literal once).
+bool sameChanges(const std::vector<Literal>& a, const std::vector<Literal>& b) {
+  return a.size() == b.size() && std::all_of(a.begin(), a.end(), [&](const Literal& l) {
+           return std::find(b.begin(), b.end(), l) != b.end();
+         });
+}
+
+}  // namespace
+
 std::optional<std::size_t> findOutcome(const Rule& rule, const std::vector<Literal>& changes) {
-  for (std::size_t i = 0; i < rule.outcomes.size(); ++i) {
-    const std::vector<Literal>& have = rule.outcomes[i].changes;
-    if (have.size() == changes.size() &&
-        std::all_of(have.begin(), have.end(), [&](const Literal& l) {
-          return std::find(changes.begin(), changes.end(), l) != changes.end();
-        }))
+  for (std::size_t i = 0; i < rule.outcomes.size(); ++i)
+    if (sameChanges(rule.outcomes[i].changes, changes))
       return i;
-  }
   return std::nullopt;
 }
 
@@ -82,6 +88,49 @@ std::string renamed(const std::string& text, const std::vector<std::string>& fro
   return out;
 }
 
+// The literals of an outcome text ("inhand(X) -on(X Y)"), as written: cut at blanks outside
+// parentheses.
+std::vector<std::string> literalsOf(const std::string& text) {
+  std::vector<std::string> out;
+  std::string piece;
+  int depth = 0;
+  for (char c : text) {
+    depth += c == '(' ? 1 : c == ')' ? -1 : 0;
+    if (depth == 0 && std::isspace(static_cast<unsigned char>(c))) {
+      if (!piece.empty())
+        out.push_back(piece);
+      piece.clear();
+    } else {
+      piece += c;
+    }
+  }
+  if (!piece.empty())
+    out.push_back(piece);
+  return out;
+}
+
+// The text without its literals that mention any of `dropped`, and whether a literal over the
+// action's arguments (and constants) alone is left.
+std::pair<std::string, bool> withoutLiteralsOf(const std::string& text,
+                                               const std::vector<std::string>& dropped,
+                                               const std::vector<std::string>& action_names) {
+  std::string kept;
+  bool on_arguments = false;
+  for (const std::string& literal : literalsOf(text)) {
+    const std::vector<std::string> names = variablesOf(literal);
+    auto among = [&](const std::vector<std::string>& set) {
+      return [&set](const std::string& n) {
+        return std::find(set.begin(), set.end(), n) != set.end();
+      };
+    };
+    if (std::any_of(names.begin(), names.end(), among(dropped)))
+      continue;
+    on_arguments = on_arguments || std::all_of(names.begin(), names.end(), among(action_names));
+    kept += (kept.empty() ? "" : " ") + literal;
+  }
+  return {kept, on_arguments};
+}
+
 }  // namespace
 
 std::optional<std::pair<std::size_t, std::vector<Literal>>> matchOutcome(
@@ -113,29 +162,52 @@ std::optional<std::pair<std::size_t, std::vector<Literal>>> matchOutcome(
   };
   if (auto m = attempt(text))  // the names as they are
     return m;
-  // injective assignments of the free variables to the rule's references, in order
-  std::vector<int> pick(free.size(), 0);
-  std::function<std::optional<std::pair<std::size_t, std::vector<Literal>>>(std::size_t)> assign =
-      [&](std::size_t i) -> std::optional<std::pair<std::size_t, std::vector<Literal>>> {
+  // Injective assignments of the free variables to the rule's references, in order; with
+  // `drops` > 0, exactly that many free variables are instead left out with their literals
+  // (the rule says nothing of those objects), if a literal over the action's arguments stays.
+  std::vector<int> pick(free.size(), 0);  // -1: left out
+  std::function<std::optional<std::pair<std::size_t, std::vector<Literal>>>(std::size_t, int)>
+      assign = [&](std::size_t i,
+                   int drops) -> std::optional<std::pair<std::size_t, std::vector<Literal>>> {
     if (i == free.size()) {
-      std::vector<std::string> to;
-      for (int p : pick)
-        to.push_back(deictic_names[static_cast<std::size_t>(p)]);
-      return attempt(renamed(text, free, to));
+      if (drops > 0)
+        return std::nullopt;
+      std::vector<std::string> from, to, dropped;
+      for (std::size_t k = 0; k < free.size(); ++k) {
+        if (pick[k] < 0) {
+          dropped.push_back(free[k]);
+        } else {
+          from.push_back(free[k]);
+          to.push_back(deictic_names[static_cast<std::size_t>(pick[k])]);
+        }
+      }
+      const auto [kept, on_arguments] = withoutLiteralsOf(text, dropped, action_names);
+      if (!dropped.empty() && !on_arguments)
+        return std::nullopt;
+      return attempt(renamed(kept, from, to));
     }
+    const auto used = [&](int d) {
+      return std::find(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(i), d) !=
+             pick.begin() + static_cast<std::ptrdiff_t>(i);
+    };
     for (std::size_t d = 0; d < deictic_names.size(); ++d) {
-      if (std::find(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(i),
-                    static_cast<int>(d)) != pick.begin() + static_cast<std::ptrdiff_t>(i))
+      if (used(static_cast<int>(d)))
         continue;
       pick[i] = static_cast<int>(d);
-      if (auto m = assign(i + 1))
+      if (auto m = assign(i + 1, drops))
+        return m;
+    }
+    if (drops > 0) {
+      pick[i] = -1;
+      if (auto m = assign(i + 1, drops - 1))
         return m;
     }
     return std::nullopt;
   };
-  if (!free.empty() && free.size() <= deictic_names.size())
-    if (auto m = assign(0))
-      return m;
+  for (int drops = 0; drops <= static_cast<int>(free.size()); ++drops)
+    if (!free.empty() && free.size() <= deictic_names.size() + static_cast<std::size_t>(drops))
+      if (auto m = assign(0, drops))
+        return m;
   if (!any_read && first_error)
     throw *first_error;  // no renaming reads: the text itself is broken
   return std::nullopt;
