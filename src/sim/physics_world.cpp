@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 
 #include "nidplan/util/error.h"
 
@@ -78,8 +77,7 @@ void checkSettings(const PhysicsSettings& s) {
   if (!positive(s.object_density))
     throw util::InputError("object density must be positive");
   if (!nonNegative(s.object_friction) || !nonNegative(s.robot_friction) ||
-      !nonNegative(s.table_friction) || !nonNegative(s.restitution) ||
-      !nonNegative(s.object_rolling_friction))
+      !nonNegative(s.table_friction) || !nonNegative(s.restitution))
     throw util::InputError("friction and restitution must be non-negative");
   if (s.solver_iterations < 1 || s.solver_iterations > 1000)
     throw util::InputError("solver iterations must be in 1..1000");
@@ -87,29 +85,6 @@ void checkSettings(const PhysicsSettings& s) {
     throw util::InputError("substeps must be in 1..100");
   if (!nonNegative(s.robot_contact_stiffness) || !nonNegative(s.robot_contact_damping))
     throw util::InputError("contact stiffness and damping must be non-negative");
-}
-
-// Bullet combines two bodies' rolling (spinning) frictions through a process-wide callback;
-// the default would give a finger touching an object the object's rolling friction times the
-// finger's friction. Ours: none at a robot link, the larger of the two elsewhere.
-btScalar combinedRollingFriction(const btCollisionObject* a, const btCollisionObject* b) {
-  if (a->getUserIndex() == kLinkBody || b->getUserIndex() == kLinkBody)
-    return 0;
-  return std::max(a->getRollingFriction(), b->getRollingFriction());
-}
-
-btScalar combinedSpinningFriction(const btCollisionObject* a, const btCollisionObject* b) {
-  if (a->getUserIndex() == kLinkBody || b->getUserIndex() == kLinkBody)
-    return 0;
-  return std::max(a->getSpinningFriction(), b->getSpinningFriction());
-}
-
-void installFrictionCombiners() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    gCalculateCombinedRollingFrictionCallback = &combinedRollingFriction;
-    gCalculateCombinedSpinningFrictionCallback = &combinedSpinningFriction;
-  });
 }
 
 struct DistanceCallback : btCollisionWorld::ContactResultCallback {
@@ -186,7 +161,6 @@ PhysicsWorld::~PhysicsWorld() = default;
 
 void PhysicsWorld::build(const std::vector<motion::SceneObject>& objects,
                          const std::vector<int>& links) {
-  installFrictionCombiners();
   bullet_ = std::make_unique<Bullet>();
   Bullet& b = *bullet_;
   b.world.setGravity(toBt(settings_.gravity));
@@ -264,8 +238,6 @@ void PhysicsWorld::build(const std::vector<motion::SceneObject>& objects,
     info.m_friction =
         static_cast<btScalar>(fixed ? settings_.table_friction : settings_.object_friction);
     info.m_restitution = static_cast<btScalar>(settings_.restitution);
-    info.m_rollingFriction = info.m_spinningFriction =
-        static_cast<btScalar>(settings_.object_rolling_friction);
     auto body = std::make_unique<btRigidBody>(info);
     // Objects never sleep: a sleeping object would not notice a link pushing it.
     if (!fixed)

@@ -34,8 +34,9 @@ TEST(SeedOption, EveryCommandRefusesANegativeSeed) {
   for (const std::string& call : commandsWithSeed()) {
     const auto r = nidplan::testing::runNidplan(call + " --seed -1");
     EXPECT_EQ(r.code, 2) << call << "\n" << r.out << r.err;
-    EXPECT_NE(r.err.find("--seed: must be a whole number from 0 to 2^64 - 1, got -1"),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find("--seed: must be a whole number from 0 to 2^64 - 1 (no leading zeros), got -1"),
+        std::string::npos)
         << call << "\n"
         << r.err;
   }
@@ -46,6 +47,13 @@ TEST(SeedOption, AFractionalSeedIsRefusedAndAWholeOneTaken) {
   auto r = nidplan::testing::runNidplan(plan + " --seed 2.5");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("got 2.5"), std::string::npos) << r.err;
+  // CLI11 would read 010 as octal 8: leading zeros are refused, 0 itself taken
+  r = nidplan::testing::runNidplan(plan + " --seed 010");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("got 010"), std::string::npos) << r.err;
+  r = nidplan::testing::runNidplan(plan + " --seed 0 --json");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"seed\": 0,"), std::string::npos) << r.out;
   r = nidplan::testing::runNidplan(plan + " --seed 18446744073709551616");  // 2^64
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("got 18446744073709551616"), std::string::npos) << r.err;

@@ -80,11 +80,35 @@ TEST(OutcomeText, LeavesOutWhatALearnedRuleSaysNothingOf) {
   EXPECT_EQ(grasp->first, 1u);
   EXPECT_EQ(grasp->second.size(), 2u);
   // nothing may be left of a text whose every literal is about references, else it would name
-  // the <no-change> outcome: R does not read in this rule, an input error as for any rule
-  // without R
-  EXPECT_THROW(matchOutcome(*rule[2], "home(R)", symbols), util::InputError);
+  // the <no-change> outcome
+  EXPECT_FALSE(matchOutcome(*rule[2], "home(R)", symbols).has_value());
   // literals over the action's arguments are never left out
   EXPECT_FALSE(matchOutcome(*rule[0], "on(X Y) -inhand(X) inhand(Y) -home(R)", symbols));
+  // a left-out literal is still checked: a misspelt symbol, a wrong arity, a broken literal
+  EXPECT_THROW(matchOutcome(*rule[0], "on(X Y) -inhand(X) -hmoe(R)", symbols), util::InputError);
+  EXPECT_THROW(matchOutcome(*rule[0], "on(X Y) -inhand(X) -home(R R)", symbols), util::InputError);
+  EXPECT_THROW(matchOutcome(*rule[0], "on(X Y) -inhand(X) -home(R", symbols), util::InputError);
+  // blanks inside a literal are the reader's: "- home(R)" is one negated literal
+  EXPECT_EQ(matchOutcome(*rule[0], "on(X Y) - inhand(X) - home(R)", symbols)->first, 0u);
+}
+
+TEST(OutcomeText, DoesNotLeaveOutAReferenceTheRuleCanBind) {
+  const SymbolTable symbols = readSymbols(
+      util::readFile(NIDPLAN_SOURCE_DIR "/domains/robot_table/symbols.dat"), "symbols.dat");
+  ObjectTable objects;
+  // Y and Z bind the table and the robot; the first outcome closes the hand on X but leaves it
+  // on the table
+  const RuleSet rules = readRules(
+      "ACTION:\n  graspCylinder(X)\nCONTEXT:\n  on(X Y) table(Y) robot(Z) home(Z)\nOUTCOMES:\n"
+      "  0.7 inhand(X) -home(Z)\n  0.3 -home(Z)\n  0 <noise>\n",
+      "closed.dat", symbols, objects);
+  const Rule* rule = nullptr;
+  for (const Rule& r : rules.rules)
+    if (!r.is_default)
+      rule = &r;
+  ASSERT_NE(rule, nullptr);
+  // the primitive's -on(X Y) is not left out: Y is there to bind, and the rule does not lift X
+  EXPECT_FALSE(matchOutcome(*rule, "inhand(X) -on(X Y) -home(R)", symbols).has_value());
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "nidplan/motion/kinematics.h"
@@ -47,37 +46,6 @@ TEST(PhysicsWorld, DroppedObjectsSettleOnTheTable) {
   EXPECT_LT(world.objectLinearVelocity(world.objectIndex("b")).norm(), 0.01);
   // the table does not move
   EXPECT_NEAR(world.objectPose(world.objectIndex("table")).translation().z(), 0.275, 1e-6);
-}
-
-// The tilt of a's axis from the vertical, and whether its centre is over b's top.
-struct Standing {
-  double tilt;
-  bool over_b;
-};
-
-Standing afterTenSeconds(const PhysicsSettings& settings) {
-  PhysicsWorld world(motion::Scene::fromFile(NIDPLAN_TEST_DATA "/sim/tilted_release_scene.yaml"),
-                     settings);
-  world.step(1000);
-  const Eigen::Isometry3d a = world.objectPose(world.objectIndex("a"));
-  const Eigen::Vector3d offset =
-      a.translation() - world.objectPose(world.objectIndex("b")).translation();
-  return {std::acos(std::clamp(a.linear().col(2).z(), -1.0, 1.0)),
-          std::abs(offset.x()) < 0.05 && std::abs(offset.y()) < 0.05 && offset.z() > 0.09};
-}
-
-TEST(PhysicsWorld, ACylinderLetGoOfTiltedAboveABoxStaysStandingOnIt) {
-  const Standing with = afterTenSeconds({});  // rolling friction 1 cm
-  // It comes to rest on b, leaning at most 0.2 rad (the trials' knocked-over threshold is 0.5);
-  // Bullet's rolling friction can hold it a few degrees off the vertical on its rim.
-  EXPECT_LT(with.tilt, 0.2);
-  EXPECT_TRUE(with.over_b);
-  // Without rolling friction it rocks on its rim and walks off the box: the reason for it.
-  PhysicsSettings none;
-  none.object_rolling_friction = 0.0;
-  const Standing without = afterTenSeconds(none);
-  EXPECT_TRUE(without.tilt > 0.5 || !without.over_b)
-      << "tilt " << without.tilt << ", over b " << without.over_b;
 }
 
 TEST(PhysicsWorld, LinkPosesFollowForwardKinematics) {

@@ -46,13 +46,17 @@ CLI::Option* addThreadsOption(CLI::App* sub, std::size_t* threads, const std::st
 CLI::Option* addSeedOption(CLI::App* sub, std::uint64_t* seed, const std::string& what) {
   const CLI::Validator whole(
       [](std::string& text) -> std::string {
-        const bool digits =
-            !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        // CLI11 converts with base detection: 010 would be 8, 08 an error
+        const bool digits = !text.empty() &&
+                            text.find_first_not_of("0123456789") == std::string::npos &&
+                            (text.size() == 1 || text[0] != '0');
         errno = 0;
         if (digits)
           std::strtoull(text.c_str(), nullptr, 10);
         return digits && errno != ERANGE ? ""
-                                         : "must be a whole number from 0 to 2^64 - 1, got " + text;
+                                         : "must be a whole number from 0 to 2^64 - 1 (no leading "
+                                           "zeros), got " +
+                                               text;
       },
       "0..2^64-1");
   return sub->add_option("--seed", *seed, what)->check(whole)->capture_default_str();

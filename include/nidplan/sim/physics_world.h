@@ -24,13 +24,6 @@ struct PhysicsSettings {
   double robot_friction = 1.0;
   double table_friction = 0.8;
   double restitution = 0.0;
-  // Rolling and spinning friction (m, a lever arm) at contacts between objects, the table
-  // included, never at the robot's links. Bullet touches a cylinder standing on a face at a
-  // few points, so a released cylinder rocks on its rim and walks off its support within
-  // seconds; the torque a flat face resists up to its radius is missing. 1 cm (a third of a
-  // 3 cm cylinder's radius) keeps placed cylinders standing; the fingers' contacts, and so
-  // the grasp test, are left as they were.
-  double object_rolling_friction = 0.01;
   int solver_iterations = 20;
   int substeps = 1;  // Bullet steps per step of time_step: finer contact resolution
   // Isotropic friction at each contact (see build()); the grasp test's free space turns it on.

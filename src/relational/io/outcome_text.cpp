@@ -30,21 +30,15 @@ std::vector<Literal> readOutcomeOf(const Rule& rule, const std::string& text,
   return one.rules.at(0).outcomes.at(0).changes;
 }
 
-namespace {
-
-// The same changes, in any order (an outcome lists each literal once).
-bool sameChanges(const std::vector<Literal>& a, const std::vector<Literal>& b) {
-  return a.size() == b.size() && std::all_of(a.begin(), a.end(), [&](const Literal& l) {
-           return std::find(b.begin(), b.end(), l) != b.end();
-         });
-}
-
-}  // namespace
-
 std::optional<std::size_t> findOutcome(const Rule& rule, const std::vector<Literal>& changes) {
-  for (std::size_t i = 0; i < rule.outcomes.size(); ++i)
-    if (sameChanges(rule.outcomes[i].changes, changes))
+  for (std::size_t i = 0; i < rule.outcomes.size(); ++i) {
+    const std::vector<Literal>& have = rule.outcomes[i].changes;
+    if (have.size() == changes.size() &&
+        std::all_of(have.begin(), have.end(), [&](const Literal& l) {
+          return std::find(changes.begin(), changes.end(), l) != changes.end();
+        }))
       return i;
+  }
   return std::nullopt;
 }
 
@@ -88,47 +82,121 @@ std::string renamed(const std::string& text, const std::vector<std::string>& fro
   return out;
 }
 
-// The literals of an outcome text ("inhand(X) -on(X Y)"), as written: cut at blanks outside
-// parentheses.
-std::vector<std::string> literalsOf(const std::string& text) {
-  std::vector<std::string> out;
-  std::string piece;
-  int depth = 0;
-  for (char c : text) {
-    depth += c == '(' ? 1 : c == ')' ? -1 : 0;
-    if (depth == 0 && std::isspace(static_cast<unsigned char>(c))) {
-      if (!piece.empty())
-        out.push_back(piece);
-      piece.clear();
-    } else {
-      piece += c;
-    }
-  }
-  if (!piece.empty())
-    out.push_back(piece);
+// The text's literals as the rules reader parses them, each variable numbered in order of first
+// appearance (any name allowed): every literal is checked (symbol, arity, syntax), also those
+// the relaxed match below may leave out. util::InputError naming the text.
+// Empty if a literal names a constant (see below).
+std::vector<Literal> parseOutcomeText(const std::string& text, const SymbolTable& symbols,
+                                      VariableScope& scope) {
+  ObjectTable objects;
+  const LiteralSyntax syntax{symbols, objects, true, &scope};
+  util::LineLexer lex(text, util::SourceLocation{"outcome '" + text + "'", 1, 0});
+  std::vector<Literal> out;
+  while (!lex.atEnd())
+    out.push_back(parseLiteral(lex, syntax, LiteralRole::Outcome));
+  for (const Literal& l : out)
+    for (int i = 0; i < l.arity; ++i)
+      if (!l.args[i].variable)
+        return {};  // constants: matched by the reader only (their objects are the rule set's)
   return out;
 }
 
-// The text without its literals that mention any of `dropped`, and whether a literal over the
-// action's arguments (and constants) alone is left.
-std::pair<std::string, bool> withoutLiteralsOf(const std::string& text,
-                                               const std::vector<std::string>& dropped,
-                                               const std::vector<std::string>& action_names) {
-  std::string kept;
-  bool on_arguments = false;
-  for (const std::string& literal : literalsOf(text)) {
-    const std::vector<std::string> names = variablesOf(literal);
-    auto among = [&](const std::vector<std::string>& set) {
-      return [&set](const std::string& n) {
-        return std::find(set.begin(), set.end(), n) != set.end();
-      };
-    };
-    if (std::any_of(names.begin(), names.end(), among(dropped)))
-      continue;
-    on_arguments = on_arguments || std::all_of(names.begin(), names.end(), among(action_names));
-    kept += (kept.empty() ? "" : " ") + literal;
+// Whether the literal is one of the rule's context: a change to what the context already makes
+// true is none.
+bool inContext(const Rule& rule, const Literal& l) {
+  return std::find(rule.context.begin(), rule.context.end(), l) != rule.context.end();
+}
+
+// The relaxed match (see the header): the text's free variables assigned one to one to the
+// rule's references, as many left out with their literals as the rule has references too few,
+// the changes the context already makes true dropped; the rest must be an outcome exactly and
+// keep a literal over the action's arguments alone.
+// `*parsed`: the text was read here (it has no constants), so it is well formed.
+std::optional<std::pair<std::size_t, std::vector<Literal>>> matchRelaxed(const Rule& rule,
+                                                                         const std::string& text,
+                                                                         const SymbolTable& symbols,
+                                                                         bool* parsed) {
+  *parsed = false;
+  if (text.find("<no-change>") != std::string::npos)
+    return std::nullopt;  // the reader's word for an empty outcome: matched exactly or not at all
+  VariableScope scope;
+  const std::vector<Literal> literals = parseOutcomeText(text, symbols, scope);
+  *parsed = !literals.empty();
+  if (literals.empty())
+    return std::nullopt;
+  const std::vector<std::string>& names = scope.names();
+  // text variable -> rule variable: the action's by name; the others are free
+  std::vector<int> to_rule(names.size(), -1);
+  std::vector<int> free;  // text variable numbers
+  for (std::size_t v = 0; v < names.size(); ++v) {
+    bool used = false;
+    for (const Literal& l : literals)
+      for (int i = 0; i < l.arity; ++i)
+        used = used || l.args[i].index == v;
+    if (!used)
+      continue;  // VariableScope numbers X..U first, whether they appear or not
+    for (int a : rule.actionVariables())
+      if (rule.variable_names[a] == names[v])
+        to_rule[v] = a;
+    if (to_rule[v] < 0)
+      free.push_back(static_cast<int>(v));
   }
-  return {kept, on_arguments};
+  const std::vector<int> deictic = rule.deicticVariables();
+  const std::size_t drops = free.size() > deictic.size() ? free.size() - deictic.size() : 0;
+  auto tryAssignment = [&]() -> std::optional<std::pair<std::size_t, std::vector<Literal>>> {
+    std::vector<Literal> candidate;
+    bool on_arguments = false;
+    for (const Literal& l : literals) {
+      Literal mapped = l;
+      bool kept = true, only_arguments = true;
+      for (int i = 0; i < l.arity; ++i) {
+        const int r = to_rule[l.args[i].index];
+        kept = kept && r >= 0;
+        if (r >= 0)
+          mapped.args[i].index = static_cast<std::uint16_t>(r);
+        only_arguments =
+            only_arguments && std::find(free.begin(), free.end(), l.args[i].index) == free.end();
+      }
+      if (!kept || inContext(rule, mapped))
+        continue;
+      on_arguments = on_arguments || only_arguments;
+      candidate.push_back(mapped);
+    }
+    if (!on_arguments)
+      return std::nullopt;
+    if (const auto k = findOutcome(rule, candidate))
+      return std::make_pair(*k, rule.outcomes[*k].changes);
+    return std::nullopt;
+  };
+  // which free variables are left out (a choice of `drops` of them), then an injective
+  // assignment of the others to the references, in order
+  std::vector<char> dropped(free.size(), 0);
+  std::fill(dropped.end() - static_cast<std::ptrdiff_t>(drops), dropped.end(), 1);
+  do {
+    std::function<std::optional<std::pair<std::size_t, std::vector<Literal>>>(std::size_t)> assign =
+        [&](std::size_t i) -> std::optional<std::pair<std::size_t, std::vector<Literal>>> {
+      if (i == free.size())
+        return tryAssignment();
+      if (dropped[i]) {
+        to_rule[free[i]] = -1;
+        return assign(i + 1);
+      }
+      for (int d : deictic) {
+        bool taken = false;
+        for (std::size_t j = 0; j < i; ++j)
+          taken = taken || (!dropped[j] && to_rule[free[j]] == d);
+        if (taken)
+          continue;
+        to_rule[free[i]] = d;
+        if (auto m = assign(i + 1))
+          return m;
+      }
+      return std::nullopt;
+    };
+    if (auto m = assign(0))
+      return m;
+  } while (std::next_permutation(dropped.begin(), dropped.end()));
+  return std::nullopt;
 }
 
 }  // namespace
@@ -162,54 +230,36 @@ std::optional<std::pair<std::size_t, std::vector<Literal>>> matchOutcome(
   };
   if (auto m = attempt(text))  // the names as they are
     return m;
-  // Injective assignments of the free variables to the rule's references, in order; with
-  // `drops` > 0, exactly that many free variables are instead left out with their literals
-  // (the rule says nothing of those objects), if a literal over the action's arguments stays.
-  std::vector<int> pick(free.size(), 0);  // -1: left out
-  std::function<std::optional<std::pair<std::size_t, std::vector<Literal>>>(std::size_t, int)>
-      assign = [&](std::size_t i,
-                   int drops) -> std::optional<std::pair<std::size_t, std::vector<Literal>>> {
+  // injective assignments of the free variables to the rule's references, in order
+  std::vector<int> pick(free.size(), 0);
+  std::function<std::optional<std::pair<std::size_t, std::vector<Literal>>>(std::size_t)> assign =
+      [&](std::size_t i) -> std::optional<std::pair<std::size_t, std::vector<Literal>>> {
     if (i == free.size()) {
-      if (drops > 0)
-        return std::nullopt;
-      std::vector<std::string> from, to, dropped;
-      for (std::size_t k = 0; k < free.size(); ++k) {
-        if (pick[k] < 0) {
-          dropped.push_back(free[k]);
-        } else {
-          from.push_back(free[k]);
-          to.push_back(deictic_names[static_cast<std::size_t>(pick[k])]);
-        }
-      }
-      const auto [kept, on_arguments] = withoutLiteralsOf(text, dropped, action_names);
-      if (!dropped.empty() && !on_arguments)
-        return std::nullopt;
-      return attempt(renamed(kept, from, to));
+      std::vector<std::string> to;
+      for (int p : pick)
+        to.push_back(deictic_names[static_cast<std::size_t>(p)]);
+      return attempt(renamed(text, free, to));
     }
-    const auto used = [&](int d) {
-      return std::find(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(i), d) !=
-             pick.begin() + static_cast<std::ptrdiff_t>(i);
-    };
     for (std::size_t d = 0; d < deictic_names.size(); ++d) {
-      if (used(static_cast<int>(d)))
+      if (std::find(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(i),
+                    static_cast<int>(d)) != pick.begin() + static_cast<std::ptrdiff_t>(i))
         continue;
       pick[i] = static_cast<int>(d);
-      if (auto m = assign(i + 1, drops))
-        return m;
-    }
-    if (drops > 0) {
-      pick[i] = -1;
-      if (auto m = assign(i + 1, drops - 1))
+      if (auto m = assign(i + 1))
         return m;
     }
     return std::nullopt;
   };
-  for (int drops = 0; drops <= static_cast<int>(free.size()); ++drops)
-    if (!free.empty() && free.size() <= deictic_names.size() + static_cast<std::size_t>(drops))
-      if (auto m = assign(0, drops))
-        return m;
-  if (!any_read && first_error)
-    throw *first_error;  // no renaming reads: the text itself is broken
+  if (!free.empty() && free.size() <= deictic_names.size())
+    if (auto m = assign(0))
+      return m;
+  // A learned rule may say less than the text: the relaxed match. Its parse checks every
+  // literal, so a broken text is reported even where some renaming read part of it.
+  bool parsed = false;
+  if (auto m = matchRelaxed(rule, text, symbols, &parsed))
+    return m;
+  if (!any_read && !parsed && first_error)
+    throw *first_error;  // nothing reads: the text itself is broken
   return std::nullopt;
 }
 

@@ -25,11 +25,13 @@ std::optional<std::size_t> findOutcome(const Rule& rule, const std::vector<Liter
 /// text's names for the action's arguments are the rule's; its other variables may name the
 /// rule's deictic references differently, one to one (a learned rule calls the robot Z where a
 /// primitive written for the hand-made rule says R): every renaming is tried, the first that
-/// finds an outcome wins. Failing that, the text's other variables are left out one, two, ...
-/// at a time, with their literals, as long as a literal over the action's arguments stays: a
-/// rule learned from experience can say nothing of an object the primitive's text mentions (a
-/// place learned without ever starting at home has no -home(R)). The outcome found must have
-/// exactly the literals kept. util::InputError if the text reads under no renaming.
+/// finds an outcome wins. Failing that, a learned rule may say less than the text: as many of
+/// the text's other variables as the rule has references too few are left out with their
+/// literals (a place learned without ever starting at home has no robot: -home(R) goes), and
+/// changes the rule's context already makes true are dropped (-home(Z) where the context says
+/// -home(Z)); what stays must be an outcome exactly, with a literal over the action's
+/// arguments alone, and that outcome's changes are returned. util::InputError if a literal of
+/// the text is malformed (every one is checked) or the text reads under no renaming.
 std::optional<std::pair<std::size_t, std::vector<Literal>>> matchOutcome(
     const Rule& rule, const std::string& text, const SymbolTable& symbols);
 
