@@ -18,6 +18,8 @@ if(TARGET nidplan_motion)
 endif()
 if(TARGET nidplan_sim)
   nidplan_bench(physics_steps nidplan::sim benchmark::benchmark)
+  # Bullet itself beside nidplan's world: the limit of README's Physics section
+  nidplan_bench(bullet_cylinder_on_box nidplan::sim nidplan_bullet)
 endif()
 if(TARGET nidplan_tuning AND TARGET nidplan_sim)
   nidplan_bench(tuning_throughput nidplan::tuning)

@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "nidplan/relational/io/prada_files.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
@@ -13,25 +16,30 @@
 namespace nidplan::relational::io {
 namespace {
 
-struct Learned {
+// Rules in libPRADA's text over robot_table's symbols; `rules[k]` is the k-th rule that is
+// not the default.
+struct Rules {
   SymbolTable symbols = readSymbols(
       util::readFile(NIDPLAN_SOURCE_DIR "/domains/robot_table/symbols.dat"), "symbols.dat");
   ObjectTable objects;
-  // as `nidplan learn` writes it: the robot is Z, the table Y
-  RuleSet rules = readRules(
-      "ACTION:\n  graspCylinder(X)\nCONTEXT:\n  table(Y) home(Z)\nOUTCOMES:\n"
-      "  0.6 -on(X Y) inhand(X) -home(Z)\n  0.4 -home(Z)\n  0 <noise>\n",
-      "learned.dat", symbols, objects);
-  const Rule& rule() const {
-    for (const Rule& r : rules.rules)
+  RuleSet set;
+  std::vector<const Rule*> rules;
+
+  explicit Rules(const std::string& text) : set(readRules(text, "rules.dat", symbols, objects)) {
+    for (const Rule& r : set.rules)
       if (!r.is_default)
-        return r;
-    throw std::logic_error("no rule");
+        rules.push_back(&r);
   }
+  const Rule& rule(std::size_t k = 0) const { return *rules.at(k); }
 };
 
+// as `nidplan learn` writes it: the robot is Z, the table Y
+const char* kLearnedGrasp =
+    "ACTION:\n  graspCylinder(X)\nCONTEXT:\n  table(Y) home(Z)\nOUTCOMES:\n"
+    "  0.6 -on(X Y) inhand(X) -home(Z)\n  0.4 -home(Z)\n  0 <noise>\n";
+
 TEST(OutcomeText, MatchesUpToTheNamesOfReferences) {
-  const Learned l;
+  const Rules l(kLearnedGrasp);
   // the primitive's text, in the hand-made rule's variables (Y the table, R the robot)
   const auto m = matchOutcome(l.rule(), "inhand(X) -on(X Y) -home(R)", l.symbols);
   ASSERT_TRUE(m.has_value());
@@ -52,23 +60,17 @@ TEST(OutcomeText, MatchesUpToTheNamesOfReferences) {
 }
 
 TEST(OutcomeText, LeavesOutWhatALearnedRuleSaysNothingOf) {
-  const SymbolTable symbols = readSymbols(
-      util::readFile(NIDPLAN_SOURCE_DIR "/domains/robot_table/symbols.dat"), "symbols.dat");
-  ObjectTable objects;
   // as `nidplan learn` wrote them from the stacking experience: the arm never placed from home,
   // so the place rule has no robot at all; the grasp away from home keeps the robot away
-  const RuleSet rules = readRules(
+  const Rules learned(
       "ACTION:\n  placeCylinder(X Y)\nCONTEXT:\n  --\nOUTCOMES:\n  1 on(X Y) -inhand(X)\n"
       "  0 <noise>\n\n"
       "ACTION:\n  graspCylinder(X)\nCONTEXT:\n  table(Y) robot(Z) -home(Z)\nOUTCOMES:\n"
       "  0.64 <no-change>\n  0.36 -on(X Y) inhand(X)\n  0 <noise>\n\n"
-      "ACTION:\n  homing()\nCONTEXT:\n  --\nOUTCOMES:\n  1 <no-change>\n  0 <noise>\n",
-      "learned.dat", symbols, objects);
-  std::vector<const Rule*> rule;
-  for (const Rule& r : rules.rules)
-    if (!r.is_default)
-      rule.push_back(&r);
-  ASSERT_EQ(rule.size(), 3u);
+      "ACTION:\n  homing()\nCONTEXT:\n  --\nOUTCOMES:\n  1 <no-change>\n  0 <noise>\n");
+  ASSERT_EQ(learned.rules.size(), 3u);
+  const SymbolTable& symbols = learned.symbols;
+  const std::vector<const Rule*>& rule = learned.rules;
   // the primitive's -home(R) is left out with R, which the place rule does not have
   const auto place = matchOutcome(*rule[0], "on(X Y) -inhand(X) -home(R)", symbols);
   ASSERT_TRUE(place.has_value());
@@ -93,22 +95,14 @@ TEST(OutcomeText, LeavesOutWhatALearnedRuleSaysNothingOf) {
 }
 
 TEST(OutcomeText, DoesNotLeaveOutAReferenceTheRuleCanBind) {
-  const SymbolTable symbols = readSymbols(
-      util::readFile(NIDPLAN_SOURCE_DIR "/domains/robot_table/symbols.dat"), "symbols.dat");
-  ObjectTable objects;
   // Y and Z bind the table and the robot; the first outcome closes the hand on X but leaves it
   // on the table
-  const RuleSet rules = readRules(
+  const Rules closed(
       "ACTION:\n  graspCylinder(X)\nCONTEXT:\n  on(X Y) table(Y) robot(Z) home(Z)\nOUTCOMES:\n"
-      "  0.7 inhand(X) -home(Z)\n  0.3 -home(Z)\n  0 <noise>\n",
-      "closed.dat", symbols, objects);
-  const Rule* rule = nullptr;
-  for (const Rule& r : rules.rules)
-    if (!r.is_default)
-      rule = &r;
-  ASSERT_NE(rule, nullptr);
+      "  0.7 inhand(X) -home(Z)\n  0.3 -home(Z)\n  0 <noise>\n");
   // the primitive's -on(X Y) is not left out: Y is there to bind, and the rule does not lift X
-  EXPECT_FALSE(matchOutcome(*rule, "inhand(X) -on(X Y) -home(R)", symbols).has_value());
+  EXPECT_FALSE(
+      matchOutcome(closed.rule(), "inhand(X) -on(X Y) -home(R)", closed.symbols).has_value());
 }
 
 }  // namespace
