@@ -2,7 +2,7 @@
 // robot needs to stack the cylinder a on the box b (domains/robot_table, goal on(a b); with
 // --goal full, the domain's own goal, on(a b) and home(robot)), and
 // how often each grasp it tries holds, with the expert grasp precisions, the hand-tuned ones
-// and the CMA-ES ones of docs/chapter5 (reduced budget). Replanning recovers from failed
+// and the CMA-ES ones of docs/chapter5 (the thesis's budget). Replanning recovers from failed
 // grasps, so a weaker primitive shows as more actions, not only as fewer goals: the thesis's
 // point that better primitives make the symbolic plans more feasible, measured in the loop.
 //
@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
         "`build/bench/integrated_loop" +
         std::string(o.full_goal ? " --goal full" : "") +
         "`). CMA grasp: the precisions of "
-        "docs/chapter5/grasp_cylinder (the reduced budget).\n\n"
+        "docs/chapter5/grasp_cylinder (10 restarts of 2000 evaluations).\n\n"
         "| grasp precisions | noise (m) | goal reached | mean actions | grasps held / tried |\n"
         "|---|---|---|---|---|\n";
     std::vector<util::PlotSeries> actions_plot, rate_plot;

@@ -1,10 +1,10 @@
 # tuned precisions (alpha), for nidplan motion --precisions
-reach.end: 44634.462467555342
-reach.mid: 0.0014881500941098078
-approach.window: 19.417845808152087
-approach_near.window: 2.414235396060227
-align.final: 12.347921715034651
-level.final: 0.11159604674438954
-open_hand.constant: 0.32686302449648597
-collision.constant: 7.1306875433642034
-limits.constant: 57.922910166329878
+reach.end: 16588.515177545247
+reach.mid: 8.8229768545554293e-06
+approach.window: 2715.2362550398702
+approach_near.window: 3876.212272826373
+align.final: 0.067716295465204399
+level.final: 0.01
+open_hand.constant: 0.0021327794615834833
+collision.constant: 0.041033002811114251
+limits.constant: 903.3934810132838
