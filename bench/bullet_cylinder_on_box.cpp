@@ -124,21 +124,17 @@ double fallTime(const Variant& v) {
   return -1.0;
 }
 
-// The same with nidplan's sim::PhysicsWorld (its settings: 10 ms, no split impulse).
+// The same with nidplan's sim::PhysicsWorld (its settings: 10 ms, no split impulse), in the
+// world of `nidplan run` with a moved onto b as the bare-Bullet rows have it.
 double nidplanFallTime() {
-  const std::string scene =
-      "robot:\n  file: " + kSource +
-      "/primitives/robots/lwr_sdh.urdf\n"
-      "table: {size: [0.6, 0.9, 0.05], position: [0.75, 0, 0.275]}\n"
-      "objects:\n"
-      "  - {name: b, shape: box, size: [0.1, 0.1, 0.06], position: [0.65, -0.25, 0.33], "
-      "role: target}\n"
-      "  - {name: a, shape: cylinder, size: [0.03, 0.15], position: [0.65, -0.25, 0.4365], "
-      "role: target}\n";
-  const std::string file = "/tmp/nidplan-bullet-cylinder-on-box.yaml";
-  nidplan::util::writeFileAtomically(file, scene);
-  nidplan::sim::PhysicsWorld world(nidplan::motion::Scene::fromFile(file));
-  std::remove(file.c_str());
+  nidplan::motion::Scene scene =
+      nidplan::motion::Scene::fromFile(kSource + "/primitives/worlds/robot_table.yaml");
+  const Eigen::Vector3d on_b =
+      scene.object("b").pose().translation() + Eigen::Vector3d(0, 0, 0.03 + kHalfHeight + 0.0015);
+  for (nidplan::motion::SceneObject& o : scene.objects)
+    if (o.name == "a")
+      o.shape.origin = Eigen::Translation3d(on_b) * Eigen::Isometry3d::Identity();
+  nidplan::sim::PhysicsWorld world(scene);
   const int a = world.objectIndex("a");
   for (int k = 1; k <= static_cast<int>(kSeconds * 100); ++k) {
     world.step();
@@ -199,7 +195,7 @@ int main(int argc, char** argv) {
     md += "| " + v.name + " | " + describe(fallTime(v)) + " |\n";
     std::fprintf(stderr, "%s\n", v.name.c_str());
   }
-  md += "| nidplan's sim::PhysicsWorld, cylinder on the small box (as in the world) | " +
+  md += "| nidplan's sim::PhysicsWorld, primitives/worlds/robot_table.yaml with a on b | " +
         describe(nidplanFallTime()) + " |\n";
   nidplan::util::writeFilesAtomically({{out + "/bullet_cylinder_on_box.md", md}});
   std::printf("%s", md.c_str());
