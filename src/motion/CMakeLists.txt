@@ -1,5 +1,6 @@
 nidplan_module(motion
-  SOURCES robot_model.cpp kinematics.cpp scene.cpp collision_world.cpp
+  SOURCES robot_model.cpp kinematics.cpp scene.cpp fcl_geometry.cpp collision_world.cpp
+    scene_contacts.cpp
     kinematic_world.cpp position_task.cpp alignment_task.cpp posture_task.cpp proximity_task.cpp
     joint_limit_task.cpp motion_problem.cpp aico_messages.cpp aico_sparse.cpp aico.cpp
     trajectory_measures.cpp ompl_planner.cpp via_points.cpp motion_primitive.cpp

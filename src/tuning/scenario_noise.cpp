@@ -2,26 +2,13 @@
 
 #include <cmath>
 
+#include "nidplan/motion/scene_contacts.h"
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
 
 namespace nidplan::tuning {
 
 namespace {
-
-// The radius of the object's footprint on the table (a box's circumscribed circle).
-double footprint(const motion::SceneObject& o) {
-  const Eigen::Vector3d& s = o.shape.size;
-  switch (o.shape.kind) {
-    case motion::CollisionShape::Kind::Cylinder:
-      return s.x();
-    case motion::CollisionShape::Kind::Sphere:
-      return s.x();
-    case motion::CollisionShape::Kind::Box:
-      return 0.5 * std::hypot(s.x(), s.y());
-  }
-  return 0.0;
-}
 
 // Half the extent of the object's footprint along the table's x and y axes (a box turned
 // about z relative to the table spans |cos| a + |sin| b).
@@ -46,36 +33,54 @@ motion::Scene perturbScene(const motion::Scene& scene, double delta, std::uint64
   for (const auto& o : scene.objects)
     if (o.role == motion::ObjectRole::Support)
       table = &o;
+  auto moved = [](const motion::SceneObject& o) {
+    return o.role != motion::ObjectRole::Support && o.role != motion::ObjectRole::Held;
+  };
+  auto onTable = [&](const motion::SceneObject& o) {
+    if (table == nullptr)
+      return true;
+    const Eigen::Vector3d c = table->pose().inverse() * o.pose().translation();
+    const Eigen::Vector2d h = halfExtents(o, *table);
+    return std::fabs(c.x()) + h.x() <= 0.5 * table->shape.size.x() &&
+           std::fabs(c.y()) + h.y() <= 0.5 * table->shape.size.y();
+  };
   util::Rng rng(seed);
   for (int attempt = 0; attempt < attempts; ++attempt) {
     motion::Scene s = scene;
-    bool ok = true;
-    for (auto& o : s.objects) {
-      if (o.role == motion::ObjectRole::Support || o.role == motion::ObjectRole::Held)
+    // Each object is redrawn until it stands on the table, then the whole arrangement until
+    // nothing touches: the constraint on the table is the object's own, so this samples the same
+    // distribution as redrawing everything, with far fewer draws at large delta (where the
+    // chance that all of four objects land on the table is the product of theirs).
+    for (std::size_t i = 0; i < s.objects.size(); ++i) {
+      if (!moved(s.objects[i]))
         continue;  // the table stays, and a held object is where the hand is
-      o.shape.origin.translation().x() += rng.uniform(-delta, delta);
-      o.shape.origin.translation().y() += rng.uniform(-delta, delta);
-      if (table != nullptr) {
-        const Eigen::Vector3d c = table->pose().inverse() * o.pose().translation();
-        const Eigen::Vector2d h = halfExtents(o, *table);
-        ok = ok && std::fabs(c.x()) + h.x() <= 0.5 * table->shape.size.x() &&
-             std::fabs(c.y()) + h.y() <= 0.5 * table->shape.size.y();
-      }
+      motion::SceneObject& o = s.objects[i];
+      int draws = 0;
+      do {
+        if (++draws > attempts)
+          throw util::InputError(
+              scene.file + ": no arrangement with noise " + std::to_string(delta) + ": " + o.name +
+              " does not land on the table in " + std::to_string(attempts) + " draws");
+        o.shape.origin.translation().x() =
+            scene.objects[i].pose().translation().x() + rng.uniform(-delta, delta);
+        o.shape.origin.translation().y() =
+            scene.objects[i].pose().translation().y() + rng.uniform(-delta, delta);
+      } while (!onTable(o));
     }
+    // Objects apart by their shapes (circles about their footprints would keep a box from ever
+    // standing near a wall), and clear of the robot: an object drawn into the hand at its start
+    // configuration makes a trial of Bullet pushing it out, not of the primitive. The robot's
+    // check, the dearest, comes last.
+    bool ok = true;
     for (std::size_t i = 0; ok && i < s.objects.size(); ++i)
-      for (std::size_t j = i + 1; ok && j < s.objects.size(); ++j) {
-        const auto &a = s.objects[i], &b = s.objects[j];
-        if (a.role == motion::ObjectRole::Support || b.role == motion::ObjectRole::Support ||
-            a.role == motion::ObjectRole::Held || b.role == motion::ObjectRole::Held)
-          continue;
-        const Eigen::Vector2d d = (a.pose().translation() - b.pose().translation()).head<2>();
-        ok = d.norm() > footprint(a) + footprint(b);
-      }
-    if (ok)
+      for (std::size_t j = i + 1; ok && j < s.objects.size(); ++j)
+        ok = !moved(s.objects[i]) || !moved(s.objects[j]) ||
+             !motion::objectsTouch(s.objects[i], s.objects[j]);
+    if (ok && motion::objectTouchingRobot(s).empty())
       return s;
   }
   throw util::InputError(scene.file + ": no arrangement with noise " + std::to_string(delta) +
-                         " keeps the objects apart and on the table");
+                         " keeps the objects apart, on the table and clear of the robot");
 }
 
 }  // namespace nidplan::tuning

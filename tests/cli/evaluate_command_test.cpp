@@ -79,13 +79,14 @@ TEST(EvaluateCommand, TrailingTextLevelsThatAreNotAskedForAndFailedRunsLeaveNoFo
   r = nidplan::testing::runNidplan(args + " --noise 0:0.1:0.1 --rules-at 0.3");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("is not one of the --noise levels"), std::string::npos) << r.err;
-  // a level no arrangement of the objects fits: refused at the first level, no folder left
-  r = nidplan::testing::runNidplan(args + " --noise 5:5:5");
+  // a level at which no object lands on the table in 10,000 draws: refused at the first
+  // level, no folder left
+  r = nidplan::testing::runNidplan(args + " --noise 1000:1000:1000");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("no arrangement"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
   // ... at the second: the first level's checkpoint stays (to resume from), no results
-  r = nidplan::testing::runNidplan(args + " --noise 0:5:5");
+  r = nidplan::testing::runNidplan(args + " --noise 0:1000:1000");
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(std::filesystem::exists(out + "/checkpoint-evaluate.json"));
   EXPECT_FALSE(std::filesystem::exists(out + "/success_by_noise.csv"));

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "nidplan/motion/scene_contacts.h"
 #include "nidplan/util/error.h"
 
 using namespace nidplan;
@@ -50,4 +51,28 @@ TEST(ScenarioNoise, ALongBarStaysOnTheTableByItsOwnExtentsAndAHeldObjectStaysInT
   const motion::Scene p = tuning::perturbScene(place, 0.1, 3);
   EXPECT_TRUE(p.object("cyl0").pose().isApprox(place.object("cyl0").pose()));
   EXPECT_FALSE(p.object("box1").pose().isApprox(place.object("box1").pose()));
+}
+
+TEST(ScenarioNoise, ObjectsStayClearOfTheRobotAndMayStandCloseByTheirShapes) {
+  // home_4 starts with the hand low among three cylinders: drawn freely (as an earlier sampler
+  // did), 121 of 200 scenes at 0.1 m put a cylinder into the hand
+  const motion::Scene home = motion::Scene::fromFile(std::string(NIDPLAN_SOURCE_DIR) +
+                                                     "/primitives/scenarios/home_4.yaml");
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const motion::Scene s = tuning::perturbScene(home, 0.1, seed);
+    EXPECT_EQ(motion::objectTouchingRobot(s), "") << "seed " << seed;
+    for (std::size_t i = 0; i < s.objects.size(); ++i)
+      for (std::size_t j = i + 1; j < s.objects.size(); ++j)
+        if (s.objects[i].role != motion::ObjectRole::Support &&
+            s.objects[j].role != motion::ObjectRole::Support) {
+          EXPECT_FALSE(motion::objectsTouch(s.objects[i], s.objects[j])) << "seed " << seed;
+        }
+  }
+  // place_6's box stands 4 cm from a 30 cm wall, inside the circles about their footprints:
+  // with circles no arrangement at 2.5 cm would ever do
+  const motion::Scene wall = motion::Scene::fromFile(std::string(NIDPLAN_SOURCE_DIR) +
+                                                     "/primitives/scenarios/place_6.yaml");
+  const motion::Scene s = tuning::perturbScene(wall, 0.025, 1);
+  EXPECT_FALSE(motion::objectsTouch(s.object("box1"), s.object("wall")));
+  EXPECT_FALSE(s.object("box1").pose().isApprox(wall.object("box1").pose()));
 }

@@ -96,6 +96,9 @@ class CollisionWorld {
  private:
   /// boundDistance(), but returns as soon as a bound reaches `enough`.
   double lowerBound(const BodyPair& pair, double enough) const;
+  /// Whether the bounding spheres alone hold the pair `enough` apart, with room to spare, so
+  /// that lowerBound(pair, enough) >= enough for certain; decided without a square root.
+  bool spheresApart(const BodyPair& pair, double enough) const;
   /// Keeps FCL's normal of the pair for lowerBound(). Queries are therefore not safe from
   /// several threads on one world (as the broad phase's refresh was not before).
   void rememberNormal(const BodyPair& pair, const Eigen::Vector3d& normal) const;

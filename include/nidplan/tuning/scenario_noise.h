@@ -1,7 +1,7 @@
 #pragma once
 // The generalisation experiment's perturbation (thesis chapter V): uniform noise U(-delta, delta)
-// on each object's x and y, redrawn until no two objects touch and every object stands on the
-// table.
+// on each object's x and y, redrawn until no two objects touch, no object touches the robot at
+// its start configuration, and every object stands on the table.
 
 #include <cstdint>
 
@@ -9,8 +9,9 @@
 
 namespace nidplan::tuning {
 
-/// A copy of `scene` with its non-support objects moved. util::InputError if no admissible
-/// arrangement is found in `attempts` draws (delta too large for the table, say).
+/// A copy of `scene` with its target and obstacle objects moved. util::InputError if an object
+/// does not land on the table in `attempts` draws, or no arrangement of them is admissible in
+/// `attempts` draws of all.
 motion::Scene perturbScene(const motion::Scene& scene, double delta, std::uint64_t seed,
                            int attempts = 10000);
 
