@@ -94,7 +94,8 @@ TEST(EvaluateCommand, TrailingTextLevelsThatAreNotAskedForAndFailedRunsLeaveNoFo
 }
 
 // An interrupted evaluation (here: its checkpoint cut back to the first level) resumes to the
-// same CSV as the uninterrupted run; a resume with other settings is refused.
+// same CSV as the uninterrupted run; a resume with other settings, or of another noise
+// sampler, is refused.
 TEST(EvaluateCommand, ResumedRunEndsAsTheUninterruptedOne) {
   const std::string out =
       ::testing::TempDir() + "nidplan-eval-resume-" + std::to_string(::getpid());
@@ -120,6 +121,15 @@ TEST(EvaluateCommand, ResumedRunEndsAsTheUninterruptedOne) {
       "scenarios/home_1.yaml --noise 0:0.2:0.1 --samples 2 --resume --out " + out);
   EXPECT_EQ(other.code, 2);
   EXPECT_NE(other.err.find("other settings"), std::string::npos) << other.err;
+  // a checkpoint of the earlier noise sampler (its key did not name one): other scenes
+  const std::string key = cp["key"];
+  const std::size_t named = key.find(";perturbation ");
+  ASSERT_NE(named, std::string::npos) << key;
+  cp["key"] = key.substr(0, named);
+  std::ofstream(checkpoint) << cp.dump();
+  const auto older = nidplan::testing::runNidplan(args + " --resume");
+  EXPECT_EQ(older.code, 2);
+  EXPECT_NE(older.err.find("other settings"), std::string::npos) << older.err;
   std::ofstream(checkpoint) << "[1]";
   const auto damaged = nidplan::testing::runNidplan(args + " --resume");
   EXPECT_EQ(damaged.code, 2);

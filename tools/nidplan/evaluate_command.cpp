@@ -18,6 +18,7 @@
 #include "motion_settings.h"
 #include "nidplan/motion/motion_report.h"
 #include "nidplan/tuning/primitive_trials.h"
+#include "nidplan/tuning/scenario_noise.h"
 #include "nidplan/tuning/success_rate_export.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
@@ -112,7 +113,8 @@ int run(const EvaluateOptions& o) {
   const std::string key = trialInputsKey({o.planner, o.primitive, o.scenarios, o.domain, extra},
                                          trial, expert, context) +
                           ";noise " + o.noise + ";samples " + std::to_string(o.samples) + ";seed " +
-                          std::to_string(o.seed);
+                          std::to_string(o.seed) + ";perturbation " +
+                          std::to_string(tuning::kPerturbationVersion);
   std::vector<tuning::SuccessCount> by_expert, by_tuned;
   if (o.resume) {
     const nlohmann::json cp = readCheckpoint(checkpoint, key);

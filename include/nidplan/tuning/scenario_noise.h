@@ -9,6 +9,11 @@
 
 namespace nidplan::tuning {
 
+/// Which sampler perturbScene() is: a checkpoint of an evaluation under noise names it, so
+/// that one made with another sampler (other scenes from the same seeds) is not resumed.
+/// 2: objects apart by their shapes and clear of the robot (1: by footprint circles).
+constexpr int kPerturbationVersion = 2;
+
 /// A copy of `scene` with its target and obstacle objects moved. util::InputError if an object
 /// does not land on the table in `attempts` draws, or no arrangement of them is admissible in
 /// `attempts` draws of all.
