@@ -173,7 +173,14 @@ AicoResult Aico::solve(KinematicWorld& world, const MotionProblem& problem,
   std::vector<Eigen::VectorXd> best_r = sw.r;
   for (int k = 0; k < options_.max_iterations; ++k) {
     sw.b_ref = sw.b;
-    sw.sweep(k);
+    try {
+      sw.sweep(k);
+    } catch (const AicoBreakdown& e) {
+      // keep the last trajectory that was still a Gaussian's mean
+      result.iterations = k + 1;
+      result.breakdown = e.what();
+      break;
+    }
     const double step = (sw.b - sw.b_ref).cwiseAbs().maxCoeff();
     const double cost = sw.linearisedAt(sw.b);
     result.iterations = k + 1;

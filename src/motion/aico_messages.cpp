@@ -81,7 +81,7 @@ void MessagePasser::pass(const Eigen::MatrixXd& P_prev, const Eigen::VectorXd& h
   M_ = P_prev + R_prev + W_;
   llt_.compute(M_);
   if (llt_.info() != Eigen::Success)
-    throw std::runtime_error("AICO: message precision is not positive definite");
+    throw AicoBreakdown("AICO: message precision is not positive definite");
   // With L L^T = A + W and Y = L^-1 W: W (A + W)^-1 W = Y^T Y and W (A + W)^-1 = Y^T L^-1.
   Y_ = W_;
   llt_.matrixL().solveInPlace(Y_);
@@ -105,8 +105,10 @@ void MessagePasser::belief(const Eigen::MatrixXd& P_s, const Eigen::VectorXd& h_
   }
   llt_.compute(M_);
   if (llt_.info() != Eigen::Success)
-    throw std::runtime_error("AICO: belief precision is not positive definite");
+    throw AicoBreakdown("AICO: belief precision is not positive definite");
   b = llt_.solve(g_);
+  if (!b.allFinite())
+    throw AicoBreakdown("AICO: the belief's mean is not finite");
 }
 
 Eigen::MatrixXd solveByMessages(const LinearisedChain& chain) {

@@ -209,8 +209,13 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
     for (const YAML::Node& a : root["arguments"])
       p.arguments_.push_back(r.text(a, "argument"));
   }
-  if (root["outcome"])
+  if (root["outcome"]) {
     p.outcome_ = r.text(root["outcome"], "outcome");
+    if (p.outcome_.find("<noise>") != std::string::npos)
+      r.fail(root["outcome"],
+             "outcome: the desired outcome names the changes it makes (as in "
+             "the rules file), not <noise>");
+  }
   if (root["held"]) {
     p.held_ = r.text(root["held"], "held");
     if (std::find(p.arguments_.begin(), p.arguments_.end(), p.held_) == p.arguments_.end())

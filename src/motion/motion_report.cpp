@@ -58,6 +58,7 @@ std::string measuresJson(const MotionPlan& plan) {
       << ", \"success\": " << (m.s ? "true" : "false") << ", \"d\": " << number(m.d)
       << ", \"c\": " << number(m.c) << ", \"m\": " << number(m.m) << ", \"l\": " << number(m.l)
       << ", \"i\": " << m.i << ", \"converged\": " << (plan.aico.converged ? "true" : "false")
+      << ", \"aico_breakdown\": " << jsonString(plan.aico.breakdown)
       << ", \"collision_free\": " << (plan.collision_free ? "true" : "false")
       << ", \"seconds\": " << number(plan.seconds)
       << ", \"worst_pair\": " << jsonString(m.worst_pair)

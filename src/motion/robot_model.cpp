@@ -25,6 +25,8 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
   std::vector<std::string> errors;
 };
 
+constexpr int kMaxXmlDepth = 256;
+
 // console_bridge's handler is process-wide.
 std::mutex& parseMutex() {
   static std::mutex m;
@@ -130,6 +132,28 @@ RobotModel RobotModel::fromString(const std::string& text, const std::string& fi
     throw util::InputError(util::SourceLocation{file_name, line, 0}, msg);
   };
 
+  // tinyxml parses nested elements by recursion: a file nested some ten thousand deep
+  // overflows its stack. A robot nests a few levels.
+  {
+    int depth = 0, line = 1;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      if (text[i] == '\n')
+        ++line;
+      if (text[i] != '<' || i + 1 >= text.size())
+        continue;
+      const char next = text[i + 1];
+      if (next == '/')
+        --depth;
+      else if (next != '!' && next != '?') {
+        const std::size_t close = text.find('>', i);
+        if (close == std::string::npos || text[close - 1] != '/')
+          ++depth;
+      }
+      if (depth > kMaxXmlDepth)
+        fail(line, "elements nested more than " + std::to_string(kMaxXmlDepth) + " deep");
+    }
+  }
+
   // urdfdom drops tinyxml's error position; ask tinyxml (urdfdom's own parser) for it.
   {
     TiXmlDocument doc;
@@ -141,7 +165,9 @@ RobotModel RobotModel::fromString(const std::string& text, const std::string& fi
 
   std::string message;
   urdf::ModelInterfaceSharedPtr model = parseWithMessages(text, &message);
-  if (!model) {
+  // urdfdom leaves out an element it cannot read (a collision shape with a bad radius, say)
+  // and goes on; a robot without that shape would plan through obstacles.
+  if (!model || !message.empty()) {
     std::string joint_name;
     int line = 0;
     if (message.find("no known type") != std::string::npos ||
@@ -273,9 +299,9 @@ RobotModel RobotModel::fromString(const std::string& text, const std::string& fi
                        : s.kind == CollisionShape::Kind::Cylinder ? 2
                                                                   : 1;
       for (int k = 0; k < dims; ++k)
-        if (!(s.size[k] > 0 && std::isfinite(s.size[k])))
+        if (!CollisionShape::admissibleSize(s.size[k]))
           fail(lineOfName(text, ul->name),
-               "link '" + ul->name + "': a collision shape's sizes must be positive");
+               "link '" + ul->name + "': a collision shape's sizes must be from 0.001 to 1000 m");
       link.shapes.push_back(s);
     }
     robot.links_.push_back(link);

@@ -55,8 +55,8 @@ struct SceneReader : YamlReader {
     if (size.size() != expected)
       fail(n["size"], shape + " size needs " + std::to_string(expected) + " numbers");
     for (std::size_t i = 0; i < size.size(); ++i) {
-      if (!(size[i] > 0))
-        fail(n["size"], "sizes must be positive");
+      if (!CollisionShape::admissibleSize(size[i]))
+        fail(n["size"], "sizes must be from 0.001 to 1000 m");
       o.shape.size[i] = size[i];
     }
     o.shape.origin = pose(n, "object '" + o.name + "'");

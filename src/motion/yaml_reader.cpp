@@ -8,10 +8,18 @@ namespace nidplan::motion {
 
 namespace {
 
-void refuseDuplicateKeys(const YAML::Node& n, const std::string& path) {
+// Our files nest a few levels; a recursive alias (&a [*a]) nests without end, and a reader
+// that followed it would never return.
+constexpr int kMaxDepth = 64;
+
+void refuseDuplicateKeys(const YAML::Node& n, const std::string& path, int depth = 0) {
+  if (depth > kMaxDepth)
+    throw util::InputError(
+        util::SourceLocation{path, n.Mark().line + 1, n.Mark().column + 1},
+        "nested more than " + std::to_string(kMaxDepth) + " deep (a recursive alias?)");
   if (n.IsSequence()) {
     for (const YAML::Node& x : n)
-      refuseDuplicateKeys(x, path);
+      refuseDuplicateKeys(x, path, depth + 1);
   } else if (n.IsMap()) {
     std::set<std::string> keys;
     for (const auto& kv : n) {
@@ -19,7 +27,8 @@ void refuseDuplicateKeys(const YAML::Node& n, const std::string& path) {
         throw util::InputError(
             util::SourceLocation{path, kv.first.Mark().line + 1, kv.first.Mark().column + 1},
             "'" + kv.first.Scalar() + "' is given twice in this map");
-      refuseDuplicateKeys(kv.second, path);
+      refuseDuplicateKeys(kv.first, path, depth + 1);
+      refuseDuplicateKeys(kv.second, path, depth + 1);
     }
   }
 }

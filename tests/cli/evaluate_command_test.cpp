@@ -42,6 +42,13 @@ TEST(EvaluateCommand, BadNoiseSpecIsAnInputError) {
                                    kPrimitives + "scenarios/home_1.yaml --noise 0.5:0.1:0.1");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--noise takes FROM:TO:STEP"), std::string::npos) << r.err;
+  // a step that makes a billion levels is a typing error, not an experiment
+  const auto many =
+      nidplan::testing::runNidplan("evaluate " + kPrimitives + "homing.yaml --scenarios " +
+                                   kPrimitives + "scenarios/home_1.yaml --noise 0:1:1e-9");
+  EXPECT_EQ(many.code, 2);
+  EXPECT_NE(many.err.find("--noise 0:1:1e-9 gives more than 10000 levels"), std::string::npos)
+      << many.err;
 }
 
 // Thesis table 5.5: the homing rule at the rates measured at the asked levels, from the CSV.

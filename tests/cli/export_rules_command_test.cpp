@@ -83,6 +83,15 @@ TEST(ExportRulesCommand, BadPrimitivesFolderTunedActionSamplesAndTargetAreRefuse
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("missing action"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/r.dat"));
+  // a folder named *.yaml holds no primitive: passed over, not read as one
+  std::filesystem::remove(dir + "/primitives/homing.yaml");
+  std::filesystem::create_directories(dir + "/primitives/homing.yaml");
+  r = nidplan::testing::runNidplan(call + " --primitives " + dir + "/primitives --tuned homing=" +
+                                   kSource + "/primitives/homing.yaml -o " + dir + "/r.dat");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no primitive in " + dir + "/primitives executes the action 'homing'"),
+            std::string::npos)
+      << r.err;
   EXPECT_EQ(nidplan::testing::readText(kSource + "/domains/robot_table/rules.dat"), rules);
   std::filesystem::remove_all(dir);
 }

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -76,6 +77,10 @@ TEST(PlanCommand, MissingFolderAndBadOptionsAreInputErrors) {
       << r.err;
   r = run("plan " + kDomains + "desktop/p4 --discount 2");
   EXPECT_EQ(r.code, 2);
+  // NaN passes every comparison CLI::Range makes
+  r = run("plan " + kDomains + "desktop/p4 --discount nan");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("must be a number in [0, 1], got nan"), std::string::npos) << r.err;
   r = run("plan " + kDomains + "desktop/p4 --planner random --horizon 3");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("planner 'random' has no --horizon setting"), std::string::npos) << r.err;
@@ -127,6 +132,15 @@ TEST(ConvertCommand, ConvertedFilesPlanLikeThePpddlFiles) {
   EXPECT_NE(e.err.find("unknown_predicate.pddl:5:25: unknown predicate 'q'"), std::string::npos)
       << e.err;
   EXPECT_FALSE(std::ifstream(out2 + "/rules.dat").good());
+  // all four files or none: a folder where the last one goes leaves the other three unwritten
+  const std::string out3 = out + "-busy";
+  std::filesystem::create_directories(out3 + "/reward.dat");
+  const CommandResult busy = run("convert " + ippc + "triangle-tireworld/p02.pddl -o " + out3);
+  EXPECT_EQ(busy.code, 2);
+  EXPECT_NE(busy.err.find("reward.dat: it is a folder"), std::string::npos) << busy.err;
+  for (const char* f : {"/symbols.dat", "/rules.dat", "/state.dat"})
+    EXPECT_FALSE(std::filesystem::exists(out3 + f)) << f;
+  std::filesystem::remove_all(out3);
 }
 
 TEST(PlannersCommand, ListsEveryPlannerWithItsParameters) {

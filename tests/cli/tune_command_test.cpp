@@ -210,6 +210,14 @@ TEST(TuneCommand, BadOptionsAndUnwritableOutputsAreRefusedBeforeAnyTrial) {
   auto r = nidplan::testing::runNidplan(args + " --threads -1 --out " + dir + "/t");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--threads: must be a whole number from 0"), std::string::npos) << r.err;
+  // a population no CMA-ES is run with: refused, not held in memory
+  r = nidplan::testing::runNidplan("tune " + kPrimitives + "homing.yaml --scenarios " +
+                                   kPrimitives + "scenarios/home_1.yaml --lambda 100000000 --out " +
+                                   dir + "/t");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--lambda must be from 1 to 10000, got 100000000"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/t"));
   // --out under a plain file
   std::ofstream(dir + "/plain") << "x";
   r = nidplan::testing::runNidplan(args + " --out " + dir + "/plain/t");

@@ -217,17 +217,24 @@ TEST(AicoSparse, MessagesAndCholmodAgreeOnTheArmsLinearisation) {
   }
 }
 
-TEST(Aico, PlanarArmReachesAPoint) {
-  Scene scene = Scene::fromFile(kScenes + "planar_objects.yaml");
-  KinematicWorld world(scene);
-  const int T = 30;
+// The planar arm's tip to a point, with the given precisions midway and at the end.
+MotionProblem planarReach(const Scene& scene, int T, const Eigen::Vector3d& target, double mid,
+                          double end) {
   MotionProblem p;
   p.horizon = T;
   p.start = Eigen::Vector3d(0.2, 0.3, 0.1);
   p.step_metric = Eigen::Matrix3d::Identity();
-  const Eigen::Vector3d target(0.3, 0.7, 0.1);
   p.tasks.push_back({"position", std::make_shared<PositionTask>(scene.robot->linkIndex("tip")),
-                     schedule::fixedTarget(T, target), schedule::midEnd(T, 1e-3, 1e4)});
+                     schedule::fixedTarget(T, target), schedule::midEnd(T, mid, end)});
+  return p;
+}
+
+TEST(Aico, PlanarArmReachesAPoint) {
+  Scene scene = Scene::fromFile(kScenes + "planar_objects.yaml");
+  KinematicWorld world(scene);
+  const int T = 30;
+  const Eigen::Vector3d target(0.3, 0.7, 0.1);
+  const MotionProblem p = planarReach(scene, T, target, 1e-3, 1e4);
   AicoResult result = Aico().solve(world, p);
   EXPECT_TRUE(result.converged);
   EXPECT_LT(result.iterations, 100);
@@ -236,6 +243,20 @@ TEST(Aico, PlanarArmReachesAPoint) {
       (world.kinematics().linkPose(scene.robot->linkIndex("tip")).translation() - target).norm(),
       0.01);
   EXPECT_LT(result.cost, result.costs.front() + 1e-12);
+  EXPECT_EQ(result.trajectory.row(0), p.start.transpose());
+}
+
+// A precision of 1e308 overflows the messages (their sums reach infinity): AICO stops at its
+// last trajectory that was a Gaussian's mean, unconverged, and says why; nothing non-finite
+// reaches the collision checks (FCL aborts on such poses).
+TEST(Aico, OverflowingPrecisionsStopItAtItsLastFiniteTrajectory) {
+  Scene scene = Scene::fromFile(kScenes + "planar_objects.yaml");
+  KinematicWorld world(scene);
+  const MotionProblem p = planarReach(scene, 20, Eigen::Vector3d(0.3, 0.7, 0.1), 1e308, 1e308);
+  const AicoResult result = Aico().solve(world, p);
+  EXPECT_FALSE(result.converged);
+  EXPECT_NE(result.breakdown, "");
+  EXPECT_TRUE(result.trajectory.allFinite());
   EXPECT_EQ(result.trajectory.row(0), p.start.transpose());
 }
 

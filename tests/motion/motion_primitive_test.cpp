@@ -158,7 +158,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadPrimitive{"zero_weight.yaml", 3, "must be positive"},
                       BadPrimitive{"zero_threshold.yaml", 8, "must be positive"},
                       BadPrimitive{"zero_world_axis.yaml", 5, "must not be zero"},
-                      BadPrimitive{"missing_map_type.yaml", 5, "missing type:"}));
+                      BadPrimitive{"missing_map_type.yaml", 5, "missing type:"},
+                      BadPrimitive{"noise_outcome.yaml", 3, "not <noise>"}));
 
 }  // namespace
 }  // namespace nidplan::motion

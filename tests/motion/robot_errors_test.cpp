@@ -44,7 +44,26 @@ INSTANTIATE_TEST_SUITE_P(
                       BrokenRobot{"missing_limits.urdf", 12, "j_nolimit"},
                       BrokenRobot{"loop.urdf", 20, "loop"}, BrokenRobot{"cycle.urdf", 0, "root"},
                       BrokenRobot{"unreadable.urdf", 12, "XML"},
-                      BrokenRobot{"negative_radius.urdf", 11, "must be positive"}));
+                      BrokenRobot{"negative_radius.urdf", 11, "must be from 0.001 to 1000 m"},
+                      // urdfdom logs it, drops the shape and returns a robot without it
+                      BrokenRobot{"unreadable_radius.urdf", 11, "collision element"}));
+
+TEST(RobotModel, ElementsNestedBeyondAnyRobotAreRefusedBeforeTheXmlParserRecursesOnThem) {
+  // tinyxml recurses once per level: 100,000 levels overflow its stack
+  std::string nested;
+  for (int i = 0; i < 100000; ++i)
+    nested += "<x>";
+  for (int i = 0; i < 100000; ++i)
+    nested += "</x>";
+  try {
+    RobotModel::fromString(
+        "<robot name=\"r\">\n<link name=\"a\">\n" + nested + "\n</link>\n</robot>\n", "deep.urdf");
+    FAIL() << "no error";
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.where().line, 3) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nested more than"), std::string::npos) << e.what();
+  }
+}
 
 TEST(RobotModel, MissingFileIsAnIoError) {
   EXPECT_THROW(RobotModel::fromFile(kData + "no_such_robot.urdf"), util::IoError);

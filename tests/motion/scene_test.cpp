@@ -67,7 +67,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadScene{"bad_held_without_link.yaml", 4, "names the link that holds it"},
                       BadScene{"bad_nan_start.yaml", 3, "finite number"},
                       BadScene{"bad_base.yaml", 3, "expected a map"},
-                      BadScene{"bad_robot_file.yaml", 3, "no_such_robot.urdf"}));
+                      BadScene{"bad_robot_file.yaml", 3, "no_such_robot.urdf"},
+                      BadScene{"bad_thin_object.yaml", 5, "from 0.001 to 1000 m"},
+                      BadScene{"bad_recursive_alias.yaml", 5, "recursive alias"}));
 
 TEST(Scene, AHeldObjectSitsInItsLinkAtTheStart) {
   const Scene s = Scene::fromFile(kScenes + "held_scene.yaml");

@@ -13,6 +13,7 @@
 #include "nidplan/relational/coverage.h"
 #include "nidplan/relational/io/ppddl_to_nid.h"
 #include "nidplan/relational/io/prada_files.h"
+#include "nidplan/relational/io/sexpr.h"
 #include "nidplan/util/atomic_file.h"
 #include "ppddl_reference_semantics.h"
 
@@ -225,6 +226,22 @@ TEST(Ppddl, ConvertedRulesSampleLikeThePpddlSemantics) {
     }
     EXPECT_GT(tested, 10u);
   }
+}
+
+// Every reader of the lists recurses once per level: a goal nested 50,000 deep crashed the
+// reader's stack before the lists' depth was bounded.
+TEST(Ppddl, ListsNestedBeyondAnyDomainAreAnInputError) {
+  const std::string deep = "(define (problem p) (:domain d) (:goal " + std::string(50000, '(') +
+                           "at l3" + std::string(50000, ')') + "))";
+  try {
+    readSExprs(deep, "deep.pddl");
+    FAIL() << "no error";
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_EQ(e.where().column, 39 + 999);  // the 1001st open list
+    EXPECT_NE(std::string(e.what()).find("nested more than 1000 deep"), std::string::npos);
+  }
+  EXPECT_EQ(readSExprs(std::string(999, '(') + std::string(999, ')'), "ok.pddl").size(), 1u);
 }
 
 TEST(Ppddl, MalformedFilesGiveTheirExpectedErrors) {

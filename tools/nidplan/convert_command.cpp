@@ -4,6 +4,9 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "commands.h"
 #include "exit_codes.h"
@@ -32,15 +35,19 @@ int run(const ConvertOptions& o) {
   const std::string rules = writeRules(dom.rules, dom.symbols, dom.objects);
   const std::string state = writeState(dom.state, dom.symbols, dom.objects);
   const std::string reward = writeGoal(dom.goal, dom.symbols, dom.objects);
+  const std::string dir = o.out + "/";
+  const std::vector<std::pair<std::string, std::string>> files = {{dir + "symbols.dat", symbols},
+                                                                  {dir + "rules.dat", rules},
+                                                                  {dir + "state.dat", state},
+                                                                  {dir + "reward.dat", reward}};
+  // all four or none: a folder in the way of one must not leave the others new
+  for (const auto& f : files)
+    util::checkWritable(f.first, true);
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec)
     throw util::IoError("cannot create " + o.out + ": " + ec.message());
-  const std::string dir = o.out + "/";
-  util::writeFileAtomically(dir + "symbols.dat", symbols);
-  util::writeFileAtomically(dir + "rules.dat", rules);
-  util::writeFileAtomically(dir + "state.dat", state);
-  util::writeFileAtomically(dir + "reward.dat", reward);
+  util::writeFilesAtomically(files);
   std::printf(
       "%s: %zu objects, %zu ground actions, %zu rules (%zu static facts compiled away) -> %s\n",
       p.name.c_str(), dom.objects.size(), c.ground_actions, dom.rules.rules.size(), c.static_facts,

@@ -58,6 +58,9 @@ std::vector<double> noiseLevels(const std::string& spec) {
       from < 0 || !std::isfinite(to) || (in >> std::ws, !in.eof()))
     throw util::InputError("--noise takes FROM:TO:STEP with 0 <= FROM <= TO and STEP > 0, got '" +
                            spec + "'");
+  constexpr double kMaxLevels = 10000;  // each level is a whole experiment
+  if ((to - from) / step + 1 > kMaxLevels)
+    throw util::InputError("--noise " + spec + " gives more than 10000 levels");
   std::vector<double> out;
   for (int k = 0; from + k * step <= to + 1e-9; ++k)
     out.push_back(from + k * step);

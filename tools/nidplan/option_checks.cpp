@@ -31,6 +31,14 @@ const CLI::Validator kNonNegative(
     },
     "NONNEGATIVE");
 
+const CLI::Validator kUnitInterval(
+    [](std::string& text) -> std::string {
+      double x = 0;
+      return parseNumber(text, &x) && x >= 0 && x <= 1 ? ""
+                                                       : "must be a number in [0, 1], got " + text;
+    },
+    "[0, 1]");
+
 CLI::Option* addThreadsOption(CLI::App* sub, std::size_t* threads, const std::string& what) {
   const CLI::Validator count(
       [](std::string& text) -> std::string {

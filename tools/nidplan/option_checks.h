@@ -14,6 +14,8 @@ namespace nidplan::cli {
 extern const CLI::Validator kPositive;
 /// A number of 0 or more.
 extern const CLI::Validator kNonNegative;
+/// A number in [0, 1]; NaN, which CLI::Range lets through, is none.
+extern const CLI::Validator kUnitInterval;
 
 /// --threads N: 0 for all cores, at most 1024; `what` is the help text.
 CLI::Option* addThreadsOption(CLI::App* sub, std::size_t* threads, const std::string& what);

@@ -15,7 +15,7 @@ void PlannerOptions::addTo(CLI::App* sub) {
          "--samples", samples,
          "PRADA: sampled sequences; UCT: episodes; SST: branching factor; replan: expansions")
       ->check(kPositive);
-  sub->add_option("--discount", discount, "discount factor in [0, 1]")->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--discount", discount, "discount factor in [0, 1]")->check(kUnitInterval);
   sub->add_option("--set", sets, "any planner parameter, NAME=VALUE (see `nidplan planners`)");
 }
 

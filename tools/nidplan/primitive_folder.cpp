@@ -45,7 +45,9 @@ std::vector<FolderPrimitive> loadPrimitiveFolder(const std::string& folder,
     throw util::InputError("--primitives " + folder + ": not a folder");
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(folder))
-    if (e.path().extension() == ".yaml" && isPrimitiveFile(e.path().string()))
+    // only files: a folder (or a pipe) named *.yaml holds no primitive
+    if (e.path().extension() == ".yaml" && e.is_regular_file() &&
+        isPrimitiveFile(e.path().string()))
       files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   std::vector<FolderPrimitive> all;

@@ -107,8 +107,10 @@ int run(const TuneOptions& o) {
     optimizers = {"cma", "mc"};
   else
     throw util::InputError("--optimizer is cma, mc or both, got '" + o.optimizer + "'");
-  if (o.lambda < 1)
-    throw util::InputError("--lambda must be at least 1");
+  // a generation's candidates are held at once: more than any population a CMA-ES is run
+  // with is a typing error, not a run
+  if (o.lambda < 1 || o.lambda > 10000)
+    throw util::InputError("--lambda must be from 1 to 10000, got " + std::to_string(o.lambda));
   const std::string out = o.out.empty() ? "tune-" + fs::path(o.primitive).stem().string() : o.out;
   const std::string tuned_file =
       o.in_place ? o.primitive : out + "/" + fs::path(o.primitive).stem().string() + ".tuned.yaml";

@@ -38,6 +38,7 @@ struct AicoResult {
   bool converged = false;      // the step fell below the tolerance before the limit
   double cost = 0.0;
   std::vector<double> costs;  // after each sweep (of the kept trajectory)
+  std::string breakdown;      // why the messages broke down (AicoBreakdown); empty if they did not
 };
 
 class Aico {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <stdexcept>
 #include <vector>
 
 #include "nidplan/motion/kinematic_world.h"
@@ -44,6 +45,13 @@ double taskMessage(KinematicWorld& world, const MotionProblem& problem, int t,
 /// The chain of task messages at every row of `trajectory` (rows 0 .. T).
 LinearisedChain linearise(KinematicWorld& world, const MotionProblem& problem,
                           const Eigen::MatrixXd& trajectory, double terminal_precision);
+
+/// A message or belief that is no Gaussian any more (a precision not positive definite, a mean
+/// not finite): precisions and step metrics far beyond any task's scale overflow. AICO stops
+/// and reports that it did not converge.
+struct AicoBreakdown : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 /// The forward and backward messages and the belief, in canonical form: a Gaussian message is
 /// kept as its precision P = S^-1 and P s (reference note aico.md: "all Gaussians in canonical

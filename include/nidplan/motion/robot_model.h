@@ -17,6 +17,12 @@ struct CollisionShape {
   Eigen::Vector3d size =
       Eigen::Vector3d::Zero();  // box: x y z; cylinder: radius, length; sphere: r
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // shape frame in the link frame
+
+  /// The sizes the readers accept (m). The collision checks between trajectory steps resolve
+  /// the thinnest body, so a thinner one would make them take without end.
+  static constexpr double kMinSize = 1e-3;
+  static constexpr double kMaxSize = 1e3;
+  static bool admissibleSize(double v) { return v >= kMinSize && v <= kMaxSize; }
 };
 
 struct Link {

@@ -27,7 +27,9 @@ std::vector<Literal> readOutcomeOf(const Rule& rule, const std::string& text,
   const std::string probe = "ACTION:\n  " + action + "\nCONTEXT:\n " +
                             (context.empty() ? " --" : context) + "\nOUTCOMES:\n  1 " + text + "\n";
   const RuleSet one = readRules(probe, "outcome '" + text + "'", symbols, objects);
-  return one.rules.at(0).outcomes.at(0).changes;
+  if (one.rules.size() != 1 || one.rules[0].outcomes.empty())  // "<noise>" is no outcome
+    throw util::InputError("outcome '" + text + "': not one outcome of literals");
+  return one.rules[0].outcomes[0].changes;
 }
 
 std::optional<std::size_t> findOutcome(const Rule& rule, const std::vector<Literal>& changes) {

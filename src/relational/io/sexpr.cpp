@@ -1,8 +1,13 @@
 #include "nidplan/relational/io/sexpr.h"
 
 #include <cctype>
+#include <string>
 
 namespace nidplan::relational::io {
+
+namespace {
+constexpr std::size_t kMaxDepth = 1000;
+}  // namespace
 
 const std::string& SExpr::head() const {
   static const std::string none;
@@ -39,6 +44,11 @@ std::vector<SExpr> readSExprs(const std::string& text, const std::string& file) 
       continue;
     }
     if (c == '(') {
+      // The readers of the lists recurse once per level (and so do the lists' destructors):
+      // a file nested beyond any domain's depth would overflow the stack.
+      if (stack.size() >= kMaxDepth)
+        throw util::InputError({file, line, column},
+                               "lists nested more than " + std::to_string(kMaxDepth) + " deep");
       SExpr e;
       e.list = true;
       e.line = line;
