@@ -53,13 +53,16 @@ struct PrimitiveReader : YamlReader {
       if (!n["mid"] || !n["end"])
         fail(n, "precision needs both mid and end");
       p.kind = PrecisionSchedule::Kind::MidEnd;
+      onlyKeys(n, {"mid", "end"}, "precision {mid, end}");
       p.mid = number(n["mid"], "mid");
       p.end = number(n["end"], "end");
     } else if (n["constant"]) {
       p.kind = PrecisionSchedule::Kind::Constant;
+      onlyKeys(n, {"constant"}, "precision {constant}");
       p.mid = number(n["constant"], "constant");
     } else if (n["final"]) {
       p.kind = PrecisionSchedule::Kind::Final;
+      onlyKeys(n, {"final", "fraction"}, "precision {final, fraction}");
       p.mid = number(n["final"], "final");
       if (n["fraction"])
         p.fraction = number(n["fraction"], "fraction");
@@ -67,6 +70,7 @@ struct PrimitiveReader : YamlReader {
         fail(n, "fraction must be in (0, 1]");
     } else if (n["window"]) {
       p.kind = PrecisionSchedule::Kind::Window;
+      onlyKeys(n, {"window", "from", "to"}, "precision {window, from, to}");
       p.mid = number(n["window"], "window");
       if (!n["from"] || !n["to"])
         fail(n, "a window precision needs from and to (fractions of the horizon)");
@@ -91,9 +95,13 @@ struct PrimitiveReader : YamlReader {
     if (!n["name"])
       fail(n, "a task needs a name:");
     t.name = text(n["name"], "task name");
+    onlyKeys(n, {"name", "map", "target", "interpolate", "precision", "tunable"},
+             "task '" + t.name + "'");
     const YAML::Node map = n["map"];
     if (!map || !map.IsMap())
       fail(n, "task '" + t.name + "' has no map: {type: ...}");
+    onlyKeys(map, {"type", "link", "point", "axis", "world_axis", "joints", "margin"},
+             "task '" + t.name + "' map");
     t.type = text(need(map, "type", "task '" + t.name + "' map"), "map type");
     if (std::find(std::begin(kTaskTypes), std::end(kTaskTypes), t.type) == std::end(kTaskTypes))
       fail(map["type"], "unknown task map type '" + t.type +
@@ -110,6 +118,7 @@ struct PrimitiveReader : YamlReader {
         fail(map["axis"], "axis: must not be zero");
     }
     if (const YAML::Node w = map["world_axis"]) {
+      onlyKeys(w, {"object"}, "world_axis");
       if (w.IsMap())
         t.world_axis_object = text(need(w, "object", "world_axis"), "world_axis object");
       else {
@@ -132,6 +141,7 @@ struct PrimitiveReader : YamlReader {
         fail(map["margin"], "margin must be positive");
     }
     if (const YAML::Node target = n["target"]) {
+      onlyKeys(target, {"object", "offset"}, "target");
       if (target.IsMap()) {
         t.target_object = text(need(target, "object", "target"), "target object");
         if (target["offset"])
@@ -200,6 +210,10 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
   const YAML::Node root = loadYamlMap(path, "a primitive");
   MotionPrimitive p;
   p.file_ = path;
+  r.onlyKeys(root,
+             {"action", "arguments", "outcome", "held", "domain", "scenarios", "horizon",
+              "step_metric", "allow_contact", "tasks", "measures"},
+             "a primitive");
   if (!root["action"])
     r.fail(root, "missing action: (the symbol of the domain action the primitive executes)");
   p.action_ = r.text(root["action"], "action");
@@ -236,6 +250,7 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
   if (const YAML::Node w = root["step_metric"]) {
     if (!w.IsMap())
       r.fail(w, "step_metric: expected {diagonal: [...]} or {default: v, joints: {...}}");
+    r.onlyKeys(w, {"diagonal", "default", "scale", "joints"}, "step_metric");
     // W must be positive definite: every weight positive.
     auto positive = [&](const YAML::Node& n, const std::string& what) {
       const double x = r.number(n, what);
@@ -258,6 +273,7 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
   }
   if (const YAML::Node ac = root["allow_contact"]) {
     r.map(ac, "allow_contact", "{object: X, links: [...]}");
+    r.onlyKeys(ac, {"object", "links"}, "allow_contact");
     const std::string object =
         r.text(r.need(ac, "object", "allow_contact"), "allow_contact object");
     if (!ac["links"] || !ac["links"].IsSequence())
@@ -277,6 +293,10 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
   }
   if (const YAML::Node m = root["measures"]) {
     r.map(m, "measures", "{link: ..., object: ..., max_distance: ...}");
+    r.onlyKeys(m,
+               {"link", "object", "offset", "point", "target", "configuration", "collision_margin",
+                "limit_margin", "max_distance", "max_collision", "max_limits", "max_iterations"},
+               "measures");
     if (m["link"])
       p.measure_link_ = r.text(m["link"], "measures link");
     if (m["object"])

@@ -21,6 +21,8 @@ struct SceneReader : YamlReader {
     o.name = n["name"] ? text(n["name"], "name") : default_name;
     if (o.name.empty())
       fail(n, "object without a name");
+    onlyKeys(n, {"name", "role", "shape", "size", "position", "rpy", "link"},
+             "object '" + o.name + "'");
     o.role = default_role;
     if (n["role"]) {
       const std::string r = text(n["role"], "role");
@@ -102,9 +104,11 @@ Scene readScene(const std::string& path) {
 
   Scene scene;
   scene.file = path;
+  r.onlyKeys(root, {"robot", "table", "objects"}, "a scenario");
   const YAML::Node robot = root["robot"];
   if (!robot || !robot.IsMap() || !robot["file"])
     r.fail(root, "missing robot: {file: ...}");
+  r.onlyKeys(robot, {"file", "base", "start", "home"}, "robot");
   const std::string robot_file = r.text(robot["file"], "robot file");
   scene.robot_file =
       (!robot_file.empty() && robot_file[0] == '/') ? robot_file : folderOf(path) + robot_file;
@@ -113,8 +117,10 @@ Scene readScene(const std::string& path) {
   } catch (const util::IoError& e) {  // say which scenario names the missing robot
     r.fail(robot["file"], e.what());
   }
-  if (robot["base"])
+  if (robot["base"]) {
+    r.onlyKeys(robot["base"], {"position", "rpy"}, "base");
     scene.robot_base = r.pose(robot["base"], "base");
+  }
   // a configuration by joint name, the others 0
   auto configuration = [&](const YAML::Node& node, const std::string& what) {
     Eigen::VectorXd q = Eigen::VectorXd::Zero(scene.robot->dof());

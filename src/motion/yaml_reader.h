@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,25 @@ struct YamlReader {
       return n.as<bool>();
     } catch (const YAML::Exception&) {
       fail(n, what + ": expected true or false");
+    }
+  }
+  /// Fails at the first key of the map `n` that is not one of `known`: a misspelt key
+  /// (`precsion:`) would otherwise leave its default in force without a word.
+  void onlyKeys(const YAML::Node& n, std::initializer_list<const char*> known,
+                const std::string& what) const {
+    if (!n.IsMap())
+      return;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+      bool ok = false;
+      for (const char* k : known)
+        ok = ok || key == k;
+      if (ok)
+        continue;
+      std::string list;
+      for (const char* k : known)
+        list += (list.empty() ? "" : ", ") + std::string(k);
+      fail(kv.first, what + ": unknown key '" + key + "' (known: " + list + ")");
     }
   }
   /// `n` itself, which must be a map; `shape` says what it should hold.

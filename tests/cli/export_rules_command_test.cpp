@@ -81,7 +81,8 @@ TEST(ExportRulesCommand, BadPrimitivesFolderTunedActionSamplesAndTargetAreRefuse
   r = nidplan::testing::runNidplan(call + " --primitives " + dir + "/primitives -o " + dir +
                                    "/r.dat");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("missing action"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("homing.yaml:3:1: a primitive: unknown key 'acton'"), std::string::npos)
+      << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/r.dat"));
   // a folder named *.yaml holds no primitive: passed over, not read as one
   std::filesystem::remove(dir + "/primitives/homing.yaml");

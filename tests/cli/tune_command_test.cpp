@@ -218,6 +218,27 @@ TEST(TuneCommand, BadOptionsAndUnwritableOutputsAreRefusedBeforeAnyTrial) {
   EXPECT_NE(r.err.find("--lambda must be from 1 to 10000, got 100000000"), std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/t"));
+  // a precision map the tuned file's writer cannot edit: refused now, not after the trials
+  {
+    std::string homing = nidplan::testing::readText(kPrimitives + "homing.yaml");
+    const std::string flow = "    precision: {mid: 1e-1, end: 1e1}\n";
+    ASSERT_NE(homing.find(flow), std::string::npos);
+    homing.replace(homing.find(flow), flow.size(),
+                   "    precision:\n      mid: 1e-1\n      end: 1e1\n");
+    // the primitive names its domain relative to itself
+    homing.replace(homing.find("../domains"), 2, kPrimitives + "..");
+    std::ofstream(dir + "/block.yaml") << homing;
+    r = nidplan::testing::runNidplan("tune " + dir + "/block.yaml --scenarios " + kPrimitives +
+                                     "scenarios/home_1.yaml --evaluations 3 --restarts 1 "
+                                     "--lambda 3 --out " +
+                                     dir + "/b");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("block.yaml:11: cannot find the entry 'end: value' of home.end"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.err.find("physics trials"), std::string::npos) << r.err;  // refused before them
+    EXPECT_FALSE(std::filesystem::exists(dir + "/b"));
+  }
   // --out under a plain file
   std::ofstream(dir + "/plain") << "x";
   r = nidplan::testing::runNidplan(args + " --out " + dir + "/plain/t");

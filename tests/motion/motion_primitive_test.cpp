@@ -159,7 +159,11 @@ INSTANTIATE_TEST_SUITE_P(
                       BadPrimitive{"zero_threshold.yaml", 8, "must be positive"},
                       BadPrimitive{"zero_world_axis.yaml", 5, "must not be zero"},
                       BadPrimitive{"missing_map_type.yaml", 5, "missing type:"},
-                      BadPrimitive{"noise_outcome.yaml", 3, "not <noise>"}));
+                      BadPrimitive{"noise_outcome.yaml", 3, "not <noise>"},
+                      // a misspelt key would leave its default in force
+                      BadPrimitive{"misspelt_precision.yaml", 11, "unknown key 'precsion'"},
+                      BadPrimitive{"mixed_schedule.yaml", 7, "unknown key 'constant'"},
+                      BadPrimitive{"misspelt_measure.yaml", 10, "unknown key 'max_distnace'"}));
 
 }  // namespace
 }  // namespace nidplan::motion

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <map>
 
@@ -124,6 +125,9 @@ int run(const TuneOptions& o) {
   }
   for (const std::string& f : outputs)
     util::checkWritable(f, !(o.in_place && f == tuned_file));  // out/ is made before the run
+  // The tuned file is the primitive's own text with new values in its `precision:` maps; a
+  // file the writer cannot edit (a block-style map, say) is refused now, not after the run.
+  (void)motion::tunedPrimitiveText(base, fs::path(tuned_file).parent_path().string());
 
   tuning::TuningSettings s = tuning::primitiveSettings(base, context);
   s.lambda = o.lambda;
@@ -150,7 +154,19 @@ int run(const TuneOptions& o) {
     s.checkpoint = out + "/checkpoint-" + optimizers.front() + ".json";
     tuning::checkResumable(s, box);
   }
-  fs::create_directories(out);  // only now: a refused run leaves no empty folder
+  // only now: a refused run leaves no empty folder; nor does one that fails before its first
+  // checkpoint (a trial's error)
+  const bool made = !fs::exists(out);
+  fs::create_directories(out);
+  struct EmptyFolderRemover {
+    std::string folder;
+    bool armed;
+    ~EmptyFolderRemover() {
+      std::error_code ec;
+      if (armed && std::uncaught_exceptions() > 0 && fs::is_empty(folder, ec) && !ec)
+        fs::remove(folder, ec);
+    }
+  } remover{out, made};
 
   // the expert: the primitive's own precisions
   std::vector<Contestant> rows;
