@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -52,11 +53,23 @@ std::string writeTemporary(const std::string& path, const std::string& contents)
     ::unlink(temp.c_str());
     throw IoError("cannot write " + path + ": " + why);
   }
-  // mkstemp makes the file 0600; give it the usual permissions of a new file.
+  // mkstemp makes the file 0600: give it the replaced file's permissions, or the usual ones
+  // of a new file.
   const mode_t mask = ::umask(0);
   ::umask(mask);
-  ::chmod(temp.c_str(), 0666 & ~mask);
+  const bool replaces = ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+  ::chmod(temp.c_str(), replaces ? (st.st_mode & 07777) : (0666 & ~mask));
   return temp;
+}
+
+// A symbolic link is followed: the file it names is replaced and the link stays (renaming
+// over the link itself would put a plain file in its place and leave its target old).
+std::string followLinks(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_symlink(path, ec))
+    return path;
+  const std::filesystem::path target = std::filesystem::weakly_canonical(path, ec);
+  return ec ? path : target.string();
 }
 
 void renameOver(const std::string& temp, const std::string& path) {
@@ -70,7 +83,8 @@ void renameOver(const std::string& temp, const std::string& path) {
 }  // namespace
 
 void writeFileAtomically(const std::string& path, const std::string& contents) {
-  renameOver(writeTemporary(path, contents), path);
+  const std::string target = followLinks(path);
+  renameOver(writeTemporary(target, contents), target);
 }
 
 void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files) {
@@ -80,10 +94,10 @@ void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>
   std::size_t renamed = 0;
   try {
     for (const auto& [path, contents] : files)
-      temps.push_back(writeTemporary(path, contents));
+      temps.push_back(writeTemporary(followLinks(path), contents));
     renaming = true;
     for (; renamed < files.size(); ++renamed)
-      renameOver(temps[renamed], files[renamed].first);
+      renameOver(temps[renamed], followLinks(files[renamed].first));
   } catch (...) {
     // No temporary is left behind: while writing, all so far; while renaming, those after the
     // one that failed (renameOver removed that one). Files renamed already stay replaced.
@@ -91,6 +105,14 @@ void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>
       ::unlink(temps[i].c_str());
     throw;
   }
+}
+
+void checkNotAnInput(const std::string& path, const std::vector<std::string>& inputs) {
+  std::error_code ec;
+  for (const std::string& in : inputs)
+    if (std::filesystem::equivalent(path, in, ec) && !ec)
+      throw IoError("cannot write " + path + ": it is the input " + in +
+                    " (give another output file)");
 }
 
 void checkWritable(const std::string& path, bool folders_made_first) {

@@ -56,6 +56,18 @@ TEST(LearnCommand, BadExperienceIsAnInputErrorAndWritesNothing) {
       "/domains/robot_table/symbols.dat -o /nonexistent/dir/rules.dat");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out, "");  // refused before the search
+  // -o the experience itself: refused, the experience kept
+  const std::string experience =
+      ::testing::TempDir() + "nidplan-experience-" + std::to_string(::getpid()) + ".dat";
+  const std::string text =
+      nidplan::testing::readText(kSource + "/tests/data/experience/robot_table_stacking.dat");
+  std::ofstream(experience) << text;
+  r = nidplan::testing::runNidplan("learn " + experience + " --symbols " + kSource +
+                                   "/domains/robot_table/symbols.dat -o " + experience);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("it is the input " + experience), std::string::npos) << r.err;
+  EXPECT_EQ(nidplan::testing::readText(experience), text);
+  std::remove(experience.c_str());
 }
 
 }  // namespace

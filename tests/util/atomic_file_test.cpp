@@ -36,6 +36,47 @@ TEST(AtomicFile, WritesAndReplaces) {
   fs::remove_all(d);
 }
 
+// A rules file kept elsewhere behind a link: the file is replaced, the link stays a link, and
+// a file only its owner may read stays so.
+TEST(AtomicFile, FollowsALinkAndKeepsThePermissions) {
+  const fs::path d = tempDir();
+  fs::create_directories(d / "store");
+  const std::string real = (d / "store" / "rules.dat").string();
+  writeFileAtomically(real, "old\n");
+  ::chmod(real.c_str(), 0600);
+  fs::create_symlink("store/rules.dat", d / "rules.dat");
+  writeFilesAtomically({{(d / "rules.dat").string(), "new\n"}});
+  EXPECT_TRUE(fs::is_symlink(d / "rules.dat"));
+  EXPECT_EQ(readFile(real), "new\n");
+  writeFileAtomically((d / "rules.dat").string(), "newer\n");
+  EXPECT_TRUE(fs::is_symlink(d / "rules.dat"));
+  EXPECT_EQ(readFile(real), "newer\n");
+  struct stat st {};
+  ASSERT_EQ(::stat(real.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0600u);
+  EXPECT_EQ(filesIn(d / "store"), 1u);
+  fs::remove_all(d);
+}
+
+TEST(AtomicFile, AnOutputThatIsAnInputIsRefusedByAnyName) {
+  const fs::path d = tempDir();
+  const std::string in = (d / "experience.dat").string();
+  writeFileAtomically(in, "x\n");
+  fs::create_symlink("experience.dat", d / "link.dat");
+  for (const std::string& out :
+       {in, (d / "." / "experience.dat").string(), (d / "link.dat").string()}) {
+    try {
+      checkNotAnInput(out, {(d / "other.dat").string(), in});
+      ADD_FAILURE() << out;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("it is the input " + in), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(checkNotAnInput((d / "rules.dat").string(), {in}));  // not there yet
+  EXPECT_EQ(readFile(in), "x\n");
+  fs::remove_all(d);
+}
+
 TEST(AtomicFile, FailedRenameLeavesTargetAndNoTemporary) {
   // The target is a non-empty directory: rename() must fail, and nothing may change.
   const fs::path d = tempDir();

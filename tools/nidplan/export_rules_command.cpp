@@ -51,6 +51,8 @@ int run(const ExportOptions& o) {
   const int samples = o.samples > 0 ? o.samples : (o.noise > 0.0 ? 10 : 1);
   const std::string target = o.in_place ? rules_file : o.out;
   util::checkWritable(target);  // before the trials, which take a while
+  // -o the domain's rules.dat is --in-place; its other files are not rules
+  util::checkNotAnInput(target, {symbols_file, o.domain + "/state.dat", o.domain + "/reward.dat"});
   const std::vector<FolderPrimitive> primitives = loadPrimitiveFolder(o.primitives, tuned, symbols);
   std::vector<tuning::SuccessRate> rates;
   std::printf("%-16s %-36s %8s %6s\n", "action", "desired outcome", "runs", "s");

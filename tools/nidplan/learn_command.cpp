@@ -26,6 +26,9 @@ struct LearnOptions {
 
 int run(const LearnOptions& o) {
   util::checkWritable(o.out);  // before the search
+  std::vector<std::string> inputs = o.experience;
+  inputs.push_back(o.symbols);
+  util::checkNotAnInput(o.out, inputs);
   const relational::SymbolTable symbols =
       relational::io::readSymbols(util::readFile(o.symbols), o.symbols);
   relational::ObjectTable objects;

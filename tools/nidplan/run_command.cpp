@@ -165,8 +165,10 @@ int run(const RunOptions& o) {
     primitives.push_back(std::move(p.primitive));
   const agent::ActionPrimitives actions(std::move(primitives), domain);
   agent::checkLoopInputs(domain, actions, world, settings);  // before anything is printed
-  if (!o.experience.empty())
+  if (!o.experience.empty()) {
     util::checkWritable(o.experience);
+    util::checkNotAnInput(o.experience, {o.world});
+  }
 
   if (!o.json) {
     std::printf("nidplan run %s: world %s, planner %s, motion %s, seed %llu\n",

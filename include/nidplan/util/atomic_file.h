@@ -8,8 +8,9 @@
 
 namespace nidplan::util {
 
-/// Replaces `path` with `contents` atomically. On any failure the old file (if any) is left
-/// as it was, the temporary file is removed, and IoError is thrown.
+/// Replaces `path` with `contents` atomically, keeping the old file's permissions. A symbolic
+/// link is followed: its target is replaced and the link kept. On any failure the old file
+/// (if any) is left as it was, the temporary file is removed, and IoError is thrown.
 void writeFileAtomically(const std::string& path, const std::string& contents);
 
 /// Writes several files (path, contents): all are written to temporaries first and only then
@@ -23,6 +24,10 @@ void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>
 /// folders), the nearest existing folder above it must be writable instead. For commands that
 /// would otherwise find out only after their work.
 void checkWritable(const std::string& path, bool folders_made_first = false);
+
+/// Throws IoError if `path` is one of `inputs` (the same file by any name or link): an output
+/// that would replace what the command reads.
+void checkNotAnInput(const std::string& path, const std::vector<std::string>& inputs);
 
 /// The whole contents of a text file; IoError if it cannot be read.
 std::string readFile(const std::string& path);
