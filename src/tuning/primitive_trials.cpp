@@ -127,4 +127,12 @@ SuccessCount measureSuccess(const TrialContext& context, const motion::MotionPri
   return c;
 }
 
+void checkNoiseLevel(const TrialContext& context, double noise, int samples, std::uint64_t seed) {
+  if (noise <= 0.0)
+    return;
+  for (std::size_t k = 0; k < context.scenes.size(); ++k)
+    (void)perturbScene(context.scenes[k], noise,
+                       util::Rng::derive(seed, k * static_cast<std::size_t>(samples)));
+}
+
 }  // namespace nidplan::tuning

@@ -92,12 +92,13 @@ TEST(EvaluateCommand, TrailingTextLevelsThatAreNotAskedForAndFailedRunsLeaveNoFo
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("no arrangement"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
-  // ... at the second: the first level's checkpoint stays (to resume from), no results
+  // ... at the second: refused before the first level's trials too (each level's first
+  // scenes are drawn before any trial)
   r = nidplan::testing::runNidplan(args + " --noise 0:1000:1000");
   EXPECT_EQ(r.code, 2);
-  EXPECT_TRUE(std::filesystem::exists(out + "/checkpoint-evaluate.json"));
-  EXPECT_FALSE(std::filesystem::exists(out + "/success_by_noise.csv"));
-  std::filesystem::remove_all(out);
+  EXPECT_NE(r.err.find("no arrangement with noise 1000"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("0.000"), std::string::npos) << r.out;  // no level was measured
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 // An interrupted evaluation (here: its checkpoint cut back to the first level) resumes to the

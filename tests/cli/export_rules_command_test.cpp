@@ -74,6 +74,13 @@ TEST(ExportRulesCommand, BadPrimitivesFolderTunedActionSamplesAndTargetAreRefuse
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("is not a folder"), std::string::npos) << r.err;
   EXPECT_EQ(r.out.find("graspCylinder"), std::string::npos) << r.out;  // no trial ran
+  // a noise no scenario can be arranged under: refused before the first primitive's trials
+  r = nidplan::testing::runNidplan(call + " --primitives " + kSource +
+                                   "/primitives --noise 1000 -o " + dir + "/r.dat");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no arrangement with noise 1000"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("graspCylinder"), std::string::npos) << r.out;  // no trial ran
+  EXPECT_FALSE(std::filesystem::exists(dir + "/r.dat"));
   // a primitive whose action key is misspelt is not skipped in silence
   std::string homing = nidplan::testing::readText(kSource + "/primitives/homing.yaml");
   homing.replace(homing.find("action:"), 7, "acton:");

@@ -134,6 +134,9 @@ int run(const EvaluateOptions& o) {
       }
     }
   }
+  // a level the sampler cannot arrange is found before the trials of any
+  for (std::size_t l = by_expert.size(); l < levels.size(); ++l)
+    tuning::checkNoiseLevel(context, levels[l], o.samples, util::Rng::derive(o.seed, l));
   // both precisions at every level, the same perturbed scenes for both (same seeds)
   for (std::size_t l = by_expert.size(); l < levels.size(); ++l) {
     const std::uint64_t seed = util::Rng::derive(o.seed, l);

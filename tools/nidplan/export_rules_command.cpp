@@ -54,15 +54,22 @@ int run(const ExportOptions& o) {
   // -o the domain's rules.dat is --in-place; its other files are not rules
   util::checkNotAnInput(target, {symbols_file, o.domain + "/state.dat", o.domain + "/reward.dat"});
   const std::vector<FolderPrimitive> primitives = loadPrimitiveFolder(o.primitives, tuned, symbols);
-  std::vector<tuning::SuccessRate> rates;
-  std::printf("%-16s %-36s %8s %6s\n", "action", "desired outcome", "runs", "s");
+  // every primitive's scenarios loaded, and drawn under the noise, before the first trial
+  std::vector<tuning::TrialContext> contexts;
   for (const FolderPrimitive& fp : primitives) {
     const motion::MotionPrimitive& p = fp.primitive;
     // the action's rule is the one in DOMAIN_DIR, whatever domain the primitive names
-    const tuning::TrialContext context =
-        tuning::TrialContext::load(p, p.scenarioFiles(), o.domain, trial);
+    contexts.push_back(tuning::TrialContext::load(p, p.scenarioFiles(), o.domain, trial));
+    tuning::checkNoiseLevel(contexts.back(), o.noise, samples,
+                            util::Rng::derive(o.seed, fp.file_index));
+  }
+  std::vector<tuning::SuccessRate> rates;
+  std::printf("%-16s %-36s %8s %6s\n", "action", "desired outcome", "runs", "s");
+  for (std::size_t i = 0; i < primitives.size(); ++i) {
+    const FolderPrimitive& fp = primitives[i];
+    const motion::MotionPrimitive& p = fp.primitive;
     const tuning::SuccessCount c = tuning::measureSuccess(
-        context, p, o.noise, samples, util::Rng::derive(o.seed, fp.file_index), o.threads);
+        contexts[i], p, o.noise, samples, util::Rng::derive(o.seed, fp.file_index), o.threads);
     rates.push_back({p.action(), p.outcome(), c.rate()});
     std::printf("%-16s %-36s %8zu %6.3f\n", p.action().c_str(), p.outcome().c_str(), c.runs,
                 c.rate());

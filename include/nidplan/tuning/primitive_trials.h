@@ -60,4 +60,10 @@ struct SuccessCount {
 SuccessCount measureSuccess(const TrialContext& context, const motion::MotionPrimitive& primitive,
                             double noise, int samples, std::uint64_t seed, std::size_t threads);
 
+/// Draws the scene of each scenario's first run of measureSuccess(..., noise, samples, seed),
+/// no trial: the sampler's util::InputError (no arrangement at this noise) before the trials
+/// of any level rather than after those of the levels below it. A level that passes may still
+/// fail at a later draw, but only by chance.
+void checkNoiseLevel(const TrialContext& context, double noise, int samples, std::uint64_t seed);
+
 }  // namespace nidplan::tuning
