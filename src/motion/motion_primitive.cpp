@@ -48,6 +48,9 @@ struct PrimitiveReader : YamlReader {
     if (!n || !n.IsMap())
       fail(n,
            "precision: expected {mid, end}, {constant}, {final, fraction} or {window, from, to}");
+    // a misspelt key is named as such, not as a schedule with a field missing
+    onlyKeys(n, {"mid", "end", "constant", "final", "fraction", "window", "from", "to"},
+             "precision");
     PrecisionSchedule p;
     if (n["mid"] || n["end"]) {
       if (!n["mid"] || !n["end"])

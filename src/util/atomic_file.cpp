@@ -63,13 +63,21 @@ std::string writeTemporary(const std::string& path, const std::string& contents)
 }
 
 // A symbolic link is followed: the file it names is replaced and the link stays (renaming
-// over the link itself would put a plain file in its place and leave its target old).
+// over the link itself would put a plain file in its place and leave its target old). A
+// dangling link names the file to create, as a shell's `>` does.
 std::string followLinks(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path p = path;
   std::error_code ec;
-  if (!std::filesystem::is_symlink(path, ec))
-    return path;
-  const std::filesystem::path target = std::filesystem::weakly_canonical(path, ec);
-  return ec ? path : target.string();
+  for (int hops = 0; fs::is_symlink(p, ec); ++hops) {
+    if (hops == 40)  // as the kernel's own limit: a loop of links
+      throw IoError("cannot write " + path + ": too many levels of symbolic links");
+    const fs::path to = fs::read_symlink(p, ec);
+    if (ec)
+      throw IoError("cannot write " + path + ": " + ec.message());
+    p = to.is_absolute() ? to : p.parent_path() / to;
+  }
+  return p.string();
 }
 
 void renameOver(const std::string& temp, const std::string& path) {
@@ -93,11 +101,14 @@ void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>
   bool renaming = false;
   std::size_t renamed = 0;
   try {
-    for (const auto& [path, contents] : files)
-      temps.push_back(writeTemporary(followLinks(path), contents));
+    std::vector<std::string> targets;
+    for (const auto& [path, contents] : files) {
+      targets.push_back(followLinks(path));
+      temps.push_back(writeTemporary(targets.back(), contents));
+    }
     renaming = true;
     for (; renamed < files.size(); ++renamed)
-      renameOver(temps[renamed], followLinks(files[renamed].first));
+      renameOver(temps[renamed], targets[renamed]);
   } catch (...) {
     // No temporary is left behind: while writing, all so far; while renaming, those after the
     // one that failed (renameOver removed that one). Files renamed already stay replaced.
@@ -115,7 +126,9 @@ void checkNotAnInput(const std::string& path, const std::vector<std::string>& in
                     " (give another output file)");
 }
 
-void checkWritable(const std::string& path, bool folders_made_first) {
+void checkWritable(const std::string& given, bool folders_made_first) {
+  // where the write will go: a link's target (the temporary file is made beside it)
+  const std::string path = followLinks(given);
   struct stat st {};
   if (!path.empty() && path.back() == '/')
     throw IoError("cannot write " + path + ": it names a folder");

@@ -49,6 +49,12 @@ TEST(EvaluateCommand, BadNoiseSpecIsAnInputError) {
   EXPECT_EQ(many.code, 2);
   EXPECT_NE(many.err.find("--noise 0:1:1e-9 gives more than 10000 levels"), std::string::npos)
       << many.err;
+  // a step below the rounding gap at FROM (16 at 1e17): stepping would never pass TO
+  const auto lost = nidplan::testing::runNidplan(
+      "evaluate " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+      "scenarios/home_1.yaml --noise 1e17:1.0000000000000002e17:1");
+  EXPECT_EQ(lost.code, 2);
+  EXPECT_NE(lost.err.find("the step is lost in rounding"), std::string::npos) << lost.err;
 }
 
 // Thesis table 5.5: the homing rule at the rates measured at the asked levels, from the CSV.
@@ -97,8 +103,7 @@ TEST(EvaluateCommand, TrailingTextLevelsThatAreNotAskedForAndFailedRunsLeaveNoFo
   r = nidplan::testing::runNidplan(args + " --noise 0:1000:1000");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("no arrangement with noise 1000"), std::string::npos) << r.err;
-  EXPECT_EQ(r.out.find("0.000"), std::string::npos) << r.out;  // no level was measured
-  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists(out));  // no level's checkpoint: none was measured
 }
 
 // An interrupted evaluation (here: its checkpoint cut back to the first level) resumes to the

@@ -79,7 +79,7 @@ TEST(ExportRulesCommand, BadPrimitivesFolderTunedActionSamplesAndTargetAreRefuse
                                    "/primitives --noise 1000 -o " + dir + "/r.dat");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("no arrangement with noise 1000"), std::string::npos) << r.err;
-  EXPECT_EQ(r.out.find("graspCylinder"), std::string::npos) << r.out;  // no trial ran
+  EXPECT_EQ(r.out, "");  // not even the table's head: every primitive's scenes were drawn first
   EXPECT_FALSE(std::filesystem::exists(dir + "/r.dat"));
   // a primitive whose action key is misspelt is not skipped in silence
   std::string homing = nidplan::testing::readText(kSource + "/primitives/homing.yaml");

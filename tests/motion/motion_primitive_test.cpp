@@ -163,6 +163,7 @@ INSTANTIATE_TEST_SUITE_P(
                       // a misspelt key would leave its default in force
                       BadPrimitive{"misspelt_precision.yaml", 11, "unknown key 'precsion'"},
                       BadPrimitive{"mixed_schedule.yaml", 7, "unknown key 'constant'"},
+                      BadPrimitive{"misspelt_end.yaml", 7, "unknown key 'ned'"},
                       BadPrimitive{"misspelt_measure.yaml", 10, "unknown key 'max_distnace'"}));
 
 }  // namespace

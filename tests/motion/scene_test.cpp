@@ -70,7 +70,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadScene{"bad_robot_file.yaml", 3, "no_such_robot.urdf"},
                       BadScene{"bad_thin_object.yaml", 5, "from 0.001 to 1000 m"},
                       BadScene{"bad_recursive_alias.yaml", 5, "recursive alias"},
-                      BadScene{"bad_misspelt_position.yaml", 5, "unknown key 'positon'"}));
+                      BadScene{"bad_misspelt_position.yaml", 5, "unknown key 'positon'"},
+                      // 10^9 values once its aliases are expanded, in 566 bytes
+                      BadScene{"bad_alias_fan_out.yaml", 3, "aliases of aliases"}));
 
 TEST(Scene, AHeldObjectSitsInItsLinkAtTheStart) {
   const Scene s = Scene::fromFile(kScenes + "held_scene.yaml");

@@ -58,6 +58,26 @@ TEST(AtomicFile, FollowsALinkAndKeepsThePermissions) {
   fs::remove_all(d);
 }
 
+// A link to a file not there yet names the file to make (as a shell's `>`); a loop of links
+// is an error, and changes nothing.
+TEST(AtomicFile, ADanglingLinkIsFollowedAndALoopRefused) {
+  const fs::path d = tempDir();
+  fs::create_directories(d / "store");
+  fs::create_symlink("store/rules.dat", d / "rules.dat");
+  fs::create_symlink("rules.dat", d / "again.dat");  // a link to the link
+  writeFileAtomically((d / "again.dat").string(), "made\n");
+  EXPECT_TRUE(fs::is_symlink(d / "rules.dat"));
+  EXPECT_TRUE(fs::is_symlink(d / "again.dat"));
+  EXPECT_EQ(readFile((d / "store" / "rules.dat").string()), "made\n");
+  fs::create_symlink("b.dat", d / "a.dat");
+  fs::create_symlink("a.dat", d / "b.dat");
+  EXPECT_THROW(checkWritable((d / "a.dat").string()), IoError);
+  EXPECT_THROW(writeFileAtomically((d / "a.dat").string(), "x\n"), IoError);
+  EXPECT_TRUE(fs::is_symlink(d / "a.dat"));
+  EXPECT_EQ(filesIn(d), 5u);  // store, rules, again, a, b: no temporary
+  fs::remove_all(d);
+}
+
 TEST(AtomicFile, AnOutputThatIsAnInputIsRefusedByAnyName) {
   const fs::path d = tempDir();
   const std::string in = (d / "experience.dat").string();

@@ -59,11 +59,16 @@ std::vector<double> noiseLevels(const std::string& spec) {
     throw util::InputError("--noise takes FROM:TO:STEP with 0 <= FROM <= TO and STEP > 0, got '" +
                            spec + "'");
   constexpr double kMaxLevels = 10000;  // each level is a whole experiment
-  if ((to - from) / step + 1 > kMaxLevels)
+  const double count = std::floor((to - from + 1e-9) / step) + 1;
+  if (count > kMaxLevels)
     throw util::InputError("--noise " + spec + " gives more than 10000 levels");
+  // counted, not stepped until past TO: a step below the rounding gap at FROM never gets there
   std::vector<double> out;
-  for (int k = 0; from + k * step <= to + 1e-9; ++k)
+  for (int k = 0; k < static_cast<int>(count); ++k)
     out.push_back(from + k * step);
+  if (out.size() > 1 && out[1] == out[0])
+    throw util::InputError("--noise " + spec + ": the step is lost in rounding at " +
+                           std::to_string(from));
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <exception>
 #include <filesystem>
 #include <map>
+#include <vector>
 
 #include "commands.h"
 #include "exit_codes.h"
@@ -156,17 +157,23 @@ int run(const TuneOptions& o) {
   }
   // only now: a refused run leaves no empty folder; nor does one that fails before its first
   // checkpoint (a trial's error)
-  const bool made = !fs::exists(out);
+  // (create_directories may make folders above it too: those go as well)
+  std::vector<fs::path> made;
+  for (fs::path f = fs::absolute(out).lexically_normal(); !f.empty() && !fs::exists(f);
+       f = f.parent_path())
+    made.push_back(f);
   fs::create_directories(out);
   struct EmptyFolderRemover {
-    std::string folder;
-    bool armed;
+    std::vector<fs::path> folders;  // innermost first
     ~EmptyFolderRemover() {
+      if (std::uncaught_exceptions() == 0)
+        return;
       std::error_code ec;
-      if (armed && std::uncaught_exceptions() > 0 && fs::is_empty(folder, ec) && !ec)
-        fs::remove(folder, ec);
+      for (const fs::path& f : folders)
+        if (!fs::is_empty(f, ec) || ec || !fs::remove(f, ec))
+          break;
     }
-  } remover{out, made};
+  } remover{made};
 
   // the expert: the primitive's own precisions
   std::vector<Contestant> rows;

@@ -1,0 +1,7 @@
+action: grasp
+arguments: [X]
+tasks:
+  - name: reach
+    map: {type: position, link: grasp_center}
+    target: {object: X}
+    precision: {mid: 1e-2, ned: 1e3}
