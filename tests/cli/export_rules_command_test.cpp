@@ -81,6 +81,16 @@ TEST(ExportRulesCommand, BadPrimitivesFolderTunedActionSamplesAndTargetAreRefuse
   EXPECT_NE(r.err.find("no arrangement with noise 1000"), std::string::npos) << r.err;
   EXPECT_EQ(r.out, "");  // not even the table's head: every primitive's scenes were drawn first
   EXPECT_FALSE(std::filesystem::exists(dir + "/r.dat"));
+  // -o one of the primitives: refused before the trials, the primitive kept
+  std::filesystem::create_directories(dir + "/own");
+  const std::string place = nidplan::testing::readText(kSource + "/primitives/place_cylinder.yaml");
+  std::ofstream(dir + "/own/place_cylinder.yaml") << place;
+  r = nidplan::testing::runNidplan(call + " --primitives " + dir + "/own -o " + dir +
+                                   "/own/place_cylinder.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("it is the input " + dir + "/own/place_cylinder.yaml"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(nidplan::testing::readText(dir + "/own/place_cylinder.yaml"), place);
   // a primitive whose action key is misspelt is not skipped in silence
   std::string homing = nidplan::testing::readText(kSource + "/primitives/homing.yaml");
   homing.replace(homing.find("action:"), 7, "acton:");

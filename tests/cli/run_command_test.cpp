@@ -1,7 +1,9 @@
 // `nidplan run`: the integrated loop from the command line, its exit codes and its JSON.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "support/run_nidplan.h"
@@ -103,6 +105,19 @@ TEST(RunCommand, BadInputIsAnInputError) {
   r = nidplan::testing::runNidplan(runArgs("--tuned nosuchaction=x.yaml"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("nosuchaction"), std::string::npos) << r.err;
+  // --experience into the rules it plans with (a copy of the domain): refused, rules kept
+  const std::string dir = ::testing::TempDir() + "nidplan-run-in-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy(kSource + "/domains/robot_table", dir + "/domain",
+                        std::filesystem::copy_options::recursive);
+  const std::string rules = nidplan::testing::readText(dir + "/domain/rules.dat");
+  r = nidplan::testing::runNidplan("run " + dir + "/domain --world " + kSource +
+                                   "/primitives/worlds/robot_table.yaml --primitives " + kSource +
+                                   "/primitives --experience " + dir + "/domain/rules.dat");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("it is the input " + dir + "/domain/rules.dat"), std::string::npos) << r.err;
+  EXPECT_EQ(nidplan::testing::readText(dir + "/domain/rules.dat"), rules);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -52,8 +52,16 @@ int run(const ExportOptions& o) {
   const std::string target = o.in_place ? rules_file : o.out;
   util::checkWritable(target);  // before the trials, which take a while
   // -o the domain's rules.dat is --in-place; its other files are not rules
-  util::checkNotAnInput(target, {symbols_file, o.domain + "/state.dat", o.domain + "/reward.dat"});
   const std::vector<FolderPrimitive> primitives = loadPrimitiveFolder(o.primitives, tuned, symbols);
+  // -o the domain's rules.dat is --in-place; its other files, a primitive or a precisions
+  // file are not rules
+  std::vector<std::string> inputs = {symbols_file, o.domain + "/state.dat",
+                                     o.domain + "/reward.dat"};
+  for (const FolderPrimitive& fp : primitives)
+    inputs.push_back(fp.primitive.file());
+  for (const auto& [action, file] : tuned)
+    inputs.push_back(file);
+  util::checkNotAnInput(target, inputs);
   // every primitive's scenarios loaded, and drawn under the noise, before the first trial
   std::vector<tuning::TrialContext> contexts;
   for (const FolderPrimitive& fp : primitives) {

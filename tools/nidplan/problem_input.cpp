@@ -47,6 +47,7 @@ LoadedProblem loadProblem(const ProblemInput& in) {
     relational::io::ConvertedProblem c = relational::io::convertToNid(d, p);
     out.domain = std::move(c.domain);
     out.name = c.name;
+    out.files = in.paths;
     return out;
   }
   if (in.paths.size() != 1)
@@ -62,6 +63,7 @@ LoadedProblem loadProblem(const ProblemInput& in) {
     files.reward = in.reward;
   out.domain = relational::io::loadDomain(files);
   out.name = in.paths[0];
+  out.files = {files.symbols, files.rules, files.state, files.reward};
   return out;
 }
 

@@ -22,7 +22,8 @@ struct ProblemInput {
 
 struct LoadedProblem {
   relational::Domain domain;
-  std::string name;  // PPDDL problem name, or the folder
+  std::string name;                // PPDDL problem name, or the folder
+  std::vector<std::string> files;  // what was read (no output may replace one)
 };
 
 /// Reads the problem; util::InputError / util::IoError on bad input.

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
@@ -160,14 +161,21 @@ int run(const RunOptions& o) {
     settings.budget.seconds = o.time_limit;
   const motion::Scene world = motion::Scene::fromFile(o.world);
   std::vector<motion::MotionPrimitive> primitives;
-  for (FolderPrimitive& p :
-       loadPrimitiveFolder(o.primitives, parseTunedOptions(o.tuned), domain.symbols))
+  const std::map<std::string, std::string> tuned = parseTunedOptions(o.tuned);
+  for (FolderPrimitive& p : loadPrimitiveFolder(o.primitives, tuned, domain.symbols))
     primitives.push_back(std::move(p.primitive));
+  // what the run reads, which --experience must not replace
+  std::vector<std::string> inputs = loaded.files;
+  inputs.push_back(o.world);
+  for (const motion::MotionPrimitive& p : primitives)
+    inputs.push_back(p.file());
+  for (const auto& [action, file] : tuned)
+    inputs.push_back(file);
   const agent::ActionPrimitives actions(std::move(primitives), domain);
   agent::checkLoopInputs(domain, actions, world, settings);  // before anything is printed
   if (!o.experience.empty()) {
     util::checkWritable(o.experience);
-    util::checkNotAnInput(o.experience, {o.world});
+    util::checkNotAnInput(o.experience, inputs);
   }
 
   if (!o.json) {
