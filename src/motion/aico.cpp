@@ -176,7 +176,7 @@ AicoResult Aico::solve(KinematicWorld& world, const MotionProblem& problem,
     try {
       sw.sweep(k);
     } catch (const AicoBreakdown& e) {
-      // keep the last trajectory that was still a Gaussian's mean
+      // keep the best trajectory so far: every one before this sweep was a Gaussian's mean
       result.iterations = k + 1;
       result.breakdown = e.what();
       break;

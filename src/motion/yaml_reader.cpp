@@ -22,8 +22,8 @@ void refuseDuplicateKeys(const YAML::Node& n, const std::string& path, long& vis
         "nested more than " + std::to_string(kMaxDepth) + " deep (a recursive alias?)");
   if (++visited > kMaxNodes)
     throw util::InputError(util::SourceLocation{path, n.Mark().line + 1, n.Mark().column + 1},
-                           "more than 1000000 values once aliases are expanded (aliases of "
-                           "aliases?)");
+                           "more than " + std::to_string(kMaxNodes) +
+                               " values once aliases are expanded (aliases of aliases?)");
   if (n.IsSequence()) {
     for (const YAML::Node& x : n)
       refuseDuplicateKeys(x, path, visited, depth + 1);

@@ -58,10 +58,11 @@ std::vector<double> noiseLevels(const std::string& spec) {
       from < 0 || !std::isfinite(to) || (in >> std::ws, !in.eof()))
     throw util::InputError("--noise takes FROM:TO:STEP with 0 <= FROM <= TO and STEP > 0, got '" +
                            spec + "'");
-  constexpr double kMaxLevels = 10000;  // each level is a whole experiment
+  constexpr int kMaxLevels = 10000;  // each level is a whole experiment
   const double count = std::floor((to - from + 1e-9) / step) + 1;
   if (count > kMaxLevels)
-    throw util::InputError("--noise " + spec + " gives more than 10000 levels");
+    throw util::InputError("--noise " + spec + " gives more than " + std::to_string(kMaxLevels) +
+                           " levels");
   // counted, not stepped until past TO: a step below the rounding gap at FROM never gets there
   std::vector<double> out;
   for (int k = 0; k < static_cast<int>(count); ++k)

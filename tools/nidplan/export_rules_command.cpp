@@ -51,16 +51,11 @@ int run(const ExportOptions& o) {
   const int samples = o.samples > 0 ? o.samples : (o.noise > 0.0 ? 10 : 1);
   const std::string target = o.in_place ? rules_file : o.out;
   util::checkWritable(target);  // before the trials, which take a while
-  // -o the domain's rules.dat is --in-place; its other files are not rules
   const std::vector<FolderPrimitive> primitives = loadPrimitiveFolder(o.primitives, tuned, symbols);
   // -o the domain's rules.dat is --in-place; its other files, a primitive or a precisions
   // file are not rules
-  std::vector<std::string> inputs = {symbols_file, o.domain + "/state.dat",
-                                     o.domain + "/reward.dat"};
-  for (const FolderPrimitive& fp : primitives)
-    inputs.push_back(fp.primitive.file());
-  for (const auto& [action, file] : tuned)
-    inputs.push_back(file);
+  std::vector<std::string> inputs = primitiveInputFiles(primitives, tuned);
+  inputs.insert(inputs.end(), {symbols_file, o.domain + "/state.dat", o.domain + "/reward.dat"});
   util::checkNotAnInput(target, inputs);
   // every primitive's scenarios loaded, and drawn under the noise, before the first trial
   std::vector<tuning::TrialContext> contexts;

@@ -72,4 +72,14 @@ std::vector<FolderPrimitive> loadPrimitiveFolder(const std::string& folder,
   return out;
 }
 
+std::vector<std::string> primitiveInputFiles(const std::vector<FolderPrimitive>& primitives,
+                                             const std::map<std::string, std::string>& tuned) {
+  std::vector<std::string> files;
+  for (const FolderPrimitive& fp : primitives)
+    files.push_back(fp.primitive.file());
+  for (const auto& [action, file] : tuned)
+    files.push_back(file);
+  return files;
+}
+
 }  // namespace nidplan::cli

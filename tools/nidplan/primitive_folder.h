@@ -28,4 +28,9 @@ std::vector<FolderPrimitive> loadPrimitiveFolder(const std::string& folder,
                                                  const std::map<std::string, std::string>& tuned,
                                                  const relational::SymbolTable& symbols);
 
+/// The files the primitives and their tuned precisions were read from: what an output of the
+/// command must not replace (util::checkNotAnInput).
+std::vector<std::string> primitiveInputFiles(const std::vector<FolderPrimitive>& primitives,
+                                             const std::map<std::string, std::string>& tuned);
+
 }  // namespace nidplan::cli

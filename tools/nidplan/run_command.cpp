@@ -160,17 +160,15 @@ int run(const RunOptions& o) {
   if (o.time_limit > 0)
     settings.budget.seconds = o.time_limit;
   const motion::Scene world = motion::Scene::fromFile(o.world);
-  std::vector<motion::MotionPrimitive> primitives;
   const std::map<std::string, std::string> tuned = parseTunedOptions(o.tuned);
-  for (FolderPrimitive& p : loadPrimitiveFolder(o.primitives, tuned, domain.symbols))
-    primitives.push_back(std::move(p.primitive));
+  std::vector<FolderPrimitive> folder = loadPrimitiveFolder(o.primitives, tuned, domain.symbols);
   // what the run reads, which --experience must not replace
-  std::vector<std::string> inputs = loaded.files;
+  std::vector<std::string> inputs = primitiveInputFiles(folder, tuned);
+  inputs.insert(inputs.end(), loaded.files.begin(), loaded.files.end());
   inputs.push_back(o.world);
-  for (const motion::MotionPrimitive& p : primitives)
-    inputs.push_back(p.file());
-  for (const auto& [action, file] : tuned)
-    inputs.push_back(file);
+  std::vector<motion::MotionPrimitive> primitives;
+  for (FolderPrimitive& p : folder)
+    primitives.push_back(std::move(p.primitive));
   const agent::ActionPrimitives actions(std::move(primitives), domain);
   agent::checkLoopInputs(domain, actions, world, settings);  // before anything is printed
   if (!o.experience.empty()) {
