@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <string_view>
+#include <utility>
 
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
@@ -140,6 +142,18 @@ RobotModel RobotModel::fromString(const std::string& text, const std::string& fi
       if (text[i] == '\n')
         ++line;
       if (text[i] != '<' || i + 1 >= text.size())
+        continue;
+      // a commented-out block of links is common in robot files: its tags nest nothing
+      for (const auto& [open, close] :
+           {std::pair<std::string_view, std::string_view>{"<!--", "-->"}, {"<![CDATA[", "]]>"}}) {
+        if (text.compare(i, open.size(), open) != 0)
+          continue;
+        const std::size_t end = std::min(text.find(close, i + open.size()), text.size());
+        line += static_cast<int>(std::count(text.begin() + i, text.begin() + end, '\n'));
+        i = end;  // an unclosed comment is tinyxml's to report
+        break;
+      }
+      if (i >= text.size() || text[i] != '<')
         continue;
       const char next = text[i + 1];
       if (next == '/')

@@ -65,6 +65,28 @@ TEST(RobotModel, ElementsNestedBeyondAnyRobotAreRefusedBeforeTheXmlParserRecurse
   }
 }
 
+TEST(RobotModel, TagsInCommentsNestNothingAndTheirLinesCount) {
+  // 300 opening tags, each on its own line, commented out
+  std::string old_links = "<!--\n";
+  for (int i = 0; i < 300; ++i)
+    old_links += "<link name=\"old" + std::to_string(i) + "\">\n";
+  old_links += "-->\n<![CDATA[ <x><x><x> ]]>\n";
+  const std::string robot = "<robot name=\"r\">\n" + old_links + "<link name=\"a\"/>\n</robot>\n";
+  EXPECT_NO_THROW(RobotModel::fromString(robot, "commented.urdf"));
+
+  std::string nested;
+  for (int i = 0; i < 300; ++i)
+    nested += "<x>";
+  try {
+    RobotModel::fromString("<robot name=\"r\">\n" + old_links + nested + "\n</robot>\n",
+                           "commented_deep.urdf");
+    FAIL() << "no error";
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.where().line, 1 + 1 + 300 + 2 + 1) << e.what();  // robot, <!--, links, -->, CDATA
+    EXPECT_NE(std::string(e.what()).find("nested more than"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RobotModel, MissingFileIsAnIoError) {
   EXPECT_THROW(RobotModel::fromFile(kData + "no_such_robot.urdf"), util::IoError);
 }
