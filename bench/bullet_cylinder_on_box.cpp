@@ -1,9 +1,12 @@
-// Why a placed cylinder does not stay on the 10 x 10 cm box (README, Physics): Bullet alone,
-// without any nidplan code, lets a cylinder let go of upright 1.5 mm above a small box rock on
-// its rim and walk off, while it stands on the table and a box of its size stands on the small
-// box. Each row is one plain Bullet world (a static table, the support, the object; gravity;
-// friction 0.8; 20 solver iterations), stepped for 60 s; the last row is nidplan's own
-// sim::PhysicsWorld on the same scene, for comparison.
+// Why a cylinder did not stay on the 10 x 10 cm box, and what makes it stay (README, Physics).
+// In Bullet alone, without any nidplan code, a cylinder let go of upright 1.5 mm above a small
+// box gets one contact point a step from GJK, near the middle of its base: it balances on it,
+// tips and walks off, while it stands on the table and a box of its size stands on the small
+// box. A convex polyhedron with Bullet's polyhedral features and the separating axis test gets
+// the face's whole contact polygon at once and stands. Each row is one plain Bullet world (a
+// static table, the support, the object; gravity; friction 0.8; 20 solver iterations), stepped
+// for 60 s; then the same objects dropped flat from 5 cm (the number of sides matters there);
+// the last rows are nidplan's own sim::PhysicsWorld on the same scene, for comparison.
 //
 //   build/bench/bullet_cylinder_on_box [--out DIR]
 //
@@ -11,6 +14,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -38,11 +42,22 @@ struct Variant {
   bool split_impulse = true;
   double step = 0.01;  // s
   double friction = 0.8;
+  bool sat = false;  // the separating axis test, polyhedral features on every box (nidplan's)
+  int sides = 24;    // of the hull
+  double hull_margin = 0.002;
+  double drop = 0.0015;  // m above the support when let go
 };
 
-// The time the object's axis first tilts beyond 0.5 rad (nidplan's knocked-over threshold), or
-// a negative number if it never does in kSeconds.
-double fallTime(const Variant& v) {
+struct Outcome {
+  double fall_time = -1.0;  // s; negative: it never tilted beyond 0.5 rad
+  double max_tilt = 0.0;    // rad
+  double drift = 0.0;       // m, horizontally, at the end
+  double us_per_step = 0.0;
+};
+
+// When the object's axis first tilts beyond 0.5 rad (nidplan's knocked-over threshold), its
+// largest tilt before, and how far it moved.
+Outcome simulate(const Variant& v) {
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher(&configuration);
   btDbvtBroadphase broadphase;
@@ -51,6 +66,7 @@ double fallTime(const Variant& v) {
   world.setGravity(btVector3(0, 0, -9.81));
   world.getSolverInfo().m_numIterations = 20;
   world.getSolverInfo().m_splitImpulse = v.split_impulse ? 1 : 0;
+  world.getDispatchInfo().m_enableSatConvex = v.sat;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btDefaultMotionState>> states;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
@@ -71,12 +87,15 @@ double fallTime(const Variant& v) {
     return bodies.back().get();
   };
   const double density = 500.0;
-  add(std::make_unique<btBoxShape>(btVector3(0.3, 0.45, 0.025)), 0.0, btVector3(0.75, 0, 0.275));
+  auto table = std::make_unique<btBoxShape>(btVector3(0.3, 0.45, 0.025));
+  if (v.sat)
+    table->initializePolyhedralFeatures();
+  add(std::move(table), 0.0, btVector3(0.75, 0, 0.275));
   double top = 0.3;
   if (v.box_support) {
     auto box = std::make_unique<btBoxShape>(btVector3(static_cast<btScalar>(v.support_half),
                                                       static_cast<btScalar>(v.support_half), 0.03));
-    if (v.polyhedral)
+    if (v.polyhedral || v.sat)
       box->initializePolyhedralFeatures();
     const double mass =
         v.static_support ? 0.0 : density * 4 * v.support_half * v.support_half * 0.06;
@@ -89,14 +108,14 @@ double fallTime(const Variant& v) {
     case Variant::Object::Cylinder:
       object = std::make_unique<btCylinderShapeZ>(btVector3(kRadius, kRadius, kHalfHeight));
       break;
-    case Variant::Object::Hull: {  // 24 sides, its margin inside the cylinder's outline
+    case Variant::Object::Hull: {  // its margin inside the cylinder's outline
       auto hull = std::make_unique<btConvexHullShape>();
-      const double m = 0.002;
-      for (int k = 0; k < 24; ++k)
+      const double m = v.hull_margin;
+      for (int k = 0; k < v.sides; ++k)
         for (double z : {-kHalfHeight + m, kHalfHeight - m})
           hull->addPoint(
-              btVector3(static_cast<btScalar>((kRadius - m) * std::cos(2 * kPi * k / 24)),
-                        static_cast<btScalar>((kRadius - m) * std::sin(2 * kPi * k / 24)),
+              btVector3(static_cast<btScalar>((kRadius - m) * std::cos(2 * kPi * k / v.sides)),
+                        static_cast<btScalar>((kRadius - m) * std::sin(2 * kPi * k / v.sides)),
                         static_cast<btScalar>(z)),
               false);
       hull->recalcLocalAabb();
@@ -111,22 +130,33 @@ double fallTime(const Variant& v) {
       volume = 8 * kRadius * kRadius * kHalfHeight;
       break;
   }
-  btRigidBody* body =
-      add(std::move(object), density * volume,
-          btVector3(0.65, -0.25, static_cast<btScalar>(top + kHalfHeight + 0.0015)));
+  const btVector3 start(0.65f, -0.25f, static_cast<btScalar>(top + kHalfHeight + v.drop));
+  btRigidBody* body = add(std::move(object), density * volume, start);
   const int steps = static_cast<int>(std::lround(kSeconds / v.step));
-  for (int k = 1; k <= steps; ++k) {
+  Outcome r;
+  const auto t0 = std::chrono::steady_clock::now();
+  int k = 1;
+  for (; k <= steps; ++k) {
     world.stepSimulation(static_cast<btScalar>(v.step), 0, static_cast<btScalar>(v.step));
-    const double up = body->getWorldTransform().getBasis().getColumn(2).z();
-    if (std::acos(std::clamp(up, -1.0, 1.0)) > 0.5)
-      return k * v.step;
+    const double tilt = std::acos(
+        std::clamp(double{body->getWorldTransform().getBasis().getColumn(2).z()}, -1.0, 1.0));
+    r.max_tilt = std::max(r.max_tilt, tilt);
+    if (tilt > 0.5) {
+      r.fall_time = k * v.step;
+      break;
+    }
   }
-  return -1.0;
+  r.us_per_step =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
+      std::min(k, steps);
+  const btVector3 moved = body->getWorldTransform().getOrigin() - start;
+  r.drift = std::hypot(double{moved.x()}, double{moved.y()});
+  return r;
 }
 
 // The same with nidplan's sim::PhysicsWorld (its settings: 10 ms, no split impulse), in the
 // world of `nidplan run` with a moved onto b as the bare-Bullet rows have it.
-double nidplanFallTime() {
+Outcome nidplanOutcome(const nidplan::sim::PhysicsSettings& settings) {
   nidplan::motion::Scene scene =
       nidplan::motion::Scene::fromFile(kSource + "/primitives/worlds/robot_table.yaml");
   const Eigen::Vector3d on_b =
@@ -134,23 +164,41 @@ double nidplanFallTime() {
   for (nidplan::motion::SceneObject& o : scene.objects)
     if (o.name == "a")
       o.shape.origin = Eigen::Translation3d(on_b) * Eigen::Isometry3d::Identity();
-  nidplan::sim::PhysicsWorld world(scene);
+  nidplan::sim::PhysicsWorld world(scene, settings);
   const int a = world.objectIndex("a");
-  for (int k = 1; k <= static_cast<int>(kSeconds * 100); ++k) {
+  Outcome r;
+  const auto t0 = std::chrono::steady_clock::now();
+  int k = 1;
+  for (; k <= static_cast<int>(kSeconds * 100); ++k) {
     world.step();
-    const double up = world.objectPose(a).linear().col(2).z();
-    if (std::acos(std::clamp(up, -1.0, 1.0)) > 0.5)
-      return k * 0.01;
+    const double tilt = std::acos(std::clamp(world.objectPose(a).linear().col(2).z(), -1.0, 1.0));
+    r.max_tilt = std::max(r.max_tilt, tilt);
+    if (tilt > 0.5) {
+      r.fall_time = k * 0.01;
+      break;
+    }
   }
-  return -1.0;
+  r.us_per_step =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
+      std::min(k, static_cast<int>(kSeconds * 100));
+  r.drift = (world.objectPose(a).translation() - on_b).head<2>().norm();
+  return r;
 }
 
-std::string describe(double t) {
-  char buf[64];
-  if (t < 0)
-    std::snprintf(buf, sizeof buf, "stands %.0f s", kSeconds);
+std::string describe(const Outcome& o) {
+  char buf[96];
+  if (o.fall_time < 0)
+    std::snprintf(buf, sizeof buf, "stands %.0f s | %.3f | %.1f", kSeconds, o.max_tilt,
+                  o.us_per_step);
   else
-    std::snprintf(buf, sizeof buf, "falls after %.2f s", t);
+    std::snprintf(buf, sizeof buf, "falls after %.2f s | | %.1f", o.fall_time, o.us_per_step);
+  return buf;
+}
+
+std::string describeDrop(const Outcome& o) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.3f | %.1f mm%s", o.max_tilt, o.drift * 1000.0,
+                o.fall_time < 0 ? "" : " (falls)");
   return buf;
 }
 
@@ -182,6 +230,21 @@ int main(int argc, char** argv) {
   variants.push_back({"24-sided hull on the small box", true, false, 0.05, O::Hull});
   variants.push_back(
       {"24-sided hull on the small box, polyhedral clipping", true, false, 0.05, O::Hull, true});
+  Variant sat{"16-sided hull on the small box, polyhedral clipping and SAT (as nidplan's objects)",
+              true,
+              false,
+              0.05,
+              O::Hull,
+              true};
+  sat.sat = true;
+  sat.sides = 16;
+  sat.hull_margin = 0.0005;
+  variants.push_back(sat);
+  Variant sat_static = sat;
+  sat_static.name = "the same, the small box static, friction 0";
+  sat_static.static_support = true;
+  sat_static.friction = 0.0;
+  variants.push_back(sat_static);
   variants.push_back({"cylinder on a static 30 x 30 cm box", true, true, 0.15});
   variants.push_back({"6 x 6 x 15 cm box on the small box", true, false, 0.05, O::Box});
   std::string md =
@@ -190,13 +253,37 @@ int main(int argc, char** argv) {
       "density 500 kg/m^3; the small box 10 x 10 x 6 cm on a static table); plain Bullet " +
       std::to_string(BT_BULLET_VERSION / 100) + "." + std::to_string(BT_BULLET_VERSION % 100) +
       " (friction 0.8, 20 solver iterations, 10 ms steps unless said), 60 s; \"falls\": its "
-      "axis tilts beyond 0.5 rad.\n\n| object and support | result |\n|---|---|\n";
+      "axis tilts beyond 0.5 rad. A hull's points lie its margin (2 mm, 0.5 mm with SAT) inside "
+      "the cylinder's outline. Time per step: of this small world, on one core.\n\n"
+      "| object and support | result | largest tilt (rad) | us per step |\n|---|---|---|---|\n";
   for (const Variant& v : variants) {
-    md += "| " + v.name + " | " + describe(fallTime(v)) + " |\n";
+    md += "| " + v.name + " | " + describe(simulate(v)) + " |\n";
     std::fprintf(stderr, "%s\n", v.name.c_str());
   }
+  nidplan::sim::PhysicsSettings bullet_cylinders;
+  bullet_cylinders.polyhedral_object_contacts = false;
   md += "| nidplan's sim::PhysicsWorld, primitives/worlds/robot_table.yaml with a on b | " +
-        describe(nidplanFallTime()) + " |\n";
+        describe(nidplanOutcome({})) + " |\n";
+  md +=
+      "| the same with `polyhedral_object_contacts = false` (Bullet's cylinders; nidplan before "
+      "physics version 2) | " +
+      describe(nidplanOutcome(bullet_cylinders)) + " |\n";
+
+  md +=
+      "\nDropped flat from 5 cm onto the table, with SAT and polyhedral features (nidplan's "
+      "settings but split impulse), 60 s: the hull's sides against its largest tilt and how "
+      "far it moved. With 24 or more sides it lands on a lopsided set of the manifold's four "
+      "points.\n\n| object | largest tilt (rad) | moved |\n|---|---|---|\n";
+  Variant cylinder_drop{"Bullet's cylinder", false};
+  cylinder_drop.drop = 0.05;
+  md += "| " + cylinder_drop.name + " | " + describeDrop(simulate(cylinder_drop)) + " |\n";
+  for (int sides : {12, 16, 20, 24, 32, 48}) {
+    Variant d = sat;
+    d.box_support = false;
+    d.sides = sides;
+    d.drop = 0.05;
+    md += "| " + std::to_string(sides) + "-sided hull | " + describeDrop(simulate(d)) + " |\n";
+  }
   nidplan::util::writeFilesAtomically({{out + "/bullet_cylinder_on_box.md", md}});
   std::printf("%s", md.c_str());
   return 0;

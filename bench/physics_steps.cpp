@@ -1,6 +1,8 @@
 // Physics speed (issue 5): Bullet steps per second for the lwr_sdh arm with six cylinders on
 // the table (the arm at rest, and the arm sweeping over the table), and the time of one grasp
-// test (closing the fingers, then 1000 steps of hold and jiggle in free space).
+// test (closing the fingers, then 1000 steps of hold and jiggle in free space). Each for the
+// physics' version 2 (argument 2: objects as polyhedra, the default) and version 1 (Bullet's
+// cylinders), side by side.
 //
 //   build/bench/physics_steps [--benchmark_filter=...]
 
@@ -16,6 +18,12 @@
 using namespace nidplan;
 
 namespace {
+
+sim::PhysicsSettings physicsVersion(const benchmark::State& state) {
+  sim::PhysicsSettings s;
+  s.polyhedral_object_contacts = state.range(0) == 2;
+  return s;
+}
 
 motion::SceneObject standingCylinder(const std::string& name, double x, double y, double z) {
   motion::SceneObject o;
@@ -40,17 +48,17 @@ motion::Scene sixCylinders() {
 }
 
 void PhysicsStepsArmAtRest(benchmark::State& state) {
-  sim::PhysicsWorld world(sixCylinders());
+  sim::PhysicsWorld world(sixCylinders(), physicsVersion(state));
   for (auto _ : state)
     world.step();
   state.counters["steps/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(PhysicsStepsArmAtRest);
+BENCHMARK(PhysicsStepsArmAtRest)->ArgName("physics")->Arg(2)->Arg(1);
 
 void PhysicsStepsArmMoving(benchmark::State& state) {
   const motion::Scene scene = sixCylinders();
-  sim::PhysicsWorld world(scene);
+  sim::PhysicsWorld world(scene, physicsVersion(state));
   Eigen::VectorXd q = scene.start;
   long k = 0;
   for (auto _ : state) {
@@ -62,7 +70,7 @@ void PhysicsStepsArmMoving(benchmark::State& state) {
   state.counters["steps/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(PhysicsStepsArmMoving);
+BENCHMARK(PhysicsStepsArmMoving)->ArgName("physics")->Arg(2)->Arg(1);
 
 /// The hand open around a cylinder at the grasp point, as a grasp trajectory leaves it: the
 /// open hand of primitives/grasp_cylinder.yaml, a cylinder of the scenarios' size 2 cm beyond
@@ -97,13 +105,13 @@ void OneGraspTest(benchmark::State& state) {
   const sim::GraspTest test;
   int g = 0;
   for (auto _ : state) {
-    sim::PhysicsWorld world(scene);
+    sim::PhysicsWorld world(scene, physicsVersion(state));
     g = test.run(world, "a").g;
     benchmark::DoNotOptimize(g);
   }
   state.counters["g"] = g;
 }
-BENCHMARK(OneGraspTest)->Unit(benchmark::kMillisecond);
+BENCHMARK(OneGraspTest)->ArgName("physics")->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -54,6 +54,69 @@ std::unique_ptr<btCollisionShape> makeShape(const motion::CollisionShape& s) {
   throw util::InputError("unknown collision shape kind");
 }
 
+// An object's shape for contacts with faces. GJK gives one contact point a step; a flat face
+// resting on a box gets its points one at a time as it rocks, and a cylinder let go on a small
+// box balances on a single point near the middle of its base, tips and walks off
+// (bench/bullet_cylinder_on_box). Convex polyhedra with Bullet's polyhedral features and the
+// separating axis test get the face's whole contact polygon at once
+// (btPolyhedralContactClipping): a cylinder is a prism, a box gets the features.
+// 16 sides: with 24 or 48 a cylinder dropped flat lands on a lopsided set of the manifold's four
+// points and tips by 0.1 rad; with 12 to 20 it lands flat (the same bench, dropped 5 cm).
+constexpr int kCylinderSides = 16;
+constexpr double kHullMargin = 0.0005;  // m; the hull's points lie this far inside its outline
+
+std::unique_ptr<btCollisionShape> makeObjectShape(const motion::CollisionShape& s,
+                                                  bool polyhedral) {
+  using Kind = motion::CollisionShape::Kind;
+  if (!polyhedral || s.kind == Kind::Sphere)
+    return makeShape(s);
+  if (s.kind == Kind::Box) {
+    auto box = std::make_unique<btBoxShape>(toBt(Eigen::Vector3d(s.size * 0.5)));
+    box->initializePolyhedralFeatures();
+    return box;
+  }
+  // the polygon with the circle's area: its corners 1.3% outside the circle, its sides 0.6%
+  // inside
+  const double n = kCylinderSides;
+  const double corner = s.size[0] * std::sqrt(2.0 * kPi / (n * std::sin(2.0 * kPi / n)));
+  const double m = std::min(kHullMargin, 0.25 * std::min(s.size[0], 0.5 * s.size[1]));
+  const double r = corner - m, h = 0.5 * s.size[1] - m;
+  auto hull = std::make_unique<btConvexHullShape>();
+  for (int k = 0; k < kCylinderSides; ++k) {
+    const double a = 2.0 * kPi * k / n;
+    for (double z : {-h, h})
+      hull->addPoint(toBt(Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z)), false);
+  }
+  hull->recalcLocalAabb();
+  hull->setMargin(static_cast<btScalar>(m));
+  hull->initializePolyhedralFeatures();
+  return hull;
+}
+
+// The inertia of the shape the object is (Bullet's hull would give that of its bounding box).
+btVector3 objectInertia(const motion::CollisionShape& s, double mass) {
+  using Kind = motion::CollisionShape::Kind;
+  Eigen::Vector3d i = Eigen::Vector3d::Zero();
+  switch (s.kind) {
+    case Kind::Box:
+      i = mass / 12.0 *
+          Eigen::Vector3d(s.size[1] * s.size[1] + s.size[2] * s.size[2],
+                          s.size[0] * s.size[0] + s.size[2] * s.size[2],
+                          s.size[0] * s.size[0] + s.size[1] * s.size[1]);
+      break;
+    case Kind::Cylinder: {
+      const double r2 = s.size[0] * s.size[0], h2 = s.size[1] * s.size[1];
+      const double side = mass * (3.0 * r2 + h2) / 12.0;
+      i = Eigen::Vector3d(side, side, 0.5 * mass * r2);
+      break;
+    }
+    case Kind::Sphere:
+      i.setConstant(0.4 * mass * s.size[0] * s.size[0]);
+      break;
+  }
+  return toBt(i);
+}
+
 double volume(const motion::CollisionShape& s) {
   using Kind = motion::CollisionShape::Kind;
   switch (s.kind) {
@@ -168,6 +231,8 @@ void PhysicsWorld::build(const std::vector<motion::SceneObject>& objects,
   // Without split impulse a squeezing finger's penetration becomes a normal impulse, so
   // friction can hold a grasped object (with it, the push-out carries no friction).
   b.world.getSolverInfo().m_splitImpulse = 0;
+  // the separating axis test for polyhedra with features (the objects, see makeObjectShape)
+  b.world.getDispatchInfo().m_enableSatConvex = settings_.polyhedral_object_contacts;
   // Bullet's default friction acts along one direction per contact (that of the sliding
   // velocity), so a held object creeps sideways; two fixed directions per contact make the
   // friction cone isotropic, which a grasp needs to hold at one solver step per 10 ms.
@@ -224,11 +289,9 @@ void PhysicsWorld::build(const std::vector<motion::SceneObject>& objects,
     if (held && (o.held_by < 0 || o.held_by >= robot_->linkCount()))
       throw util::InputError("held object '" + o.name + "' names no link of the robot");
     const double mass = fixed ? 0.0 : settings_.object_density * volume(o.shape);
-    b.shapes.push_back(makeShape(o.shape));
+    b.shapes.push_back(makeObjectShape(o.shape, settings_.polyhedral_object_contacts));
     btCollisionShape* shape = b.shapes.back().get();
-    btVector3 inertia(0, 0, 0);
-    if (!fixed)
-      shape->calculateLocalInertia(static_cast<btScalar>(mass), inertia);
+    const btVector3 inertia = fixed ? btVector3(0, 0, 0) : objectInertia(o.shape, mass);
     b.motion_states.push_back(std::make_unique<btDefaultMotionState>(toBt(o.pose())));
     // A held object is kinematic until released: it moves with its link, as the hand's grip
     // would carry it, and the hand's own links do not collide with it.

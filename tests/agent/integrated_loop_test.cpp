@@ -92,25 +92,23 @@ TEST(IntegratedLoop, GraspsAndPlacesACylinderOnTheBoxThroughPhysics) {
   EXPECT_TRUE(holds(domain, r.final_state, "on", {"c", "table"}));  // c was not disturbed
 }
 
-TEST(IntegratedLoop, SeesThePlacedCylinderFallOffTheBoxDuringTheNextAction) {
+TEST(IntegratedLoop, ReachesTheDomainsGoalWithTheCylinderStillOnTheBoxAfterHoming) {
   // With home(robot) in the goal the arm goes home after placing. The cylinder put down on b
-  // stands when the place is judged (0.5 s after the release) but rocks on its rim and falls
-  // off b during homing (left alone, it falls within 3 s as well): Bullet's contact between a
-  // cylinder and a small box (README, Physics). The state the planner then sees is the fallen
-  // cylinder's.
+  // stays there through homing: it rests on its whole base (sim::PhysicsSettings::
+  // polyhedral_object_contacts; before, it rocked on one point of its base and fell off b).
   const LoopRun run("reward.dat");  // on(a b) home(robot)
   const relational::Domain& domain = run.domain;
   const LoopResult& r = run.result;
-  ASSERT_GE(r.steps.size(), 3u);
+  ASSERT_EQ(r.status, LoopStatus::GoalReached) << r.reason;
+  ASSERT_EQ(r.steps.size(), 3u);
+  EXPECT_EQ(r.steps[1].action_text, "placeCylinder(a b)");
   const LoopStep& home = r.steps[2];
   EXPECT_EQ(home.action_text, "homing()");
-  EXPECT_EQ(home.observed_outcome, -1);
-  EXPECT_FALSE(home.succeeded());
-  EXPECT_NE(std::find(home.notes.begin(), home.notes.end(), "knocked over a"), home.notes.end());
-  EXPECT_FALSE(holds(domain, home.after, "on", {"a", "b"}));
-  EXPECT_TRUE(holds(domain, home.after, "home", {"robot"}));
-  // nothing can bring a back on b (a lies on the table, not on it): the planner gives up
-  EXPECT_EQ(r.status, LoopStatus::PlannerStopped);
+  EXPECT_EQ(home.observed_outcome, 0);
+  EXPECT_TRUE(home.succeeded());
+  EXPECT_EQ(std::find(home.notes.begin(), home.notes.end(), "knocked over a"), home.notes.end());
+  EXPECT_TRUE(holds(domain, r.final_state, "on", {"a", "b"}));
+  EXPECT_TRUE(holds(domain, r.final_state, "home", {"robot"}));
   EXPECT_TRUE(r.final_state == home.after);
 }
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include "support/run_nidplan.h"
@@ -152,7 +153,14 @@ TEST(TuneCommand, BothOptimizersTheTableAndTheTunedPrimitiveInPlace) {
   ASSERT_NE(expert, std::string::npos) << r.out;
   EXPECT_LT(cma, mc);
   EXPECT_LT(mc, expert);
-  EXPECT_NE(nidplan::testing::readText(dir + "/out/summary.md").find("| MC |"), std::string::npos);
+  const std::string summary = nidplan::testing::readText(dir + "/out/summary.md");
+  EXPECT_NE(summary.find("| MC |"), std::string::npos);
+  // its title names the run: budget and the physics the trials ran in
+  const std::string title = summary.substr(0, summary.find('\n'));
+  EXPECT_TRUE(std::regex_match(
+      title,
+      std::regex("# homing: 1 scenarios, 11 evaluations x 1 restarts, physics version [0-9]+")))
+      << title;
   const std::string svg = nidplan::testing::readText(dir + "/out/gamma.svg");
   for (const char* series : {"cma", "mc", "expert"})
     EXPECT_NE(svg.find(series), std::string::npos) << series;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "nidplan/motion/kinematics.h"
@@ -46,6 +47,35 @@ TEST(PhysicsWorld, DroppedObjectsSettleOnTheTable) {
   EXPECT_LT(world.objectLinearVelocity(world.objectIndex("b")).norm(), 0.01);
   // the table does not move
   EXPECT_NEAR(world.objectPose(world.objectIndex("table")).translation().z(), 0.275, 1e-6);
+}
+
+// The world of `nidplan run` with cylinder a let go upright 1.5 mm above box b (10 x 10 cm).
+// Returns how far a's axis tilts (rad) in the 10 s after.
+double tiltOfACylinderOnTheSmallBox(const PhysicsSettings& settings) {
+  motion::Scene scene =
+      motion::Scene::fromFile(NIDPLAN_SOURCE_DIR "/primitives/worlds/robot_table.yaml");
+  const Eigen::Vector3d on_b =
+      scene.object("b").pose().translation() + Eigen::Vector3d(0, 0, 0.03 + 0.075 + 0.0015);
+  for (motion::SceneObject& o : scene.objects)
+    if (o.name == "a")
+      o.shape.origin = Eigen::Translation3d(on_b) * Eigen::Isometry3d::Identity();
+  PhysicsWorld world(scene, settings);
+  const int a = world.objectIndex("a");
+  double tilt = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    world.step();
+    tilt = std::max(tilt, std::acos(std::min(1.0, world.objectPose(a).linear()(2, 2))));
+  }
+  return tilt;
+}
+
+TEST(PhysicsWorld, ACylinderStandsOnTheSmallBoxOnItsWholeBase) {
+  EXPECT_LT(tiltOfACylinderOnTheSmallBox({}), 0.01);
+  // Bullet's own cylinder balances on one contact point near the middle of its base, tips and
+  // falls off (Bullet 3.24; bench/bullet_cylinder_on_box)
+  PhysicsSettings bullet_cylinder;
+  bullet_cylinder.polyhedral_object_contacts = false;
+  EXPECT_GT(tiltOfACylinderOnTheSmallBox(bullet_cylinder), 0.5);
 }
 
 TEST(PhysicsWorld, LinkPosesFollowForwardKinematics) {

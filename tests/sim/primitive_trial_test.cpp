@@ -130,7 +130,7 @@ TEST(PrimitiveTrial, AGraspThatHoldsIsObservedInTheHand) {
 TEST(PrimitiveTrial, TheExpertGraspThatDoesNotHoldFailsTheGraspTest) {
   const motion::MotionPrimitive grasp =
       motion::MotionPrimitive::fromFile(kPrimitives + "grasp_cylinder.yaml");
-  const motion::Scene scene = motion::Scene::fromFile(kPrimitives + "scenarios/grasp_1.yaml");
+  const motion::Scene scene = motion::Scene::fromFile(kPrimitives + "scenarios/grasp_4.yaml");
   const TrialResult t = runTrial(grasp, scene, grasp.defaultBindings(scene), robotTable(), {}, 1);
   ASSERT_TRUE(t.grasp);
   ASSERT_LT(t.grasp->g, 1000);  // the expert precisions hold cyl1 for part of the test only

@@ -24,6 +24,8 @@ std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& 
     key += "planner " + inputs.planner + ";";
   if (!trial.physics)
     key += "motion only;";
+  else
+    key += "physics " + std::to_string(sim::kPhysicsVersion) + ";";
   settings("aico", trial.aico.parameters());
   if (trial.planner != motion::PlannerChoice::Aico)
     settings("ompl", trial.ompl.parameters());

@@ -18,6 +18,7 @@
 #include "motion_settings.h"
 #include "nidplan/motion/motion_planner.h"
 #include "nidplan/motion/primitive_writer.h"
+#include "nidplan/sim/physics_world.h"
 #include "nidplan/tuning/primitive_tuning.h"
 #include "nidplan/tuning/tuning_run.h"
 #include "nidplan/util/atomic_file.h"
@@ -270,10 +271,14 @@ int run(const TuneOptions& o) {
   written.emplace_back(out + "/success.svg", util::renderLinePlot(success_plot, po));
   std::rotate(rows.begin(), rows.begin() + 1, rows.end());  // the expert last, as table 5.2
   const std::string table = summaryTable(rows, s.grasp);
-  written.emplace_back(out + "/summary.md",
-                       "# " + base.action() + ": " + std::to_string(context.scenes.size()) +
-                           " scenarios, " + std::to_string(o.evaluations) + " evaluations x " +
-                           std::to_string(o.restarts) + " restarts\n\n" + table);
+  written.emplace_back(
+      out + "/summary.md",
+      "# " + base.action() + ": " + std::to_string(context.scenes.size()) + " scenarios, " +
+          std::to_string(o.evaluations) + " evaluations x " + std::to_string(o.restarts) +
+          " restarts, " +
+          (o.motion_only ? std::string("success from the trajectory alone")
+                         : "physics version " + std::to_string(sim::kPhysicsVersion)) +
+          "\n\n" + table);
   util::writeFilesAtomically(written);
   std::printf("%s", table.c_str());
   std::printf("wrote %s, and %s/{precisions.yaml,summary.md,gamma.svg,success.svg,log-*.csv}\n",

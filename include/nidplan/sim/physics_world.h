@@ -16,6 +16,11 @@
 
 namespace nidplan::sim {
 
+/// Raised with every change to the physics that changes what a trial observes; tuning and
+/// evaluation checkpoints name it, so that a run is not resumed across such a change.
+/// 2: objects as polyhedra with whole-face contacts (PhysicsSettings::polyhedral_object_contacts).
+constexpr int kPhysicsVersion = 2;
+
 struct PhysicsSettings {
   double time_step = 0.01;  // s; thesis 4.3.1: one simulator step is about 10 ms
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
@@ -31,6 +36,9 @@ struct PhysicsSettings {
   // Soft robot contacts (N/m, N s/m); 0: rigid. The grasp test uses soft fingertips.
   double robot_contact_stiffness = 0.0;
   double robot_contact_damping = 0.0;
+  // Objects as convex polyhedra with whole-face contacts (a cylinder a 16-sided prism): a
+  // cylinder stands on a small box. false: Bullet's own cylinders, which tip off it.
+  bool polyhedral_object_contacts = true;
 };
 
 /// A link of the robot touching (or penetrating) a dynamic object, at one moment.
