@@ -118,8 +118,8 @@ Outcome simulate(const Variant& v) {
                         static_cast<btScalar>((kRadius - m) * std::sin(2 * kPi * k / v.sides)),
                         static_cast<btScalar>(z)),
               false);
+      hull->setMargin(static_cast<btScalar>(m));  // before the bounding box, which includes it
       hull->recalcLocalAabb();
-      hull->setMargin(static_cast<btScalar>(m));
       if (v.polyhedral)
         hull->initializePolyhedralFeatures();
       object = std::move(hull);
@@ -230,15 +230,16 @@ int main(int argc, char** argv) {
   variants.push_back({"24-sided hull on the small box", true, false, 0.05, O::Hull});
   variants.push_back(
       {"24-sided hull on the small box, polyhedral clipping", true, false, 0.05, O::Hull, true});
-  Variant sat{"16-sided hull on the small box, polyhedral clipping and SAT (as nidplan's objects)",
-              true,
-              false,
-              0.05,
-              O::Hull,
-              true};
+  Variant sat{"16-sided hull (0.5 mm margin) on the small box, polyhedral clipping and SAT"};
+  sat.object = O::Hull;
+  sat.polyhedral = true;
   sat.sat = true;
   sat.sides = 16;
   sat.hull_margin = 0.0005;
+  Variant no_sat = sat;
+  no_sat.name = "the same without SAT";
+  no_sat.sat = false;
+  variants.push_back(no_sat);
   variants.push_back(sat);
   Variant sat_static = sat;
   sat_static.name = "the same, the small box static, friction 0";
@@ -253,8 +254,11 @@ int main(int argc, char** argv) {
       "density 500 kg/m^3; the small box 10 x 10 x 6 cm on a static table); plain Bullet " +
       std::to_string(BT_BULLET_VERSION / 100) + "." + std::to_string(BT_BULLET_VERSION % 100) +
       " (friction 0.8, 20 solver iterations, 10 ms steps unless said), 60 s; \"falls\": its "
-      "axis tilts beyond 0.5 rad. A hull's points lie its margin (2 mm, 0.5 mm with SAT) inside "
-      "the cylinder's outline. Time per step: of this small world, on one core.\n\n"
+      "axis tilts beyond 0.5 rad. A hull's points lie its margin (2 mm, or 0.5 mm) inside the "
+      "cylinder's outline, and its inertia is Bullet's (that of its bounding box); SAT: the "
+      "separating axis test, and polyhedral features on every box. nidplan's own prism has the "
+      "circle's area and the cylinder's inertia. Time per step: of this small world, on one "
+      "core.\n\n"
       "| object and support | result | largest tilt (rad) | us per step |\n|---|---|---|---|\n";
   for (const Variant& v : variants) {
     md += "| " + v.name + " | " + describe(simulate(v)) + " |\n";

@@ -57,13 +57,18 @@ std::unique_ptr<btCollisionShape> makeShape(const motion::CollisionShape& s) {
 // An object's shape for contacts with faces. GJK gives one contact point a step; a flat face
 // resting on a box gets its points one at a time as it rocks, and a cylinder let go on a small
 // box balances on a single point near the middle of its base, tips and walks off
-// (bench/bullet_cylinder_on_box). Convex polyhedra with Bullet's polyhedral features and the
-// separating axis test get the face's whole contact polygon at once
-// (btPolyhedralContactClipping): a cylinder is a prism, a box gets the features.
-// 16 sides: with 24 or 48 a cylinder dropped flat lands on a lopsided set of the manifold's four
-// points and tips by 0.1 rad; with 12 to 20 it lands flat (the same bench, dropped 5 cm).
+// (bench/bullet_cylinder_on_box). Between two shapes with Bullet's polyhedral features the
+// contact is the clipped polygon of the touching faces (btPolyhedralContactClipping), found at
+// once; the separating axis test picks the faces. So a cylinder is a prism and a box gets the
+// features. 16 sides: with 24 or more a cylinder dropped flat lands on a lopsided four of the
+// manifold's points and tips by 0.1 rad or more; with 12 to 20 it lands flat (the same
+// bench, dropped 5 cm).
 constexpr int kCylinderSides = 16;
-constexpr double kHullMargin = 0.0005;  // m; the hull's points lie this far inside its outline
+// Bullet clips faces on the hull's points alone but gives GJK (against the links) the points
+// grown by the margin: the points lie half the margin inside the outline, so either sees the
+// prism within 0.25 mm of it. (Bullet's initializePolyhedralFeatures(1), which would move the
+// faces out by the margin, builds polyhedra that crash its clipping.)
+constexpr double kHullMargin = 0.0005;  // m
 
 std::unique_ptr<btCollisionShape> makeObjectShape(const motion::CollisionShape& s,
                                                   bool polyhedral) {
@@ -72,7 +77,7 @@ std::unique_ptr<btCollisionShape> makeObjectShape(const motion::CollisionShape& 
     return makeShape(s);
   if (s.kind == Kind::Box) {
     auto box = std::make_unique<btBoxShape>(toBt(Eigen::Vector3d(s.size * 0.5)));
-    box->initializePolyhedralFeatures();
+    box->initializePolyhedralFeatures();  // a box's vertices include its margin
     return box;
   }
   // the polygon with the circle's area: its corners 1.3% outside the circle, its sides 0.6%
@@ -80,41 +85,17 @@ std::unique_ptr<btCollisionShape> makeObjectShape(const motion::CollisionShape& 
   const double n = kCylinderSides;
   const double corner = s.size[0] * std::sqrt(2.0 * kPi / (n * std::sin(2.0 * kPi / n)));
   const double m = std::min(kHullMargin, 0.25 * std::min(s.size[0], 0.5 * s.size[1]));
-  const double r = corner - m, h = 0.5 * s.size[1] - m;
+  const double r = corner - 0.5 * m, h = 0.5 * s.size[1] - 0.5 * m;
   auto hull = std::make_unique<btConvexHullShape>();
+  hull->setMargin(static_cast<btScalar>(m));  // before the bounding box, which includes it
   for (int k = 0; k < kCylinderSides; ++k) {
     const double a = 2.0 * kPi * k / n;
     for (double z : {-h, h})
       hull->addPoint(toBt(Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z)), false);
   }
   hull->recalcLocalAabb();
-  hull->setMargin(static_cast<btScalar>(m));
   hull->initializePolyhedralFeatures();
   return hull;
-}
-
-// The inertia of the shape the object is (Bullet's hull would give that of its bounding box).
-btVector3 objectInertia(const motion::CollisionShape& s, double mass) {
-  using Kind = motion::CollisionShape::Kind;
-  Eigen::Vector3d i = Eigen::Vector3d::Zero();
-  switch (s.kind) {
-    case Kind::Box:
-      i = mass / 12.0 *
-          Eigen::Vector3d(s.size[1] * s.size[1] + s.size[2] * s.size[2],
-                          s.size[0] * s.size[0] + s.size[2] * s.size[2],
-                          s.size[0] * s.size[0] + s.size[1] * s.size[1]);
-      break;
-    case Kind::Cylinder: {
-      const double r2 = s.size[0] * s.size[0], h2 = s.size[1] * s.size[1];
-      const double side = mass * (3.0 * r2 + h2) / 12.0;
-      i = Eigen::Vector3d(side, side, 0.5 * mass * r2);
-      break;
-    }
-    case Kind::Sphere:
-      i.setConstant(0.4 * mass * s.size[0] * s.size[0]);
-      break;
-  }
-  return toBt(i);
 }
 
 double volume(const motion::CollisionShape& s) {
@@ -291,7 +272,10 @@ void PhysicsWorld::build(const std::vector<motion::SceneObject>& objects,
     const double mass = fixed ? 0.0 : settings_.object_density * volume(o.shape);
     b.shapes.push_back(makeObjectShape(o.shape, settings_.polyhedral_object_contacts));
     btCollisionShape* shape = b.shapes.back().get();
-    const btVector3 inertia = fixed ? btVector3(0, 0, 0) : objectInertia(o.shape, mass);
+    // the inertia of Bullet's own shape of that outline (a hull's would be its bounding box's)
+    btVector3 inertia(0, 0, 0);
+    if (!fixed)
+      makeShape(o.shape)->calculateLocalInertia(static_cast<btScalar>(mass), inertia);
     b.motion_states.push_back(std::make_unique<btDefaultMotionState>(toBt(o.pose())));
     // A held object is kinematic until released: it moves with its link, as the hand's grip
     // would carry it, and the hand's own links do not collide with it.

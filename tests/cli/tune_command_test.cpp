@@ -9,7 +9,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
-#include <regex>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "support/run_nidplan.h"
@@ -116,6 +116,21 @@ TEST(TuneCommand, ResumeIsRefusedWhenTheRobotOrTheDomainChanged) {
   const auto rules = nidplan::testing::runNidplan(args + " --resume");
   EXPECT_EQ(rules.code, 2);
   EXPECT_NE(rules.err.find("other settings"), std::string::npos) << rules.err;
+  std::filesystem::copy_file(kPrimitives + "../domains/robot_table/rules.dat",
+                             dir + "/domain/rules.dat",
+                             std::filesystem::copy_options::overwrite_existing);
+  EXPECT_EQ(nidplan::testing::runNidplan(args + " --resume").code, first.code);
+  // a checkpoint of physics version 1, whose key named no physics: its trials ran otherwise
+  const std::string checkpoint = dir + "/out/checkpoint-cma.json";
+  nlohmann::json cp = nlohmann::json::parse(nidplan::testing::readText(checkpoint));
+  const std::string key = cp["settings"]["evaluation"];
+  const std::size_t named = key.find("physics ");
+  ASSERT_NE(named, std::string::npos) << key;
+  cp["settings"]["evaluation"] = key.substr(0, named) + key.substr(key.find(';', named) + 1);
+  std::ofstream(checkpoint) << cp.dump();
+  const auto physics1 = nidplan::testing::runNidplan(args + " --resume");
+  EXPECT_EQ(physics1.code, 2);
+  EXPECT_NE(physics1.err.find("other settings"), std::string::npos) << physics1.err;
   std::filesystem::remove_all(dir);
 }
 
@@ -155,12 +170,14 @@ TEST(TuneCommand, BothOptimizersTheTableAndTheTunedPrimitiveInPlace) {
   EXPECT_LT(mc, expert);
   const std::string summary = nidplan::testing::readText(dir + "/out/summary.md");
   EXPECT_NE(summary.find("| MC |"), std::string::npos);
-  // its title names the run: budget and the physics the trials ran in
-  const std::string title = summary.substr(0, summary.find('\n'));
-  EXPECT_TRUE(std::regex_match(
-      title,
-      std::regex("# homing: 1 scenarios, 11 evaluations x 1 restarts, physics version [0-9]+")))
-      << title;
+  // its title names the run: budget and the physics the trials ran in, the version this
+  // nidplan has
+  const std::string version = nidplan::testing::runNidplan("--version").out;
+  const std::size_t at = version.find("physics version ");
+  ASSERT_NE(at, std::string::npos) << version;
+  const std::string physics = version.substr(at, version.find_first_of("\n", at) - at);
+  EXPECT_EQ(summary.substr(0, summary.find('\n')),
+            "# homing: 1 scenarios, 11 evaluations x 1 restarts, " + physics);
   const std::string svg = nidplan::testing::readText(dir + "/out/gamma.svg");
   for (const char* series : {"cma", "mc", "expert"})
     EXPECT_NE(svg.find(series), std::string::npos) << series;

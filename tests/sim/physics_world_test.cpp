@@ -49,9 +49,14 @@ TEST(PhysicsWorld, DroppedObjectsSettleOnTheTable) {
   EXPECT_NEAR(world.objectPose(world.objectIndex("table")).translation().z(), 0.275, 1e-6);
 }
 
-// The world of `nidplan run` with cylinder a let go upright 1.5 mm above box b (10 x 10 cm).
-// Returns how far a's axis tilts (rad) in the 10 s after.
-double tiltOfACylinderOnTheSmallBox(const PhysicsSettings& settings) {
+// The world of `nidplan run` with cylinder a let go upright 1.5 mm above box b (10 x 10 cm),
+// stepped 10 s: how far a's axis tilted, and where it ended against where it was let go.
+struct Settled {
+  double tilt = 0.0;  // rad, the largest
+  Eigen::Vector3d moved = Eigen::Vector3d::Zero();
+};
+
+Settled cylinderOnTheSmallBox(const PhysicsSettings& settings) {
   motion::Scene scene =
       motion::Scene::fromFile(NIDPLAN_SOURCE_DIR "/primitives/worlds/robot_table.yaml");
   const Eigen::Vector3d on_b =
@@ -61,21 +66,26 @@ double tiltOfACylinderOnTheSmallBox(const PhysicsSettings& settings) {
       o.shape.origin = Eigen::Translation3d(on_b) * Eigen::Isometry3d::Identity();
   PhysicsWorld world(scene, settings);
   const int a = world.objectIndex("a");
-  double tilt = 0.0;
+  Settled r;
   for (int k = 0; k < 1000; ++k) {
     world.step();
-    tilt = std::max(tilt, std::acos(std::min(1.0, world.objectPose(a).linear()(2, 2))));
+    r.tilt = std::max(r.tilt, std::acos(std::min(1.0, world.objectPose(a).linear()(2, 2))));
   }
-  return tilt;
+  r.moved = world.objectPose(a).translation() - on_b;
+  return r;
 }
 
 TEST(PhysicsWorld, ACylinderStandsOnTheSmallBoxOnItsWholeBase) {
-  EXPECT_LT(tiltOfACylinderOnTheSmallBox({}), 0.01);
+  const Settled s = cylinderOnTheSmallBox({});
+  EXPECT_LT(s.tilt, 0.01);
+  EXPECT_LT(s.moved.head<2>().norm(), 0.002);
+  // it rests on b's top at its full height: the 1.5 mm it was let go above it, no more
+  EXPECT_NEAR(s.moved.z(), -0.0015, 0.0004);
   // Bullet's own cylinder balances on one contact point near the middle of its base, tips and
   // falls off (Bullet 3.24; bench/bullet_cylinder_on_box)
   PhysicsSettings bullet_cylinder;
   bullet_cylinder.polyhedral_object_contacts = false;
-  EXPECT_GT(tiltOfACylinderOnTheSmallBox(bullet_cylinder), 0.5);
+  EXPECT_GT(cylinderOnTheSmallBox(bullet_cylinder).tilt, 0.5);
 }
 
 TEST(PhysicsWorld, LinkPosesFollowForwardKinematics) {

@@ -134,6 +134,7 @@ TEST(PrimitiveTrial, TheExpertGraspThatDoesNotHoldFailsTheGraspTest) {
   const TrialResult t = runTrial(grasp, scene, grasp.defaultBindings(scene), robotTable(), {}, 1);
   ASSERT_TRUE(t.grasp);
   ASSERT_LT(t.grasp->g, 1000);  // the expert precisions hold cyl1 for part of the test only
+  EXPECT_GT(t.grasp->g, 0);
   EXPECT_FALSE(t.success);
   EXPECT_TRUE(mentions(t, "the grasp of cyl1 held"));
 }

@@ -4,16 +4,20 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <string>
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "nidplan/sim/physics_world.h"
 #include "nidplan/util/error.h"
 
 int main(int argc, char** argv) {
   using namespace nidplan::cli;
   CLI::App app{"nidplan: plan with NID rules, execute with motion primitives"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "nidplan 0.1.0");
+  // the physics' version says which results a build reproduces (docs/chapter5, checkpoints)
+  app.set_version_flag("--version", "nidplan 0.1.0, physics version " +
+                                        std::to_string(nidplan::sim::kPhysicsVersion));
   const Subcommand commands[] = {addPlanCommand(app),        addConvertCommand(app),
                                  addPlannersCommand(app),    addIppcClientCommand(app),
                                  addMotionCommand(app),      addTuneCommand(app),

@@ -24,8 +24,9 @@ std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& 
     key += "planner " + inputs.planner + ";";
   if (!trial.physics)
     key += "motion only;";
-  else
-    key += "physics " + std::to_string(sim::kPhysicsVersion) + ";";
+  else  // version 1 is Bullet's own object shapes, which version 2 can still be told to use
+    key += "physics " +
+           std::to_string(trial.world.polyhedral_object_contacts ? sim::kPhysicsVersion : 1) + ";";
   settings("aico", trial.aico.parameters());
   if (trial.planner != motion::PlannerChoice::Aico)
     settings("ompl", trial.ompl.parameters());
