@@ -9,6 +9,7 @@
 #include "nidplan/tuning/monte_carlo_search.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/key_difference.h"
 #include "nidplan/util/random.h"
 #include "nidplan/util/thread_pool.h"
 
@@ -65,6 +66,25 @@ json settingsJson(const TuningSettings& s, const SearchBox& box) {
   return j;
 }
 
+// ": lambda 40 in the checkpoint, 20 now", or what tells the trials' keys apart; "" if the
+// checkpoint's settings are not an object.
+std::string settingsDifference(const json& was, const json& now) {
+  if (!was.is_object())
+    return "";
+  auto text = [](const json& j, const char* name) {
+    return j.contains(name) && j[name].is_string() ? j[name].get<std::string>() : std::string();
+  };
+  for (const auto& [name, value] : now.items())
+    if (name != "evaluation" && (!was.contains(name) || was[name] != value))
+      return ": " + name + " " + (was.contains(name) ? was[name].dump() : std::string("none")) +
+             " in the checkpoint, " + value.dump() + " now";
+  for (const auto& [name, value] : was.items())
+    if (name != "evaluation" && !now.contains(name))
+      return ": " + name + " " + value.dump() + " in the checkpoint, none now";
+  const std::string keys = util::keyDifference(text(was, "evaluation"), text(now, "evaluation"));
+  return keys.empty() ? "" : ": " + keys;
+}
+
 /// The optimiser of one restart, behind one face.
 struct Search {
   std::unique_ptr<ElitistCmaEs> cma;
@@ -102,10 +122,11 @@ json resumableCheckpoint(const TuningSettings& s, const SearchBox& box) {
   if (!cp.is_object() || !cp.contains("version") || !cp["version"].is_number_integer())
     throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
                            "not a checkpoint of nidplan tune");
-  if (cp["version"].get<int>() != 1 || !cp.contains("settings") ||
-      cp["settings"] != settingsJson(s, box))
+  const json now = settingsJson(s, box);
+  if (cp["version"].get<int>() != 1 || !cp.contains("settings") || cp["settings"] != now)
     throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
-                           "the checkpoint belongs to a run with other settings");
+                           "the checkpoint belongs to a run with other settings" +
+                               settingsDifference(cp.value("settings", json()), now));
   return cp;
 }
 

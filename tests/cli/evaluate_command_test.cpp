@@ -142,7 +142,9 @@ TEST(EvaluateCommand, ResumedRunEndsAsTheUninterruptedOne) {
   std::ofstream(checkpoint) << cp.dump();
   const auto older = nidplan::testing::runNidplan(args + " --resume");
   EXPECT_EQ(older.code, 2);
-  EXPECT_NE(older.err.find("other settings"), std::string::npos) << older.err;
+  EXPECT_NE(older.err.find("other settings: none in the checkpoint, 'perturbation "),
+            std::string::npos)
+      << older.err;
   std::ofstream(checkpoint) << "[1]";
   const auto damaged = nidplan::testing::runNidplan(args + " --resume");
   EXPECT_EQ(damaged.code, 2);

@@ -48,6 +48,8 @@ TEST(TuneCommand, SmallRunWritesItsFilesAndResumesToTheSameResult) {
   const auto other = nidplan::testing::runNidplan(args + " --resume --aico max_relocations=0");
   EXPECT_EQ(other.code, 2) << other.err;
   EXPECT_NE(other.err.find("other settings"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("in the checkpoint, 'aico max_relocations=0' now"), std::string::npos)
+      << other.err;
   EXPECT_EQ(nidplan::testing::readText(out + "/precisions.yaml"), precisions);
   // the tuned precisions load in nidplan motion
   const auto m = nidplan::testing::runNidplan(
@@ -130,7 +132,9 @@ TEST(TuneCommand, ResumeIsRefusedWhenTheRobotOrTheDomainChanged) {
   std::ofstream(checkpoint) << cp.dump();
   const auto physics1 = nidplan::testing::runNidplan(args + " --resume");
   EXPECT_EQ(physics1.code, 2);
-  EXPECT_NE(physics1.err.find("other settings"), std::string::npos) << physics1.err;
+  EXPECT_NE(physics1.err.find("other settings: none in the checkpoint, 'physics "),
+            std::string::npos)
+      << physics1.err;
   std::filesystem::remove_all(dir);
 }
 

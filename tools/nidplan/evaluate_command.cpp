@@ -22,6 +22,7 @@
 #include "nidplan/tuning/success_rate_export.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/key_difference.h"
 #include "nidplan/util/random.h"
 #include "nidplan/util/svg_plot.h"
 #include "option_checks.h"
@@ -82,8 +83,10 @@ nlohmann::json readCheckpoint(const std::string& file, const std::string& key) {
     if (!cp.is_object() || cp.value("version", 0) != 1 || !cp.contains("levels") ||
         !cp["levels"].is_array())
       throw util::InputError(at, "not a checkpoint of nidplan evaluate");
-    if (cp.value("key", std::string()) != key)
-      throw util::InputError(at, "the checkpoint belongs to an evaluation with other settings");
+    const std::string was = cp.value("key", std::string());
+    if (was != key)
+      throw util::InputError(at, "the checkpoint belongs to an evaluation with other settings: " +
+                                     util::keyDifference(was, key));
     return cp;
   } catch (const nlohmann::json::exception& e) {
     throw util::InputError(at, std::string("not a checkpoint: ") + e.what());
