@@ -237,12 +237,12 @@ int main(int argc, char** argv) {
   sat.sides = 16;
   sat.hull_margin = 0.0005;
   Variant no_sat = sat;
-  no_sat.name = "the same without SAT";
+  no_sat.name = "16-sided hull (0.5 mm margin) on the small box, polyhedral clipping, no SAT";
   no_sat.sat = false;
-  variants.push_back(no_sat);
   variants.push_back(sat);
+  variants.push_back(no_sat);
   Variant sat_static = sat;
-  sat_static.name = "the same, the small box static, friction 0";
+  sat_static.name = "16-sided hull with SAT, the small box static, friction 0";
   sat_static.static_support = true;
   sat_static.friction = 0.0;
   variants.push_back(sat_static);

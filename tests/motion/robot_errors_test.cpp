@@ -70,7 +70,10 @@ TEST(RobotModel, TagsInCommentsNestNothingAndTheirLinesCount) {
   std::string old_links = "<!--\n";
   for (int i = 0; i < 300; ++i)
     old_links += "<link name=\"old" + std::to_string(i) + "\">\n";
-  old_links += "-->\n<![CDATA[ <x><x><x> ]]>\n";
+  old_links += "-->\n<![CDATA[\n";  // and 300 in character data, a line each
+  for (int i = 0; i < 300; ++i)
+    old_links += "<x>\n";
+  old_links += "]]>\n";
   const std::string robot = "<robot name=\"r\">\n" + old_links + "<link name=\"a\"/>\n</robot>\n";
   EXPECT_NO_THROW(RobotModel::fromString(robot, "commented.urdf"));
 
@@ -82,7 +85,8 @@ TEST(RobotModel, TagsInCommentsNestNothingAndTheirLinesCount) {
                            "commented_deep.urdf");
     FAIL() << "no error";
   } catch (const util::InputError& e) {
-    EXPECT_EQ(e.where().line, 1 + 1 + 300 + 2 + 1) << e.what();  // robot, <!--, links, -->, CDATA
+    // robot, <!--, links, -->, <![CDATA[, tags, ]]>: the nested tags are on the next line
+    EXPECT_EQ(e.where().line, 1 + 1 + 300 + 1 + 1 + 300 + 1 + 1) << e.what();
     EXPECT_NE(std::string(e.what()).find("nested more than"), std::string::npos) << e.what();
   }
 }

@@ -84,9 +84,11 @@ nlohmann::json readCheckpoint(const std::string& file, const std::string& key) {
         !cp["levels"].is_array())
       throw util::InputError(at, "not a checkpoint of nidplan evaluate");
     const std::string was = cp.value("key", std::string());
-    if (was != key)
-      throw util::InputError(at, "the checkpoint belongs to an evaluation with other settings: " +
-                                     util::keyDifference(was, key));
+    if (was != key) {
+      const std::string what = util::keyDifference(was, key);
+      throw util::InputError(at, "the checkpoint belongs to an evaluation with other settings" +
+                                     (what.empty() ? std::string() : ": " + what));
+    }
     return cp;
   } catch (const nlohmann::json::exception& e) {
     throw util::InputError(at, std::string("not a checkpoint: ") + e.what());

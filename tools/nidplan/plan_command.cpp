@@ -164,7 +164,7 @@ Subcommand addPlanCommand(CLI::App& app) {
       ->check(kPositive);
   addSeedOption(sub, &o->seed, "random seed");
   sub->add_flag("--json", o->json, "print the results as JSON");
-  sub->add_flag("-q,--quiet", o->quiet, "print only the summary");
+  sub->add_flag("-q,--quiet", o->quiet, "print only the header line and the summary");
   return {sub, [o]() { return run(*o); }};
 }
 
