@@ -276,8 +276,7 @@ int main(int argc, char** argv) {
   md +=
       "\nDropped flat from 5 cm onto the table, with SAT and polyhedral features (nidplan's "
       "settings but split impulse), 60 s: the hull's sides against its largest tilt and how "
-      "far it moved. With 24 or more sides it lands on a lopsided set of the manifold's four "
-      "points.\n\n| object | largest tilt (rad) | moved |\n|---|---|---|\n";
+      "far it moved.\n\n| object | largest tilt (rad) | moved |\n|---|---|---|\n";
   Variant cylinder_drop{"Bullet's cylinder", false};
   cylinder_drop.drop = 0.05;
   md += "| " + cylinder_drop.name + " | " + describeDrop(simulate(cylinder_drop)) + " |\n";
