@@ -18,32 +18,32 @@ tasks:
     map: {type: position, link: grasp_center, point: [0, 0, 0.02]}
     target: {object: Y, offset: [0, 0, 0.115]}
     interpolate: true
-    precision: {mid: 0.02651536677092828, end: 19357.629964167554}
+    precision: {mid: 0.00023733261664695736, end: 314.6057590216093}
     tunable: {mid: [1e-5, 1e1], end: [1e0, 1e5]}
   - name: level
     map: {type: alignment, link: palm, axis: [0, 0, 1], world_axis: [0, 0, 1]}
     target: 0
-    precision: {constant: 17.236311135559863}
+    precision: {constant: 0.010823682053087426}
     tunable: {constant: [1e-3, 1e4]}
   - name: upright
     map: {type: alignment, link: palm, axis: [0, 1, 0], world_axis: [0, 0, 1]}
     target: 1
-    precision: {final: 10000, fraction: 0.2}
+    precision: {final: 14.012355589214575, fraction: 0.2}
     tunable: {final: [1e-2, 1e4]}
   - name: closed_hand
     map: {type: posture, joints: [finger1_proximal_joint, finger1_distal_joint,
                                   finger2_proximal_joint, finger2_distal_joint,
                                   finger3_proximal_joint, finger3_distal_joint]}
     target: [0.1, 0, 0.1, 0, 0.1, 0]
-    precision: {constant: 0.043494177186689485}
+    precision: {constant: 0.0019472841945290342}
     tunable: {constant: [1e-3, 1e3]}
   - name: collision
     map: {type: proximity, margin: 0.03}
-    precision: {constant: 1.4660620763277967}
+    precision: {constant: 0.2392526387057786}
     tunable: {constant: [1e-4, 1e3]}
   - name: limits
     map: {type: limits, margin: 0.1}
-    precision: {constant: 10000}
+    precision: {constant: 0.08203130697900263}
     tunable: {constant: [1e-2, 1e4]}
   - name: posture
     map: {type: posture}

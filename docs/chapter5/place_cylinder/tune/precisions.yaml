@@ -1,8 +1,8 @@
 # tuned precisions (alpha), for nidplan motion --precisions
-reach.end: 19357.629964167554
-reach.mid: 0.026515366770928282
-level.constant: 17.236311135559863
-upright.final: 10000
-closed_hand.constant: 0.043494177186689485
-collision.constant: 1.4660620763277967
-limits.constant: 10000
+reach.end: 314.60575902160929
+reach.mid: 0.00023733261664695736
+level.constant: 0.010823682053087426
+upright.final: 14.012355589214575
+closed_hand.constant: 0.0019472841945290342
+collision.constant: 0.23925263870577859
+limits.constant: 0.082031306979002627
