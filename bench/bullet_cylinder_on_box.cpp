@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
+#include "bench_output.h"
 #include "nidplan/motion/scene.h"
 #include "nidplan/sim/physics_world.h"
-#include "nidplan/util/atomic_file.h"
 
 namespace {
 
@@ -287,7 +287,9 @@ int main(int argc, char** argv) {
     d.drop = 0.05;
     md += "| " + std::to_string(sides) + "-sided hull | " + describeDrop(simulate(d)) + " |\n";
   }
-  nidplan::util::writeFilesAtomically({{out + "/bullet_cylinder_on_box.md", md}});
   std::printf("%s", md.c_str());
-  return 0;
+  return nidplan::bench::writeResults("bullet_cylinder_on_box", out,
+                                      {{"bullet_cylinder_on_box.md", md}})
+             ? 0
+             : 1;
 }

@@ -31,11 +31,11 @@
 #include <type_traits>
 #include <vector>
 
+#include "bench_output.h"
 #include "bench_timing.h"
 #include "nidplan/motion/aico.h"
 #include "nidplan/motion/motion_primitive.h"
 #include "nidplan/motion/proximity_task.h"
-#include "nidplan/util/atomic_file.h"
 
 using namespace nidplan;
 
@@ -220,11 +220,5 @@ int main(int argc, char** argv) {
         " (kinematics, the other task maps, messages: the same problem without its proximity "
         "task, per evaluation); the issue's target is 20 ms for all of it.\n";
   std::printf("%s", md.c_str());
-  try {
-    util::writeFileAtomically(out + "/fcl_distance.md", md);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fcl_distance: %s\n", e.what());
-    return 2;
-  }
-  return 0;
+  return bench::writeResults("fcl_distance", out, {{"fcl_distance.md", md}}) ? 0 : 1;
 }

@@ -18,11 +18,11 @@
 #include <string>
 #include <vector>
 
+#include "bench_output.h"
 #include "nidplan/agent/loop_trials.h"
 #include "nidplan/motion/motion_report.h"
 #include "nidplan/planning/registry.h"
 #include "nidplan/relational/io/domain_folder.h"
-#include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 #include "nidplan/util/stopwatch.h"
 #include "nidplan/util/svg_plot.h"
@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
     files.reward =
         kSource + "/domains/robot_table/" + (o.full_goal ? "reward.dat" : "reward-stack.dat");
     const std::string goal = o.full_goal ? "on(a b) and home(robot)" : "on(a b)";
-    const std::string stem = o.out + (o.full_goal ? "/integrated_loop_full" : "/integrated_loop");
+    const std::string stem = o.full_goal ? "integrated_loop_full" : "integrated_loop";
     const relational::Domain domain = relational::io::loadDomain(files);
     const planning::PlanningTask task(domain);
     auto planner = planning::makePlanner("prada", task);
@@ -182,12 +182,14 @@ int main(int argc, char** argv) {
                                       "mean actions per trial"};
     util::PlotOptions rate_options{"Integrated loop: grasps that held", "noise (m)",
                                    "held / tried"};
-    util::writeFilesAtomically(
-        {{stem + ".csv", csv},
-         {stem + ".md", md},
-         {stem + "_actions.svg", util::renderLinePlot(actions_plot, actions_options)},
-         {stem + "_grasps.svg", util::renderLinePlot(rate_plot, rate_options)}});
     std::printf("%s", md.c_str());
+    if (!bench::writeResults(
+            "integrated_loop", o.out,
+            {{stem + ".csv", csv},
+             {stem + ".md", md},
+             {stem + "_actions.svg", util::renderLinePlot(actions_plot, actions_options)},
+             {stem + "_grasps.svg", util::renderLinePlot(rate_plot, rate_options)}}))
+      return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "integrated_loop: %s\n", e.what());
     return 2;

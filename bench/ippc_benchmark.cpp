@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_output.h"
 #include "nidplan/planning/registry.h"
 #include "nidplan/planning/trials.h"
 #include "nidplan/relational/io/ppddl_to_nid.h"
@@ -138,11 +139,5 @@ int main(int argc, char** argv) {
     std::printf("%s\n", row.c_str());
     std::fflush(stdout);
   }
-  try {
-    util::writeFileAtomically(out + "/ippc.csv", csv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 1;
-  }
-  return 0;
+  return bench::writeResults("ippc_benchmark", out, {{"ippc.csv", csv}}) ? 0 : 1;
 }

@@ -25,10 +25,10 @@
 #include <string>
 #include <vector>
 
+#include "bench_output.h"
 #include "bench_timing.h"
 #include "nidplan/motion/motion_planner.h"
 #include "nidplan/motion/parameter.h"
-#include "nidplan/util/atomic_file.h"
 #include "nidplan/util/stopwatch.h"
 
 using namespace nidplan;
@@ -265,12 +265,8 @@ int main(int argc, char** argv) {
     if (!std::isnan(g.rrt.wall))
       csv += g.scenario + ",rrt_to_aico_goal,ompl,1," + std::to_string(g.rrt.wall) + ",," +
              std::to_string(g.rrt.cpu) + ",,\n";
-  try {
-    util::writeFileAtomically(out + "/motion_planners.csv", csv);
-    util::writeFileAtomically(out + "/motion_planners.md", md);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 1;
-  }
-  return 0;
+  return bench::writeResults("motion_planners", out,
+                             {{"motion_planners.csv", csv}, {"motion_planners.md", md}})
+             ? 0
+             : 1;
 }

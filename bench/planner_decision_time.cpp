@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "bench_output.h"
 #include "nidplan/planning/registry.h"
 #include "nidplan/relational/io/domain_folder.h"
-#include "nidplan/util/atomic_file.h"
 #include "nidplan/util/stopwatch.h"
 #include "nidplan/util/svg_plot.h"
 
@@ -114,13 +114,10 @@ int main(int argc, char** argv) {
   o.y_label = "milliseconds per decision";
   o.log_y = true;
   o.width = 820;
-  try {
-    util::writeFileAtomically(out + "/decision_time.csv", csv);
-    util::writeFileAtomically(out + "/decision_time.svg", util::renderLinePlot(series, o));
-    std::fprintf(stderr, "wrote %s/decision_time.csv and .svg\n", out.c_str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
+  if (!bench::writeResults(
+          "planner_decision_time", out,
+          {{"decision_time.csv", csv}, {"decision_time.svg", util::renderLinePlot(series, o)}}))
     return 1;
-  }
+  std::fprintf(stderr, "wrote %s/decision_time.csv and .svg\n", out.c_str());
   return 0;
 }

@@ -13,15 +13,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "bench_output.h"
 #include "bench_timing.h"
 #include "nidplan/motion/motion_primitive.h"
 #include "nidplan/tuning/primitive_tuning.h"
 #include "nidplan/tuning/tuning_run.h"
-#include "nidplan/util/atomic_file.h"
 #include "nidplan/util/random.h"
 #include "nidplan/util/stopwatch.h"
 #include "nidplan/util/thread_pool.h"
@@ -189,8 +188,8 @@ int main(int argc, char** argv) {
     md += line;
   }
   std::printf("%s", md.c_str());
-  std::filesystem::create_directories(o.out);
-  util::writeFileAtomically(o.out + "/tuning_throughput.md", md);
-  util::writeFileAtomically(o.out + "/tuning_throughput.csv", csv);
-  return 0;
+  return bench::writeResults("tuning_throughput", o.out,
+                             {{"tuning_throughput.md", md}, {"tuning_throughput.csv", csv}})
+             ? 0
+             : 1;
 }

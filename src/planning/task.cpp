@@ -1,9 +1,40 @@
 #include "nidplan/planning/task.h"
 
+#include <cmath>
+#include <string>
+
+#include "nidplan/util/error.h"
+
 namespace nidplan::planning {
 
+namespace {
+
+// Every planner divides a rule's probabilities by their sum (Rule::probabilityTotal()); the
+// readers refuse sums far from 1, but a rule set built or changed in code is checked here, once.
+void checkProbabilities(const relational::RuleSet& rules) {
+  for (std::size_t i = 0; i < rules.rules.size(); ++i) {
+    const relational::Rule& r = rules.rules[i];
+    bool ok = std::isfinite(r.noise_probability) && r.noise_probability >= 0.0;
+    for (const relational::Outcome& o : r.outcomes)
+      ok = ok && std::isfinite(o.probability) && o.probability >= 0.0;
+    const std::string which =
+        "rule " + std::to_string(i + 1) + (r.is_default ? " (the default)" : "");
+    if (!ok)
+      throw util::InputError(r.where, which + " has a negative or non-finite probability");
+    const double total = r.probabilityTotal();
+    if (!(total > 0.0) || !std::isfinite(total))
+      throw util::InputError(
+          r.where,
+          which + "'s probabilities do not sum to a positive number: it has no outcome to sample");
+  }
+}
+
+}  // namespace
+
 PlanningTask::PlanningTask(const relational::Domain& domain)
-    : domain_(&domain), coverage_(domain.rules), actions_(domain.groundActions()) {}
+    : domain_(&domain), coverage_(domain.rules), actions_(domain.groundActions()) {
+  checkProbabilities(domain.rules);
+}
 
 std::vector<PlanningTask::Applicable> PlanningTask::applicable(const State& s) const {
   std::vector<Applicable> out;

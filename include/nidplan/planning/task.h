@@ -14,7 +14,8 @@ using relational::State;
 
 class PlanningTask {
  public:
-  /// `domain` must outlive the task.
+  /// `domain` must outlive the task. Throws util::InputError (at the rule) if a rule has a
+  /// negative or non-finite probability, or probabilities that do not sum to a positive number.
   explicit PlanningTask(const relational::Domain& domain);
 
   const relational::Domain& domain() const { return *domain_; }
