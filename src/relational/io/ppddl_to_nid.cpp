@@ -151,6 +151,27 @@ void disjointDnf(const GF& f, Conjunction& prefix, std::vector<Conjunction>& out
   }
 }
 
+// Whether `f` holds in every state, decided by its disjoint expansion when that is small: the
+// terms are disjoint, and a term of k literals holds in 2^-k of the assignments, so they cover
+// all exactly when those shares sum to 1. Counted in units of 2^-depth, in integers, exactly.
+bool coversEveryState(const GF& f, const util::SourceLocation& where) {
+  std::vector<Conjunction> terms;
+  Conjunction prefix;
+  SplitBudget budget{4096};
+  disjointDnf(f, prefix, terms, budget, where);
+  if (terms.size() > budget.max_terms)
+    return false;  // too many cases to tell; the caller reports a disjunction
+  std::size_t depth = 0;
+  for (const Conjunction& t : terms)
+    depth = std::max(depth, t.size());
+  if (depth > 62)
+    return false;             // shares too small to count in 64 bits
+  std::uint64_t covered = 0;  // disjoint shares sum to at most 2^depth: no overflow
+  for (const Conjunction& t : terms)
+    covered += std::uint64_t{1} << (depth - t.size());
+  return covered == std::uint64_t{1} << depth;
+}
+
 std::string key(const GF& f) {
   switch (f.k) {
     case GF::K::True:
@@ -705,6 +726,10 @@ ConvertedProblem Converter::run() {
   disjointDnf(goal, prefix, terms, budget, p_.goal.where);
   if (terms.empty())
     throw InputError(p_.goal.where, "the goal can never hold (it is false in every state)");
+  if (terms.size() > 1 && coversEveryState(goal, p_.goal.where))
+    throw InputError(p_.goal.where,
+                     "the goal holds in every state (its cases cover them all): there is "
+                     "nothing to plan");
   if (terms.size() > 1)
     throw InputError(p_.goal.where,
                      "goals must be a conjunction of literals (this one is a disjunction)");

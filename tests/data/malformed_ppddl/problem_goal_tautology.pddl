@@ -1,0 +1,5 @@
+; problem-of: valid_domain.pddl
+; expect: 5:10: the goal holds in every state (its cases cover them all)
+(define (problem p1) (:domain cars) (:objects l1 l2 - location)
+  (:init (at l1) (road l1 l2))
+  (:goal (or (at l2) (not (at l2)))))
