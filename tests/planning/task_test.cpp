@@ -19,7 +19,7 @@ relational::Domain desktop() {
   return nidplan::testing::loadProblem(nidplan::testing::domainPath("desktop/p4"));
 }
 
-// The first rule that is not the default one, and its number as the message counts.
+// The index of the first rule that is not the default one (messages count rules from 1).
 std::size_t firstActionRule(const relational::Domain& d) {
   for (std::size_t i = 0; i < d.rules.rules.size(); ++i)
     if (!d.rules.rules[i].is_default)

@@ -158,9 +158,13 @@ bool coversEveryState(const GF& f, const util::SourceLocation& where) {
   std::vector<Conjunction> terms;
   Conjunction prefix;
   SplitBudget budget{4096};
-  disjointDnf(f, prefix, terms, budget, where);
+  try {
+    disjointDnf(f, prefix, terms, budget, where);
+  } catch (const InputError&) {
+    return false;  // too many case splits to tell: the caller reports a disjunction
+  }
   if (terms.size() > budget.max_terms)
-    return false;  // too many cases to tell; the caller reports a disjunction
+    return false;  // too many cases to tell, likewise
   std::size_t depth = 0;
   for (const Conjunction& t : terms)
     depth = std::max(depth, t.size());
