@@ -5,7 +5,8 @@
 // and all cores give, for the expert precisions and for candidates drawn uniformly from the
 // tuning box (what CMA-ES and Monte Carlo actually try). With --full it also times one whole
 // tuning trial as thesis chapter V ran it: CMA(1+40), 2000 evaluations x 6 scenarios, for the
-// grasp (the thesis: more than 12 hours on a laptop; the target here: under 5 minutes).
+// grasp (the thesis: more than 12 hours on a laptop; the target here: under 5 minutes), with
+// the reference AICO and again without relocation.
 //
 //   build/bench/tuning_throughput [--repeats N] [--threads N] [--full] [--out DIR]
 
@@ -103,12 +104,19 @@ Row measure(const std::string& name, bool random, const Options& o) {
   return row;
 }
 
-/// One tuning trial of the grasp as thesis chapter V: CMA(1+40), 2000 evaluations, 6 scenarios.
-double fullTrialSeconds(const Options& o, double* best_success) {
+struct FullTrial {
+  double seconds = 0, best_gamma = 0, best_success = 0;
+};
+
+/// One tuning trial of the grasp as thesis chapter V: CMA(1+40), 2000 evaluations, 6 scenarios,
+/// planned with `aico`.
+FullTrial fullTrial(const Options& o, const motion::AicoOptions& aico) {
   const std::string file = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/grasp_cylinder.yaml";
   const motion::MotionPrimitive base = motion::MotionPrimitive::fromFile(file);
+  sim::TrialSettings trial;
+  trial.aico = aico;
   const tuning::TrialContext context =
-      tuning::TrialContext::load(base, base.scenarioFiles(), "", sim::TrialSettings{});
+      tuning::TrialContext::load(base, base.scenarioFiles(), "", trial);
   tuning::TuningSettings s = tuning::primitiveSettings(base, context);
   s.evaluations = 2000;
   s.restarts = 1;
@@ -122,8 +130,7 @@ double fullTrialSeconds(const Options& o, double* best_success) {
                  p.total_evaluations, p.best_success);
   });
   std::fprintf(stderr, "\n");
-  *best_success = r.best().measures.s;
-  return clock.seconds();
+  return {clock.seconds(), r.best().gamma, r.best().measures.s};
 }
 
 }  // namespace
@@ -161,7 +168,7 @@ int main(int argc, char** argv) {
   std::string csv =
       "primitive,candidates,scenario_runs,plan_ms,execution_ms,grasp_ms,total_ms,per_second_one,"
       "per_second_all,threads,success\n";
-  char line[512];
+  char line[1024];
   for (const Row& r : rows) {
     std::snprintf(
         line, sizeof line, "| %s | %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f |\n",
@@ -178,13 +185,20 @@ int main(int argc, char** argv) {
       "\nTimes are medians of one scenario run (one scenario, one candidate) on one core; the "
       "rates count scenario runs.\n";
   if (o.full) {
-    double best_s = 0.0;
-    const double seconds = fullTrialSeconds(o, &best_s);
+    // The reference AICO (relocation up to 5 times a step and sweep) and the same without
+    // relocation, one after the other in this run: the relinearisations are most of a plan.
+    motion::AicoOptions no_relocation;
+    no_relocation.max_relocations = 0;
+    const FullTrial with = fullTrial(o, motion::AicoOptions{});
+    const FullTrial without = fullTrial(o, no_relocation);
     std::snprintf(line, sizeof line,
                   "\nOne full tuning trial (grasp, CMA(1+40), 2000 evaluations x 6 scenarios, "
-                  "%zu threads): %.0f s (target: under 300 s; the thesis: more than 12 h). Best "
-                  "success rate found: %.2f.\n",
-                  cores, seconds, best_s);
+                  "%zu threads; target: under 300 s; the thesis: more than 12 h):\n\n"
+                  "| AICO | wall time [s] | best gamma | its s |\n|---|---|---|---|\n"
+                  "| reference (max_relocations=5) | %.0f | %.3f | %.2f |\n"
+                  "| without relocation (max_relocations=0) | %.0f | %.3f | %.2f |\n",
+                  cores, with.seconds, with.best_gamma, with.best_success, without.seconds,
+                  without.best_gamma, without.best_success);
     md += line;
   }
   std::printf("%s", md.c_str());
