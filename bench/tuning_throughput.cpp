@@ -185,20 +185,21 @@ int main(int argc, char** argv) {
       "\nTimes are medians of one scenario run (one scenario, one candidate) on one core; the "
       "rates count scenario runs.\n";
   if (o.full) {
-    // The reference AICO (relocation up to 5 times a step and sweep) and the same without
-    // relocation, one after the other in this run: the relinearisations are most of a plan.
+    // The reference AICO (relocation up to max_relocations times a step and sweep) and without
+    // it, one after the other in this run: the relinearisations are most of a plan.
+    const motion::AicoOptions reference;
     motion::AicoOptions no_relocation;
     no_relocation.max_relocations = 0;
-    const FullTrial with = fullTrial(o, motion::AicoOptions{});
+    const FullTrial with = fullTrial(o, reference);
     const FullTrial without = fullTrial(o, no_relocation);
     std::snprintf(line, sizeof line,
                   "\nOne full tuning trial (grasp, CMA(1+40), 2000 evaluations x 6 scenarios, "
                   "%zu threads; target: under 300 s; the thesis: more than 12 h):\n\n"
                   "| AICO | wall time [s] | best gamma | its s |\n|---|---|---|---|\n"
-                  "| reference (max_relocations=5) | %.0f | %.3f | %.2f |\n"
+                  "| reference (max_relocations=%d) | %.0f | %.3f | %.2f |\n"
                   "| without relocation (max_relocations=0) | %.0f | %.3f | %.2f |\n",
-                  cores, with.seconds, with.best_gamma, with.best_success, without.seconds,
-                  without.best_gamma, without.best_success);
+                  cores, reference.max_relocations, with.seconds, with.best_gamma,
+                  with.best_success, without.seconds, without.best_gamma, without.best_success);
     md += line;
   }
   std::printf("%s", md.c_str());
