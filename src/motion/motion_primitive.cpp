@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 
@@ -220,6 +221,7 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
   if (!root["action"])
     r.fail(root, "missing action: (the symbol of the domain action the primitive executes)");
   p.action_ = r.text(root["action"], "action");
+  p.action_line_ = r.at(root["action"]).line;
   if (root["arguments"]) {
     if (!root["arguments"].IsSequence())
       r.fail(root["arguments"], "arguments: expected a list");
@@ -228,6 +230,7 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
   }
   if (root["outcome"]) {
     p.outcome_ = r.text(root["outcome"], "outcome");
+    p.outcome_line_ = r.at(root["outcome"]).line;
     if (p.outcome_.find("<noise>") != std::string::npos)
       r.fail(root["outcome"],
              "outcome: the desired outcome names the changes it makes (as in "
@@ -240,8 +243,10 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
   }
   // paths relative to the primitive file
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  if (root["domain"])
+  if (root["domain"]) {
     p.domain_ = (folder / r.text(root["domain"], "domain")).lexically_normal().string();
+    p.domain_line_ = r.at(root["domain"]).line;
+  }
   if (root["scenarios"])
     p.scenarios_ = (folder / r.text(root["scenarios"], "scenarios")).string();
   if (root["horizon"]) {
@@ -254,6 +259,7 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
     if (!w.IsMap())
       r.fail(w, "step_metric: expected {diagonal: [...]} or {default: v, joints: {...}}");
     r.onlyKeys(w, {"diagonal", "default", "scale", "joints"}, "step_metric");
+    p.step_metric_line_ = r.at(w).line;
     // W must be positive definite: every weight positive.
     auto positive = [&](const YAML::Node& n, const std::string& what) {
       const double x = r.number(n, what);
@@ -277,6 +283,7 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
   if (const YAML::Node ac = root["allow_contact"]) {
     r.map(ac, "allow_contact", "{object: X, links: [...]}");
     r.onlyKeys(ac, {"object", "links"}, "allow_contact");
+    p.allow_contact_line_ = r.at(ac).line;
     const std::string object =
         r.text(r.need(ac, "object", "allow_contact"), "allow_contact object");
     if (!ac["links"] || !ac["links"].IsSequence())
@@ -285,8 +292,10 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
       p.allow_contact_.emplace_back(r.text(l, "link"), object);
   }
   const YAML::Node tasks = root["tasks"];
-  if (!tasks || !tasks.IsSequence() || tasks.size() == 0)
-    r.fail(root, "a primitive needs a list of tasks");
+  if (!tasks)
+    r.fail(root, "missing tasks: (the list of task variables the motion is planned for)");
+  if (!tasks.IsSequence() || tasks.size() == 0)
+    r.fail(tasks, "tasks: expected a list of at least one task");
   for (const YAML::Node& t : tasks) {
     TaskSpec spec = r.task(t);
     for (const TaskSpec& other : p.tasks_)
@@ -300,10 +309,14 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
                {"link", "object", "offset", "point", "target", "configuration", "collision_margin",
                 "limit_margin", "max_distance", "max_collision", "max_limits", "max_iterations"},
                "measures");
-    if (m["link"])
+    if (m["link"]) {
       p.measure_link_ = r.text(m["link"], "measures link");
-    if (m["object"])
+      p.measure_link_line_ = r.at(m["link"]).line;
+    }
+    if (m["object"]) {
       p.measure_object_ = r.text(m["object"], "measures object");
+      p.measure_object_line_ = r.at(m["object"]).line;
+    }
     if (m["offset"])
       p.measure_offset_ = r.vector3(m["offset"], "offset");
     if (m["point"])
@@ -313,8 +326,10 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
         r.fail(m["target"], "measures: give an object or a target point, not both");
       p.measure_offset_ = r.vector3(m["target"], "target");  // a world point: no object
     }
-    if (m["configuration"])
+    if (m["configuration"]) {
       p.measure_configuration_ = r.numbers(m["configuration"], "configuration");
+      p.measure_configuration_line_ = r.at(m["configuration"]).line;
+    }
     // Margins and thresholds must be positive: with a threshold of 0 or less nothing succeeds.
     auto num = [&](const char* key, double& out) {
       if (m[key]) {
@@ -355,11 +370,12 @@ void MotionPrimitive::setPrecision(const std::string& name, double value) {
     for (const auto& [field, bounds] : t.tunable) {
       if (t.name + "." + field != name)
         continue;
-      if (!(value >= bounds.first && value <= bounds.second))
-        throw util::InputError(util::SourceLocation{file_, t.line, 0},
-                               "precision " + name + " = " + std::to_string(value) +
-                                   " is outside [" + std::to_string(bounds.first) + ", " +
-                                   std::to_string(bounds.second) + "]");
+      if (!(value >= bounds.first && value <= bounds.second)) {
+        char range[160];  // %g: a tiny precision is not "0.000000"
+        std::snprintf(range, sizeof range, " = %g is outside [%g, %g]", value, bounds.first,
+                      bounds.second);
+        throw util::InputError(util::SourceLocation{file_, t.line, 0}, "precision " + name + range);
+      }
       scheduleField(t.precision, field) = value;
       return;
     }
@@ -369,11 +385,12 @@ void MotionPrimitive::setPrecision(const std::string& name, double value) {
 }
 
 std::map<std::string, std::string> MotionPrimitive::defaultBindings(const Scene& scene) const {
+  // Only targets: falling back on an obstacle or the table would run (and tune) the action on
+  // an object the scenario did not mean; an argument left unbound is refused by instantiate().
   std::vector<std::string> candidates;
-  for (ObjectRole role : {ObjectRole::Target, ObjectRole::Obstacle, ObjectRole::Support})
-    for (const SceneObject& o : scene.objects)
-      if (o.role == role)
-        candidates.push_back(o.name);
+  for (const SceneObject& o : scene.objects)
+    if (o.role == ObjectRole::Target)
+      candidates.push_back(o.name);
   std::map<std::string, std::string> b;
   std::size_t next = 0;
   for (const std::string& a : arguments_) {
@@ -408,7 +425,10 @@ PrimitiveInstance MotionPrimitive::instantiate(
     if (std::find(arguments_.begin(), arguments_.end(), ref) != arguments_.end()) {
       auto it = bindings.find(ref);
       if (it == bindings.end())
-        fail(line, "argument " + ref + " of action " + action_ + " is not bound to an object");
+        fail(line, "argument " + ref + " of action " + action_ + " is not bound to an object" +
+                       (ref == held_ ? " (scenario " + scene.file + " holds no object in the hand)"
+                                     : " (scenario " + scene.file +
+                                           " has too few objects with role target)"));
       name = it->second;
     }
     if (!scene.hasObject(name))
@@ -428,13 +448,15 @@ PrimitiveInstance MotionPrimitive::instantiate(
   Eigen::VectorXd w = Eigen::VectorXd::Constant(n, step_default_);
   if (!step_diagonal_.empty()) {
     if (static_cast<int>(step_diagonal_.size()) > n)
-      fail(0, "step_metric diagonal has more entries than the robot has joints");
+      fail(step_metric_line_, "step_metric: the diagonal has " +
+                                  std::to_string(step_diagonal_.size()) + " entries, the robot " +
+                                  std::to_string(n) + " moving joints");
     for (std::size_t i = 0; i < step_diagonal_.size(); ++i)
       w[static_cast<int>(i)] = step_diagonal_[i];
   }
   for (const auto& [joint, value] : step_joints_) {
     if (!isJoint(joint))
-      fail(0, "step_metric: the robot has no moving joint '" + joint + "'");
+      fail(step_metric_line_, "step_metric: the robot has no moving joint '" + joint + "'");
     w[robot.dofIndex(joint)] = value;
   }
   p.step_metric = (step_scale_ * w).asDiagonal();
@@ -503,17 +525,20 @@ PrimitiveInstance MotionPrimitive::instantiate(
   }
 
   for (const auto& [l, o] : allow_contact_)
-    inst.allowed_contacts.emplace_back(l, object(o, 0).name);
+    inst.allowed_contacts.emplace_back(l, object(o, allow_contact_line_).name);
   inst.measures = measures_;
   if (!measure_link_.empty())
-    inst.measures.distance_link = link(measure_link_, 0);
+    inst.measures.distance_link = link(measure_link_, measure_link_line_);
   inst.measures.distance_point = measure_point_;
   inst.measures.target = measure_offset_;
   if (!measure_object_.empty())
-    inst.measures.target = object(measure_object_, 0).pose().translation() + measure_offset_;
+    inst.measures.target =
+        object(measure_object_, measure_object_line_).pose().translation() + measure_offset_;
   if (!measure_configuration_.empty()) {
     if (static_cast<int>(measure_configuration_.size()) != n || inst.measures.distance_link < 0)
-      fail(0, "measures: configuration needs a link and one value per joint");
+      fail(measure_configuration_line_,
+           "measures: configuration needs a link and one value per moving joint (" +
+               std::to_string(n) + ")");
     world.setConfiguration(Eigen::Map<const Eigen::VectorXd>(measure_configuration_.data(), n));
     inst.measures.target =
         world.kinematics().pointPosition(inst.measures.distance_link, inst.measures.distance_point);

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
+#include <set>
 #include <string_view>
 #include <utility>
 
@@ -213,6 +215,40 @@ RobotModel RobotModel::fromString(const std::string& text, const std::string& fi
       fail(lineOfName(text, later), "link '" + child + "' is the child of joints " + list +
                                         ": the robot is not a tree (a kinematic loop)");
     }
+  }
+
+  // A joint whose parent lies below its child closes a loop that hangs from no root: urdfdom
+  // takes the one link without a parent as the root and says nothing of the rest.
+  {
+    std::set<std::string> reached;
+    std::vector<urdf::LinkConstSharedPtr> todo{model->getRoot()};
+    while (!todo.empty()) {
+      const urdf::LinkConstSharedPtr l = todo.back();
+      todo.pop_back();
+      if (!l || !reached.insert(l->name).second)
+        continue;
+      for (const urdf::LinkSharedPtr& c : l->child_links)
+        todo.push_back(c);
+    }
+    std::string first_joint;
+    int first_line = 0;
+    std::size_t cut_off = 0;
+    for (const auto& [name, link] : model->links_) {
+      if (reached.count(name))
+        continue;
+      ++cut_off;
+      const std::string joint = link->parent_joint ? link->parent_joint->name : "";
+      const int line = lineOfName(text, joint.empty() ? name : joint);
+      if (first_joint.empty() || line < first_line) {
+        first_joint = joint.empty() ? name : joint;
+        first_line = line;
+      }
+    }
+    if (cut_off > 0)
+      fail(first_line, std::to_string(cut_off) + " link" + (cut_off == 1 ? "" : "s") +
+                           " cannot be reached from the root link '" + model->getRoot()->name +
+                           "' (joint '" + first_joint +
+                           "' closes a kinematic loop): the robot is not a tree");
   }
 
   RobotModel robot;

@@ -47,14 +47,20 @@ Decision PradaPlanner::decide(const State& state, const Budget& budget) {
     return Decision{DecisionStatus::GoalReached, {}, {}, 0, 0, "the goal holds"};
   if (!adaptive_)
     return prada(state, budget);
+  // The time budget is the whole decision's: the rounds and their drops share it.
+  const util::Stopwatch clock;
   Decision last;
   const int rounds = static_cast<int>(params_.get("rounds"));
   for (int round = 0; round < rounds; ++round) {
-    Decision d = prada(state, budget);
+    if (round > 0 && clock.seconds() > budget.seconds)
+      return last;
+    Budget left = budget;
+    left.seconds = budget.seconds - clock.seconds();
+    Decision d = prada(state, left);
     if (d.status != DecisionStatus::Chosen)
-      return d;
+      return round > 0 ? last : d;
     last = d;
-    Decision pruned = prune(state, d);
+    Decision pruned = prune(state, d, clock, budget.seconds);
     const relational::Covering c = task_->coverage().cover(state, *pruned.action);
     if (!c.by_default)
       return pruned;
@@ -190,10 +196,12 @@ double PradaPlanner::sequenceValue(const State& state, const std::vector<std::si
   return value;
 }
 
-Decision PradaPlanner::prune(const State& state, Decision d) {
+Decision PradaPlanner::prune(const State& state, Decision d, const util::Stopwatch& clock,
+                             double seconds) {
   std::vector<std::size_t> plan = indices(d.plan);
   double value = sequenceValue(state, plan);
-  for (std::size_t i = 0; i < plan.size() && plan.size() > 1;) {
+  // out of time: the drops so far stand (each kept the sequence's value or raised it)
+  for (std::size_t i = 0; i < plan.size() && plan.size() > 1 && clock.seconds() <= seconds;) {
     std::vector<std::size_t> shorter = plan;
     shorter.erase(shorter.begin() + static_cast<std::ptrdiff_t>(i));
     const double v = sequenceValue(state, shorter);

@@ -211,11 +211,16 @@ Marginals PradaModel::initial(const State& s) const {
             named.args[k] = atomArg(a, k);
           char value[32];
           std::snprintf(value, sizeof value, "%g", v);
-          throw util::InputError("PRADA needs every value of '" + sym.name +
-                                 "' inside its range, but " +
-                                 toString(named, symbols, task_->domain().objects) + " is " +
-                                 (s.hasValue(a) ? std::string(value) : "missing (read as 0)") +
-                                 ": give it a value in the state file");
+          const std::string message = "PRADA needs every value of '" + sym.name +
+                                      "' inside its range, but " +
+                                      toString(named, symbols, task_->domain().objects) + " is " +
+                                      (s.hasValue(a) ? std::string(value) : "missing (read as 0)") +
+                                      ": give it a value in the state file";
+          // the start state names its file; a state reached since has none to name
+          const relational::Domain& d = task_->domain();
+          if (!d.state_where.file.empty() && s == d.state)
+            throw util::InputError(d.state_where, message);
+          throw util::InputError(message);
         }
       } else {
         m[slot] = v;

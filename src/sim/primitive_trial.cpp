@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "nidplan/relational/coverage.h"
+#include "nidplan/relational/io/domain_folder.h"
 #include "nidplan/relational/io/outcome_text.h"
 #include "nidplan/relational/io/prada_files.h"
 #include "nidplan/util/error.h"
@@ -26,11 +27,27 @@ std::string fmt(const char* format, double a, double b) {
 
 }  // namespace
 
+relational::Domain actionDomain(const motion::MotionPrimitive& primitive,
+                                const std::string& folder) {
+  if (!folder.empty())
+    return relational::io::loadDomain(relational::io::DomainFiles::inFolder(folder));
+  if (primitive.domainFolder().empty())
+    throw util::InputError(util::SourceLocation{primitive.file(), 0, 0},
+                           "a physics trial checks the action's outcome against its rule: name "
+                           "the domain (domain: in the primitive file, or --domain DIR)");
+  try {
+    return relational::io::loadDomain(
+        relational::io::DomainFiles::inFolder(primitive.domainFolder()));
+  } catch (const util::IoError& e) {  // say whose domain it is
+    throw util::InputError(primitive.domainWhere(), std::string("its domain: ") + e.what());
+  }
+}
+
 std::vector<std::pair<std::size_t, std::vector<relational::Literal>>> desiredRules(
     const motion::MotionPrimitive& primitive, const relational::Domain& domain) {
   const auto symbol = domain.symbols.find(primitive.action());
   if (!symbol || !domain.symbols[*symbol].isAction())
-    throw util::InputError(util::SourceLocation{primitive.file(), 0, 0},
+    throw util::InputError(primitive.actionWhere(),
                            "the domain has no action '" + primitive.action() + "'");
   std::vector<std::pair<std::size_t, std::vector<relational::Literal>>> out;
   std::optional<util::InputError> parse_error;
@@ -60,8 +77,11 @@ std::vector<std::pair<std::size_t, std::vector<relational::Literal>>> desiredRul
                                                "observed in a physics trial");
     out.emplace_back(r, std::move(changes));
   }
-  if (out.empty() && parse_error && !read_somewhere)
-    throw *parse_error;  // the outcome text itself is broken
+  if (out.empty() && parse_error && !read_somewhere)  // the outcome text itself is broken
+    throw util::InputError(primitive.outcomeWhere(),
+                           "outcome '" + primitive.outcome() + "', column " +
+                               std::to_string(parse_error->where().column) + ": " +
+                               parse_error->message());
   if (out.empty()) {
     std::string rules = "the domain's rules";  // a generated default rule has no file
     for (const relational::Rule& rule : domain.rules.rules)
@@ -69,9 +89,9 @@ std::vector<std::pair<std::size_t, std::vector<relational::Literal>>> desiredRul
         rules = rule.where.file;
         break;
       }
-    throw util::InputError(util::SourceLocation{primitive.file(), 0, 0},
-                           "no rule for " + primitive.action() + " in " + rules +
-                               " has the primitive's outcome '" + primitive.outcome() + "'");
+    throw util::InputError(primitive.outcomeWhere(), "no rule for " + primitive.action() + " in " +
+                                                         rules + " has the primitive's outcome '" +
+                                                         primitive.outcome() + "'");
   }
   return out;
 }

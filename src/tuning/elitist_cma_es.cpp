@@ -140,6 +140,15 @@ ElitistCmaEs ElitistCmaEs::restore(const std::string& text) {
   in >> e.engine_;
   if (!in)
     throw std::runtime_error("damaged elitist CMA-ES state");
+  // a state that reads but could not have been saved: sigma and the rate would poison every
+  // candidate after it
+  if (!(e.sigma_ > 0.0) || !std::isfinite(e.sigma_))
+    throw std::runtime_error("damaged elitist CMA-ES state (sigma " + std::to_string(e.sigma_) +
+                             " is not positive and finite)");
+  if (!(e.p_s_ >= 0.0 && e.p_s_ <= 1.0))
+    throw std::runtime_error("damaged elitist CMA-ES state (success rate outside [0, 1])");
+  if (std::isnan(e.f_) || !e.x_.allFinite() || !e.p_c_.allFinite() || !e.C_.allFinite())
+    throw std::runtime_error("damaged elitist CMA-ES state (a value is not finite)");
   Eigen::LLT<Eigen::MatrixXd> llt(e.C_);
   if (llt.info() != Eigen::Success)
     throw std::runtime_error("damaged elitist CMA-ES state (C)");

@@ -1,5 +1,6 @@
 #include "nidplan/tuning/monte_carlo_search.h"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -59,7 +60,9 @@ MonteCarloSearch MonteCarloSearch::restore(const std::string& text) {
   for (Eigen::Index i = 0; i < n; ++i)
     in >> m.lower_[i] >> m.upper_[i] >> m.best_[i];
   in >> m.engine_;
-  if (!in)
+  if (!in || m.batch_ < 1 || !m.lower_.allFinite() || !m.upper_.allFinite() ||
+      (m.lower_.array() > m.upper_.array()).any() ||
+      (m.has_best_ && (std::isnan(m.best_f_) || !m.best_.allFinite())))
     throw std::runtime_error("damaged Monte Carlo search state");
   return m;
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "nidplan/relational/io/domain_folder.h"
 #include "nidplan/tuning/scenario_noise.h"
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
@@ -50,18 +49,9 @@ TrialContext TrialContext::load(const motion::MotionPrimitive& primitive,
   }
   if (c.scenes.empty())
     throw util::InputError("no scenario file given for " + primitive.file());
-  const std::string folder = domain_folder.empty() ? primitive.domainFolder() : domain_folder;
-  if (!folder.empty()) {
-    try {
-      c.domain = relational::io::loadDomain(relational::io::DomainFiles::inFolder(folder));
-    } catch (const util::IoError& e) {  // say whose domain it is
-      throw util::InputError(util::SourceLocation{primitive.file(), 0, 0},
-                             std::string("its domain: ") + e.what());
-    }
-  } else if (settings.physics)
-    throw util::InputError(primitive.file() +
-                           ": a physics trial checks the action's outcome against its rule: "
-                           "name the domain (domain: in the primitive file, or --domain DIR)");
+  // motion-only trials read a domain when one is named (its symbols); physics trials need one
+  if (settings.physics || !domain_folder.empty() || !primitive.domainFolder().empty())
+    c.domain = sim::actionDomain(primitive, domain_folder);
   return c;
 }
 

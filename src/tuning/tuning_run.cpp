@@ -172,10 +172,18 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
         current = bestFrom(cp.at("current"), dimension);
       if (cp.contains("search")) {
         const std::string state = cp.at("search").get<std::string>();
-        if (s.optimizer == OptimizerKind::Cma)
+        // the settings matched, so the search must be this run's: its size, its lambda, its box
+        if (s.optimizer == OptimizerKind::Cma) {
           search.cma = std::make_unique<ElitistCmaEs>(ElitistCmaEs::restore(state));
-        else
+          if (search.cma->dimension() != n || search.cma->lambda() != s.lambda)
+            throw std::runtime_error("the CMA-ES state is not of " + std::to_string(n) +
+                                     " precisions and lambda " + std::to_string(s.lambda));
+        } else {
           search.mc = std::make_unique<MonteCarloSearch>(MonteCarloSearch::restore(state));
+          if (search.mc->lower().size() != n || search.mc->batch() != s.lambda ||
+              search.mc->lower() != box.lower || search.mc->upper() != box.upper)
+            throw std::runtime_error("the Monte Carlo state is not of this run's box and batch");
+        }
       }
     } catch (const util::InputError&) {
       throw;

@@ -145,6 +145,19 @@ TEST(EvaluateCommand, ResumedRunEndsAsTheUninterruptedOne) {
   EXPECT_NE(older.err.find("other settings: none in the checkpoint, 'perturbation "),
             std::string::npos)
       << older.err;
+  // counts that no run of these settings writes (2 scenarios x 2 samples = 4 runs a level):
+  // refused before any trial, the results of the finished run left as they were
+  cp["key"] = key;
+  for (const char* level : {"[4, 5, 4, 4]", "[4, -1, 4, 4]", "[3, 1, 4, 4]", "[4, 1.5, 4, 4]"}) {
+    SCOPED_TRACE(level);
+    cp["levels"] = nlohmann::json::array({nlohmann::json::parse(level)});
+    std::ofstream(checkpoint) << cp.dump();
+    const auto r = nidplan::testing::runNidplan(args + " --resume");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find(checkpoint + ": damaged checkpoint: level 1 "), std::string::npos)
+        << r.err;
+    EXPECT_EQ(nidplan::testing::readText(out + "/success_by_noise.csv"), csv);
+  }
   std::ofstream(checkpoint) << "[1]";
   const auto damaged = nidplan::testing::runNidplan(args + " --resume");
   EXPECT_EQ(damaged.code, 2);

@@ -91,6 +91,26 @@ TEST(ExportRulesCommand, BadPrimitivesFolderTunedActionSamplesAndTargetAreRefuse
   EXPECT_NE(r.err.find("it is the input " + dir + "/own/place_cylinder.yaml"), std::string::npos)
       << r.err;
   EXPECT_EQ(nidplan::testing::readText(dir + "/own/place_cylinder.yaml"), place);
+  // -o a scenario or a robot the trials read: refused the same way (in a copy of the tree, so
+  // a failure harms no source file)
+  namespace fs = std::filesystem;
+  const std::string tree = dir + "/tree";
+  fs::create_directories(tree + "/domains");
+  fs::copy(kSource + "/primitives", tree + "/primitives", fs::copy_options::recursive);
+  fs::copy(kSource + "/domains/robot_table", tree + "/domains/robot_table",
+           fs::copy_options::recursive);
+  for (const char* input :
+       {"/primitives/scenarios/grasp_1.yaml", "/primitives/robots/lwr_sdh.urdf"}) {
+    SCOPED_TRACE(input);
+    const std::string before = nidplan::testing::readText(tree + input);
+    r = nidplan::testing::runNidplan("export-rules " + tree + "/domains/robot_table --primitives " +
+                                     tree + "/primitives -o " + tree + input);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("cannot write " + tree + input + ": it is the input"), std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.out.find("graspCylinder"), std::string::npos) << r.out;  // no trial ran
+    EXPECT_EQ(nidplan::testing::readText(tree + input), before);
+  }
   // a primitive whose action key is misspelt is not skipped in silence
   std::string homing = nidplan::testing::readText(kSource + "/primitives/homing.yaml");
   homing.replace(homing.find("action:"), 7, "acton:");

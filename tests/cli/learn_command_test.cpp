@@ -67,6 +67,14 @@ TEST(LearnCommand, BadExperienceIsAnInputErrorAndWritesNothing) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("it is the input " + experience), std::string::npos) << r.err;
   EXPECT_EQ(nidplan::testing::readText(experience), text);
+  // a file without any experience (here: only a comment) is named, beside a good one
+  std::ofstream(experience) << "# nothing yet\n";
+  r = nidplan::testing::runNidplan(
+      "learn " + kSource + "/tests/data/experience/robot_table_stacking.dat " + experience +
+      " --symbols " + kSource + "/domains/robot_table/symbols.dat -o " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(experience + ": the file holds no experience"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::ifstream(out).good());
   std::remove(experience.c_str());
 }
 

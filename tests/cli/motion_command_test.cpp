@@ -57,6 +57,15 @@ TEST(MotionCommand, AicoAndOmplSettingsByName) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("OMPL option time_limit must be in [0.01, 600]"), std::string::npos)
       << r.err;
+  // --time-limit is the same setting, in the same range (1e10 s overflowed OMPL's timer into
+  // an instant time-out)
+  for (const char* limit : {"1e10", "0.001"}) {
+    r = nidplan::testing::runNidplan(args + "--time-limit " + limit);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--time-limit: OMPL option time_limit must be in [0.01, 600]"),
+              std::string::npos)
+        << r.err;
+  }
   r = nidplan::testing::runNidplan(args + "--aico tolerance");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--aico takes NAME=VALUE"), std::string::npos) << r.err;
@@ -78,6 +87,38 @@ TEST(MotionCommand, BadFilesAreInputErrors) {
                                    "scenarios/grasp_1.yaml --bind Z=cyl1");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("has no argument 'Z' (its arguments: X)"), std::string::npos) << r.err;
+  r = nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
+                                   "scenarios/grasp_1.yaml --bind X=cyl1 --bind X=cyl2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--bind X=cyl2: X is bound twice"), std::string::npos) << r.err;
+  // placing: the held argument X is cyl0, in the hand; Y must be another object
+  const std::string place =
+      "motion " + kPrimitives + "place_cylinder.yaml " + kPrimitives + "scenarios/place_1.yaml ";
+  r = nidplan::testing::runNidplan(place + "--bind Y=cyl0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("X and Y are both bound to 'cyl0'"), std::string::npos) << r.err;
+  r = nidplan::testing::runNidplan(place + "--bind X=box1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--bind X=box1: X is the object in the hand"), std::string::npos) << r.err;
+}
+
+// Without --bind the arguments take the scenario's targets in order; a scenario without one
+// (its only cylinder an obstacle) is refused, where an obstacle or the table used to stand in.
+TEST(MotionCommand, AnArgumentWithoutATargetIsRefused) {
+  const std::string scenario =
+      ::testing::TempDir() + "nidplan-no-target-" + std::to_string(::getpid()) + ".yaml";
+  std::string text = nidplan::testing::readText(kPrimitives + "scenarios/grasp_1.yaml");
+  text.replace(text.find("role: target"), 12, "role: obstacle");
+  text.replace(text.find("../robots/"), 10, kPrimitives + "robots/");
+  std::ofstream(scenario) << text;
+  const auto r = nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " +
+                                              scenario + " --planner aico");
+  std::remove(scenario.c_str());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("argument X of action graspCylinder is not bound to an object (scenario " +
+                       scenario + " has too few objects with role target)"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(MotionCommand, OutputIsBothFilesOrNeither) {
@@ -89,6 +130,14 @@ TEST(MotionCommand, OutputIsBothFilesOrNeither) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("plan.json: it is a folder"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/plan.csv"));
+  // -o a folder would have written the hidden files .csv and .json in it
+  for (const std::string& folder : {dir + "/", dir, dir + "/.csv"}) {
+    const auto f = nidplan::testing::runNidplan("motion " + kPrimitives + "homing.yaml " +
+                                                kPrimitives + "scenarios/home_1.yaml -o " + folder);
+    EXPECT_EQ(f.code, 2) << folder;
+    EXPECT_NE(f.err.find("give a file name"), std::string::npos) << f.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/.csv"));
   std::filesystem::remove_all(dir);
 }
 

@@ -141,6 +141,17 @@ TEST(ConvertCommand, ConvertedFilesPlanLikeThePpddlFiles) {
   for (const char* f : {"/symbols.dat", "/rules.dat", "/state.dat"})
     EXPECT_FALSE(std::filesystem::exists(out3 + f)) << f;
   std::filesystem::remove_all(out3);
+  // an input where an output goes (a PPDDL problem saved as rules.dat): refused, kept
+  const std::string out4 = out + "-own";
+  std::filesystem::create_directories(out4);
+  std::filesystem::copy_file(ippc + "triangle-tireworld/p02.pddl", out4 + "/rules.dat");
+  const std::string problem = nidplan::testing::readText(out4 + "/rules.dat");
+  const CommandResult own = run("convert " + out4 + "/rules.dat -o " + out4);
+  EXPECT_EQ(own.code, 2);
+  EXPECT_NE(own.err.find("it is the input " + out4 + "/rules.dat"), std::string::npos) << own.err;
+  EXPECT_EQ(nidplan::testing::readText(out4 + "/rules.dat"), problem);
+  EXPECT_FALSE(std::filesystem::exists(out4 + "/symbols.dat"));
+  std::filesystem::remove_all(out4);
 }
 
 TEST(PlannersCommand, ListsEveryPlannerWithItsParameters) {

@@ -117,6 +117,17 @@ TEST(RunCommand, BadInputIsAnInputError) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("it is the input " + dir + "/domain/rules.dat"), std::string::npos) << r.err;
   EXPECT_EQ(nidplan::testing::readText(dir + "/domain/rules.dat"), rules);
+  // ... or into the world's robot (a copy of the primitives' tree, which the world names)
+  std::filesystem::copy(kSource + "/primitives", dir + "/primitives",
+                        std::filesystem::copy_options::recursive);
+  const std::string urdf = dir + "/primitives/robots/lwr_sdh.urdf";
+  const std::string robot = nidplan::testing::readText(urdf);
+  r = nidplan::testing::runNidplan("run " + dir + "/domain --world " + dir +
+                                   "/primitives/worlds/robot_table.yaml --primitives " + dir +
+                                   "/primitives --experience " + urdf);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("cannot write " + urdf + ": it is the input"), std::string::npos) << r.err;
+  EXPECT_EQ(nidplan::testing::readText(urdf), robot);
   std::filesystem::remove_all(dir);
 }
 

@@ -164,7 +164,14 @@ INSTANTIATE_TEST_SUITE_P(
                       BadPrimitive{"misspelt_precision.yaml", 11, "unknown key 'precsion'"},
                       BadPrimitive{"mixed_schedule.yaml", 7, "unknown key 'constant'"},
                       BadPrimitive{"misspelt_end.yaml", 7, "unknown key 'ned'"},
-                      BadPrimitive{"misspelt_measure.yaml", 10, "unknown key 'max_distnace'"}));
+                      BadPrimitive{"misspelt_measure.yaml", 10, "unknown key 'max_distnace'"},
+                      // found only against the robot or the scene, yet at their lines
+                      BadPrimitive{"empty_tasks.yaml", 3, "at least one task"},
+                      BadPrimitive{"step_metric_too_long.yaml", 4, "the diagonal has 30 entries"},
+                      BadPrimitive{"measures_unknown_link.yaml", 10, "has no link 'thumb_tip'"},
+                      BadPrimitive{"allow_contact_unknown_object.yaml", 8, "no object 'cyl9'"},
+                      BadPrimitive{"measures_configuration_short.yaml", 10,
+                                   "one value per moving joint"}));
 
 }  // namespace
 }  // namespace nidplan::motion

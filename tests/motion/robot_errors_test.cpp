@@ -43,6 +43,10 @@ INSTANTIATE_TEST_SUITE_P(
                       BrokenRobot{"unknown_joint_type.urdf", 12, "hinge"},
                       BrokenRobot{"missing_limits.urdf", 12, "j_nolimit"},
                       BrokenRobot{"loop.urdf", 20, "loop"}, BrokenRobot{"cycle.urdf", 0, "root"},
+                      // a loop beside the root: reported, not "the robot has no moving joint"
+                      BrokenRobot{"detached_loop.urdf", 5,
+                                  "2 links cannot be reached from the root link 'base' (joint "
+                                  "'j1' closes a kinematic loop)"},
                       BrokenRobot{"unreadable.urdf", 12, "XML"},
                       BrokenRobot{"negative_radius.urdf", 11, "must be from 0.001 to 1000 m"},
                       // urdfdom logs it, drops the shape and returns a robot without it

@@ -143,6 +143,47 @@ TEST(Planners, PradaReturnsItsWholePlan) {
   EXPECT_EQ(dec.samples, 2000u);
 }
 
+// A-PRADA's time budget covers its drops too: out of time, it keeps PRADA's plan as sampled.
+// The state is one puton(62) from the goal (61 in the hand, 62 on 63), so a sampled plan often
+// reaches the goal late and a drop brings it forward.
+TEST(Planners, AdaptivePradaOutOfTimeKeepsThePlanUndropped) {
+  const relational::Domain d =
+      nidplan::testing::loadProblem(nidplan::testing::domainPath("desktop/p4"));
+  const PlanningTask task(d);
+  using nidplan::testing::atom;
+  relational::State near = d.state;
+  near.set(atom(d, "on", {"61", "60"}), false);
+  near.set(atom(d, "inhand", {"61"}), true);
+  near.set(atom(d, "on", {"62", "60"}), false);
+  near.set(atom(d, "on", {"62", "63"}), true);
+  near.derive(d.symbols);
+  Budget none;
+  none.seconds = 0.0;  // every planner still draws one sample
+  int chosen = 0, dropped = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    SCOPED_TRACE(seed);
+    PradaPlanner prada(task, false), aprada(task, true), timed(task, true);
+    for (PradaPlanner* p : {&prada, &aprada, &timed}) {
+      p->parameters().set("horizon", 5);
+      p->seed(seed);
+    }
+    timed.parameters().set("samples", 1);  // the same one sample, and time to drop it
+    timed.parameters().set("rounds", 1);
+    const Decision once = prada.decide(near, none), a = aprada.decide(near, none),
+                   with_time = timed.decide(near, Budget{});
+    ASSERT_EQ(a.status, once.status);
+    if (once.status != DecisionStatus::Chosen)
+      continue;
+    ++chosen;
+    EXPECT_EQ(a.plan, once.plan);
+    EXPECT_EQ(a.samples, 1u);
+    if (with_time.plan.size() < once.plan.size())
+      ++dropped;
+  }
+  EXPECT_GT(chosen, 0);
+  EXPECT_GT(dropped, 0);  // with time, the drops happen: without it they were skipped
+}
+
 TEST(Planners, RegistryKnowsEveryPlannerAndRejectsOthers) {
   EXPECT_EQ(plannerNames(), "prada|aprada|uct|sst|replan|random");
   const relational::Domain d =

@@ -214,9 +214,10 @@ TEST(PradaInference, RefusesAFluentValueOutsideItsRange) {
     model.propagate(d.state, {});
     FAIL() << "level(b) has no value and PRADA went on";
   } catch (const util::InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "PRADA needs every value of 'level' inside its range, but level(b) is missing "
-                 "(read as 0): give it a value in the state file");
+    EXPECT_EQ(e.message(),
+              "PRADA needs every value of 'level' inside its range, but level(b) is missing "
+              "(read as 0): give it a value in the state file");
+    EXPECT_EQ(e.where().file, nidplan::testing::dataPath("levels") + "/state.dat");
   }
   State full = d.state;
   full.setValue(atom(d, "level", {"b"}), 1.0);

@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 
 #include "nidplan/motion/motion_report.h"
 #include "nidplan/relational/io/domain_folder.h"
@@ -171,6 +174,51 @@ TEST(PrimitiveTrial, AnOutcomeTheDomainLacksIsAnInputError) {
     if (!r.is_default && d.symbols[r.action.symbol].name == "homing")
       r.outcomes.clear();
   EXPECT_THROW(runTrial(h.primitive, h.scene, {}, d, {}, 1), util::InputError);
+}
+
+// What only the domain shows wrong in a primitive file is reported at the entry's line:
+// action: (line 3 of homing.yaml), outcome: (5) and domain: (6).
+TEST(PrimitiveTrial, ErrorsFoundInTheDomainNameThePrimitivesLine) {
+  const std::string file = ::testing::TempDir() + "nidplan-homing-" +
+                           std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                           ".yaml";
+  const std::string text = [] {
+    std::stringstream b;
+    b << std::ifstream(kPrimitives + "homing.yaml").rdbuf();
+    return b.str();
+  }();
+  auto edited = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), to);
+    std::ofstream(file) << t;
+    return motion::MotionPrimitive::fromFile(file);
+  };
+  const relational::Domain domain = robotTable();
+  struct Case {
+    std::string from, to;
+    int line;
+    std::string says;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"action: homing", "action: flying", 3, "the domain has no action 'flying'"},
+           {"\"home(R)\"", "\"home(R\"", 5, "outcome 'home(R', column 7: "},
+           {"\"home(R)\"", "\"fly(R)\"", 5, "unknown"},
+           {"domain: ../domains/robot_table", "domain: ../nowhere", 6, "its domain: "}}) {
+    SCOPED_TRACE(c.to);
+    const motion::MotionPrimitive p = edited(c.from, c.to);
+    try {
+      if (c.line == 6)
+        actionDomain(p, "");
+      else
+        desiredRules(p, domain);
+      ADD_FAILURE() << "no error";
+    } catch (const util::InputError& e) {
+      EXPECT_EQ(e.where().file, file);
+      EXPECT_EQ(e.where().line, c.line) << e.what();
+      EXPECT_NE(e.message().find(c.says), std::string::npos) << e.message();
+    }
+  }
+  std::remove(file.c_str());
 }
 
 }  // namespace

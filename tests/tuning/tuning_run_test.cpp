@@ -6,7 +6,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <tuple>
 
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
@@ -99,6 +104,72 @@ TEST(TuningRun, InterruptedAndResumedEndsLikeUninterrupted) {
     std::remove(whole.checkpoint.c_str());
     std::remove(part.checkpoint.c_str());
   }
+}
+
+// A checkpoint whose settings match but whose search state could not have been saved by this
+// run (another lambda, a dimension of its own, sigma 0) is refused as damaged before any trial:
+// restored as it was, lambda 999999999 would allocate its candidates until memory ran out.
+TEST(TuningRun, RefusesADamagedSearchStateBeforeAnyTrial) {
+  TuningSettings part = settings();
+  part.checkpoint = tempFile("damaged");
+  part.stop_after_generations = 3;
+  tune(synthetic, box(), part);
+  std::stringstream saved;
+  saved << std::ifstream(part.checkpoint).rdbuf();
+  const nlohmann::json good = nlohmann::json::parse(saved.str());
+  // the state's lines: tag, "n lambda generation", "f sigma p_s", x, p_c, C rows, engine
+  auto damaged = [&](std::size_t line, std::size_t field, const std::string& value) {
+    std::vector<std::string> lines;
+    std::istringstream in(good.at("search").get<std::string>());
+    for (std::string l; std::getline(in, l);)
+      lines.push_back(l);
+    std::istringstream fields(lines.at(line));
+    std::vector<std::string> f;
+    for (std::string w; fields >> w;)
+      f.push_back(w);
+    f.at(field) = value;
+    std::string joined;
+    for (const std::string& w : f)
+      joined += (joined.empty() ? "" : " ") + w;
+    lines[line] = joined;
+    std::string text;
+    for (const std::string& l : lines)
+      text += l + "\n";
+    nlohmann::json cp = good;
+    cp["search"] = text;
+    std::ofstream(part.checkpoint) << cp.dump();
+  };
+  std::atomic<int> trials{0};
+  auto counting = [&](const Eigen::VectorXd& y, std::size_t k, std::uint64_t seed) {
+    ++trials;
+    return synthetic(y, k, seed);
+  };
+  part.stop_after_generations = 0;
+  const std::vector<std::tuple<std::size_t, std::size_t, std::string, std::string>> cases = {
+      {1, 1, "999999999", "lambda 10"},  // lambda
+      {1, 1, "3", "lambda 10"},
+      {1, 0, "4", "damaged"},  // dimension: the rows that follow no longer fit
+      {2, 1, "0", "sigma"},
+      {2, 1, "nan", "damaged"},
+      {2, 2, "1.5", "success rate"},
+  };
+  for (const auto& [line, field, value, says] : cases) {
+    SCOPED_TRACE(value);
+    damaged(line, field, value);
+    try {
+      tune(counting, box(), part, true);
+      ADD_FAILURE() << "a damaged search state was resumed";
+    } catch (const util::InputError& e) {
+      EXPECT_EQ(e.where().file, part.checkpoint);
+      EXPECT_NE(e.message().find("damaged checkpoint"), std::string::npos) << e.message();
+      EXPECT_NE(e.message().find(says), std::string::npos) << e.message();
+    }
+    EXPECT_EQ(trials.load(), 0);
+  }
+  std::ofstream(part.checkpoint) << good.dump();  // the intact one still resumes
+  EXPECT_TRUE(tune(counting, box(), part, true).finished);
+  EXPECT_GT(trials.load(), 0);
+  std::remove(part.checkpoint.c_str());
 }
 
 TEST(TuningRun, CmaEsFindsTheSuccessfulRegionAndBeatsMonteCarlo) {

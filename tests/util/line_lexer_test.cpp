@@ -35,6 +35,18 @@ TEST(LineLexer, ErrorsCarryFileLineColumn) {
     EXPECT_EQ(e.where().line, 12);
     EXPECT_EQ(e.where().column, 7);
   }
+  // bytes a terminal would not show are given by their code
+  for (const auto& [text, says] : std::vector<std::pair<std::string, std::string>>{
+           {"\xEF\xBB\xBFon(X)",
+            "r:1:1: unexpected character byte 0xEF (a UTF-8 byte order mark?)"},
+           {std::string("on(X) \0", 7), "r:1:7: unexpected character byte 0x00"}}) {
+    try {
+      LineLexer bad(text, SourceLocation{"r", 1, 0});
+      FAIL() << "no error for " << says;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), says);
+    }
+  }
   LineLexer lex("grab X", SourceLocation{"r", 2, 0});
   lex.next();
   try {

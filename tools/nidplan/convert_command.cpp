@@ -41,8 +41,10 @@ int run(const ConvertOptions& o) {
                                                                   {dir + "state.dat", state},
                                                                   {dir + "reward.dat", reward}};
   // all four or none: a folder in the way of one must not leave the others new
-  for (const auto& f : files)
+  for (const auto& f : files) {
     util::checkWritable(f.first, true);
+    util::checkNotAnInput(f.first, o.files);  // a PPDDL file named rules.dat, say
+  }
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec)

@@ -132,17 +132,24 @@ int run(const EvaluateOptions& o) {
   std::vector<tuning::SuccessCount> by_expert, by_tuned;
   if (o.resume) {
     const nlohmann::json cp = readCheckpoint(checkpoint, key);
+    // the key fixed the scenarios and samples, so every level ran exactly this many times
+    const std::size_t runs = context.scenes.size() * static_cast<std::size_t>(o.samples);
     for (const auto& level : cp.at("levels")) {
-      if (!level.is_array() || level.size() != 4 || by_expert.size() >= levels.size())
+      const std::string at = "damaged checkpoint: level " + std::to_string(by_expert.size() + 1);
+      if (!level.is_array() || level.size() != 4 || by_expert.size() >= levels.size() ||
+          !std::all_of(level.begin(), level.end(),
+                       [](const nlohmann::json& v) { return v.is_number_unsigned(); }))
         throw util::InputError(util::SourceLocation{checkpoint, 0, 0},
-                               "damaged checkpoint: a level is not [runs, successes] x 2");
-      try {
-        by_expert.push_back({level.at(0).get<std::size_t>(), level.at(1).get<std::size_t>()});
-        by_tuned.push_back({level.at(2).get<std::size_t>(), level.at(3).get<std::size_t>()});
-      } catch (const nlohmann::json::exception& e) {
+                               at + " is not [runs, successes] x 2 in counts");
+      const tuning::SuccessCount e{level[0].get<std::size_t>(), level[1].get<std::size_t>()},
+          t{level[2].get<std::size_t>(), level[3].get<std::size_t>()};
+      if (e.runs != runs || t.runs != runs || e.successes > runs || t.successes > runs)
         throw util::InputError(util::SourceLocation{checkpoint, 0, 0},
-                               std::string("damaged checkpoint: ") + e.what());
-      }
+                               at + " holds " + std::to_string(e.runs) + " and " +
+                                   std::to_string(t.runs) + " runs (" + std::to_string(runs) +
+                                   " expected) or more successes than runs");
+      by_expert.push_back(e);
+      by_tuned.push_back(t);
     }
   }
   // a level the sampler cannot arrange is found before the trials of any

@@ -17,6 +17,7 @@
 #include "nidplan/util/random.h"
 #include "option_checks.h"
 #include "primitive_folder.h"
+#include "trial_inputs_key.h"
 
 namespace nidplan::cli {
 
@@ -52,8 +53,8 @@ int run(const ExportOptions& o) {
   const std::string target = o.in_place ? rules_file : o.out;
   util::checkWritable(target);  // before the trials, which take a while
   const std::vector<FolderPrimitive> primitives = loadPrimitiveFolder(o.primitives, tuned, symbols);
-  // -o the domain's rules.dat is --in-place; its other files, a primitive or a precisions
-  // file are not rules
+  // -o the domain's rules.dat is --in-place; its other files, a primitive, a precisions file,
+  // a scenario or a robot are not rules (the scenarios' files are known once they are read)
   std::vector<std::string> inputs = primitiveInputFiles(primitives, tuned);
   inputs.insert(inputs.end(), {symbols_file, o.domain + "/state.dat", o.domain + "/reward.dat"});
   util::checkNotAnInput(target, inputs);
@@ -63,6 +64,7 @@ int run(const ExportOptions& o) {
     const motion::MotionPrimitive& p = fp.primitive;
     // the action's rule is the one in DOMAIN_DIR, whatever domain the primitive names
     contexts.push_back(tuning::TrialContext::load(p, p.scenarioFiles(), o.domain, trial));
+    util::checkNotAnInput(target, sceneFiles(p.scenarioFiles(), contexts.back()));
     tuning::checkNoiseLevel(contexts.back(), o.noise, samples,
                             util::Rng::derive(o.seed, fp.file_index));
   }

@@ -33,10 +33,15 @@ int run(const LearnOptions& o) {
       relational::io::readSymbols(util::readFile(o.symbols), o.symbols);
   relational::ObjectTable objects;
   std::vector<relational::io::Experience> experiences;
-  for (const std::string& f : o.experience)
-    for (relational::io::Experience& e :
-         relational::io::readExperiences(util::readFile(f), f, symbols, objects))
+  for (const std::string& f : o.experience) {
+    std::vector<relational::io::Experience> read =
+        relational::io::readExperiences(util::readFile(f), f, symbols, objects);
+    if (read.empty())  // most likely the wrong file, or one cut off
+      throw util::InputError(util::SourceLocation{f, 0, 0},
+                             "the file holds no experience (a state, an action, a state)");
+    for (relational::io::Experience& e : read)
       experiences.push_back(std::move(e));
+  }
   if (o.experience.size() > 1)  // a later file may have added objects to the earlier states
     for (relational::io::Experience& e : experiences)
       for (relational::State* s : {&e.before, &e.after}) {

@@ -3,16 +3,18 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <optional>
+#include <set>
+#include <stdexcept>
 
 #include "commands.h"
 #include "exit_codes.h"
 #include "motion_settings.h"
 #include "nidplan/motion/motion_planner.h"
 #include "nidplan/motion/motion_report.h"
-#include "nidplan/relational/io/domain_folder.h"
 #include "nidplan/relational/io/prada_files.h"
 #include "nidplan/sim/primitive_trial.h"
 #include "nidplan/util/atomic_file.h"
@@ -72,6 +74,7 @@ int run(const MotionOptions& o) {
     motion::applyPrecisionsFile(primitive, o.precisions);
   const motion::Scene scene = motion::Scene::fromFile(o.scenario);
   std::map<std::string, std::string> bindings = primitive.defaultBindings(scene);
+  std::set<std::string> bound_by_option;
   for (const std::string& b : o.binds) {
     const auto eq = b.find('=');
     if (eq == std::string::npos || eq == 0)
@@ -87,31 +90,45 @@ int run(const MotionOptions& o) {
     }
     if (!scene.hasObject(object))
       throw util::InputError("--bind " + b + ": " + o.scenario + " has no object '" + object + "'");
+    if (!bound_by_option.insert(argument).second)
+      throw util::InputError("--bind " + b + ": " + argument + " is bound twice");
+    if (argument == primitive.heldArgument() &&
+        scene.object(object).role != motion::ObjectRole::Held)
+      throw util::InputError("--bind " + b + ": " + argument +
+                             " is the object in the hand (held: " + argument + " in " +
+                             o.primitive + "), and " + o.scenario + " does not hold " + object);
     bindings[argument] = object;
   }
+  // an action's arguments are distinct objects, as the planner grounds them
+  for (const auto& [a, object] : bindings)
+    for (const auto& [other, other_object] : bindings)
+      if (a < other && object == other_object)
+        throw util::InputError("--bind: " + a + " and " + other + " are both bound to '" + object +
+                               "'; an action's arguments are distinct objects");
   // -o FILE[.csv]: FILE.csv and FILE.json, checked before the planning
   std::string base = o.out;
   if (base.size() > 4 && base.compare(base.size() - 4, 4, ".csv") == 0)
     base.resize(base.size() - 4);
   if (!o.out.empty()) {
+    if (base.empty() || base.back() == '/' || std::filesystem::is_directory(base))
+      throw util::InputError("-o " + o.out +
+                             ": give a file name, FILE or FILE.csv (FILE.json goes beside it)");
     util::checkWritable(base + ".csv");
     util::checkWritable(base + ".json");
   }
   motion::OmplOptions ompl;
   ompl.seed = o.seed;
-  ompl.time_limit = o.time_limit;
+  try {  // the same range as --ompl time_limit=: beyond it OMPL's timer overflows
+    ompl.set("time_limit", o.time_limit);
+  } catch (const std::invalid_argument& e) {
+    throw util::InputError(std::string("--time-limit: ") + e.what());
+  }
   motion::AicoOptions aico;
   o.motion.applyTo(aico, ompl);
   const motion::PlannerChoice choice = motion::plannerChoiceFromName(o.planner);
   std::optional<sim::TrialResult> trial;
   if (o.execute) {
-    const std::string folder = o.domain.empty() ? primitive.domainFolder() : o.domain;
-    if (folder.empty())
-      throw util::InputError(o.primitive +
-                             ": --execute needs the action's domain (domain: in the primitive "
-                             "file, or --domain DIR)");
-    const relational::Domain domain =
-        relational::io::loadDomain(relational::io::DomainFiles::inFolder(folder));
+    const relational::Domain domain = sim::actionDomain(primitive, o.domain);
     sim::TrialSettings settings;
     settings.planner = choice;
     settings.ompl = ompl;

@@ -165,7 +165,7 @@ int run(const RunOptions& o) {
   // what the run reads, which --experience must not replace
   std::vector<std::string> inputs = primitiveInputFiles(folder, tuned);
   inputs.insert(inputs.end(), loaded.files.begin(), loaded.files.end());
-  inputs.push_back(o.world);
+  inputs.insert(inputs.end(), {o.world, world.robot_file});
   std::vector<motion::MotionPrimitive> primitives;
   for (FolderPrimitive& p : folder)
     primitives.push_back(std::move(p.primitive));

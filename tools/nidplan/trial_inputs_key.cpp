@@ -9,6 +9,15 @@
 
 namespace nidplan::cli {
 
+std::vector<std::string> sceneFiles(const std::vector<std::string>& scenario_paths,
+                                    const tuning::TrialContext& context) {
+  std::vector<std::string> files = tuning::expandScenarioPaths(scenario_paths);
+  for (const motion::Scene& scene : context.scenes)
+    if (std::find(files.begin(), files.end(), scene.robot_file) == files.end())
+      files.push_back(scene.robot_file);
+  return files;
+}
+
 std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& trial,
                            const motion::MotionPrimitive& primitive,
                            const tuning::TrialContext& context) {
@@ -30,11 +39,8 @@ std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& 
   settings("aico", trial.aico.parameters());
   if (trial.planner != motion::PlannerChoice::Aico)
     settings("ompl", trial.ompl.parameters());
-  std::vector<std::string> files = tuning::expandScenarioPaths(inputs.scenario_paths);
+  std::vector<std::string> files = sceneFiles(inputs.scenario_paths, context);
   files.insert(files.begin(), inputs.primitive_file);
-  for (const motion::Scene& scene : context.scenes)
-    if (std::find(files.begin(), files.end(), scene.robot_file) == files.end())
-      files.push_back(scene.robot_file);
   files.insert(files.end(), inputs.extra_files.begin(), inputs.extra_files.end());
   const std::string domain =
       inputs.domain_option.empty() ? primitive.domainFolder() : inputs.domain_option;

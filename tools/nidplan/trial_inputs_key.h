@@ -19,6 +19,11 @@ struct TrialInputs {
   std::vector<std::string> extra_files;     // read by the command too, e.g. --tuned
 };
 
+/// The scenario files the paths name (folders expanded) and the robot files of the context's
+/// scenes, each once, in that order: what trials read besides the primitive and the domain.
+std::vector<std::string> sceneFiles(const std::vector<std::string>& scenario_paths,
+                                    const tuning::TrialContext& context);
+
 /// The planner and all its settings by value, in declared order (so that a changed default is
 /// noticed too), and an FNV-1a hash of every file the trials read (each file's length, then its
 /// bytes): the primitive, the scenarios, their robots, the extra files and, for physics trials,

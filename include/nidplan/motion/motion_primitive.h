@@ -42,6 +42,7 @@
 #include "nidplan/motion/parameter.h"
 #include "nidplan/motion/scene.h"
 #include "nidplan/motion/trajectory_measures.h"
+#include "nidplan/util/error.h"
 
 namespace nidplan::motion {
 
@@ -98,6 +99,11 @@ class MotionPrimitive {
   const std::string& action() const { return action_; }
   const std::vector<std::string>& arguments() const { return arguments_; }
   const std::string& outcome() const { return outcome_; }
+  /// Where in the file `action:`, `outcome:` and `domain:` stand (line 0 if absent), for
+  /// errors that only a later step finds.
+  util::SourceLocation actionWhere() const { return {file_, action_line_, 0}; }
+  util::SourceLocation outcomeWhere() const { return {file_, outcome_line_, 0}; }
+  util::SourceLocation domainWhere() const { return {file_, domain_line_, 0}; }
   /// The folder of the symbolic domain whose rule the action is (`domain:`), empty if none.
   const std::string& domainFolder() const { return domain_; }
   /// The scenario files its success rate is measured on (`scenarios:`, a glob pattern),
@@ -119,7 +125,7 @@ class MotionPrimitive {
   /// The argument held in the hand at the start (`held:`), empty if none.
   const std::string& heldArgument() const { return held_; }
   /// Binds the held argument to the scene's held object and the others in order to the
-  /// scene's objects with role target (then obstacle, then support).
+  /// scene's objects with role target; an argument without one stays unbound.
   std::map<std::string, std::string> defaultBindings(const Scene& scene) const;
 
  private:
@@ -143,6 +149,10 @@ class MotionPrimitive {
   Eigen::Vector3d measure_offset_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d measure_point_ = Eigen::Vector3d::Zero();  // d from this point of the link
   std::vector<double> measure_configuration_;  // d to the link point at this configuration
+  // lines of the entries that instantiate() checks against a robot or a scene
+  int action_line_ = 0, outcome_line_ = 0, domain_line_ = 0, step_metric_line_ = 0;
+  int allow_contact_line_ = 0, measure_link_line_ = 0, measure_object_line_ = 0;
+  int measure_configuration_line_ = 0;
 };
 
 /// Applies allowed contacts to a world: removes those link-object pairs.

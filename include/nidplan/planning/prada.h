@@ -9,6 +9,7 @@
 
 #include "nidplan/planning/planner.h"
 #include "nidplan/planning/prada_model.h"
+#include "nidplan/util/stopwatch.h"
 
 namespace nidplan::planning {
 
@@ -32,7 +33,8 @@ class PradaPlanner : public Planner {
     bool sensible = false;
   };
   Decision prada(const State& state, const Budget& budget);
-  Decision prune(const State& state, Decision d);
+  // A-PRADA's drops (Lang & Toussaint 2010, section 5), while `clock` is within `seconds`.
+  Decision prune(const State& state, Decision d, const util::Stopwatch& clock, double seconds);
   std::vector<std::size_t> indices(const std::vector<GroundAction>& plan) const;
 
   bool adaptive_;

@@ -10,6 +10,7 @@
 #include "nidplan/relational/rule.h"
 #include "nidplan/relational/state.h"
 #include "nidplan/relational/symbol.h"
+#include "nidplan/util/error.h"
 
 namespace nidplan::relational {
 
@@ -17,7 +18,8 @@ struct Domain {
   SymbolTable symbols;
   ObjectTable objects;
   RuleSet rules;
-  State state;  // the start state, derived symbols computed
+  State state;                       // the start state, derived symbols computed
+  util::SourceLocation state_where;  // the start state's file, when it was read from one
   Goal goal;
 
   /// Action symbols that some non-default rule is about.

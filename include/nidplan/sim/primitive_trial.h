@@ -71,6 +71,12 @@ relational::Domain sceneDomain(const relational::Domain& domain, const motion::S
 std::string graspedObject(const motion::MotionPrimitive& primitive,
                           const std::map<std::string, std::string>& bindings);
 
+/// The domain whose rule judges the action: the folder `folder` if given, else the primitive's
+/// own (`domain:`). util::InputError if there is none, and at the primitive's `domain:` line if
+/// its own folder does not read.
+relational::Domain actionDomain(const motion::MotionPrimitive& primitive,
+                                const std::string& folder);
+
 /// The rules of the primitive's action that have the primitive's outcome (rule index, and that
 /// outcome read in the rule's variables). util::InputError, at the primitive's file, if the
 /// domain lacks the action or no rule of it has the outcome, or the outcome does not read.

@@ -46,6 +46,7 @@ class ElitistCmaEs {
   double successRate() const { return p_s_; }
   const Eigen::MatrixXd& covariance() const { return C_; }
   int lambda() const { return lambda_; }
+  int dimension() const { return n_; }
   const Constants& constants() const { return k_; }
   std::size_t generation() const { return generation_; }
 

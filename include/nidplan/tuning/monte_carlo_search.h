@@ -18,6 +18,9 @@ class MonteCarloSearch {
 
   const Eigen::VectorXd& best() const { return best_; }
   double bestFitness() const { return best_f_; }
+  const Eigen::VectorXd& lower() const { return lower_; }
+  const Eigen::VectorXd& upper() const { return upper_; }
+  int batch() const { return batch_; }
 
   std::string save() const;
   static MonteCarloSearch restore(const std::string& text);

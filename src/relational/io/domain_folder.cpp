@@ -14,6 +14,7 @@ Domain loadDomain(const DomainFiles& files) {
   Domain d;
   d.symbols = readSymbols(util::readFile(files.symbols), files.symbols);
   d.state = readState(util::readFile(files.state), files.state, d.symbols, d.objects);
+  d.state_where.file = files.state;
   d.rules =
       readRules(util::readFile(files.rules), files.rules, d.symbols, d.objects, NewObjects::Reject);
   d.rules.ensureDefaultRule();

@@ -1,6 +1,7 @@
 // Reading PPDDL domain and problem files into the syntax tree of ppddl.h.
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -102,6 +103,35 @@ class Reader {
   std::string file_;
 };
 
+// PPDDL's numbers are decimal: strtod alone would also read "0x0.1", "inf" and "nan".
+bool isDecimal(const std::string& s) {
+  std::size_t i = 0, digits = 0;
+  if (i < s.size() && (s[i] == '+' || s[i] == '-'))
+    ++i;
+  bool point = false;
+  for (; i < s.size(); ++i) {
+    if (std::isdigit(static_cast<unsigned char>(s[i])))
+      ++digits;
+    else if (s[i] == '.' && !point)
+      point = true;
+    else
+      break;
+  }
+  if (digits == 0)
+    return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-'))
+      ++i;
+    const std::size_t exponent = i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])))
+      ++i;
+    if (i == exponent)
+      return false;
+  }
+  return i == s.size();
+}
+
 double parseProbability(const Reader& r, const SExpr& e) {
   if (e.list)
     r.fail(e, "expected a probability");
@@ -112,15 +142,15 @@ double parseProbability(const Reader& r, const SExpr& e) {
   if (slash != std::string::npos) {
     const std::string num = s.substr(0, slash), den = s.substr(slash + 1);
     const double n = std::strtod(num.c_str(), &end);
-    if (num.empty() || *end != '\0')
+    if (!isDecimal(num) || *end != '\0')
       r.fail(e, "malformed probability '" + s + "'");
     const double d = std::strtod(den.c_str(), &end);
-    if (den.empty() || *end != '\0' || d == 0.0)
+    if (!isDecimal(den) || *end != '\0' || d == 0.0)
       r.fail(e, "malformed probability '" + s + "'");
     v = n / d;
   } else {
     v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0')
+    if (!isDecimal(s) || *end != '\0')
       r.fail(e, "malformed probability '" + s + "'");
   }
   if (!(v >= 0.0 && v <= 1.0))
@@ -133,7 +163,7 @@ double parseNumber(const Reader& r, const SExpr& e) {
     r.fail(e, "expected a number");
   char* end = nullptr;
   const double v = std::strtod(e.atom.c_str(), &end);
-  if (e.atom.empty() || *end != '\0' || !std::isfinite(v))
+  if (!isDecimal(e.atom) || *end != '\0' || !std::isfinite(v))
     r.fail(e, "expected a number, found '" + e.atom + "'");
   return v;
 }

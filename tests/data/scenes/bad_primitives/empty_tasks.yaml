@@ -1,0 +1,3 @@
+action: grasp
+arguments: [X]
+tasks: []

@@ -1,0 +1,10 @@
+action: grasp
+arguments: [X]
+tasks:
+  - name: reach
+    map: {type: position, link: grasp_center}
+    target: {object: X}
+    precision: {mid: 1e-2, end: 1e3}
+measures:
+  object: X
+  link: thumb_tip
