@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <tuple>
+#include <unordered_map>
 
 #include "nidplan/relational/coverage.h"
 #include "nidplan/util/error.h"
@@ -152,6 +153,26 @@ class Learner {
       : ex_(experiences), symbols_(symbols), s_(settings) {
     for (const Experience& e : ex_)
       diffs_.push_back(diff(e, symbols_));
+    // Repeated experiences (a robot that tries the same thing in the same state) would each
+    // propose the same explaining rule: each is proposed once, for its first occurrence.
+    std::unordered_map<std::size_t, std::vector<std::size_t>> seen;
+    first_same_.resize(ex_.size());
+    for (std::size_t i = 0; i < ex_.size(); ++i) {
+      const Experience& e = ex_[i];
+      std::size_t h = e.before.hash() * 1000003u ^ e.after.hash();
+      h = h * 31u + e.action.symbol;
+      for (int k = 0; k < e.action.arity; ++k)
+        h = h * 31u + e.action.args[k];
+      std::vector<std::size_t>& same_hash = seen[h];
+      first_same_[i] = i;
+      for (std::size_t j : same_hash)
+        if (ex_[j].action == e.action && ex_[j].before == e.before && ex_[j].after == e.after) {
+          first_same_[i] = j;
+          break;
+        }
+      if (first_same_[i] == i)
+        same_hash.push_back(i);
+    }
   }
 
   // Fits the rule's outcomes to what it covers; returns its part of the score.
@@ -445,7 +466,7 @@ class Learner {
       case SearchOperator::ExplainExamples: {
         const CoverageChecker cc(fitted);
         for (std::size_t i = 0; i < ex_.size(); ++i)
-          if (cc.cover(ex_[i].before, ex_[i].action).by_default)
+          if (first_same_[i] == i && cc.cover(ex_[i].before, ex_[i].action).by_default)
             out.push_back(withRule(rules, none, explain(i)));
         break;
       }
@@ -520,6 +541,7 @@ class Learner {
   const SymbolTable& symbols_;
   const LearnerSettings& s_;
   std::vector<Diff> diffs_;
+  std::vector<std::size_t> first_same_;  // the first experience equal to each
 };
 
 }  // namespace
@@ -563,6 +585,7 @@ LearnedRules learnRules(const std::vector<Experience>& experiences, const Symbol
          learner.propose(weights[k].first, current, out.rules)) {
       RuleSet fitted;
       const double v = learner.evaluate(candidate, &fitted);
+      ++out.scored;
       if (v > best + 1e-9) {
         best = v;
         best_rules = std::move(fitted);

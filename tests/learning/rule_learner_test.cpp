@@ -143,5 +143,24 @@ TEST(RuleLearner, RecoversTheRulesThatMadeTheExperience) {
   EXPECT_THROW(learnRules({}, t.d.symbols, s), util::InputError);
 }
 
+// A repeated experience proposes its explaining rule once: 200 and 300 copies of the same
+// homing score the same candidates and learn the same rule (each copy used to propose its own,
+// so learning grew with the square of the repetitions).
+TEST(RuleLearner, RepeatedExperiencesProposeOneRule) {
+  RobotTable t;
+  const LearnerSettings s;
+  auto learned = [&](int copies) {
+    const std::vector<Experience> ex(static_cast<std::size_t>(copies),
+                                     Experience{t.away(), t.action("homing", {}), t.start(), ""});
+    return learnRules(ex, t.d.symbols, s);
+  };
+  const LearnedRules a = learned(200), b = learned(300);
+  EXPECT_EQ(a.scored, b.scored);
+  EXPECT_LT(a.scored, 200u);
+  EXPECT_EQ(relational::io::writeRules(a.rules, t.d.symbols, t.d.objects),
+            relational::io::writeRules(b.rules, t.d.symbols, t.d.objects));
+  ASSERT_EQ(a.rules.rules.size(), 2u);  // the default rule and homing's
+}
+
 }  // namespace
 }  // namespace nidplan::learning

@@ -55,8 +55,8 @@ int run(const LearnOptions& o) {
   std::map<std::string, int> used;
   for (learning::SearchOperator op : learned.accepted)
     ++used[learning::toString(op)];
-  std::printf("score %.4f after %d search steps, %zu accepted (", learned.score, learned.steps,
-              learned.accepted.size());
+  std::printf("score %.4f after %d search steps (%zu rule sets scored), %zu accepted (",
+              learned.score, learned.steps, learned.scored, learned.accepted.size());
   bool first = true;
   for (const auto& [name, n] : used) {
     std::printf("%s%s %d", first ? "" : ", ", name.c_str(), n);

@@ -47,6 +47,7 @@ struct LearnedRules {
   relational::RuleSet rules;  // the default rule first, then the learned ones
   double score = 0.0;
   int steps = 0;                         // operator calls
+  std::size_t scored = 0;                // candidate rule sets scored in all steps
   std::vector<SearchOperator> accepted;  // the operator of each accepted step, in order
 };
 
