@@ -223,6 +223,7 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
   p.action_ = r.text(root["action"], "action");
   p.action_line_ = r.at(root["action"]).line;
   if (root["arguments"]) {
+    p.arguments_line_ = r.at(root["arguments"]).line;
     if (!root["arguments"].IsSequence())
       r.fail(root["arguments"], "arguments: expected a list");
     for (const YAML::Node& a : root["arguments"])
@@ -268,6 +269,7 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
       return x;
     };
     if (const YAML::Node d = w["diagonal"]) {
+      p.step_metric_line_ = r.at(d).line;
       p.step_diagonal_ = r.numbers(d, "diagonal");
       for (const YAML::Node& x : d)
         positive(x, "diagonal");
@@ -277,13 +279,16 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
     if (w["scale"])
       p.step_scale_ = positive(w["scale"], "scale");
     if (const YAML::Node j = w["joints"])
-      for (const auto& kv : r.map(j, "step_metric joints", "{JOINT: weight}"))
-        p.step_joints_[r.text(kv.first, "joint")] = positive(kv.second, "weight");
+      for (const auto& kv : r.map(j, "step_metric joints", "{JOINT: weight}")) {
+        const std::string joint = r.text(kv.first, "joint");
+        p.step_joints_[joint] = positive(kv.second, "weight");
+        p.step_joint_lines_[joint] = r.at(kv.first).line;
+      }
   }
   if (const YAML::Node ac = root["allow_contact"]) {
     r.map(ac, "allow_contact", "{object: X, links: [...]}");
     r.onlyKeys(ac, {"object", "links"}, "allow_contact");
-    p.allow_contact_line_ = r.at(ac).line;
+    p.allow_contact_line_ = r.at(r.need(ac, "object", "allow_contact")).line;
     const std::string object =
         r.text(r.need(ac, "object", "allow_contact"), "allow_contact object");
     if (!ac["links"] || !ac["links"].IsSequence())
@@ -405,6 +410,20 @@ std::map<std::string, std::string> MotionPrimitive::defaultBindings(const Scene&
   return b;
 }
 
+void MotionPrimitive::checkBound(const Scene& scene,
+                                 const std::map<std::string, std::string>& bindings) const {
+  for (const std::string& a : arguments_)
+    if (bindings.find(a) == bindings.end())
+      throw util::InputError(
+          util::SourceLocation{file_, arguments_line_, 0},
+          "argument " + a + " of action " + action_ + " is bound to no object of scenario " +
+              scene.file +
+              (a == held_ ? ": it holds no object in the hand (role held), and " + a +
+                                " is the one held (held: " + a + ")"
+                          : ": the arguments take its objects of role target in order, and it "
+                            "has too few"));
+}
+
 PrimitiveInstance MotionPrimitive::instantiate(
     const Scene& scene, const std::map<std::string, std::string>& bindings) const {
   const RobotModel& robot = *scene.robot;
@@ -425,10 +444,7 @@ PrimitiveInstance MotionPrimitive::instantiate(
     if (std::find(arguments_.begin(), arguments_.end(), ref) != arguments_.end()) {
       auto it = bindings.find(ref);
       if (it == bindings.end())
-        fail(line, "argument " + ref + " of action " + action_ + " is not bound to an object" +
-                       (ref == held_ ? " (scenario " + scene.file + " holds no object in the hand)"
-                                     : " (scenario " + scene.file +
-                                           " has too few objects with role target)"));
+        fail(line, "argument " + ref + " of action " + action_ + " is not bound to an object");
       name = it->second;
     }
     if (!scene.hasObject(name))
@@ -456,7 +472,8 @@ PrimitiveInstance MotionPrimitive::instantiate(
   }
   for (const auto& [joint, value] : step_joints_) {
     if (!isJoint(joint))
-      fail(step_metric_line_, "step_metric: the robot has no moving joint '" + joint + "'");
+      fail(step_joint_lines_.at(joint),
+           "step_metric: the robot has no moving joint '" + joint + "'");
     w[robot.dofIndex(joint)] = value;
   }
   p.step_metric = (step_scale_ * w).asDiagonal();

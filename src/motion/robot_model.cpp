@@ -230,25 +230,27 @@ RobotModel RobotModel::fromString(const std::string& text, const std::string& fi
       for (const urdf::LinkSharedPtr& c : l->child_links)
         todo.push_back(c);
     }
-    std::string first_joint;
-    int first_line = 0;
     std::size_t cut_off = 0;
-    for (const auto& [name, link] : model->links_) {
-      if (reached.count(name))
-        continue;
-      ++cut_off;
-      const std::string joint = link->parent_joint ? link->parent_joint->name : "";
-      const int line = lineOfName(text, joint.empty() ? name : joint);
-      if (first_joint.empty() || line < first_line) {
-        first_joint = joint.empty() ? name : joint;
-        first_line = line;
+    std::string cut_link;  // the unreached link written first
+    for (const auto& [name, link] : model->links_)
+      if (!reached.count(name)) {
+        ++cut_off;
+        if (cut_link.empty() || lineOfName(text, name) < lineOfName(text, cut_link))
+          cut_link = name;
       }
+    if (cut_off > 0) {
+      // Up from it through parent joints until a link comes round again: the joint into that
+      // link closes the loop (the link may hang below the loop rather than on it).
+      std::set<std::string> on_path;
+      urdf::LinkConstSharedPtr l = model->getLink(cut_link);
+      while (l && l->parent_joint && on_path.insert(l->name).second)
+        l = model->getLink(l->parent_joint->parent_link_name);
+      const std::string joint = l && l->parent_joint ? l->parent_joint->name : cut_link;
+      fail(lineOfName(text, joint), std::to_string(cut_off) + " link" + (cut_off == 1 ? "" : "s") +
+                                        " cannot be reached from the root link '" +
+                                        model->getRoot()->name + "' (joint '" + joint +
+                                        "' closes a kinematic loop): the robot is not a tree");
     }
-    if (cut_off > 0)
-      fail(first_line, std::to_string(cut_off) + " link" + (cut_off == 1 ? "" : "s") +
-                           " cannot be reached from the root link '" + model->getRoot()->name +
-                           "' (joint '" + first_joint +
-                           "' closes a kinematic loop): the robot is not a tree");
   }
 
   RobotModel robot;

@@ -58,7 +58,7 @@ Decision PradaPlanner::decide(const State& state, const Budget& budget) {
     left.seconds = budget.seconds - clock.seconds();
     Decision d = prada(state, left);
     if (d.status != DecisionStatus::Chosen)
-      return round > 0 ? last : d;
+      return d;
     last = d;
     Decision pruned = prune(state, d, clock, budget.seconds);
     const relational::Covering c = task_->coverage().cover(state, *pruned.action);

@@ -41,8 +41,10 @@ TrialContext TrialContext::load(const motion::MotionPrimitive& primitive,
   for (const std::string& f : expandScenarioPaths(scenario_paths)) {
     c.scenes.push_back(motion::Scene::fromFile(f));
     // The primitive must bind to every scenario: find out now, not in the middle of a run.
+    const std::map<std::string, std::string> bindings = primitive.defaultBindings(c.scenes.back());
+    primitive.checkBound(c.scenes.back(), bindings);  // names the scenario itself
     try {
-      primitive.instantiate(c.scenes.back(), primitive.defaultBindings(c.scenes.back()));
+      primitive.instantiate(c.scenes.back(), bindings);
     } catch (const util::InputError& e) {
       throw util::InputError(e.where(), e.message() + " (in scenario " + f + ")");
     }

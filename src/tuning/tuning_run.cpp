@@ -130,10 +130,64 @@ json resumableCheckpoint(const TuningSettings& s, const SearchBox& box) {
   return cp;
 }
 
+// What a checkpoint holds: the run so far and, mid-restart, the search and its best.
+struct Resumed {
+  std::vector<LogRow> log;
+  std::vector<BestCandidate> restarts;
+  std::size_t restart = 0, evals = 0;
+  BestCandidate current;
+  Search search;
+};
+
+// The checkpoint read whole and checked: its settings must be these, and its body what a run
+// with them writes (so that a damaged one is refused before any trial).
+Resumed resumedRun(const TuningSettings& s, const SearchBox& box) {
+  const json cp = resumableCheckpoint(s, box);
+  const auto n = box.lower.size();
+  Resumed r;
+  try {
+    for (const auto& row : cp.at("log")) {
+      if (!row.is_array() || row.size() != 4)
+        throw std::runtime_error("a log row is not [restart, evaluation, gamma, s]");
+      r.log.push_back({row.at(0).get<std::size_t>(), row.at(1).get<std::size_t>(),
+                       row.at(2).get<double>(), row.at(3).get<double>()});
+    }
+    for (const auto& b : cp.at("restarts"))
+      r.restarts.push_back(bestFrom(b, n));
+    r.restart = cp.at("restart").get<std::size_t>();
+    r.evals = cp.at("evaluations").get<std::size_t>();
+    if (r.restart > s.restarts || r.evals > s.evaluations || r.restarts.size() != r.restart)
+      throw std::runtime_error("restart or evaluation counts beyond the run's budget");
+    if (cp.contains("current"))
+      r.current = bestFrom(cp.at("current"), n);
+    if (cp.contains("search")) {
+      const std::string state = cp.at("search").get<std::string>();
+      // the settings matched, so the search must be this run's: its size, its lambda, its box
+      if (s.optimizer == OptimizerKind::Cma) {
+        r.search.cma = std::make_unique<ElitistCmaEs>(ElitistCmaEs::restore(state));
+        if (r.search.cma->dimension() != n || r.search.cma->lambda() != s.lambda)
+          throw std::runtime_error("the CMA-ES state is not of " + std::to_string(n) +
+                                   " precisions and lambda " + std::to_string(s.lambda));
+      } else {
+        r.search.mc = std::make_unique<MonteCarloSearch>(MonteCarloSearch::restore(state));
+        if (r.search.mc->lower().size() != n || r.search.mc->batch() != s.lambda ||
+            r.search.mc->lower() != box.lower || r.search.mc->upper() != box.upper)
+          throw std::runtime_error("the Monte Carlo state is not of this run's box and batch");
+      }
+    }
+  } catch (const util::InputError&) {
+    throw;
+  } catch (const std::exception& e) {  // right settings, but a damaged body
+    throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
+                           std::string("damaged checkpoint: ") + e.what());
+  }
+  return r;
+}
+
 }  // namespace
 
 void checkResumable(const TuningSettings& settings, const SearchBox& box) {
-  resumableCheckpoint(settings, box);
+  resumedRun(settings, box);
 }
 
 TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, const TuningSettings& s,
@@ -152,45 +206,15 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
   BestCandidate current;  // best of the running restart
   const json settings = settingsJson(s, box);
 
-  if (resume)
-    try {
-      const json cp = resumableCheckpoint(s, box);
-      const auto dimension = static_cast<Eigen::Index>(n);
-      for (const auto& r : cp.at("log")) {
-        if (!r.is_array() || r.size() != 4)
-          throw std::runtime_error("a log row is not [restart, evaluation, gamma, s]");
-        result.log.push_back({r.at(0).get<std::size_t>(), r.at(1).get<std::size_t>(),
-                              r.at(2).get<double>(), r.at(3).get<double>()});
-      }
-      for (const auto& b : cp.at("restarts"))
-        result.restarts.push_back(bestFrom(b, dimension));
-      restart = cp.at("restart").get<std::size_t>();
-      evals = cp.at("evaluations").get<std::size_t>();
-      if (restart > s.restarts || evals > s.evaluations || result.restarts.size() != restart)
-        throw std::runtime_error("restart or evaluation counts beyond the run's budget");
-      if (cp.contains("current"))
-        current = bestFrom(cp.at("current"), dimension);
-      if (cp.contains("search")) {
-        const std::string state = cp.at("search").get<std::string>();
-        // the settings matched, so the search must be this run's: its size, its lambda, its box
-        if (s.optimizer == OptimizerKind::Cma) {
-          search.cma = std::make_unique<ElitistCmaEs>(ElitistCmaEs::restore(state));
-          if (search.cma->dimension() != n || search.cma->lambda() != s.lambda)
-            throw std::runtime_error("the CMA-ES state is not of " + std::to_string(n) +
-                                     " precisions and lambda " + std::to_string(s.lambda));
-        } else {
-          search.mc = std::make_unique<MonteCarloSearch>(MonteCarloSearch::restore(state));
-          if (search.mc->lower().size() != n || search.mc->batch() != s.lambda ||
-              search.mc->lower() != box.lower || search.mc->upper() != box.upper)
-            throw std::runtime_error("the Monte Carlo state is not of this run's box and batch");
-        }
-      }
-    } catch (const util::InputError&) {
-      throw;
-    } catch (const std::exception& e) {  // right settings, but a damaged body
-      throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
-                             std::string("damaged checkpoint: ") + e.what());
-    }
+  if (resume) {
+    Resumed r = resumedRun(s, box);
+    result.log = std::move(r.log);
+    result.restarts = std::move(r.restarts);
+    restart = r.restart;
+    evals = r.evals;
+    current = std::move(r.current);
+    search = std::move(r.search);
+  }
 
   // gamma of candidates (evaluation numbers first, first + 1, ...), all scenarios in parallel
   auto evaluateBatch = [&](const std::vector<Eigen::VectorXd>& ys, std::size_t first,

@@ -9,17 +9,14 @@ namespace nidplan::util {
 
 namespace {
 
-// A byte as a reader can see it: printable ones quoted, others (a NUL, a byte of a UTF-8 byte
-// order mark, a control character) by their code.
+// A byte as a reader can see it: printable ones quoted, others (a NUL, a control character, a
+// byte of UTF-8) by their code.
 std::string shown(char c) {
   const auto u = static_cast<unsigned char>(c);
   if (u >= 0x20 && u < 0x7f)
     return std::string("'") + c + "'";
-  char code[48];
-  if (u == 0xEF || u == 0xBB || u == 0xBF)
-    std::snprintf(code, sizeof code, "byte 0x%02X (a UTF-8 byte order mark?)", u);
-  else
-    std::snprintf(code, sizeof code, "byte 0x%02X", u);
+  char code[16];
+  std::snprintf(code, sizeof code, "byte 0x%02X", u);
   return code;
 }
 
@@ -82,7 +79,11 @@ LineLexer::LineLexer(std::string_view line, SourceLocation where) : where_(std::
       }
       if (len == 1 && std::string_view("()[],=<>+-*/?:").find(c) == std::string_view::npos) {
         tokens_.push_back({Token::Kind::Punct, std::string(1, c), static_cast<int>(begin) + 1});
-        failAt(tokens_.back(), "unexpected character " + shown(c));
+        // a byte order mark stands at the start of the first line
+        failAt(tokens_.back(), "unexpected character " + shown(c) +
+                                   (begin == 0 && line.substr(0, 3) == "\xEF\xBB\xBF"
+                                        ? " (a UTF-8 byte order mark: save the file without it)"
+                                        : ""));
       }
       i += len;
       push(Token::Kind::Punct, begin, i);

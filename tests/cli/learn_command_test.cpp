@@ -67,14 +67,21 @@ TEST(LearnCommand, BadExperienceIsAnInputErrorAndWritesNothing) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("it is the input " + experience), std::string::npos) << r.err;
   EXPECT_EQ(nidplan::testing::readText(experience), text);
-  // a file without any experience (here: only a comment) is named, beside a good one
+  // a file without any experience (only a comment): named, since nothing is left to learn
   std::ofstream(experience) << "# nothing yet\n";
-  r = nidplan::testing::runNidplan(
-      "learn " + kSource + "/tests/data/experience/robot_table_stacking.dat " + experience +
-      " --symbols " + kSource + "/domains/robot_table/symbols.dat -o " + out);
+  const std::string symbols = " --symbols " + kSource + "/domains/robot_table/symbols.dat -o ";
+  r = nidplan::testing::runNidplan("learn " + experience + symbols + out);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find(experience + ": the file holds no experience"), std::string::npos) << r.err;
   EXPECT_FALSE(std::ifstream(out).good());
+  // ... but beside one with experience it is no error (run --experience writes the objects
+  // alone when no trial took a step)
+  std::ofstream(experience) << "[a b c table robot]\n";
+  r = nidplan::testing::runNidplan("learn " + kSource +
+                                   "/tests/data/experience/robot_table_stacking.dat " + experience +
+                                   symbols + out);
+  EXPECT_EQ(r.code, 0) << r.err;
+  std::remove(out.c_str());
   std::remove(experience.c_str());
 }
 

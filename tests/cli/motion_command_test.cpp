@@ -96,7 +96,9 @@ TEST(MotionCommand, BadFilesAreInputErrors) {
       "motion " + kPrimitives + "place_cylinder.yaml " + kPrimitives + "scenarios/place_1.yaml ";
   r = nidplan::testing::runNidplan(place + "--bind Y=cyl0");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("X and Y are both bound to 'cyl0'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("X and Y are both bound to 'cyl0' (X by default: the object in the hand)"),
+            std::string::npos)
+      << r.err;
   r = nidplan::testing::runNidplan(place + "--bind X=box1");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--bind X=box1: X is the object in the hand"), std::string::npos) << r.err;
@@ -115,8 +117,9 @@ TEST(MotionCommand, AnArgumentWithoutATargetIsRefused) {
                                               scenario + " --planner aico");
   std::remove(scenario.c_str());
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("argument X of action graspCylinder is not bound to an object (scenario " +
-                       scenario + " has too few objects with role target)"),
+  EXPECT_NE(r.err.find("grasp_cylinder.yaml:12: argument X of action graspCylinder is bound to "
+                       "no object of scenario " +
+                       scenario + ": the arguments take its objects of role target in order"),
             std::string::npos)
       << r.err;
 }
@@ -131,7 +134,7 @@ TEST(MotionCommand, OutputIsBothFilesOrNeither) {
   EXPECT_NE(r.err.find("plan.json: it is a folder"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/plan.csv"));
   // -o a folder would have written the hidden files .csv and .json in it
-  for (const std::string& folder : {dir + "/", dir, dir + "/.csv"}) {
+  for (const std::string& folder : {dir + "/", dir + "/.csv"}) {
     const auto f = nidplan::testing::runNidplan("motion " + kPrimitives + "homing.yaml " +
                                                 kPrimitives + "scenarios/home_1.yaml -o " + folder);
     EXPECT_EQ(f.code, 2) << folder;

@@ -44,9 +44,13 @@ INSTANTIATE_TEST_SUITE_P(
                       BrokenRobot{"missing_limits.urdf", 12, "j_nolimit"},
                       BrokenRobot{"loop.urdf", 20, "loop"}, BrokenRobot{"cycle.urdf", 0, "root"},
                       // a loop beside the root: reported, not "the robot has no moving joint"
-                      BrokenRobot{"detached_loop.urdf", 5,
+                      BrokenRobot{"detached_loop.urdf", 13,
                                   "2 links cannot be reached from the root link 'base' (joint "
-                                  "'j1' closes a kinematic loop)"},
+                                  "'j2' closes a kinematic loop)"},
+                      // the link written first hangs below the loop: the loop's joint is named
+                      BrokenRobot{"loop_with_a_branch.urdf", 17,
+                                  "3 links cannot be reached from the root link 'base' (joint "
+                                  "'j2' closes a kinematic loop)"},
                       BrokenRobot{"unreadable.urdf", 12, "XML"},
                       BrokenRobot{"negative_radius.urdf", 11, "must be from 0.001 to 1000 m"},
                       // urdfdom logs it, drops the shape and returns a robot without it

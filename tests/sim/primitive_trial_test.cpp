@@ -4,6 +4,7 @@
 #include "nidplan/sim/primitive_trial.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -179,9 +180,8 @@ TEST(PrimitiveTrial, AnOutcomeTheDomainLacksIsAnInputError) {
 // What only the domain shows wrong in a primitive file is reported at the entry's line:
 // action: (line 3 of homing.yaml), outcome: (5) and domain: (6).
 TEST(PrimitiveTrial, ErrorsFoundInTheDomainNameThePrimitivesLine) {
-  const std::string file = ::testing::TempDir() + "nidplan-homing-" +
-                           std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                           ".yaml";
+  const std::string file =
+      ::testing::TempDir() + "nidplan-homing-" + std::to_string(::getpid()) + ".yaml";
   const std::string text = [] {
     std::stringstream b;
     b << std::ifstream(kPrimitives + "homing.yaml").rdbuf();

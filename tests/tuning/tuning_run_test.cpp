@@ -13,6 +13,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "nidplan/tuning/elitist_cma_es.h"
+#include "nidplan/tuning/monte_carlo_search.h"
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
 
@@ -145,31 +147,72 @@ TEST(TuningRun, RefusesADamagedSearchStateBeforeAnyTrial) {
     return synthetic(y, k, seed);
   };
   part.stop_after_generations = 0;
+  auto refused = [&](const std::string& says) {
+    // what `nidplan tune --resume` asks before the expert's trials, and tune() itself
+    for (int call = 0; call < 2; ++call)
+      try {
+        if (call == 0)
+          checkResumable(part, box());
+        else
+          tune(counting, box(), part, true);
+        ADD_FAILURE() << "a damaged search state was resumed";
+      } catch (const util::InputError& e) {
+        EXPECT_EQ(e.where().file, part.checkpoint);
+        EXPECT_NE(e.message().find("damaged checkpoint"), std::string::npos) << e.message();
+        EXPECT_NE(e.message().find(says), std::string::npos) << e.message();
+      }
+    EXPECT_EQ(trials.load(), 0);
+  };
   const std::vector<std::tuple<std::size_t, std::size_t, std::string, std::string>> cases = {
       {1, 1, "999999999", "lambda 10"},  // lambda
-      {1, 1, "3", "lambda 10"},
-      {1, 0, "4", "damaged"},  // dimension: the rows that follow no longer fit
-      {2, 1, "0", "sigma"},
-      {2, 1, "nan", "damaged"},
-      {2, 2, "1.5", "success rate"},
+      {1, 1, "3", "lambda 10"},         {2, 1, "0", "sigma"},
+      {2, 1, "-1e-3", "sigma"},         {2, 2, "1.5", "success rate"},
   };
   for (const auto& [line, field, value, says] : cases) {
     SCOPED_TRACE(value);
     damaged(line, field, value);
-    try {
-      tune(counting, box(), part, true);
-      ADD_FAILURE() << "a damaged search state was resumed";
-    } catch (const util::InputError& e) {
-      EXPECT_EQ(e.where().file, part.checkpoint);
-      EXPECT_NE(e.message().find("damaged checkpoint"), std::string::npos) << e.message();
-      EXPECT_NE(e.message().find(says), std::string::npos) << e.message();
-    }
-    EXPECT_EQ(trials.load(), 0);
+    refused(says);
+  }
+  {  // a whole, valid state of another dimension (4 precisions, not 3)
+    SCOPED_TRACE("dimension");
+    nlohmann::json cp = good;
+    cp["search"] = ElitistCmaEs(Eigen::VectorXd::Zero(4), 1.0, 0.5, 10, 1).save();
+    std::ofstream(part.checkpoint) << cp.dump();
+    refused("not of 3 precisions");
   }
   std::ofstream(part.checkpoint) << good.dump();  // the intact one still resumes
   EXPECT_TRUE(tune(counting, box(), part, true).finished);
   EXPECT_GT(trials.load(), 0);
   std::remove(part.checkpoint.c_str());
+
+  // Monte Carlo: a state of another box or batch
+  TuningSettings mc = settings();
+  mc.optimizer = OptimizerKind::MonteCarlo;
+  mc.checkpoint = tempFile("damaged-mc");
+  mc.stop_after_generations = 3;
+  tune(synthetic, box(), mc);
+  std::stringstream mc_saved;
+  mc_saved << std::ifstream(mc.checkpoint).rdbuf();
+  const nlohmann::json mc_good = nlohmann::json::parse(mc_saved.str());
+  mc.stop_after_generations = 0;
+  const SearchBox b = box();
+  for (const MonteCarloSearch& other :
+       {MonteCarloSearch(b.lower, Eigen::VectorXd::Constant(3, 8.0), 10, 1),
+        MonteCarloSearch(b.lower, b.upper, 12, 1)}) {
+    nlohmann::json cp = mc_good;
+    cp["search"] = other.save();
+    std::ofstream(mc.checkpoint) << cp.dump();
+    try {
+      checkResumable(mc, b);
+      ADD_FAILURE() << "a Monte Carlo state of another run was resumed";
+    } catch (const util::InputError& e) {
+      EXPECT_NE(e.message().find("not of this run's box and batch"), std::string::npos)
+          << e.message();
+    }
+  }
+  std::ofstream(mc.checkpoint) << mc_good.dump();
+  EXPECT_NO_THROW(checkResumable(mc, b));
+  std::remove(mc.checkpoint.c_str());
 }
 
 TEST(TuningRun, CmaEsFindsTheSuccessfulRegionAndBeatsMonteCarlo) {

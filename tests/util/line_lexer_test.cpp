@@ -38,8 +38,11 @@ TEST(LineLexer, ErrorsCarryFileLineColumn) {
   // bytes a terminal would not show are given by their code
   for (const auto& [text, says] : std::vector<std::pair<std::string, std::string>>{
            {"\xEF\xBB\xBFon(X)",
-            "r:1:1: unexpected character byte 0xEF (a UTF-8 byte order mark?)"},
-           {std::string("on(X) \0", 7), "r:1:7: unexpected character byte 0x00"}}) {
+            "r:1:1: unexpected character byte 0xEF (a UTF-8 byte order mark: save the file "
+            "without it)"},
+           {std::string("on(X) \0", 7), "r:1:7: unexpected character byte 0x00"},
+           {"on(X) \xEF\xBB\xBF", "r:1:7: unexpected character byte 0xEF"},  // not at the start
+           {"\xEF(X)", "r:1:1: unexpected character byte 0xEF"}}) {
     try {
       LineLexer bad(text, SourceLocation{"r", 1, 0});
       FAIL() << "no error for " << says;

@@ -136,18 +136,22 @@ int run(const EvaluateOptions& o) {
     const std::size_t runs = context.scenes.size() * static_cast<std::size_t>(o.samples);
     for (const auto& level : cp.at("levels")) {
       const std::string at = "damaged checkpoint: level " + std::to_string(by_expert.size() + 1);
-      if (!level.is_array() || level.size() != 4 || by_expert.size() >= levels.size() ||
+      auto damaged = [&](const std::string& why) {
+        throw util::InputError(util::SourceLocation{checkpoint, 0, 0}, at + " " + why);
+      };
+      if (by_expert.size() >= levels.size())
+        damaged("is beyond the " + std::to_string(levels.size()) + " levels of --noise " + o.noise);
+      if (!level.is_array() || level.size() != 4 ||
           !std::all_of(level.begin(), level.end(),
                        [](const nlohmann::json& v) { return v.is_number_unsigned(); }))
-        throw util::InputError(util::SourceLocation{checkpoint, 0, 0},
-                               at + " is not [runs, successes] x 2 in counts");
+        damaged("is not [runs, successes] x 2 in counts");
       const tuning::SuccessCount e{level[0].get<std::size_t>(), level[1].get<std::size_t>()},
           t{level[2].get<std::size_t>(), level[3].get<std::size_t>()};
-      if (e.runs != runs || t.runs != runs || e.successes > runs || t.successes > runs)
-        throw util::InputError(util::SourceLocation{checkpoint, 0, 0},
-                               at + " holds " + std::to_string(e.runs) + " and " +
-                                   std::to_string(t.runs) + " runs (" + std::to_string(runs) +
-                                   " expected) or more successes than runs");
+      if (e.runs != runs || t.runs != runs)
+        damaged("holds " + std::to_string(e.runs) + " and " + std::to_string(t.runs) +
+                " runs, not the " + std::to_string(runs) + " of its scenarios x samples");
+      if (e.successes > runs || t.successes > runs)
+        damaged("holds more successes than runs");
       by_expert.push_back(e);
       by_tuned.push_back(t);
     }

@@ -33,14 +33,22 @@ int run(const LearnOptions& o) {
       relational::io::readSymbols(util::readFile(o.symbols), o.symbols);
   relational::ObjectTable objects;
   std::vector<relational::io::Experience> experiences;
-  for (const std::string& f : o.experience) {
-    std::vector<relational::io::Experience> read =
-        relational::io::readExperiences(util::readFile(f), f, symbols, objects);
-    if (read.empty())  // most likely the wrong file, or one cut off
-      throw util::InputError(util::SourceLocation{f, 0, 0},
-                             "the file holds no experience (a state, an action, a state)");
-    for (relational::io::Experience& e : read)
+  for (const std::string& f : o.experience)
+    for (relational::io::Experience& e :
+         relational::io::readExperiences(util::readFile(f), f, symbols, objects))
       experiences.push_back(std::move(e));
+  // A file with the objects alone is what `run --experience` writes when no trial took a step:
+  // fine beside others, but with nothing at all to learn from, say where nothing was found.
+  if (experiences.empty()) {
+    std::string files;
+    for (const std::string& f : o.experience)
+      files += (files.empty() ? "" : ", ") + f;
+    throw util::InputError(
+        o.experience.size() == 1 ? util::SourceLocation{o.experience.front(), 0, 0}
+                                 : util::SourceLocation{},
+        (o.experience.size() == 1 ? std::string("the file holds no experience")
+                                  : "none of " + files + " holds an experience") +
+            " (a state, an action, a state): nothing to learn from");
   }
   if (o.experience.size() > 1)  // a later file may have added objects to the earlier states
     for (relational::io::Experience& e : experiences)

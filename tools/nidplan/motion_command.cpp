@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -100,17 +99,25 @@ int run(const MotionOptions& o) {
     bindings[argument] = object;
   }
   // an action's arguments are distinct objects, as the planner grounds them
+  auto how = [&](const std::string& a) {
+    return bound_by_option.count(a) ? std::string()
+           : a == primitive.heldArgument()
+               ? " (" + a + " by default: the object in the hand)"
+               : " (" + a + " by default: the scenario's targets in order)";
+  };
   for (const auto& [a, object] : bindings)
     for (const auto& [other, other_object] : bindings)
       if (a < other && object == other_object)
         throw util::InputError("--bind: " + a + " and " + other + " are both bound to '" + object +
-                               "'; an action's arguments are distinct objects");
+                               "'" + how(a) + how(other) +
+                               "; an action's arguments are distinct objects");
+  primitive.checkBound(scene, bindings);
   // -o FILE[.csv]: FILE.csv and FILE.json, checked before the planning
   std::string base = o.out;
   if (base.size() > 4 && base.compare(base.size() - 4, 4, ".csv") == 0)
     base.resize(base.size() - 4);
   if (!o.out.empty()) {
-    if (base.empty() || base.back() == '/' || std::filesystem::is_directory(base))
+    if (base.empty() || base.back() == '/')  // FILE.csv or FILE.json a folder: checked below
       throw util::InputError("-o " + o.out +
                              ": give a file name, FILE or FILE.csv (FILE.json goes beside it)");
     util::checkWritable(base + ".csv");

@@ -149,13 +149,15 @@ int run(const TuneOptions& o) {
                              : "physics trials (eq. 4.24)");
 
   const tuning::SearchBox box = tuning::searchBox(tunables);
-  // A run that cannot resume is refused before the expert's trials, which take a while.
-  if (o.resume) {
-    s.optimizer =
-        optimizers.front() == "mc" ? tuning::OptimizerKind::MonteCarlo : tuning::OptimizerKind::Cma;
-    s.checkpoint = out + "/checkpoint-" + optimizers.front() + ".json";
-    tuning::checkResumable(s, box);
-  }
+  // A run that cannot resume is refused before the expert's trials, which take a while: every
+  // checkpoint it would resume (with `both`, MC's only once it has begun).
+  if (o.resume)
+    for (const std::string& name : optimizers) {
+      s.optimizer = name == "mc" ? tuning::OptimizerKind::MonteCarlo : tuning::OptimizerKind::Cma;
+      s.checkpoint = out + "/checkpoint-" + name + ".json";
+      if (name == optimizers.front() || fs::exists(s.checkpoint))
+        tuning::checkResumable(s, box);
+    }
   // only now: a refused run leaves no empty folder; nor does one that fails before its first
   // checkpoint (a trial's error)
   // (create_directories may make folders above it too: those go as well)

@@ -127,6 +127,9 @@ class MotionPrimitive {
   /// Binds the held argument to the scene's held object and the others in order to the
   /// scene's objects with role target; an argument without one stays unbound.
   std::map<std::string, std::string> defaultBindings(const Scene& scene) const;
+  /// util::InputError, at `arguments:`, for an argument `bindings` leaves without an object
+  /// (the scenario has too few targets, or nothing in the hand for the held one).
+  void checkBound(const Scene& scene, const std::map<std::string, std::string>& bindings) const;
 
  private:
   static MotionPrimitive read(const std::string& path);  // fromFile without the YAML guard
@@ -152,7 +155,8 @@ class MotionPrimitive {
   // lines of the entries that instantiate() checks against a robot or a scene
   int action_line_ = 0, outcome_line_ = 0, domain_line_ = 0, step_metric_line_ = 0;
   int allow_contact_line_ = 0, measure_link_line_ = 0, measure_object_line_ = 0;
-  int measure_configuration_line_ = 0;
+  int measure_configuration_line_ = 0, arguments_line_ = 0;
+  std::map<std::string, int> step_joint_lines_;
 };
 
 /// Applies allowed contacts to a world: removes those link-object pairs.

@@ -74,8 +74,9 @@ struct TuningProgress {
   double best_gamma, best_success;
 };
 
-/// util::InputError unless settings.checkpoint holds a checkpoint of a run with these settings
-/// (what tune() with `resume` checks first; a caller can check before costlier work).
+/// util::InputError unless settings.checkpoint holds a checkpoint of a run with these settings,
+/// whole and undamaged (what tune() with `resume` checks first; a caller can check before
+/// costlier work).
 void checkResumable(const TuningSettings& settings, const SearchBox& box);
 
 /// Runs (or, with `resume`, continues from settings.checkpoint) a tuning run.
