@@ -118,8 +118,12 @@ struct YamlReader {
   Eigen::Isometry3d pose(const YAML::Node& n, const std::string& what) const {
     map(n, what, "{position: [x, y, z], rpy: [r, p, y]}");
     Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
-    if (n["position"])
+    if (n["position"]) {
       x.translation() = vector3(n["position"], "position");
+      // as sizes are: far beyond any robot's reach, a pose only makes the optimizers churn
+      if (x.translation().cwiseAbs().maxCoeff() > 1000.0)
+        fail(n["position"], what + " position: each coordinate from -1000 to 1000 m");
+    }
     if (n["rpy"]) {
       Eigen::Vector3d r = vector3(n["rpy"], "rpy");
       x.linear() = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *

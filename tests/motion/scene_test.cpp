@@ -69,6 +69,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadScene{"bad_base.yaml", 3, "expected a map"},
                       BadScene{"bad_robot_file.yaml", 3, "no_such_robot.urdf"},
                       BadScene{"bad_thin_object.yaml", 5, "from 0.001 to 1000 m"},
+                      BadScene{"bad_far_object.yaml", 5, "each coordinate from -1000 to 1000 m"},
                       BadScene{"bad_recursive_alias.yaml", 5, "recursive alias"},
                       BadScene{"bad_misspelt_position.yaml", 5, "unknown key 'positon'"},
                       // 10^9 values once its aliases are expanded, in 566 bytes
