@@ -391,7 +391,7 @@ void MotionPrimitive::setPrecision(const std::string& name, double value) {
 
 std::map<std::string, std::string> MotionPrimitive::defaultBindings(const Scene& scene) const {
   // Only targets: falling back on an obstacle or the table would run (and tune) the action on
-  // an object the scenario did not mean; an argument left unbound is refused by instantiate().
+  // an object the scenario did not mean; an argument left unbound is refused by checkBound().
   std::vector<std::string> candidates;
   for (const SceneObject& o : scene.objects)
     if (o.role == ObjectRole::Target)
