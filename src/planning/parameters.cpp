@@ -1,6 +1,7 @@
 #include "nidplan/planning/parameters.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -40,9 +41,11 @@ void ParameterSet::set(const std::string& name, double value) {
     throw util::InputError("unknown parameter '" + name +
                            "' (this planner has: " + (known.empty() ? "none" : known) + ")");
   }
-  if (!(value >= p->min && value <= p->max))
-    throw util::InputError("parameter '" + name + "' must lie in [" + std::to_string(p->min) +
-                           ", " + std::to_string(p->max) + "], got " + std::to_string(value));
+  if (!(value >= p->min && value <= p->max)) {
+    char range[120];  // %g: 1e+08, not 100000000.000000
+    std::snprintf(range, sizeof range, "[%g, %g], got %g", p->min, p->max, value);
+    throw util::InputError("parameter '" + name + "' must lie in " + range);
+  }
   if (p->integer && value != std::floor(value))
     throw util::InputError("parameter '" + name + "' takes a whole number");
   p->value = value;

@@ -26,4 +26,11 @@ TEST(ParameterSet, DeclaredRangesAreEnforced) {
   } catch (const nidplan::util::InputError& e) {
     EXPECT_STREQ(e.what(), "unknown parameter 'x' (this planner has: horizon, c)");
   }
+  p.declare("samples", "sequences", 500, 1, 1e8, true);
+  try {  // a number as big as it is read, not 9223372036854775808.000000
+    p.set("samples", 9223372036854775808.0);
+    ADD_FAILURE() << "out of range and set";
+  } catch (const nidplan::util::InputError& e) {
+    EXPECT_STREQ(e.what(), "parameter 'samples' must lie in [1, 1e+08], got 9.22337e+18");
+  }
 }
