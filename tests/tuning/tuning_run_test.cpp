@@ -57,6 +57,16 @@ std::string tempFile(const std::string& name) {
   return ::testing::TempDir() + "nidplan-" + name + "-" + std::to_string(::getpid()) + ".json";
 }
 
+// The checkpoint a run with `s` leaves after three generations, parsed; `s` is left to resume.
+nlohmann::json midRunCheckpoint(TuningSettings& s) {
+  s.stop_after_generations = 3;
+  tune(synthetic, box(), s);
+  s.stop_after_generations = 0;
+  std::stringstream saved;
+  saved << std::ifstream(s.checkpoint).rdbuf();
+  return nlohmann::json::parse(saved.str());
+}
+
 }  // namespace
 
 TEST(TuningRun, OneAndTwoThreadsGiveIdenticalLogs) {
@@ -114,11 +124,7 @@ TEST(TuningRun, InterruptedAndResumedEndsLikeUninterrupted) {
 TEST(TuningRun, RefusesADamagedSearchStateBeforeAnyTrial) {
   TuningSettings part = settings();
   part.checkpoint = tempFile("damaged");
-  part.stop_after_generations = 3;
-  tune(synthetic, box(), part);
-  std::stringstream saved;
-  saved << std::ifstream(part.checkpoint).rdbuf();
-  const nlohmann::json good = nlohmann::json::parse(saved.str());
+  const nlohmann::json good = midRunCheckpoint(part);
   // the state's lines: tag, "n lambda generation", "f sigma p_s", x, p_c, C rows, engine
   auto damaged = [&](std::size_t line, std::size_t field, const std::string& value) {
     std::vector<std::string> lines;
@@ -146,7 +152,6 @@ TEST(TuningRun, RefusesADamagedSearchStateBeforeAnyTrial) {
     ++trials;
     return synthetic(y, k, seed);
   };
-  part.stop_after_generations = 0;
   auto refused = [&](const std::string& says) {
     // what `nidplan tune --resume` asks before the expert's trials, and tune() itself
     for (int call = 0; call < 2; ++call)
@@ -189,12 +194,7 @@ TEST(TuningRun, RefusesADamagedSearchStateBeforeAnyTrial) {
   TuningSettings mc = settings();
   mc.optimizer = OptimizerKind::MonteCarlo;
   mc.checkpoint = tempFile("damaged-mc");
-  mc.stop_after_generations = 3;
-  tune(synthetic, box(), mc);
-  std::stringstream mc_saved;
-  mc_saved << std::ifstream(mc.checkpoint).rdbuf();
-  const nlohmann::json mc_good = nlohmann::json::parse(mc_saved.str());
-  mc.stop_after_generations = 0;
+  const nlohmann::json mc_good = midRunCheckpoint(mc);
   const SearchBox b = box();
   for (const MonteCarloSearch& other :
        {MonteCarloSearch(b.lower, Eigen::VectorXd::Constant(3, 8.0), 10, 1),
