@@ -170,8 +170,10 @@ Literal parseLiteral(util::LineLexer& lex, const LiteralSyntax& syn, LiteralRole
   lit.relation = r;
   const util::Token number = lex.peek();
   lit.value = lex.expectNumber("a number");
+  // In a context too: a rule whose context asks for a value the function never takes could
+  // never fire, which is a mistake in the file, not a rule.
   if (sym.range == RangeKind::IntegerSet && (r == Relation::Equal) && role != LiteralRole::Goal &&
-      role != LiteralRole::Context && role != LiteralRole::Definition) {
+      role != LiteralRole::Definition) {
     bool ok = false;
     for (int v : sym.values)
       ok = ok || v == lit.value;

@@ -28,13 +28,15 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b);
 }
 
-bool isCountHeader(const std::string& comment) {
-  // "#rules = 12", "# rules = 12"
+// "#rules = 12", "# rules = 12": the comment without its spaces, if it is a count header
+std::optional<std::string> countHeader(const std::string& comment) {
   std::string s;
   for (char c : comment)
     if (!std::isspace(static_cast<unsigned char>(c)))
       s += c;
-  return s.rfind("#rules=", 0) == 0;
+  if (s.rfind("#rules=", 0) != 0)
+    return std::nullopt;
+  return s.substr(7);
 }
 
 std::optional<Section> sectionKeyword(const LineLexer& lex) {
@@ -62,7 +64,9 @@ class RulesReader {
       ++number;
       const std::string t = trim(line);
       if (!t.empty() && t[0] == '#') {
-        if (!isCountHeader(t))
+        if (auto count = countHeader(t))
+          countLine(*count, number);
+        else
           comments_.push_back(t);
         continue;
       }
@@ -79,12 +83,34 @@ class RulesReader {
       content(lex);
     }
     finishRule(SourceLocation{file_, number + 1, 0});
+    // libPRADA reads as many rules as the header says, so a file holding another number
+    // (truncated, or edited without its header) would mean something else there.
+    if (header_line_ > 0 && header_count_ != set_.rules.size())
+      throw util::InputError(SourceLocation{file_, header_line_, 0},
+                             "the header says " + std::to_string(header_count_) +
+                                 " rules, but the file holds " + std::to_string(set_.rules.size()) +
+                                 " (the default rule counts); correct or remove the header");
     set_.trailing_comments = comments_;
     set_.reindex();
     return std::move(set_);
   }
 
  private:
+  void countLine(const std::string& value, int line) {
+    const SourceLocation where{file_, line, 0};
+    if (header_line_ > 0)
+      throw util::InputError(where, "a second '#rules = N' header (the first is at line " +
+                                        std::to_string(header_line_) + ")");
+    const bool digits =
+        !value.empty() && value.size() <= 9 &&
+        std::all_of(value.begin(), value.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (!digits)
+      throw util::InputError(
+          where, "the '#rules = N' header needs a whole number N, found '" + value + "'");
+    header_line_ = line;
+    header_count_ = std::stoul(value);
+  }
+
   void startSection(Section s, const LineLexer& lex) {
     const Section expected = section_ == Section::None      ? Section::Action
                              : section_ == Section::Action  ? Section::Context
@@ -280,6 +306,8 @@ class RulesReader {
   bool has_noise_ = false;
   bool empty_context_ = false;
   bool last_was_noise_ = false;
+  int header_line_ = 0;  // the `#rules = N` header's line, 0 if there is none
+  std::size_t header_count_ = 0;
 };
 
 }  // namespace
