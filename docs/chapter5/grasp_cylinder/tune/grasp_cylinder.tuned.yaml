@@ -23,42 +23,42 @@ tasks:
     map: {type: position, link: grasp_center, point: [0, 0, 0.02]}
     target: {object: X}
     interpolate: true
-    precision: {mid: 8.82297685455543e-06, end: 16588.515177545247}
+    precision: {mid: 0.0007078955125490481, end: 237.45046739485628}
     tunable: {mid: [1e-6, 1e1], end: [1e0, 1e6]}
   - name: approach  # the pre-grasp: the grasp point 8 cm back along the palm axis
     map: {type: position, link: grasp_center, point: [0, 0, 0.10]}
     target: {object: X}
-    precision: {window: 2715.2362550398702, from: 0.6, to: 0.75}
+    precision: {window: 10000, from: 0.6, to: 0.75}
     tunable: {window: [1e-1, 1e4]}
   - name: approach_near  # 3 cm back: keeps the last part of the approach on the palm axis
     map: {type: position, link: grasp_center, point: [0, 0, 0.05]}
     target: {object: X}
-    precision: {window: 3876.212272826373, from: 0.85, to: 0.9}
+    precision: {window: 223.90212716819664, from: 0.85, to: 0.9}
     tunable: {window: [1e-1, 1e4]}
   - name: align
     map: {type: alignment, link: palm, axis: [0, 1, 0], world_axis: {object: X}}
     target: 1
-    precision: {final: 0.0677162954652044, fraction: 0.7}  # oriented before the pre-grasp, not on the way in
+    precision: {final: 0.05985009544568202, fraction: 0.7}  # oriented before the pre-grasp, not on the way in
     tunable: {final: [1e-2, 1e4]}
   - name: level
     map: {type: alignment, link: palm, axis: [0, 0, 1], world_axis: [0, 0, 1]}
     target: 0
-    precision: {final: 0.01, fraction: 0.7}
+    precision: {final: 0.03228138715286036, fraction: 0.7}
     tunable: {final: [1e-2, 1e4]}
   - name: open_hand  # 1.7 cm between each finger and a 3 cm cylinder at the grasp point
     map: {type: posture, joints: [knuckle, finger1_proximal_joint, finger1_distal_joint,
                                   finger2_proximal_joint, finger2_distal_joint,
                                   finger3_proximal_joint, finger3_distal_joint]}
     target: [0, -0.5, 0.5, -0.5, 0.5, -0.3, 0.3]
-    precision: {constant: 0.0021327794615834833}
+    precision: {constant: 0.08355285869100205}
     tunable: {constant: [1e-3, 1e3]}
   - name: collision
     map: {type: proximity, margin: 0.03}
-    precision: {constant: 0.04103300281111425}
+    precision: {constant: 0.06818841678061802}
     tunable: {constant: [1e-4, 1e3]}
   - name: limits
     map: {type: limits, margin: 0.1}
-    precision: {constant: 903.3934810132838}
+    precision: {constant: 47.370937272302655}
     tunable: {constant: [1e-2, 1e4]}
   - name: posture
     map: {type: posture}
