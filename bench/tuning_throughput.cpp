@@ -106,11 +106,12 @@ Row measure(const std::string& name, bool random, const Options& o) {
 
 struct FullTrial {
   double seconds = 0, best_gamma = 0, best_success = 0;
+  std::size_t runs = 0;  // scenario runs made (12,000 without capping)
 };
 
 /// One tuning trial of the grasp as thesis chapter V: CMA(1+40), 2000 evaluations, 6 scenarios,
-/// planned with `aico`.
-FullTrial fullTrial(const Options& o, const motion::AicoOptions& aico) {
+/// planned with `aico`, with or without adaptive capping.
+FullTrial fullTrial(const Options& o, const motion::AicoOptions& aico, bool capping) {
   const std::string file = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/grasp_cylinder.yaml";
   const motion::MotionPrimitive base = motion::MotionPrimitive::fromFile(file);
   sim::TrialSettings trial;
@@ -122,6 +123,7 @@ FullTrial fullTrial(const Options& o, const motion::AicoOptions& aico) {
   s.restarts = 1;
   s.lambda = 40;
   s.threads = o.threads;
+  s.capping = capping;
   const tuning::ScenarioEvaluation evaluate = tuning::scenarioEvaluation(context, base);
   const tuning::SearchBox box = tuning::searchBox(base.tunables());
   util::Stopwatch clock;
@@ -130,7 +132,7 @@ FullTrial fullTrial(const Options& o, const motion::AicoOptions& aico) {
                  p.total_evaluations, p.best_success);
   });
   std::fprintf(stderr, "\n");
-  return {clock.seconds(), r.best().gamma, r.best().measures.s};
+  return {clock.seconds(), r.best().gamma, r.best().measures.s, r.scenario_runs};
 }
 
 }  // namespace
@@ -185,22 +187,39 @@ int main(int argc, char** argv) {
       "\nTimes are medians of one scenario run (one scenario, one candidate) on one core; the "
       "rates count scenario runs.\n";
   if (o.full) {
-    // The reference AICO (relocation up to max_relocations times a step and sweep) and without
-    // it, one after the other in this run: the relinearisations are most of a plan.
+    // The reference AICO (relocation up to max_relocations times a step and sweep) with every
+    // scenario run and with adaptive capping (the default; the same search), then without
+    // relocation, one after the other in this run: the relinearisations are most of a plan.
     const motion::AicoOptions reference;
     motion::AicoOptions no_relocation;
     no_relocation.max_relocations = 0;
-    const FullTrial with = fullTrial(o, reference);
-    const FullTrial without = fullTrial(o, no_relocation);
+    struct Variant {
+      std::string name;
+      motion::AicoOptions aico;
+      bool capping;
+    };
+    const std::vector<Variant> variants = {
+        {"reference (max_relocations=" + std::to_string(reference.max_relocations) +
+             "), every scenario run",
+         reference, false},
+        {"reference, adaptive capping (the default)", reference, true},
+        {"without relocation (max_relocations=0), adaptive capping", no_relocation, true}};
     std::snprintf(line, sizeof line,
                   "\nOne full tuning trial (grasp, CMA(1+40), 2000 evaluations x 6 scenarios, "
                   "%zu threads; target: under 300 s; the thesis: more than 12 h):\n\n"
-                  "| AICO | wall time [s] | best gamma | its s |\n|---|---|---|---|\n"
-                  "| reference (max_relocations=%d) | %.0f | %.3f | %.2f |\n"
-                  "| without relocation (max_relocations=0) | %.0f | %.3f | %.2f |\n",
-                  cores, reference.max_relocations, with.seconds, with.best_gamma,
-                  with.best_success, without.seconds, without.best_gamma, without.best_success);
+                  "| AICO | scenario runs | wall time [s] | ratio | best gamma | its s |\n"
+                  "|---|---|---|---|---|---|\n",
+                  cores);
     md += line;
+    double first = 0.0;
+    for (const Variant& v : variants) {
+      const FullTrial t = fullTrial(o, v.aico, v.capping);
+      if (first == 0.0)
+        first = t.seconds;
+      std::snprintf(line, sizeof line, "| %s | %zu | %.0f | %.2f | %.3f | %.2f |\n", v.name.c_str(),
+                    t.runs, t.seconds, first / t.seconds, t.best_gamma, t.best_success);
+      md += line;
+    }
   }
   std::printf("%s", md.c_str());
   return bench::writeResults("tuning_throughput", o.out,

@@ -17,4 +17,11 @@ double gamma(const Measures& b, const Thresholds& t, bool grasp, const GammaCons
   return f1 * sum;                                              // eqs. 4.23, 4.24
 }
 
+double gammaLowerBound(const Measures& partial, std::size_t done, std::size_t scenarios,
+                       const Thresholds& t, const GammaConstants& k) {
+  Measures b = meanOf(partial, scenarios);
+  b.s = (partial.s + static_cast<double>(scenarios - done)) / static_cast<double>(scenarios);
+  return gamma(b, t, false, k);
+}
+
 }  // namespace nidplan::tuning

@@ -6,20 +6,21 @@ bool successful(const Measures& b, const Thresholds& t, bool grasp) {
   return b.c < t.c && b.m < t.m && b.d < t.d && b.i < t.i && (!grasp || b.g >= t.g);
 }
 
-Measures mean(const std::vector<Measures>& v) {
-  Measures out;
-  if (v.empty())
+void add(Measures& sum, const Measures& run) {
+  sum.d += run.d;
+  sum.c += run.c;
+  sum.m += run.m;
+  sum.l += run.l;
+  sum.i += run.i;
+  sum.g += run.g;
+  sum.s += run.s;
+}
+
+Measures meanOf(const Measures& sum, std::size_t count) {
+  Measures out = sum;
+  if (count == 0)
     return out;
-  for (const Measures& b : v) {
-    out.d += b.d;
-    out.c += b.c;
-    out.m += b.m;
-    out.l += b.l;
-    out.i += b.i;
-    out.g += b.g;
-    out.s += b.s;
-  }
-  const double k = static_cast<double>(v.size());
+  const double k = static_cast<double>(count);
   out.d /= k;
   out.c /= k;
   out.m /= k;
@@ -28,6 +29,13 @@ Measures mean(const std::vector<Measures>& v) {
   out.g /= k;
   out.s /= k;
   return out;
+}
+
+Measures mean(const std::vector<Measures>& v) {
+  Measures sum;
+  for (const Measures& b : v)
+    add(sum, b);
+  return meanOf(sum, v.size());
 }
 
 }  // namespace nidplan::tuning

@@ -1,8 +1,12 @@
 #include "nidplan/tuning/tuning_run.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <stdexcept>
 
 #include "nidplan/tuning/elitist_cma_es.h"
@@ -202,6 +206,8 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
 
   TuningResult result;
   std::size_t restart = 0, evals = 0;
+  std::size_t& scenario_runs = result.scenario_runs;
+  std::vector<std::size_t> failures(s.scenarios, 0);  // per scenario, over this call's runs
   Search search;
   BestCandidate current;  // best of the running restart
   const json settings = settingsJson(s, box);
@@ -216,25 +222,93 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
     search = std::move(r.search);
   }
 
-  // gamma of candidates (evaluation numbers first, first + 1, ...), all scenarios in parallel
-  auto evaluateBatch = [&](const std::vector<Eigen::VectorXd>& ys, std::size_t first,
+  // gamma of candidates (evaluation numbers first, first + 1, ...); a NaN or an overflow counts
+  // as the largest finite value, which no optimiser prefers and a checkpoint can hold (JSON has
+  // no infinity). With no cap, all runs go to the pool at once. With a finite `cap`, adaptive
+  // capping (Hutter, Hoos, Leyton-Brown & Stuetzle, ParamILS, JAIR 36, 2009): a candidate's
+  // scenarios run one after another, and once those already run prove its gamma above the cap,
+  // the rest are skipped and its gamma is given as that bound. The cap is the value the
+  // optimiser compares candidates with (see the call), so it takes the same steps as with every
+  // run made. The next run goes to the candidate least far along, so that the candidates finish
+  // together; as one candidate's runs are one after another, a pool of more threads than
+  // candidates is not filled.
+  auto evaluateBatch = [&](const std::vector<Eigen::VectorXd>& ys, std::size_t first, double cap,
                            std::vector<double>& gammas, std::vector<Measures>& means) {
-    const std::size_t k = s.scenarios;
-    std::vector<Measures> runs(ys.size() * k);
+    const std::size_t k = s.scenarios, count = ys.size();
     const std::uint64_t stream = util::Rng::derive(s.seed, restart);
-    pool.parallelFor(runs.size(), [&](std::size_t j) {
-      const std::size_t c = j / k, sc = j % k;
-      runs[j] =
-          evaluate(penalty_box.project(ys[c]), sc, util::Rng::derive(stream, (first + c) * k + sc));
+    auto run = [&](std::size_t c, std::size_t sc) {
+      return evaluate(penalty_box.project(ys[c]), sc,
+                      util::Rng::derive(stream, (first + c) * k + sc));
+    };
+    auto finalGamma = [&](const Measures& b, std::size_t c) {
+      const double g = gamma(b, s.thresholds, s.grasp, s.constants) + penalty_box.penaltyOf(ys[c]);
+      return std::isfinite(g) ? g : std::numeric_limits<double>::max();
+    };
+    gammas.assign(count, 0.0);
+    means.assign(count, Measures{});
+    if (!std::isfinite(cap)) {
+      std::vector<Measures> runs(count * k);
+      pool.parallelFor(runs.size(), [&](std::size_t j) { runs[j] = run(j / k, j % k); });
+      for (std::size_t c = 0; c < count; ++c) {
+        means[c] =
+            mean(std::vector<Measures>(runs.begin() + static_cast<std::ptrdiff_t>(c * k),
+                                       runs.begin() + static_cast<std::ptrdiff_t>((c + 1) * k)));
+        gammas[c] = finalGamma(means[c], c);
+      }
+      scenario_runs += runs.size();
+      return;
+    }
+    // The scenarios that failed most often so far come first: they raise the bound fastest.
+    // Only how many runs are skipped depends on this order, not the result: a finished
+    // candidate's mean adds its runs in scenario order, as mean() does, and the bound's own
+    // order is covered by the margin below.
+    std::vector<std::size_t> order(k);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return failures[a] > failures[b]; });
+    std::vector<Measures> runs(count * k), sums(count);  // sums: of the runs so far
+    std::vector<std::size_t> done(count, 0);
+    std::vector<char> running(count, 0), capped(count, 0);
+    std::mutex mutex;
+    pool.parallelFor(pool.size(), [&](std::size_t) {
+      std::unique_lock<std::mutex> lock(mutex);
+      for (;;) {
+        std::size_t c = count;
+        for (std::size_t i = 0; i < count; ++i)
+          if (!running[i] && !capped[i] && done[i] < k && (c == count || done[i] < done[c]))
+            c = i;
+        if (c == count)
+          return;  // what is left runs on other threads
+        running[c] = 1;
+        const std::size_t sc = order[done[c]];
+        lock.unlock();
+        const Measures b = run(c, sc);
+        lock.lock();
+        running[c] = 0;
+        runs[c * k + sc] = b;
+        add(sums[c], b);
+        ++done[c];
+        if (done[c] < k) {
+          const double bound = gammaLowerBound(sums[c], done[c], k, s.thresholds, s.constants) +
+                               penalty_box.penaltyOf(ys[c]);
+          // the margin covers pow(), which need not be correctly rounded, and the sum's order
+          if (bound > cap + 1e-9 * std::fabs(cap)) {
+            capped[c] = 1;
+            gammas[c] = bound;
+          }
+        }
+      }
     });
-    gammas.resize(ys.size());
-    means.resize(ys.size());
-    for (std::size_t c = 0; c < ys.size(); ++c) {
+    for (std::size_t c = 0; c < count; ++c) {
+      scenario_runs += done[c];
+      for (std::size_t i = 0; i < done[c]; ++i)
+        failures[order[i]] += runs[c * k + order[i]].s < 1.0;
+      if (capped[c])
+        continue;  // its means were not all measured; nothing reads them
       means[c] =
           mean(std::vector<Measures>(runs.begin() + static_cast<std::ptrdiff_t>(c * k),
                                      runs.begin() + static_cast<std::ptrdiff_t>((c + 1) * k)));
-      gammas[c] =
-          gamma(means[c], s.thresholds, s.grasp, s.constants) + penalty_box.penaltyOf(ys[c]);
+      gammas[c] = finalGamma(means[c], c);
     }
   };
   auto consider = [&](const std::vector<Eigen::VectorXd>& ys, const std::vector<double>& g,
@@ -276,7 +350,7 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
       std::vector<Measures> m;
       current = BestCandidate{};
       if (s.optimizer == OptimizerKind::Cma) {
-        evaluateBatch({y0}, 0, g, m);
+        evaluateBatch({y0}, 0, INFINITY, g, m);
         consider({y0}, g, m);
         evals = 1;
         search.cma = std::make_unique<ElitistCmaEs>(y0, g[0], s.sigma0 * width, s.lambda,
@@ -300,7 +374,11 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
       }
       std::vector<double> g;
       std::vector<Measures> m;
-      evaluateBatch(ys, evals, g, m);
+      // current.gamma is the parent's fitness (CMA: the best offspring replaces the parent
+      // when not worse, and current when better, so their values stay equal) or the best so
+      // far (MC)
+      const bool cap = s.capping && current.y.size() > 0;
+      evaluateBatch(ys, evals, cap ? current.gamma : INFINITY, g, m);
       consider(ys, g, m);
       std::vector<double> all = g;
       all.resize(static_cast<std::size_t>(s.lambda), INFINITY);

@@ -1,5 +1,6 @@
 nidplan_test(test_tuning_elitist_cma_es SOURCES elitist_cma_es_test.cpp DEPENDS nidplan::tuning)
 nidplan_test(test_tuning_gamma SOURCES gamma_test.cpp DEPENDS nidplan::tuning)
+nidplan_test(test_tuning_adaptive_capping SOURCES adaptive_capping_test.cpp DEPENDS nidplan::tuning)
 nidplan_test(test_tuning_run SOURCES tuning_run_test.cpp
   DEPENDS nidplan::tuning nlohmann_json::nlohmann_json)
 nidplan_test(test_tuning_success_rate_export SOURCES success_rate_export_test.cpp DEPENDS nidplan::tuning)

@@ -47,6 +47,7 @@ struct TuneOptions {
   bool motion_only = false;
   bool resume = false;
   bool in_place = false;
+  bool no_capping = false;
   MotionSettings motion;  // --aico, --ompl
 };
 
@@ -136,6 +137,7 @@ int run(const TuneOptions& o) {
   s.evaluations = o.evaluations;
   s.restarts = o.restarts;
   s.seed = o.seed;
+  s.capping = !o.no_capping;
   s.threads = o.threads;
   s.evaluation_key =
       trialInputsKey({o.planner, o.primitive, o.scenarios, o.domain, {}}, trial, base, context);
@@ -230,6 +232,8 @@ int run(const TuneOptions& o) {
     tuning::TuningResult r = tuning::tune(evaluate, box, s, resume, progress);
     if (tty)
       std::fprintf(stderr, "\n");
+    std::fprintf(stderr, "%s: %zu scenario runs in this call%s\n", name.c_str(), r.scenario_runs,
+                 s.capping ? " (capping skipped the runs that could not change the search)" : "");
     // each optimizer's log as soon as it is done: with `both`, CMA's while MC runs
     util::writeFileAtomically(out + "/log-" + name + ".csv", tuning::logCsv(r));
     const tuning::BestCandidate& best = r.best();
@@ -334,6 +338,10 @@ Subcommand addTuneCommand(CLI::App& app) {
                 "success from the trajectory's measures alone: no physics, no grasp test");
   sub->add_flag("--resume", o->resume,
                 "continue an interrupted run from OUT/checkpoint-OPTIMIZER.json");
+  sub->add_flag(
+      "--no-capping", o->no_capping,
+      "run every candidate on every scenario (the same search and result, more runs; "
+      "capping skips a candidate's last scenarios once it cannot beat the parent or best)");
   sub->add_flag("--in-place", o->in_place,
                 "write the tuned precisions into PRIMITIVE itself (atomically), not "
                 "OUT/PRIMITIVE.tuned.yaml");

@@ -3,6 +3,7 @@
 // the thresholds theta that decide success (eq. 4.20), and their mean over K scenarios
 // (eq. 4.11).
 
+#include <cstddef>
 #include <vector>
 
 namespace nidplan::tuning {
@@ -25,7 +26,12 @@ struct Thresholds {
 /// g < theta_g, but g counts the steps the grasp held, so success needs g >= theta_g.
 bool successful(const Measures& b, const Thresholds& t, bool grasp);
 
-/// Eq. 4.11: the mean of the scenarios' measures (s becomes the success rate).
+/// Adds one scenario's measures to a running sum, field by field.
+void add(Measures& sum, const Measures& run);
+/// A sum of `count` scenarios' measures divided by `count`.
+Measures meanOf(const Measures& sum, std::size_t count);
+/// Eq. 4.11: the mean of the scenarios' measures (s becomes the success rate): add() in
+/// scenario order, then meanOf().
 Measures mean(const std::vector<Measures>& per_scenario);
 
 }  // namespace nidplan::tuning

@@ -2,10 +2,11 @@
 // A tuning run (thesis 4.4 and chapter V): independent restarts, each searching log10(alpha) in
 // a box with the elitist CMA-ES (or Monte Carlo) for a budget of evaluations; one evaluation is
 // a candidate run on all K scenarios, its measures averaged (eq. 4.11) and mapped to gamma.
-// The lambda x K scenario runs of a generation go to a thread pool; every random choice is
-// seeded from (seed, restart, evaluation, scenario), so the log is the same for any thread
-// count. After every generation the state is written to a checkpoint, from which an
-// interrupted run resumes to the same result as an uninterrupted one.
+// The scenario runs of a generation go to a thread pool, and adaptive capping skips those that
+// cannot change the search (TuningSettings::capping); every random choice is seeded from
+// (seed, restart, evaluation, scenario), so the log is the same for any thread count. After every
+// generation the state is written to a checkpoint, from which an interrupted run resumes to the
+// same result as an uninterrupted one.
 
 #include <Eigen/Dense>
 #include <functional>
@@ -42,6 +43,10 @@ struct TuningSettings {
   std::string evaluation_key;
   /// Stop (as if interrupted) after this many generations in this call; 0: run to the end.
   std::size_t stop_after_generations = 0;
+  /// Adaptive capping: skip a candidate's remaining scenarios once those already run prove it
+  /// worse than the optimiser's parent or best. The same search, log and result either way
+  /// (a NaN or infinite gamma counts as the largest finite value in both); fewer runs.
+  bool capping = true;
 };
 
 struct SearchBox {
@@ -65,6 +70,8 @@ struct TuningResult {
   std::vector<LogRow> log;
   std::vector<BestCandidate> restarts;  // the best of each finished restart
   bool finished = false;
+  /// Scenario runs made by this call (with capping, fewer than candidates x scenarios).
+  std::size_t scenario_runs = 0;
   /// The best over the finished restarts (lowest gamma).
   const BestCandidate& best() const;
 };
