@@ -240,65 +240,56 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
       return evaluate(penalty_box.project(ys[c]), sc,
                       util::Rng::derive(stream, (first + c) * k + sc));
     };
-    auto finalGamma = [&](const Measures& b, std::size_t c) {
-      const double g = gamma(b, s.thresholds, s.grasp, s.constants) + penalty_box.penaltyOf(ys[c]);
-      return std::isfinite(g) ? g : std::numeric_limits<double>::max();
-    };
-    gammas.assign(count, 0.0);
-    means.assign(count, Measures{});
-    if (!std::isfinite(cap)) {
-      std::vector<Measures> runs(count * k);
-      pool.parallelFor(runs.size(), [&](std::size_t j) { runs[j] = run(j / k, j % k); });
-      for (std::size_t c = 0; c < count; ++c) {
-        means[c] =
-            mean(std::vector<Measures>(runs.begin() + static_cast<std::ptrdiff_t>(c * k),
-                                       runs.begin() + static_cast<std::ptrdiff_t>((c + 1) * k)));
-        gammas[c] = finalGamma(means[c], c);
-      }
-      scenario_runs += runs.size();
-      return;
-    }
     // The scenarios that failed most often so far come first: they raise the bound fastest.
     // Only how many runs are skipped depends on this order, not the result: a finished
-    // candidate's mean adds its runs in scenario order, as mean() does, and the bound's own
-    // order is covered by the margin below.
+    // candidate's mean adds its runs in scenario order, and the bound's own order is covered by
+    // the margin below.
     std::vector<std::size_t> order(k);
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return failures[a] > failures[b]; });
-    std::vector<Measures> runs(count * k), sums(count);  // sums: of the runs so far
+    std::vector<Measures> runs(count * k);
     std::vector<std::size_t> done(count, 0);
-    std::vector<char> running(count, 0), capped(count, 0);
-    std::mutex mutex;
-    pool.parallelFor(pool.size(), [&](std::size_t) {
-      std::unique_lock<std::mutex> lock(mutex);
-      for (;;) {
-        std::size_t c = count;
-        for (std::size_t i = 0; i < count; ++i)
-          if (!running[i] && !capped[i] && done[i] < k && (c == count || done[i] < done[c]))
-            c = i;
-        if (c == count)
-          return;  // what is left runs on other threads
-        running[c] = 1;
-        const std::size_t sc = order[done[c]];
-        lock.unlock();
-        const Measures b = run(c, sc);
-        lock.lock();
-        running[c] = 0;
-        runs[c * k + sc] = b;
-        add(sums[c], b);
-        ++done[c];
-        if (done[c] < k) {
-          const double bound = gammaLowerBound(sums[c], done[c], k, s.thresholds, s.constants) +
-                               penalty_box.penaltyOf(ys[c]);
-          // the margin covers pow(), which need not be correctly rounded, and the sum's order
-          if (bound > cap + 1e-9 * std::fabs(cap)) {
-            capped[c] = 1;
-            gammas[c] = bound;
+    std::vector<char> capped(count, 0);
+    gammas.assign(count, 0.0);
+    means.assign(count, Measures{});
+    if (!std::isfinite(cap)) {
+      pool.parallelFor(runs.size(), [&](std::size_t j) { runs[j] = run(j / k, j % k); });
+      done.assign(count, k);
+    } else {
+      std::vector<Measures> sums(count);  // of the runs so far
+      std::vector<char> running(count, 0);
+      std::mutex mutex;
+      pool.parallelFor(pool.size(), [&](std::size_t) {
+        std::unique_lock<std::mutex> lock(mutex);
+        for (;;) {
+          std::size_t c = count;
+          for (std::size_t i = 0; i < count; ++i)
+            if (!running[i] && !capped[i] && done[i] < k && (c == count || done[i] < done[c]))
+              c = i;
+          if (c == count)
+            return;  // what is left runs on other threads
+          running[c] = 1;
+          const std::size_t sc = order[done[c]];
+          lock.unlock();
+          const Measures b = run(c, sc);
+          lock.lock();
+          running[c] = 0;
+          runs[c * k + sc] = b;
+          add(sums[c], b);
+          ++done[c];
+          if (done[c] < k) {
+            const double bound = gammaLowerBound(sums[c], done[c], k, s.thresholds, s.constants) +
+                                 penalty_box.penaltyOf(ys[c]);
+            // the margin covers pow(), which need not be correctly rounded, and the sum's order
+            if (bound > cap + 1e-9 * std::fabs(cap)) {
+              capped[c] = 1;
+              gammas[c] = bound;
+            }
           }
         }
-      }
-    });
+      });
+    }
     for (std::size_t c = 0; c < count; ++c) {
       scenario_runs += done[c];
       for (std::size_t i = 0; i < done[c]; ++i)
@@ -308,7 +299,9 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
       means[c] =
           mean(std::vector<Measures>(runs.begin() + static_cast<std::ptrdiff_t>(c * k),
                                      runs.begin() + static_cast<std::ptrdiff_t>((c + 1) * k)));
-      gammas[c] = finalGamma(means[c], c);
+      const double g =
+          gamma(means[c], s.thresholds, s.grasp, s.constants) + penalty_box.penaltyOf(ys[c]);
+      gammas[c] = std::isfinite(g) ? g : std::numeric_limits<double>::max();
     }
   };
   auto consider = [&](const std::vector<Eigen::VectorXd>& ys, const std::vector<double>& g,

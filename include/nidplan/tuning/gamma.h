@@ -17,11 +17,10 @@ struct GammaConstants {
 /// Minimised by the tuner. `b` is the mean over the scenarios (s the success rate).
 double gamma(const Measures& b, const Thresholds& t, bool grasp, const GammaConstants& k = {});
 
-/// A lower bound on gamma of the mean over `scenarios` runs when only the first `done` are
-/// known, `partial` their sum: the others may all succeed
-/// (s = 1) with d = c = m = l = i = 0, and f7 counts as 0 (a grasp test may run longer than
-/// g_m, where f7 grows again). Monotone in each measure, so gamma of the whole mean is at least
-/// this, up to rounding.
+/// A lower bound on gamma of the mean over `scenarios` runs when only `done` of them are
+/// known, `partial` their sum: the others may all succeed (s = 1) with d = c = m = l = i = 0,
+/// and f7 counts as 0 (a grasp test may run longer than g_m, where f7 grows again). gamma is
+/// monotone in each measure, so that of the whole mean is at least this, up to rounding.
 double gammaLowerBound(const Measures& partial, std::size_t done, std::size_t scenarios,
                        const Thresholds& t, const GammaConstants& k = {});
 
