@@ -206,7 +206,6 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
 
   TuningResult result;
   std::size_t restart = 0, evals = 0;
-  std::size_t& scenario_runs = result.scenario_runs;
   std::vector<std::size_t> failures(s.scenarios, 0);  // per scenario, over this call's runs
   Search search;
   BestCandidate current;  // best of the running restart
@@ -291,7 +290,7 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
       });
     }
     for (std::size_t c = 0; c < count; ++c) {
-      scenario_runs += done[c];
+      result.scenario_runs += done[c];
       for (std::size_t i = 0; i < done[c]; ++i)
         failures[order[i]] += runs[c * k + order[i]].s < 1.0;
       if (capped[c])
