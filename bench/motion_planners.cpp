@@ -1,16 +1,19 @@
 // AICO, OMPL (RRTConnect + shortcutting) and AICO with the OMPL fallback side by side, in one
 // run, over the 18 shipped scenarios (6 each for grasping, placing, homing) with the expert
-// precisions: success, planning time, trajectory length. Beside them, for the ratio
-// target, RRTConnect + shortcutting alone from the start to AICO's own final configuration (the
-// same goal, the same validity checker and motion resolution), where that configuration is
-// free. Markdown on stdout and in bench/results/motion_planners.md, CSV in
+// precisions: success, planning time, trajectory length; each with two motion layers, the
+// reference (AICO's sweeps with relocation, FCL's distances in the collision cost) and the fast
+// one (the whole-trajectory Gauss-Newton form and the sphere-covered links). Beside them, for the
+// issue's ratio target, RRTConnect + shortcutting alone from the start to AICO's own final
+// configuration (the same goal, the same validity checker and motion resolution), where that
+// configuration is free. Markdown on stdout and in bench/results/motion_planners.md, CSV in
 // bench/results/motion_planners.csv.
 //
 //   build/bench/motion_planners [--repeats K] [--out DIR] [--only PREFIX]
 //                               [--aico NAME=VALUE]... [--ompl NAME=VALUE]... [--planners aico]
+//                               [--layers reference|fast|both]
 //
-// --aico and --ompl set a planner option (nidplan planners lists them); --planners aico runs
-// AICO alone.
+// --aico and --ompl set a planner option (nidplan planners lists them) on top of each layer's
+// own; --planners aico runs AICO alone.
 // Runs with either write their files only to an --out given with them.
 //
 // Each time is the median of K runs (same seed: the planners are deterministic given it), as
@@ -61,9 +64,11 @@ int main(int argc, char** argv) {
   std::string out = std::string(NIDPLAN_SOURCE_DIR) + "/bench/results";
   std::string only;
   motion::AicoOptions aico;
+  std::vector<std::pair<std::string, double>> aico_settings;  // applied over each layer's own
   motion::OmplOptions ompl;
   ompl.seed = 1;
   bool aico_only = false;
+  std::string layers = "both";
   bool custom = false, out_given = false;  // settings other than the defaults; --out given
   std::string command = "build/bench/motion_planners";
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -77,13 +82,19 @@ int main(int argc, char** argv) {
       only = argv[i + 1];
     else if (a == "--planners" && std::string(argv[i + 1]) == "aico")
       aico_only = custom = true;
-    else if (a == "--aico" || a == "--ompl") {
+    else if (a == "--layers" &&
+             (std::string(argv[i + 1]) == "reference" || std::string(argv[i + 1]) == "fast" ||
+              std::string(argv[i + 1]) == "both")) {
+      layers = argv[i + 1];
+      custom = custom || layers != "both";
+    } else if (a == "--aico" || a == "--ompl") {
       std::pair<std::string, double> setting;
       try {
         setting = motion::parseSetting(argv[i + 1]);
-        if (a == "--aico")
+        if (a == "--aico") {
           aico.set(setting.first, setting.second);
-        else
+          aico_settings.push_back(setting);
+        } else
           ompl.set(setting.first, setting.second);
       } catch (const std::invalid_argument& e) {
         // a malformed setting's message names it already; a refused one's does not
@@ -107,8 +118,20 @@ int main(int argc, char** argv) {
       {"aico", motion::PlannerChoice::Aico},
       {"ompl", motion::PlannerChoice::Ompl},
       {"aico+ompl", motion::PlannerChoice::AicoThenOmpl}};
+  // The fast layer's settings over the reference's; --aico settings apply to both.
+  std::vector<std::pair<std::string, motion::AicoOptions>> layer_options;
+  if (layers != "fast")
+    layer_options.push_back({"reference", aico});
+  if (layers != "reference") {
+    motion::AicoOptions fast;
+    fast.gauss_newton = 1;
+    fast.proximity_spheres = 0.003;
+    for (const auto& [name, value] : aico_settings)
+      fast.set(name, value);
+    layer_options.push_back({"fast", fast});
+  }
   struct Row {
-    std::string scenario, planner, produced;
+    std::string layer, scenario, planner, produced;
     bool success;
     Timing time;
     double length;
@@ -116,59 +139,60 @@ int main(int argc, char** argv) {
     int evaluations;  // task messages of plan.aico (the seeded run for "ompl+aico")
   };
   struct SameGoal {
-    std::string scenario;
+    std::string layer, scenario;
     Timing aico, rrt;  // rrt: NaN if AICO's end collides or RRTConnect fails
   };
   std::vector<Row> rows;
   std::vector<SameGoal> same_goal;
-  for (const auto& [kind, file] : kinds) {
-    const motion::MotionPrimitive primitive = motion::MotionPrimitive::fromFile(dir + file);
-    for (int k = 1; k <= 6; ++k) {
-      const std::string name = kind + "_" + std::to_string(k);
-      if (name.compare(0, only.size(), only) != 0)
-        continue;
-      const motion::Scene scene = motion::Scene::fromFile(dir + "scenarios/" + name + ".yaml");
-      const auto bindings = primitive.defaultBindings(scene);
-      Eigen::MatrixXd aico_trajectory;
-      for (const auto& [pname, choice] : planners) {
-        if (aico_only && choice != motion::PlannerChoice::Aico)
+  for (const auto& [layer, layer_aico] : layer_options)
+    for (const auto& [kind, file] : kinds) {
+      const motion::MotionPrimitive primitive = motion::MotionPrimitive::fromFile(dir + file);
+      for (int k = 1; k <= 6; ++k) {
+        const std::string name = kind + "_" + std::to_string(k);
+        if (name.compare(0, only.size(), only) != 0)
           continue;
-        motion::MotionPlan plan;
-        const Timing t = timeMedian(repeats, [&, c = choice] {
-          plan = motion::planPrimitive(primitive, scene, bindings, c, aico, ompl);
-        });
-        if (choice == motion::PlannerChoice::Aico) {
-          aico_trajectory = plan.aico.trajectory;
-          same_goal.push_back({name, t, {}});
+        const motion::Scene scene = motion::Scene::fromFile(dir + "scenarios/" + name + ".yaml");
+        const auto bindings = primitive.defaultBindings(scene);
+        Eigen::MatrixXd aico_trajectory;
+        for (const auto& [pname, choice] : planners) {
+          if (aico_only && choice != motion::PlannerChoice::Aico)
+            continue;
+          motion::MotionPlan plan;
+          const Timing t = timeMedian(repeats, [&, c = choice] {
+            plan = motion::planPrimitive(primitive, scene, bindings, c, layer_aico, ompl);
+          });
+          if (choice == motion::PlannerChoice::Aico) {
+            aico_trajectory = plan.aico.trajectory;
+            same_goal.push_back({layer, name, t, {}});
+          }
+          rows.push_back({layer, name, pname, plan.planner, plan.measures.s, t, plan.measures.l,
+                          plan.measures.i, plan.aico.task_evaluations});
+          std::fprintf(stderr, "%-9s %-8s %-10s %-10s %s %8.1f ms (cpu %6.1f)  l %.2f  i %d\n",
+                       layer.c_str(), name.c_str(), pname.c_str(), plan.planner.c_str(),
+                       plan.measures.s ? "ok  " : "FAIL", 1e3 * t.wall, 1e3 * t.cpu,
+                       plan.measures.l, plan.measures.i);
         }
-        rows.push_back({name, pname, plan.planner, plan.measures.s, t, plan.measures.l,
-                        plan.measures.i, plan.aico.task_evaluations});
-        std::fprintf(stderr, "%-8s %-10s %-10s %s %8.1f ms (cpu %6.1f)  l %.2f  i %d\n",
-                     name.c_str(), pname.c_str(), plan.planner.c_str(),
-                     plan.measures.s ? "ok  " : "FAIL", 1e3 * t.wall, 1e3 * t.cpu, plan.measures.l,
-                     plan.measures.i);
+        // RRTConnect + shortcutting to AICO's final configuration, in the world planPrimitive
+        // builds (the primitive's allowed contacts applied).
+        const motion::PrimitiveInstance inst = primitive.instantiate(scene, bindings);
+        motion::KinematicWorld world(scene);
+        motion::applyAllowedContacts(world, inst);
+        const Eigen::VectorXd goal = aico_trajectory.row(inst.problem.horizon).transpose();
+        world.setConfiguration(goal);
+        if (!world.collisions().anyCollision()) {
+          motion::OmplResult r;
+          const Timing t = timeMedian(repeats, [&] {
+            r = motion::planJointPath(world, inst.problem.start, goal, inst.problem.horizon, ompl);
+          });
+          if (r.solved)
+            same_goal.back().rrt = t;
+        }
+        const SameGoal& g = same_goal.back();
+        std::fprintf(stderr, "%-9s %-8s rrt to aico's goal %s (cpu %s), ratio %s\n", layer.c_str(),
+                     name.c_str(), ms(g.rrt.wall).c_str(), ms(g.rrt.cpu).c_str(),
+                     number(g.rrt.wall / g.aico.wall, "%.1f").c_str());
       }
-      // RRTConnect + shortcutting to AICO's final configuration, in the world planPrimitive
-      // builds (the primitive's allowed contacts applied).
-      const motion::PrimitiveInstance inst = primitive.instantiate(scene, bindings);
-      motion::KinematicWorld world(scene);
-      motion::applyAllowedContacts(world, inst);
-      const Eigen::VectorXd goal = aico_trajectory.row(inst.problem.horizon).transpose();
-      world.setConfiguration(goal);
-      if (!world.collisions().anyCollision()) {
-        motion::OmplResult r;
-        const Timing t = timeMedian(repeats, [&] {
-          r = motion::planJointPath(world, inst.problem.start, goal, inst.problem.horizon, ompl);
-        });
-        if (r.solved)
-          same_goal.back().rrt = t;
-      }
-      const SameGoal& g = same_goal.back();
-      std::fprintf(stderr, "%-8s rrt to aico's goal %s (cpu %s), ratio %s\n", name.c_str(),
-                   ms(g.rrt.wall).c_str(), ms(g.rrt.cpu).c_str(),
-                   number(g.rrt.wall / g.aico.wall, "%.1f").c_str());
     }
-  }
   if (rows.empty()) {
     std::fprintf(stderr, "no scenario starts with '%s'\n", only.c_str());
     return 1;
@@ -177,74 +201,86 @@ int main(int argc, char** argv) {
   std::string md = "# Motion planners over the 18 scenarios\n\n```\n" + command +
                    "\n```\n\nMedians of " + std::to_string(repeats) +
                    " runs per scenario; wall-clock and the thread's CPU time.\n\n"
-                   "| planner | success | median time | median CPU | mean time | median time, "
-                   "grasps | mean length (successes) |\n|---|---|---|---|---|---|---|\n";
-  for (const auto& pl : planners) {
-    std::vector<double> wall, cpu, grasp;
-    int ok = 0;
-    double len = 0.0, mean = 0.0;
-    for (const Row& r : rows) {
-      if (r.planner != pl.first)
-        continue;
-      wall.push_back(r.time.wall);
-      cpu.push_back(r.time.cpu);
-      mean += r.time.wall;
-      if (r.scenario.rfind("grasp", 0) == 0)
-        grasp.push_back(r.time.wall);
-      if (r.success) {
-        ++ok;
-        len += r.length;
+                   "| layer | planner | success | median time | median CPU | mean time | median "
+                   "time, grasps | mean length (successes) |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [layer, layer_aico] : layer_options)
+    for (const auto& pl : planners) {
+      std::vector<double> wall, cpu, grasp;
+      int ok = 0;
+      double len = 0.0, mean = 0.0;
+      for (const Row& r : rows) {
+        if (r.planner != pl.first || r.layer != layer)
+          continue;
+        wall.push_back(r.time.wall);
+        cpu.push_back(r.time.cpu);
+        mean += r.time.wall;
+        if (r.scenario.rfind("grasp", 0) == 0)
+          grasp.push_back(r.time.wall);
+        if (r.success) {
+          ++ok;
+          len += r.length;
+        }
       }
+      if (wall.empty())
+        continue;
+      mean /= static_cast<double>(wall.size());
+      md += "| " + layer + " | " + pl.first + " | " + std::to_string(ok) + "/" +
+            std::to_string(wall.size()) + " | " + ms(median(wall)) + " | " + ms(median(cpu)) +
+            " | " + ms(mean) + " | " + ms(median(grasp)) + " | " +
+            number(ok ? len / ok : 0.0, "%.2f") + " rad |\n";
     }
-    mean /= static_cast<double>(wall.size());
-    md += "| " + pl.first + " | " + std::to_string(ok) + "/" + std::to_string(wall.size()) + " | " +
-          ms(median(wall)) + " | " + ms(median(cpu)) + " | " + ms(mean) + " | " +
-          ms(median(grasp)) + " | " + number(ok ? len / ok : 0.0, "%.2f") + " rad |\n";
-  }
   md +=
       "\nRRTConnect + shortcutting from the start to AICO's final configuration (where it is "
-      "free), against the AICO planner (ratio = RRTConnect time / AICO time, wall clock):\n\n"
-      "| scenario | AICO | RRTConnect, same goal | ratio |\n|---|---|---|---|\n";
-  std::vector<double> ratios, grasp_ratios;
-  for (const SameGoal& g : same_goal) {
-    const double ratio = g.rrt.wall / g.aico.wall;
-    if (!std::isnan(ratio)) {
-      ratios.push_back(ratio);
-      if (g.scenario.rfind("grasp", 0) == 0)
-        grasp_ratios.push_back(ratio);
-    }
-    md += "| " + g.scenario + " | " + ms(g.aico.wall) + " | " + ms(g.rrt.wall) + " | " +
-          number(ratio, "%.1f") + " |\n";
-  }
-  // Where AICO's time goes: a sweep relinearises each step while its belief moves (up to
-  // max_relocations times on the way forward and again on the way back) and every step once
-  // after the sweep.
-  std::vector<double> sweeps, evaluations, per_evaluation, grasp_sweeps, grasp_evaluations;
-  for (const Row& r : rows)
-    if (r.planner == "aico" && r.evaluations > 0) {
-      sweeps.push_back(r.iterations);
-      evaluations.push_back(r.evaluations);
-      per_evaluation.push_back(r.time.cpu / r.evaluations);
-      if (r.scenario.rfind("grasp", 0) == 0) {
-        grasp_sweeps.push_back(r.iterations);
-        grasp_evaluations.push_back(r.evaluations);
+      "free), against the AICO planner of each layer (ratio = RRTConnect time / AICO time, wall "
+      "clock):\n\n| layer | scenario | AICO | RRTConnect, same goal | ratio |\n"
+      "|---|---|---|---|---|\n";
+  std::string summary;
+  for (const auto& [layer, layer_aico] : layer_options) {
+    std::vector<double> ratios, grasp_ratios;
+    for (const SameGoal& g : same_goal) {
+      if (g.layer != layer)
+        continue;
+      const double ratio = g.rrt.wall / g.aico.wall;
+      if (!std::isnan(ratio)) {
+        ratios.push_back(ratio);
+        if (g.scenario.rfind("grasp", 0) == 0)
+          grasp_ratios.push_back(ratio);
       }
+      md += "| " + layer + " | " + g.scenario + " | " + ms(g.aico.wall) + " | " + ms(g.rrt.wall) +
+            " | " + number(ratio, "%.1f") + " |\n";
     }
-  md += "\nAICO, medians over the scenarios: " + number(median(sweeps), "%.0f") + " sweeps, " +
-        number(median(evaluations), "%.0f") +
-        " task evaluations (grasps: " + number(median(grasp_sweeps), "%.0f") + " sweeps, " +
-        number(median(grasp_evaluations), "%.0f") + " task evaluations), " +
-        number(1e6 * median(per_evaluation), "%.1f") +
-        " us of CPU per task evaluation (all of AICO's time, messages included).\n";
-  md += "\nMedian ratio: " + number(median(ratios), "%.1f") + " over " +
-        std::to_string(ratios.size()) +
-        " scenarios; grasps: " + number(median(grasp_ratios), "%.1f") + " over " +
-        std::to_string(grasp_ratios.size()) + ".\n\nPer scenario:\n\n```\n";
+    // Where AICO's time goes: the reference sweep relinearises each step while its belief moves
+    // (up to max_relocations times on the way forward and again on the way back) and every step
+    // once after the sweep; the Gauss-Newton form every step once per iteration.
+    std::vector<double> sweeps, evaluations, per_evaluation, grasp_sweeps, grasp_evaluations;
+    for (const Row& r : rows)
+      if (r.layer == layer && r.planner == "aico" && r.evaluations > 0) {
+        sweeps.push_back(r.iterations);
+        evaluations.push_back(r.evaluations);
+        per_evaluation.push_back(r.time.cpu / r.evaluations);
+        if (r.scenario.rfind("grasp", 0) == 0) {
+          grasp_sweeps.push_back(r.iterations);
+          grasp_evaluations.push_back(r.evaluations);
+        }
+      }
+    summary += "\n" + layer +
+               ": AICO, medians over the scenarios: " + number(median(sweeps), "%.0f") +
+               " iterations, " + number(median(evaluations), "%.0f") +
+               " task evaluations (grasps: " + number(median(grasp_sweeps), "%.0f") +
+               " iterations, " + number(median(grasp_evaluations), "%.0f") +
+               " task evaluations), " + number(1e6 * median(per_evaluation), "%.1f") +
+               " us of CPU per task evaluation (all of the plan's time, messages, measures and "
+               "checks included). Median ratio RRTConnect / AICO: " +
+               number(median(ratios), "%.1f") + " over " + std::to_string(ratios.size()) +
+               " scenarios; grasps: " + number(median(grasp_ratios), "%.1f") + " over " +
+               std::to_string(grasp_ratios.size()) + ".\n";
+  }
+  md += summary + "\nPer scenario:\n\n```\n";
   for (const Row& r : rows) {
-    char line[160];
+    char line[192];
     std::snprintf(line, sizeof line,
-                  "%-8s %-10s %-10s %s %8.1f ms  cpu %8.1f ms  l %.2f  i %d  evaluations %d\n",
-                  r.scenario.c_str(), r.planner.c_str(), r.produced.c_str(),
+                  "%-9s %-8s %-10s %-10s %s %8.1f ms  cpu %8.1f ms  l %.2f  i %d  evaluations %d\n",
+                  r.layer.c_str(), r.scenario.c_str(), r.planner.c_str(), r.produced.c_str(),
                   r.success ? "ok  " : "FAIL", 1e3 * r.time.wall, 1e3 * r.time.cpu, r.length,
                   r.iterations, r.evaluations);
     md += line;
@@ -255,16 +291,17 @@ int main(int argc, char** argv) {
     return 0;
 
   std::string csv =
-      "scenario,planner,produced_by,success,seconds,length,cpu_seconds,iterations,evaluations\n";
+      "layer,scenario,planner,produced_by,success,seconds,length,cpu_seconds,iterations,"
+      "evaluations\n";
   for (const Row& r : rows)
-    csv += r.scenario + "," + r.planner + "," + r.produced + "," + (r.success ? "1" : "0") + "," +
-           std::to_string(r.time.wall) + "," + std::to_string(r.length) + "," +
-           std::to_string(r.time.cpu) + "," + std::to_string(r.iterations) + "," +
-           std::to_string(r.evaluations) + "\n";
+    csv += r.layer + "," + r.scenario + "," + r.planner + "," + r.produced + "," +
+           (r.success ? "1" : "0") + "," + std::to_string(r.time.wall) + "," +
+           std::to_string(r.length) + "," + std::to_string(r.time.cpu) + "," +
+           std::to_string(r.iterations) + "," + std::to_string(r.evaluations) + "\n";
   for (const SameGoal& g : same_goal)
     if (!std::isnan(g.rrt.wall))
-      csv += g.scenario + ",rrt_to_aico_goal,ompl,1," + std::to_string(g.rrt.wall) + ",," +
-             std::to_string(g.rrt.cpu) + ",,\n";
+      csv += g.layer + "," + g.scenario + ",rrt_to_aico_goal,ompl,1," + std::to_string(g.rrt.wall) +
+             ",," + std::to_string(g.rrt.cpu) + ",,\n";
   return bench::writeResults("motion_planners", out,
                              {{"motion_planners.csv", csv}, {"motion_planners.md", md}})
              ? 0

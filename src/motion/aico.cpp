@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "aico_gauss_newton.h"
 #include "nidplan/motion/aico_messages.h"
 
 namespace nidplan::motion {
@@ -27,6 +28,14 @@ std::vector<TunableParameter> AicoOptions::parameters() const {
       {"terminal_precision", "precision of the regulariser at t = T", d.terminal_precision, 1e-6,
        1e3, false},
       {"start_precision", "precision of q_0", d.start_precision, 1e3, 1e12, false},
+      {"gauss_newton",
+       "1: solve the whole linearised trajectory at once each iteration (Levenberg-Marquardt "
+       "damping, no relocation); 0: the reference sweeps with relocation",
+       double(d.gauss_newton), 0, 1, true},
+      {"proximity_spheres",
+       "0: collision cost on the exact shapes (FCL); > 0: links covered by spheres sticking "
+       "out at most this far (m), closed-form distances",
+       d.proximity_spheres, 0.0, 0.05, false},
   };
 }
 
@@ -46,6 +55,10 @@ void AicoOptions::set(const std::string& name, double value) {
     terminal_precision = value;
   else if (name == "start_precision")
     start_precision = value;
+  else if (name == "gauss_newton")
+    gauss_newton = static_cast<int>(value);
+  else if (name == "proximity_spheres")
+    proximity_spheres = value;
   else
     throw std::logic_error("AicoOptions::set: declared but not settable: " + name);
 }
@@ -153,17 +166,53 @@ struct Sweeper {
 
 }  // namespace
 
+namespace {
+
+// Sets the world's proximity geometry for one solve and puts the caller's back.
+class ProximityGeometry {
+ public:
+  ProximityGeometry(KinematicWorld& world, double spheres)
+      : world_(world), before_(world.proximitySpheres()) {
+    world.setProximitySpheres(spheres);
+  }
+  ~ProximityGeometry() { world_.setProximitySpheres(before_); }
+  ProximityGeometry(const ProximityGeometry&) = delete;
+  ProximityGeometry& operator=(const ProximityGeometry&) = delete;
+
+ private:
+  KinematicWorld& world_;
+  double before_;
+};
+
+}  // namespace
+
 AicoResult Aico::solve(KinematicWorld& world, const MotionProblem& problem,
                        const Eigen::MatrixXd& initial) const {
   problem.check();
+  ProximityGeometry geometry(world, options_.proximity_spheres);
   const int n = problem.dof(), T = problem.horizon;
-  Sweeper sw(world, problem, options_);
   Eigen::MatrixXd start = initial.size() == 0
                               ? Eigen::MatrixXd(problem.start.transpose().replicate(T + 1, 1))
                               : initial;
   if (start.rows() != T + 1 || start.cols() != n)
     throw std::invalid_argument("AICO: the initial trajectory must be (T + 1) x n");
   start.row(0) = problem.start.transpose();
+  if (options_.gauss_newton) {
+    AicoResult fast = solveGaussNewton(world, problem, options_, start);
+    if (!fast.stalled)
+      return fast;
+    // The sweeps relinearise step by step, each at its own belief, and get past such kinks.
+    AicoOptions sweeps = options_;
+    sweeps.gauss_newton = 0;
+    sweeps.max_iterations = std::max(1, options_.max_iterations - fast.iterations);
+    AicoResult rest = Aico(sweeps).solve(world, problem, fast.trajectory);
+    rest.stalled = true;
+    rest.iterations += fast.iterations;
+    rest.task_evaluations += fast.task_evaluations;
+    rest.costs.insert(rest.costs.begin(), fast.costs.begin(), fast.costs.end());
+    return rest;
+  }
+  Sweeper sw(world, problem, options_);
   sw.b = start;
   sw.b_ref = start;
   AicoResult result;

@@ -111,19 +111,6 @@ Capsule boundingCapsule(const CollisionShape& shape, const Eigen::Vector3d& c,
   return {c, c, 0.5 * shape.size.norm()};
 }
 
-// The radius of the smallest sphere about the shape's centre that holds it.
-double boundingRadius(const CollisionShape& shape) {
-  switch (shape.kind) {
-    case CollisionShape::Kind::Box:
-      return 0.5 * shape.size.norm();
-    case CollisionShape::Kind::Cylinder:
-      return std::hypot(shape.size.x(), 0.5 * shape.size.y());
-    case CollisionShape::Kind::Sphere:
-      return shape.size.x();
-  }
-  return 0.0;
-}
-
 // How far the shape reaches from its centre along the unit world direction u (its support
 // function, minus u . centre). Shapes are symmetric about their centre, so this is the same
 // for -u.

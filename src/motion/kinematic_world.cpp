@@ -1,5 +1,8 @@
 #include "nidplan/motion/kinematic_world.h"
 
+#include <cmath>
+#include <stdexcept>
+
 #include "nidplan/util/error.h"
 
 namespace nidplan::motion {
@@ -24,7 +27,36 @@ KinematicWorld::KinematicWorld(const Scene& scene)
 
 void KinematicWorld::setConfiguration(const Eigen::VectorXd& q) {
   kinematics_.update(q);
-  collisions_->update(kinematics_);
+  collisions_stale_ = true;
+}
+
+const CollisionWorld& KinematicWorld::collisions() const {
+  if (collisions_stale_) {
+    collisions_->update(kinematics_);
+    collisions_stale_ = false;
+  }
+  return *collisions_;
+}
+
+CollisionWorld& KinematicWorld::collisions() {
+  static_cast<const KinematicWorld&>(*this).collisions();
+  return *collisions_;
+}
+
+void KinematicWorld::setProximitySpheres(double error) {
+  if (!(error >= 0.0) || !std::isfinite(error))
+    throw std::invalid_argument("proximity spheres: the error must be finite and not negative");
+  sphere_error_ = error;
+  if (error > 0.0 && (!spheres_ || spheres_->error() != error))
+    spheres_ = std::make_unique<SphereProximity>(*collisions_, error);
+}
+
+void KinematicWorld::closePairs(double margin,
+                                std::vector<std::pair<BodyPair, Proximity>>& close) const {
+  if (sphere_error_ > 0.0)
+    spheres_->closePairs(kinematics_, margin, close);
+  else
+    close = collisions().closePairs(margin);
 }
 
 const SceneObject& KinematicWorld::object(const std::string& name) const {

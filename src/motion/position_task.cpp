@@ -6,7 +6,7 @@ void PositionTask::evaluate(const KinematicWorld& world, Eigen::VectorXd& y,
                             Eigen::MatrixXd& J) const {
   const Kinematics& kin = world.kinematics();
   y = kin.pointPosition(link_, point_);
-  J = kin.positionJacobian(link_, y);
+  kin.positionJacobian(link_, y, J);
 }
 
 }  // namespace nidplan::motion

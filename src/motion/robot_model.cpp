@@ -422,4 +422,16 @@ Eigen::VectorXd RobotModel::upperLimits() const {
   return v;
 }
 
+double boundingRadius(const CollisionShape& shape) {
+  switch (shape.kind) {
+    case CollisionShape::Kind::Box:
+      return 0.5 * shape.size.norm();
+    case CollisionShape::Kind::Cylinder:
+      return std::hypot(shape.size.x(), 0.5 * shape.size.y());
+    case CollisionShape::Kind::Sphere:
+      break;
+  }
+  return shape.size.x();
+}
+
 }  // namespace nidplan::motion

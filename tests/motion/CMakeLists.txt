@@ -13,3 +13,10 @@ nidplan_test(test_motion_report SOURCES motion_report_test.cpp DEPENDS nidplan::
 nidplan_test(test_motion_primitive_writer SOURCES primitive_writer_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_joint_bounds SOURCES joint_bounds_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_via_points SOURCES via_points_test.cpp DEPENDS nidplan::motion)
+nidplan_test(test_motion_sphere_distance SOURCES sphere_distance_test.cpp
+             DEPENDS nidplan::motion fcl)
+nidplan_test(test_motion_sphere_cover SOURCES sphere_cover_test.cpp DEPENDS nidplan::motion)
+nidplan_test(test_motion_sphere_proximity SOURCES sphere_proximity_test.cpp
+             DEPENDS nidplan::motion)
+nidplan_test(test_motion_block_tridiagonal SOURCES block_tridiagonal_test.cpp
+             DEPENDS nidplan::motion)

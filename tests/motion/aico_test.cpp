@@ -163,6 +163,46 @@ TEST_F(LinearGaussian, TaskEvaluationsAreCounted) {
   EXPECT_GT(relocated.task_evaluations, (relocated.iterations + 1) * T);
 }
 
+// AICO's whole-trajectory Gauss-Newton form (gauss_newton=1) reaches the same optimum; on a
+// quadratic cost one undamped step without the trust region is exact.
+TEST_F(LinearGaussian, GaussNewtonReachesTheExactOptimum) {
+  const Eigen::MatrixXd exact = exactOptimum();
+  AicoOptions options;
+  options.gauss_newton = 1;
+  options.tolerance = 1e-10;
+  for (double damping : {0.0, 0.1}) {
+    options.damping = damping;
+    const AicoResult result = Aico(options).solve(world, problem);
+    EXPECT_TRUE(result.converged) << damping;
+    EXPECT_LT((result.trajectory - exact).cwiseAbs().maxCoeff(), 1e-8) << damping;
+    EXPECT_NEAR(result.cost, problem.cost(world, exact), 1e-9) << damping;
+    // every iteration linearises the T steps once, after the start's
+    EXPECT_EQ(result.task_evaluations, (result.iterations + 1) * problem.horizon);
+  }
+  // Undamped and without the trust region the second iteration only confirms the first.
+  // Damped, or clipped to max_step, the steps are shorter and take longer.
+  options.damping = 0.0;
+  options.max_step = 10.0;
+  EXPECT_EQ(Aico(options).solve(world, problem).iterations, 2);
+  options.damping = 0.1;
+  EXPECT_GT(Aico(options).solve(world, problem).iterations, 2);
+  options.damping = 0.0;
+  options.max_step = 0.05;
+  const AicoResult clipped = Aico(options).solve(world, problem);
+  EXPECT_GT(clipped.iterations, 2);
+  EXPECT_LT((clipped.trajectory - exact).cwiseAbs().maxCoeff(), 1e-8);
+}
+
+TEST_F(LinearGaussian, GaussNewtonCostNeverRises) {
+  AicoOptions options;
+  options.gauss_newton = 1;
+  options.max_iterations = 30;
+  options.tolerance = 1e-12;
+  const AicoResult result = Aico(options).solve(world, problem);
+  for (std::size_t k = 1; k < result.costs.size(); ++k)
+    EXPECT_LE(result.costs[k], result.costs[k - 1] + 1e-12) << k;
+}
+
 // A grasp-like problem on the arm: reach cyl1 with the grasp centre, hand's y along the
 // cylinder, away from obstacles and limits, close to the start posture.
 MotionProblem reachProblem(const Scene& scene, int T) {
@@ -277,6 +317,28 @@ TEST(Aico, ArmReachesTheTargetCylinder) {
     EXPECT_LE(result.costs[k], result.costs[k - 1]) << k;
   EXPECT_DOUBLE_EQ(result.cost, result.costs.back());
   EXPECT_NEAR(result.cost, problem.cost(world, result.trajectory), 1e-9);
+}
+
+// With a strong collision cost the Gauss-Newton form stalls on the way (the trajectory crosses
+// a kink of the cost where its steps no longer lead down: cost 8.3 here, where the reference
+// reaches 0.55); the sweeps then take over from its trajectory and reach the target.
+TEST(Aico, GaussNewtonHandsAStallToTheSweeps) {
+  Scene scene = Scene::fromFile(kScenes + "table_scene.yaml");
+  const int T = 40;
+  MotionProblem problem = reachProblem(scene, T);
+  KinematicWorld world(scene);
+  world.collisions().allowContact("finger1_distal", "cyl1");
+  AicoOptions options;
+  options.gauss_newton = 1;
+  const AicoResult result = Aico(options).solve(world, problem);
+  EXPECT_TRUE(result.stalled);
+  EXPECT_TRUE(result.converged);
+  world.setConfiguration(result.trajectory.row(T).transpose());
+  const Eigen::Vector3d centre =
+      world.kinematics().linkPose(scene.robot->linkIndex("grasp_center")).translation();
+  EXPECT_LT((centre - scene.object("cyl1").pose().translation()).norm(), 0.03);
+  EXPECT_LT(result.cost, 2.0);
+  EXPECT_EQ(static_cast<int>(result.costs.size()), result.iterations);
 }
 
 TEST(AicoOptions, DeclaredWithRanges) {

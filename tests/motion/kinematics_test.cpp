@@ -115,8 +115,20 @@ void expectJacobiansMatchFiniteDifferences(const RobotModel& robot, Kinematics& 
   for (int link = 0; link < robot.linkCount(); ++link) {
     Eigen::Vector3d local(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1));
     kin.update(q);
-    Eigen::MatrixXd Jp = kin.positionJacobian(link, kin.pointPosition(link, local));
+    const Eigen::Vector3d world_point = kin.pointPosition(link, local);
+    Eigen::MatrixXd Jp = kin.positionJacobian(link, world_point);
     Eigen::MatrixXd Jw = kin.angularJacobian(link);
+    // The allocation-free rows are u^T J for any direction u, added with their scale.
+    const Eigen::Vector3d u(rng.normal(), rng.normal(), rng.normal());
+    Eigen::RowVectorXd row = Eigen::RowVectorXd::Ones(robot.dof());
+    kin.addDirectionalJacobian(link, world_point, u, -2.0, row);
+    EXPECT_LT((row - (Eigen::RowVectorXd::Ones(robot.dof()) - 2.0 * u.transpose() * Jp))
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-12);
+    row.setZero();
+    kin.addAngularJacobian(link, u, 0.5, row);
+    EXPECT_LT((row - 0.5 * u.transpose() * Jw).cwiseAbs().maxCoeff(), 1e-12);
     for (int k = 0; k < robot.dof(); ++k) {
       Eigen::VectorXd qp = q, qm = q;
       qp[k] += h;

@@ -77,6 +77,26 @@ TEST(MotionPlanner, AicoKeepsItsPlanWhenItIsGood) {
   EXPECT_TRUE(plan.measures.s);
 }
 
+// The fast layer (AICO's Gauss-Newton form on sphere-covered links) plans the shipped grasp of
+// grasp_1 as the reference does, with far fewer task evaluations: what makes it fast.
+TEST(MotionPlanner, FastLayerPlansTheGraspWithFewerEvaluations) {
+  MotionPrimitive grasp = MotionPrimitive::fromFile(kPrimitives + "grasp_cylinder.yaml");
+  Scene scene = Scene::fromFile(kPrimitives + "scenarios/grasp_1.yaml");
+  AicoOptions fast;
+  fast.gauss_newton = 1;
+  fast.proximity_spheres = 0.003;
+  const MotionPlan reference =
+      planPrimitive(grasp, scene, grasp.defaultBindings(scene), PlannerChoice::Aico, {}, {});
+  const MotionPlan plan =
+      planPrimitive(grasp, scene, grasp.defaultBindings(scene), PlannerChoice::Aico, fast, {});
+  ASSERT_TRUE(reference.measures.s && reference.collision_free);
+  EXPECT_TRUE(plan.aico.converged);
+  EXPECT_TRUE(plan.measures.s);
+  EXPECT_TRUE(plan.collision_free);
+  EXPECT_LT(plan.measures.d, 0.01);
+  EXPECT_LT(2 * plan.aico.task_evaluations, reference.aico.task_evaluations);
+}
+
 TEST(MotionPlanner, PlannerNames) {
   EXPECT_EQ(plannerChoiceFromName("aico+ompl"), PlannerChoice::AicoThenOmpl);
   EXPECT_EQ(plannerChoiceFromName("ompl"), PlannerChoice::Ompl);

@@ -15,18 +15,14 @@
 #include "nidplan/motion/proximity_task.h"
 #include "nidplan/motion/scene.h"
 #include "nidplan/util/random.h"
+#include "support/random_configuration.h"
 
 namespace nidplan::motion {
 namespace {
 
 const std::string kScenes = std::string(NIDPLAN_TEST_DATA) + "/scenes/";
 
-Eigen::VectorXd randomConfiguration(const RobotModel& robot, util::Rng& rng, double shrink) {
-  Eigen::VectorXd q(robot.dof());
-  for (int i = 0; i < robot.dof(); ++i)
-    q[i] = shrink * rng.uniform(robot.dofJoint(i).lower, robot.dofJoint(i).upper);
-  return q;
-}
+using testing::randomConfiguration;
 
 // Central differences; returns the largest entry-wise error against the analytic Jacobian.
 double jacobianError(KinematicWorld& world, const TaskMap& map, const Eigen::VectorXd& q,
@@ -155,17 +151,22 @@ TEST_F(Worlds, ProximityTaskKnownValue) {
 
 // Random configurations at which the set of close pairs is the same at q and at q +- h, with
 // no penetration, so that the hinge is smooth there.
+// `spheres` > 0: in the sphere-covered geometry of that error.
 void checkProximityJacobian(const Scene& scene, const ProximityTask& task, std::uint64_t seed,
-                            double shrink, int wanted, double h, double tolerance) {
+                            double shrink, int wanted, double h, double tolerance,
+                            double spheres = 0.0) {
   KinematicWorld w(scene);
   w.collisions().setDistanceTolerance(1e-9);  // GJK's noise would swamp the differences
+  w.setProximitySpheres(spheres);
   util::Rng rng(seed);
+  std::vector<std::pair<BodyPair, Proximity>> close;
   auto signature = [&](const Eigen::VectorXd& q, bool* penetrating) {
     w.setConfiguration(q);
     std::vector<std::pair<int, int>> s;
-    for (const auto& [pair, p] : w.collisions().closePairs(task.margin())) {
+    w.closePairs(task.margin(), close);
+    for (const auto& [pair, p] : close) {
       s.emplace_back(pair.a, pair.b);
-      if (p.distance < 1e-3)
+      if (p.distance < 1e-3 && spheres == 0.0)  // the closed forms hold inside too
         *penetrating = true;
     }
     return s;
@@ -200,6 +201,16 @@ TEST_F(Worlds, ProximityTaskJacobianArmAndHand) {
   // FCL's GJK between cylinders jumps by about 1e-6 m between nearby configurations (seen at
   // rim-to-side contacts), so the step is larger here; J's entries are up to about 1 / margin.
   checkProximityJacobian(arm, ProximityTask(0.1), 12, 0.6, 10, 1e-3, 1e-2);
+}
+
+// The closed forms have no GJK noise: the sphere-covered geometry's Jacobian holds to a tight
+// tolerance at a small step (where the nearest sphere of each pair stays the same).
+TEST_F(Worlds, ProximityTaskJacobianArmAndHandSphereCover) {
+  checkProximityJacobian(arm, ProximityTask(0.1), 12, 0.6, 10, 1e-6, 1e-5, 0.003);
+}
+
+TEST_F(Worlds, ProximityTaskJacobianPlanarSphereCover) {
+  checkProximityJacobian(planar, ProximityTask(0.2), 11, 1.0, 10, 1e-6, 1e-6, 0.002);
 }
 
 }  // namespace

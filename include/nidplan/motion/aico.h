@@ -22,6 +22,12 @@ struct AicoOptions {
   double max_step = 0.5;            // clip of one relocation step, per joint
   double terminal_precision = 1.0;  // V_T^-1 at t = T
   double start_precision = 1e10;    // S_0^-1: q_0 is fixed
+  // How the messages are solved: 0, the reference note's sweeps with relocation; 1, the whole
+  // linearised trajectory at once per iteration (aico_gauss_newton.h), without relocation.
+  int gauss_newton = 0;
+  // The geometry of the proximity task maps: 0, the exact shapes (FCL's GJK); > 0, the links
+  // covered by spheres sticking out at most this far (m), with closed-form distances.
+  double proximity_spheres = 0.0;
 
   /// The settings with their ranges and defaults, for a tuner or the command line.
   static std::vector<TunableParameter> declared();
@@ -39,6 +45,9 @@ struct AicoResult {
   double cost = 0.0;
   std::vector<double> costs;  // after each sweep (of the kept trajectory)
   std::string breakdown;      // why the messages broke down (AicoBreakdown); empty if they did not
+  // The Gauss-Newton form stopped where its steps no longer lowered the cost; the reference
+  // sweeps then went on from there (their sweeps are counted in iterations).
+  bool stalled = false;
 };
 
 class Aico {

@@ -25,6 +25,9 @@ struct CollisionShape {
   static bool admissibleSize(double v) { return v >= kMinSize && v <= kMaxSize; }
 };
 
+/// The radius of the smallest sphere about the shape's centre that holds it.
+double boundingRadius(const CollisionShape& shape);
+
 struct Link {
   std::string name;
   int parent_joint = -1;  // -1 for the root
