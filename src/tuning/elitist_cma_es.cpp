@@ -115,7 +115,7 @@ std::string ElitistCmaEs::save() const {
   return out.str();
 }
 
-ElitistCmaEs ElitistCmaEs::restore(const std::string& text) {
+ElitistCmaEs ElitistCmaEs::restore(const std::string& text, int dimension, int lambda) {
   std::istringstream in(text);
   std::string tag;
   int version = 0;
@@ -123,7 +123,15 @@ ElitistCmaEs ElitistCmaEs::restore(const std::string& text) {
   if (tag != "elitist-cma-es" || version != 1)
     throw std::runtime_error("not an elitist CMA-ES state");
   ElitistCmaEs e;
-  in >> e.n_ >> e.lambda_ >> e.generation_ >> e.f_ >> e.sigma_ >> e.p_s_;
+  in >> e.n_ >> e.lambda_;
+  if (!in)
+    throw std::runtime_error("damaged elitist CMA-ES state");
+  // before anything sized by the file: a damaged n would allocate an n x n matrix
+  if (e.n_ != dimension || e.lambda_ != lambda)
+    throw std::runtime_error("the CMA-ES state is not of " + std::to_string(dimension) +
+                             " precisions and lambda " + std::to_string(lambda) + " (it says " +
+                             std::to_string(e.n_) + " and " + std::to_string(e.lambda_) + ")");
+  in >> e.generation_ >> e.f_ >> e.sigma_ >> e.p_s_;
   if (!in || e.n_ < 1 || e.lambda_ < 1)
     throw std::runtime_error("damaged elitist CMA-ES state");
   e.k_ = Constants::forProblem(e.n_, e.lambda_);

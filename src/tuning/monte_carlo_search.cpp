@@ -45,15 +45,23 @@ std::string MonteCarloSearch::save() const {
   return out.str();
 }
 
-MonteCarloSearch MonteCarloSearch::restore(const std::string& text) {
+MonteCarloSearch MonteCarloSearch::restore(const std::string& text, const Eigen::VectorXd& lower,
+                                           const Eigen::VectorXd& upper, int batch) {
   std::istringstream in(text);
   std::string tag;
   int version = 0;
   Eigen::Index n = 0;
   MonteCarloSearch m;
-  in >> tag >> version >> n >> m.batch_ >> m.has_best_ >> m.best_f_;
-  if (tag != "monte-carlo" || version != 1 || !in || n < 1)
+  in >> tag >> version >> n >> m.batch_;
+  if (tag != "monte-carlo" || version != 1 || !in)
     throw std::runtime_error("not a Monte Carlo search state");
+  // before anything sized by the file: a damaged n would allocate n rows
+  if (n != lower.size() || m.batch_ != batch)
+    throw std::runtime_error("the Monte Carlo state is not of this run's box and batch (" +
+                             std::to_string(lower.size()) + " precisions, batch " +
+                             std::to_string(batch) + "; it says " + std::to_string(n) + " and " +
+                             std::to_string(m.batch_) + ")");
+  in >> m.has_best_ >> m.best_f_;
   m.lower_.resize(n);
   m.upper_.resize(n);
   m.best_.resize(n);
@@ -64,6 +72,8 @@ MonteCarloSearch MonteCarloSearch::restore(const std::string& text) {
       (m.lower_.array() > m.upper_.array()).any() ||
       (m.has_best_ && (std::isnan(m.best_f_) || !m.best_.allFinite())))
     throw std::runtime_error("damaged Monte Carlo search state");
+  if (m.lower_ != lower || m.upper_ != upper)
+    throw std::runtime_error("the Monte Carlo state is not of this run's box and batch");
   return m;
 }
 

@@ -167,16 +167,13 @@ Resumed resumedRun(const TuningSettings& s, const SearchBox& box) {
     if (cp.contains("search")) {
       const std::string state = cp.at("search").get<std::string>();
       // the settings matched, so the search must be this run's: its size, its lambda, its box
+      // (compared by restore() before it allocates anything the state's sizes ask for)
       if (s.optimizer == OptimizerKind::Cma) {
-        r.search.cma = std::make_unique<ElitistCmaEs>(ElitistCmaEs::restore(state));
-        if (r.search.cma->dimension() != n || r.search.cma->lambda() != s.lambda)
-          throw std::runtime_error("the CMA-ES state is not of " + std::to_string(n) +
-                                   " precisions and lambda " + std::to_string(s.lambda));
+        r.search.cma = std::make_unique<ElitistCmaEs>(
+            ElitistCmaEs::restore(state, static_cast<int>(n), s.lambda));
       } else {
-        r.search.mc = std::make_unique<MonteCarloSearch>(MonteCarloSearch::restore(state));
-        if (r.search.mc->lower().size() != n || r.search.mc->batch() != s.lambda ||
-            r.search.mc->lower() != box.lower || r.search.mc->upper() != box.upper)
-          throw std::runtime_error("the Monte Carlo state is not of this run's box and batch");
+        r.search.mc = std::make_unique<MonteCarloSearch>(
+            MonteCarloSearch::restore(state, box.lower, box.upper, s.lambda));
       }
     }
   } catch (const util::InputError&) {

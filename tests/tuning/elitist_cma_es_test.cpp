@@ -126,7 +126,7 @@ TEST(ElitistCmaEs, SavedStateContinuesExactly) {
   };
   for (int g = 0; g < 15; ++g)
     step(a);
-  ElitistCmaEs b = ElitistCmaEs::restore(a.save());
+  ElitistCmaEs b = ElitistCmaEs::restore(a.save(), 6, 8);
   for (int g = 0; g < 15; ++g) {
     step(a);
     step(b);
@@ -136,7 +136,11 @@ TEST(ElitistCmaEs, SavedStateContinuesExactly) {
   EXPECT_EQ(a.covariance(), b.covariance());
   EXPECT_EQ(a.generation(), 30u);
   EXPECT_EQ(a.save(), b.save());
-  EXPECT_THROW(ElitistCmaEs::restore("nonsense"), std::runtime_error);
+  EXPECT_THROW(ElitistCmaEs::restore("nonsense", 6, 8), std::runtime_error);
+  // a state of another size or lambda is refused (tuning_run_test checks that it is before
+  // anything the state's own sizes ask for is allocated)
+  EXPECT_THROW(ElitistCmaEs::restore(a.save(), 5, 8), std::runtime_error);
+  EXPECT_THROW(ElitistCmaEs::restore(a.save(), 6, 9), std::runtime_error);
 }
 
 TEST(ElitistCmaEs, BoxPenaltyFindsTheOptimumOnTheBoundary) {

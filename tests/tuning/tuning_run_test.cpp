@@ -4,17 +4,22 @@
 #include "nidplan/tuning/tuning_run.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <tuple>
 
 #include "nidplan/tuning/elitist_cma_es.h"
 #include "nidplan/tuning/monte_carlo_search.h"
+#include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
 
@@ -65,6 +70,69 @@ nlohmann::json midRunCheckpoint(TuningSettings& s) {
   std::stringstream saved;
   saved << std::ifstream(s.checkpoint).rdbuf();
   return nlohmann::json::parse(saved.str());
+}
+
+// A copy of checkpoint `cp` whose search state has field `field` of line `line` replaced (the
+// state's lines: tag, "n lambda generation" (CMA) or "n batch has_best best_f" (MC), ...).
+nlohmann::json withSearchField(const nlohmann::json& cp, std::size_t line, std::size_t field,
+                               const std::string& value) {
+  std::vector<std::string> lines;
+  std::istringstream in(cp.at("search").get<std::string>());
+  for (std::string l; std::getline(in, l);)
+    lines.push_back(l);
+  std::istringstream fields(lines.at(line));
+  std::vector<std::string> f;
+  for (std::string w; fields >> w;)
+    f.push_back(w);
+  f.at(field) = value;
+  std::string joined;
+  for (const std::string& w : f)
+    joined += (joined.empty() ? "" : " ") + w;
+  lines[line] = joined;
+  std::string text;
+  for (const std::string& l : lines)
+    text += l + "\n";
+  nlohmann::json out = cp;
+  out["search"] = text;
+  return out;
+}
+
+// What `what` returns when run in a child process whose address space may grow by at most
+// `headroom` bytes: an allocation beyond that fails there (std::bad_alloc) and says so.
+std::string underAddressSpaceLimit(std::size_t headroom, const std::function<std::string()>& what) {
+  int fds[2];
+  if (::pipe(fds) != 0)
+    return "no pipe";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::close(fds[0]);
+    std::string said;
+    long pages = 0;
+    std::ifstream("/proc/self/statm") >> pages;  // the address space in use, in pages
+    const rlim_t limit =
+        static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE)) + headroom;
+    const rlimit rl{limit, limit};
+    if (pages <= 0 || ::setrlimit(RLIMIT_AS, &rl) != 0)
+      said = "no limit set";
+    else
+      try {
+        said = what();
+      } catch (const std::exception& e) {
+        said = std::string("exception: ") + e.what();
+      }
+    if (::write(fds[1], said.data(), said.size()) < 0)
+      ::_exit(1);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string said;
+  char buf[512];
+  for (ssize_t got; (got = ::read(fds[0], buf, sizeof buf)) > 0;)
+    said.append(buf, static_cast<std::size_t>(got));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? said : "the child died: " + said;
 }
 
 }  // namespace
@@ -127,25 +195,7 @@ TEST(TuningRun, RefusesADamagedSearchStateBeforeAnyTrial) {
   const nlohmann::json good = midRunCheckpoint(part);
   // the state's lines: tag, "n lambda generation", "f sigma p_s", x, p_c, C rows, engine
   auto damaged = [&](std::size_t line, std::size_t field, const std::string& value) {
-    std::vector<std::string> lines;
-    std::istringstream in(good.at("search").get<std::string>());
-    for (std::string l; std::getline(in, l);)
-      lines.push_back(l);
-    std::istringstream fields(lines.at(line));
-    std::vector<std::string> f;
-    for (std::string w; fields >> w;)
-      f.push_back(w);
-    f.at(field) = value;
-    std::string joined;
-    for (const std::string& w : f)
-      joined += (joined.empty() ? "" : " ") + w;
-    lines[line] = joined;
-    std::string text;
-    for (const std::string& l : lines)
-      text += l + "\n";
-    nlohmann::json cp = good;
-    cp["search"] = text;
-    std::ofstream(part.checkpoint) << cp.dump();
+    std::ofstream(part.checkpoint) << withSearchField(good, line, field, value).dump();
   };
   std::atomic<int> trials{0};
   auto counting = [&](const Eigen::VectorXd& y, std::size_t k, std::uint64_t seed) {
@@ -213,6 +263,49 @@ TEST(TuningRun, RefusesADamagedSearchStateBeforeAnyTrial) {
   std::ofstream(mc.checkpoint) << mc_good.dump();
   EXPECT_NO_THROW(checkResumable(mc, b));
   std::remove(mc.checkpoint.c_str());
+}
+
+// A size in the search state is compared with the run's before anything of that size is
+// allocated: under an address-space limit of 256 MB more than in use, a state claiming 20,000 or
+// 400,000 precisions (a 3.2 GB or 1.3 TB covariance) or 10^11 Monte Carlo rows is refused for
+// its size, where allocating first would fail with std::bad_alloc (or abort a sanitizer).
+TEST(TuningRun, AnOversizedSearchStateIsRefusedBeforeAnyAllocationOfItsSize) {
+  for (const OptimizerKind kind : {OptimizerKind::Cma, OptimizerKind::MonteCarlo}) {
+    const bool cma = kind == OptimizerKind::Cma;
+    TuningSettings s = settings();
+    s.optimizer = kind;
+    s.checkpoint = tempFile(cma ? "oversized-cma" : "oversized-mc");
+    const nlohmann::json good = midRunCheckpoint(s);
+    const std::vector<std::string> sizes =
+        cma ? std::vector<std::string>{"20000", "400000"}
+            : std::vector<std::string>{"20000000", "100000000000"};
+    for (const std::string& n : sizes) {
+      SCOPED_TRACE(n);
+      std::ofstream(s.checkpoint) << withSearchField(good, 1, 0, n).dump();
+      const std::string said = underAddressSpaceLimit(256u << 20, [&]() -> std::string {
+        try {
+          checkResumable(s, box());
+          return "resumed";
+        } catch (const util::InputError& e) {
+          return e.message();
+        }
+      });
+      EXPECT_NE(said.find("damaged checkpoint"), std::string::npos) << said;
+      EXPECT_NE(said.find(cma ? "not of 3 precisions" : "not of this run's box"), std::string::npos)
+          << said;
+      EXPECT_NE(said.find("it says " + n), std::string::npos) << said;
+      EXPECT_EQ(said.find("bad_alloc"), std::string::npos) << said;
+    }
+    // the limit itself is no obstacle to a resume: the intact state restores under it
+    std::ofstream(s.checkpoint) << good.dump();
+    EXPECT_EQ(underAddressSpaceLimit(256u << 20,
+                                     [&]() -> std::string {
+                                       checkResumable(s, box());
+                                       return "resumable";
+                                     }),
+              "resumable");
+    std::remove(s.checkpoint.c_str());
+  }
 }
 
 TEST(TuningRun, CmaEsFindsTheSuccessfulRegionAndBeatsMonteCarlo) {

@@ -51,9 +51,11 @@ class ElitistCmaEs {
   std::size_t generation() const { return generation_; }
 
   /// The complete state (parent, sigma, paths, C, generation, random engine) as text, and back:
-  /// a restored optimiser continues exactly as the saved one would have.
+  /// a restored optimiser continues exactly as the saved one would have. restore() refuses
+  /// (std::runtime_error) a state not of `dimension` and `lambda` before allocating anything
+  /// sized by the text, so that a damaged size cannot exhaust memory.
   std::string save() const;
-  static ElitistCmaEs restore(const std::string& text);
+  static ElitistCmaEs restore(const std::string& text, int dimension, int lambda);
 
  private:
   ElitistCmaEs() = default;

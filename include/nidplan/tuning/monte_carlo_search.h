@@ -23,7 +23,11 @@ class MonteCarloSearch {
   int batch() const { return batch_; }
 
   std::string save() const;
-  static MonteCarloSearch restore(const std::string& text);
+  /// The saved state; std::runtime_error if it is damaged or not of this box and batch, the
+  /// sizes compared before anything sized by the text is allocated.
+  static MonteCarloSearch restore(const std::string& text, const Eigen::VectorXd& lower,
+                                  const Eigen::VectorXd& upper, int batch);
+  bool hasBest() const { return has_best_; }
 
  private:
   MonteCarloSearch() = default;
