@@ -7,8 +7,10 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
+#include "checkpoint_consistency.h"
 #include "nidplan/tuning/elitist_cma_es.h"
 #include "nidplan/tuning/monte_carlo_search.h"
 #include "nidplan/util/atomic_file.h"
@@ -162,6 +164,10 @@ Resumed resumedRun(const TuningSettings& s, const SearchBox& box) {
     r.evals = cp.at("evaluations").get<std::size_t>();
     if (r.restart > s.restarts || r.evals > s.evaluations || r.restarts.size() != r.restart)
       throw std::runtime_error("restart or evaluation counts beyond the run's budget");
+    if (cp.contains("current") != cp.contains("search"))
+      throw std::runtime_error("a search without its current best, or a best without its search");
+    std::optional<double> search_fitness;
+    std::optional<std::size_t> generations;
     if (cp.contains("current"))
       r.current = bestFrom(cp.at("current"), n);
     if (cp.contains("search")) {
@@ -171,11 +177,20 @@ Resumed resumedRun(const TuningSettings& s, const SearchBox& box) {
       if (s.optimizer == OptimizerKind::Cma) {
         r.search.cma = std::make_unique<ElitistCmaEs>(
             ElitistCmaEs::restore(state, static_cast<int>(n), s.lambda));
+        search_fitness = r.search.cma->parentFitness();
+        generations = r.search.cma->generation();
       } else {
         r.search.mc = std::make_unique<MonteCarloSearch>(
             MonteCarloSearch::restore(state, box.lower, box.upper, s.lambda));
+        if (!r.search.mc->hasBest())
+          throw std::runtime_error("the Monte Carlo state has no best after a generation");
+        search_fitness = r.search.mc->bestFitness();
       }
     }
+    detail::checkConsistent(
+        {r.log, r.restarts, r.restart, r.evals, cp.contains("current") ? &r.current : nullptr,
+         search_fitness, generations},
+        s, box);
   } catch (const util::InputError&) {
     throw;
   } catch (const std::exception& e) {  // right settings, but a damaged body

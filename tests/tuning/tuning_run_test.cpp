@@ -308,6 +308,114 @@ TEST(TuningRun, AnOversizedSearchStateIsRefusedBeforeAnyAllocationOfItsSize) {
   }
 }
 
+// A checkpoint is written whole by one run, so parts that disagree are damage, refused before
+// any trial and named, where resuming them would change the result in silence (a best gamma of
+// -1 in the summary, a log cut short, a restart ending early).
+TEST(TuningRun, RefusesACheckpointWhosePartsDisagree) {
+  for (const OptimizerKind kind : {OptimizerKind::Cma, OptimizerKind::MonteCarlo}) {
+    const bool cma = kind == OptimizerKind::Cma;
+    SCOPED_TRACE(cma ? "cma" : "mc");
+    TuningSettings s = settings();
+    s.optimizer = kind;
+    s.checkpoint = tempFile(cma ? "disagree-cma" : "disagree-mc");
+    // three generations into the second restart
+    s.stop_after_generations = 33;
+    tune(synthetic, box(), s);
+    s.stop_after_generations = 0;
+    const nlohmann::json good = nlohmann::json::parse(util::readFile(s.checkpoint));
+    ASSERT_EQ(good.at("restart"), 1);
+    const double g = good.at("current").at("gamma").get<double>();
+    const std::size_t evals = good.at("evaluations").get<std::size_t>();
+    using Edit = std::function<void(nlohmann::json&)>;
+    const std::vector<std::tuple<std::string, Edit, std::string>> cases = {
+        {"negative gamma", [](nlohmann::json& cp) { cp["current"]["gamma"] = -1.0; },
+         "current.gamma -1 is not a gamma"},
+        {"a gamma its measures do not give",
+         [&](nlohmann::json& cp) { cp["current"]["gamma"] = g / 2; }, "is not the gamma of its"},
+        {"a finished restart's gamma",
+         [](nlohmann::json& cp) { cp["restarts"][0]["gamma"] = -0.5; },
+         "restart 1's best.gamma -0.5 is not a gamma"},
+        {"a success rate of no 3 scenarios",
+         [](nlohmann::json& cp) { cp["current"]["measures"][6] = 0.5; },
+         "success rate 0.5 that 3 scenarios cannot give"},
+        {"a negative measure", [](nlohmann::json& cp) { cp["current"]["measures"][0] = -0.1; },
+         "measure -0.1 that is not finite and non-negative"},
+        {"an empty log", [](nlohmann::json& cp) { cp["log"] = nlohmann::json::array(); },
+         "the log has 0 rows"},
+        {"a log a row short", [](nlohmann::json& cp) { cp["log"].erase(cp["log"].size() - 1); },
+         "the log has " + std::to_string(good.at("log").size() - 1) + " rows"},
+        {"evaluations a generation beyond the log",
+         [&](nlohmann::json& cp) { cp["evaluations"] = evals + 10; },
+         "the log has " + std::to_string(good.at("log").size()) + " rows, where 1 finished " +
+             "restarts and " + std::to_string(evals + 10) + " evaluations write"},
+        {"evaluations no generation ends at",
+         [&](nlohmann::json& cp) { cp["evaluations"] = evals + 1; },
+         std::to_string(evals + 1) + " evaluations, a count no generation"},
+        {"a log row of another evaluation",
+         [](nlohmann::json& cp) { cp["log"][2][1] = cp["log"][2][1].get<int>() + 1; },
+         "log row 3 is at restart 0"},
+        {"a best gamma that grows",
+         [](nlohmann::json& cp) { cp["log"][2][2] = cp["log"][1][2].get<double>() * 2 + 1; },
+         "log row 3's best gamma is worse than the row before"},
+        {"a log whose last row is not current",
+         [](nlohmann::json& cp) {
+           auto& last = cp["log"][cp["log"].size() - 1];
+           last[2] = last[2].get<double>() * 0.999;
+         },
+         "current (gamma"},
+        {"a finished restart's best not its last row",
+         [](nlohmann::json& cp) {
+           auto& last = cp["log"][30];  // the first restart's: 31 rows of 301 evaluations
+           last[3] = 1.0 - last[3].get<double>();
+         },
+         "restart 1's best (gamma"},
+        {"a search without its best", [](nlohmann::json& cp) { cp.erase("current"); },
+         "a search without its current best"},
+        {"evaluations between restarts",
+         [](nlohmann::json& cp) {
+           cp.erase("current");
+           cp.erase("search");
+         },
+         "evaluations between restarts, where a run writes 0"},
+        {"a search whose fitness is not current's",
+         [&](nlohmann::json& cp) {
+           cp = withSearchField(cp, cma ? 2 : 1, cma ? 0 : 3, std::to_string(g * 3));
+         },
+         "the search's fitness"},
+    };
+    std::vector<std::tuple<std::string, Edit, std::string>> all = cases;
+    if (cma)  // the CMA-ES counts its generations
+      all.emplace_back(
+          "a generation count of another log",
+          [](nlohmann::json& cp) { cp = withSearchField(cp, 1, 2, "7"); },
+          "the CMA-ES state is at generation 7, the log at 3");
+    std::atomic<int> trials{0};
+    auto counting = [&](const Eigen::VectorXd& y, std::size_t k, std::uint64_t seed) {
+      ++trials;
+      return synthetic(y, k, seed);
+    };
+    for (const auto& [name, edit, says] : all) {
+      SCOPED_TRACE(name);
+      trials = 0;
+      nlohmann::json cp = good;
+      edit(cp);
+      std::ofstream(s.checkpoint) << cp.dump();
+      try {
+        tune(counting, box(), s, true);
+        ADD_FAILURE() << "resumed";
+      } catch (const util::InputError& e) {
+        EXPECT_EQ(e.where().file, s.checkpoint);
+        EXPECT_NE(e.message().find("damaged checkpoint: "), std::string::npos) << e.message();
+        EXPECT_NE(e.message().find(says), std::string::npos) << e.message();
+      }
+      EXPECT_EQ(trials.load(), 0);
+    }
+    std::ofstream(s.checkpoint) << good.dump();  // the intact one resumes
+    EXPECT_TRUE(tune(counting, box(), s, true).finished);
+    std::remove(s.checkpoint.c_str());
+  }
+}
+
 TEST(TuningRun, CmaEsFindsTheSuccessfulRegionAndBeatsMonteCarlo) {
   TuningSettings cma = settings(), mc = settings();
   mc.optimizer = OptimizerKind::MonteCarlo;
