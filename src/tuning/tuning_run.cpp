@@ -301,6 +301,7 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
         }
       });
     }
+    result.evaluations += count;
     for (std::size_t c = 0; c < count; ++c) {
       result.scenario_runs += done[c];
       for (std::size_t i = 0; i < done[c]; ++i)

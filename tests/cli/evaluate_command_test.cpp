@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/background_nidplan.h"
 #include "support/run_nidplan.h"
 
 namespace {
@@ -117,7 +118,15 @@ TEST(EvaluateCommand, ResumedRunEndsAsTheUninterruptedOne) {
                            "scenarios/home_2.yaml --noise 0:0.2:0.1 --samples 2 --out " + out;
   const auto whole = nidplan::testing::runNidplan(args);
   ASSERT_EQ(whole.code, 0) << whole.err;
+  EXPECT_NE(whole.err.find("3 of 3 noise levels to run in this call"), std::string::npos)
+      << whole.err;
   const std::string csv = nidplan::testing::readText(out + "/success_by_noise.csv");
+  // resumed when finished, it runs no level (started over, it would write the same CSV)
+  const auto finished = nidplan::testing::runNidplan(args + " --resume");
+  ASSERT_EQ(finished.code, 0) << finished.err;
+  EXPECT_NE(finished.err.find("0 of 3 noise levels to run in this call"), std::string::npos)
+      << finished.err;
+  EXPECT_EQ(nidplan::testing::readText(out + "/success_by_noise.csv"), csv);
   const std::string checkpoint = out + "/checkpoint-evaluate.json";
   nlohmann::json cp = nlohmann::json::parse(nidplan::testing::readText(checkpoint));
   ASSERT_EQ(cp["levels"].size(), 3u);
@@ -127,6 +136,8 @@ TEST(EvaluateCommand, ResumedRunEndsAsTheUninterruptedOne) {
   std::filesystem::remove(out + "/success_by_noise.csv");
   const auto resumed = nidplan::testing::runNidplan(args + " --resume");
   ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("2 of 3 noise levels to run in this call"), std::string::npos)
+      << resumed.err;
   EXPECT_EQ(nidplan::testing::readText(out + "/success_by_noise.csv"), csv);
   EXPECT_EQ(nlohmann::json::parse(nidplan::testing::readText(checkpoint))["levels"].size(), 3u);
   const auto other = nidplan::testing::runNidplan(

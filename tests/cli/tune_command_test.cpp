@@ -13,10 +13,19 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/background_nidplan.h"
 #include "support/run_nidplan.h"
 
 namespace {
 const std::string kPrimitives = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
+
+// Every file in `dir`, by name, with its contents.
+std::map<std::string, std::string> folderFiles(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    out[e.path().filename().string()] = nidplan::testing::readText(e.path().string());
+  return out;
+}
 }  // namespace
 
 TEST(TuneCommand, SmallRunWritesItsFilesAndResumesToTheSameResult) {
@@ -52,6 +61,10 @@ TEST(TuneCommand, SmallRunWritesItsFilesAndResumesToTheSameResult) {
   const auto again = nidplan::testing::runNidplan(args + " --resume");
   EXPECT_EQ(again.code, r.code) << again.err;
   EXPECT_EQ(nidplan::testing::readText(out + "/precisions.yaml"), precisions);
+  // ... and runs nothing (started over, it would have written the same files)
+  EXPECT_NE(again.err.find("cma: 0 of the run's 42 evaluations and 0 scenario runs in this call"),
+            std::string::npos)
+      << again.err;
   // ... but a run whose trials plan otherwise is another run: refused, the files kept
   const auto other = nidplan::testing::runNidplan(args + " --resume --aico max_relocations=0");
   EXPECT_EQ(other.code, 2) << other.err;
@@ -329,6 +342,66 @@ TEST(TuneCommand, DamagedCheckpointIsAnInputError) {
   r = nidplan::testing::runNidplan(args + " --resume");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("damaged checkpoint"), std::string::npos) << r.err;
+  std::filesystem::remove_all(dir);
+}
+
+// A run killed after a checkpoint resumes to the uninterrupted run's files, making only the
+// evaluations the checkpoint had not (a resume that started over would write the same files);
+// the same checkpoint damaged is refused, named, before any trial.
+TEST(TuneCommand, AResumeMakesOnlyTheEvaluationsLeftAndRefusesADamagedCheckpoint) {
+  const std::string dir = ::testing::TempDir() + "nidplan-tune-part-" + std::to_string(::getpid());
+  const std::string args = "tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+                           "scenarios/home_1.yaml --evaluations 61 --restarts 1 --lambda 5 " +
+                           "--threads 1 --out ";
+  const auto whole = nidplan::testing::runNidplan(args + dir + "/whole");
+  ASSERT_TRUE(whole.code == 0 || whole.code == 1) << whole.err;
+  const std::string out = dir + "/part", checkpoint = out + "/checkpoint-cma.json";
+  {
+    nidplan::testing::BackgroundNidplan run(args + out);
+    ASSERT_TRUE(run.waitForFile(checkpoint)) << run.err();
+    run.kill();
+  }
+  const std::string good = nidplan::testing::readText(checkpoint);
+  const nlohmann::json cp = nlohmann::json::parse(good);
+  ASSERT_TRUE(cp.contains("search")) << "the run ended before it was killed";
+  const std::size_t done = cp["evaluations"].get<std::size_t>();
+  ASSERT_LT(done, 61u);
+
+  // the search state's header is "elitist-cma-es 1\nN LAMBDA GENERATION\n..."
+  auto header = [&](const std::string& n) {
+    nlohmann::json bad = cp;
+    std::string state = bad["search"];
+    const std::size_t line = state.find('\n') + 1;
+    state.replace(line, state.find(' ', line) - line, n);
+    bad["search"] = state;
+    return bad;
+  };
+  nlohmann::json negative = cp, empty = cp, beyond = cp;
+  negative["current"]["gamma"] = -1.0;
+  empty["log"] = nlohmann::json::array();
+  beyond["evaluations"] = done + 5;
+  const std::vector<std::pair<nlohmann::json, std::string>> damaged = {
+      {header("400000"), "the CMA-ES state is not of 4 precisions and lambda 5 (it says 400000"},
+      {negative, "current.gamma -1 is not a gamma"},
+      {empty, "the log has 0 rows"},
+      {beyond, "the log has " + std::to_string(cp["log"].size()) + " rows, where 0 finished " +
+                   "restarts and " + std::to_string(done + 5) + " evaluations write"},
+  };
+  for (const auto& [bad, says] : damaged) {
+    SCOPED_TRACE(says);
+    std::ofstream(checkpoint) << bad.dump();
+    const auto r = nidplan::testing::runNidplan(args + out + " --resume");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find(checkpoint + ": damaged checkpoint: " + says), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("cma restart"), std::string::npos) << r.err;  // before any trial
+  }
+  std::ofstream(checkpoint) << good;
+  const auto resumed = nidplan::testing::runNidplan(args + out + " --resume");
+  EXPECT_EQ(resumed.code, whole.code) << resumed.err;
+  EXPECT_NE(resumed.err.find("cma: " + std::to_string(61 - done) + " of the run's 61 evaluations"),
+            std::string::npos)
+      << resumed.err;
+  EXPECT_EQ(folderFiles(out), folderFiles(dir + "/whole"));
   std::filesystem::remove_all(dir);
 }
 

@@ -416,6 +416,46 @@ TEST(TuningRun, RefusesACheckpointWhosePartsDisagree) {
   }
 }
 
+// What a resume saves: each call makes only the evaluations its checkpoint had not, so that a
+// resume that threw the checkpoint away and started over (whose log would be the same) fails.
+TEST(TuningRun, AResumedCallMakesOnlyTheEvaluationsLeft) {
+  for (const bool capping : {false, true})
+    for (const OptimizerKind kind : {OptimizerKind::Cma, OptimizerKind::MonteCarlo}) {
+      const bool cma = kind == OptimizerKind::Cma;
+      SCOPED_TRACE(std::string(cma ? "cma" : "mc") + (capping ? ", capping" : ""));
+      TuningSettings s = settings();
+      s.optimizer = kind;
+      s.capping = capping;
+      s.checkpoint = tempFile("remainder");
+      const std::size_t all = s.restarts * s.evaluations;  // 602
+      s.stop_after_generations = 7;
+      const TuningResult first = tune(synthetic, box(), s);
+      // CMA-ES: the first parent and 7 generations of 10; MC: 7 generations
+      EXPECT_EQ(first.evaluations, cma ? 71u : 70u);
+      s.stop_after_generations = 30;  // the rest of the first restart and into the second
+      const TuningResult second = tune(synthetic, box(), s, true);
+      // CMA-ES: 23 generations end the first restart (71 + 230 = 301), then the second's first
+      // parent and 7 generations; MC: 24 generations to 301 (the last of 1), then 6
+      EXPECT_EQ(second.evaluations, cma ? 230u + 71u : 231u + 60u);
+      s.stop_after_generations = 0;
+      const TuningResult last = tune(synthetic, box(), s, true);
+      EXPECT_TRUE(last.finished);
+      EXPECT_EQ(last.evaluations, all - first.evaluations - second.evaluations);
+      for (const TuningResult* r : {&first, &second, &last}) {
+        if (capping)
+          EXPECT_LE(r->scenario_runs, r->evaluations * s.scenarios);
+        else
+          EXPECT_EQ(r->scenario_runs, r->evaluations * s.scenarios);
+      }
+      // resuming the finished run makes none
+      const TuningResult again = tune(synthetic, box(), s, true);
+      EXPECT_EQ(again.evaluations, 0u);
+      EXPECT_EQ(again.scenario_runs, 0u);
+      EXPECT_EQ(logCsv(again), logCsv(last));
+      std::remove(s.checkpoint.c_str());
+    }
+}
+
 TEST(TuningRun, CmaEsFindsTheSuccessfulRegionAndBeatsMonteCarlo) {
   TuningSettings cma = settings(), mc = settings();
   mc.optimizer = OptimizerKind::MonteCarlo;

@@ -156,6 +156,9 @@ int run(const EvaluateOptions& o) {
       by_tuned.push_back(t);
     }
   }
+  // what this call runs, so that a resume is told from an evaluation started over
+  std::fprintf(stderr, "nidplan evaluate: %zu of %zu noise levels to run in this call\n",
+               levels.size() - by_expert.size(), levels.size());
   // a level the sampler cannot arrange is found before the trials of any
   for (std::size_t l = by_expert.size(); l < levels.size(); ++l)
     tuning::checkNoiseLevel(context, levels[l], o.samples, util::Rng::derive(o.seed, l));

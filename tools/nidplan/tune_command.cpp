@@ -232,7 +232,10 @@ int run(const TuneOptions& o) {
     tuning::TuningResult r = tuning::tune(evaluate, box, s, resume, progress);
     if (tty)
       std::fprintf(stderr, "\n");
-    std::fprintf(stderr, "%s: %zu scenario runs in this call%s\n", name.c_str(), r.scenario_runs,
+    // what this call did, so that a resume is told from a run started over
+    std::fprintf(stderr,
+                 "%s: %zu of the run's %zu evaluations and %zu scenario runs in this call%s\n",
+                 name.c_str(), r.evaluations, total, r.scenario_runs,
                  s.capping ? " (capping skipped the runs that could not change the search)" : "");
     // each optimizer's log as soon as it is done: with `both`, CMA's while MC runs
     util::writeFileAtomically(out + "/log-" + name + ".csv", tuning::logCsv(r));

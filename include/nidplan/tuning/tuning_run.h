@@ -70,6 +70,9 @@ struct TuningResult {
   std::vector<LogRow> log;
   std::vector<BestCandidate> restarts;  // the best of each finished restart
   bool finished = false;
+  /// Evaluations (candidates, the first parents included) made by this call: a resumed call
+  /// makes only those its checkpoint had not.
+  std::size_t evaluations = 0;
   /// Scenario runs made by this call (with capping, fewer than candidates x scenarios).
   std::size_t scenario_runs = 0;
   /// The best over the finished restarts (lowest gamma).

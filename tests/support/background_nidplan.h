@@ -1,0 +1,103 @@
+#pragma once
+// Runs the nidplan program in the background (NIDPLAN_BINARY), as a user who interrupts it:
+// the tests wait for a line on its stderr or for a file, then kill it with SIGKILL, which no
+// program can catch, to see what an interrupted run leaves.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <filesystem>
+#include <string>
+
+namespace nidplan::testing {
+
+class BackgroundNidplan {
+ public:
+  explicit BackgroundNidplan(const std::string& args) {
+    int fds[2];
+    if (::pipe(fds) != 0)
+      return;
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::dup2(fds[1], STDERR_FILENO);
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, STDOUT_FILENO);
+      ::close(fds[0]);
+      const std::string cmd = std::string("exec ") + NIDPLAN_BINARY + " " + args;
+      ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    ::close(fds[1]);
+    err_fd_ = fds[0];
+  }
+  ~BackgroundNidplan() {
+    kill();
+    if (err_fd_ >= 0)
+      ::close(err_fd_);
+  }
+  BackgroundNidplan(const BackgroundNidplan&) = delete;
+  BackgroundNidplan& operator=(const BackgroundNidplan&) = delete;
+
+  /// Reads stderr until it holds `text` (true) or ends (false).
+  bool waitForText(const std::string& text) {
+    while (err_.find(text) == std::string::npos)
+      if (!readSome(true))
+        return false;
+    return true;
+  }
+
+  /// Waits until `file` exists (true) or the program has exited (false, unless the file
+  /// appeared as it did). Reads stderr meanwhile, so that the program never blocks on it.
+  bool waitForFile(const std::string& file) {
+    ::fcntl(err_fd_, F_SETFL, ::fcntl(err_fd_, F_GETFL) | O_NONBLOCK);
+    for (;;) {
+      if (std::filesystem::exists(file))
+        return true;
+      int status = 0;
+      if (pid_ <= 0 || ::waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        return std::filesystem::exists(file);
+      }
+      readSome(false);
+      ::usleep(1000);
+    }
+  }
+
+  /// SIGKILL; true if it was still running then.
+  bool kill() {
+    if (pid_ <= 0)
+      return false;
+    const bool running = ::kill(pid_, SIGKILL) == 0;
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return running && WIFSIGNALED(status);
+  }
+
+  /// What it wrote to stderr so far.
+  const std::string& err() const { return err_; }
+
+ private:
+  bool readSome(bool blocking) {
+    char buf[4096];
+    for (;;) {
+      const ssize_t got = ::read(err_fd_, buf, sizeof buf);
+      if (got > 0) {
+        err_.append(buf, static_cast<std::size_t>(got));
+        return true;
+      }
+      if (got < 0 && errno == EINTR)
+        continue;
+      return got < 0 && !blocking && errno == EAGAIN;
+    }
+  }
+
+  pid_t pid_ = -1;
+  int err_fd_ = -1;
+  std::string err_;
+};
+
+}  // namespace nidplan::testing
