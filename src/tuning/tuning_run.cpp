@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -118,6 +119,10 @@ namespace {
 json resumableCheckpoint(const TuningSettings& s, const SearchBox& box) {
   if (s.checkpoint.empty())
     throw util::InputError("--resume needs a checkpoint file");
+  if (!std::filesystem::exists(s.checkpoint))
+    throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
+                           "no checkpoint to resume (a run stopped before its first checkpoint "
+                           "leaves none: start it again without --resume)");
   json cp;
   try {
     cp = json::parse(util::readFile(s.checkpoint));
@@ -339,6 +344,10 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
       cp["search"] = search.save();
       cp["current"] = toJson(current);
     }
+    // the folder only now: a run stopped before its first checkpoint leaves no empty one
+    const std::filesystem::path folder = std::filesystem::path(s.checkpoint).parent_path();
+    if (!folder.empty())
+      std::filesystem::create_directories(folder);
     util::writeFileAtomically(s.checkpoint, cp.dump());
   };
 

@@ -175,3 +175,45 @@ TEST(EvaluateCommand, ResumedRunEndsAsTheUninterruptedOne) {
   EXPECT_NE(damaged.err.find("not a checkpoint"), std::string::npos) << damaged.err;
   std::filesystem::remove_all(out);
 }
+
+// An evaluation killed before its first level's checkpoint (during that level's trials) leaves
+// no folder; --resume says there is no checkpoint, and the evaluation started
+// again writes the uninterrupted one's files.
+TEST(EvaluateCommand, KilledBeforeItsFirstCheckpointItLeavesNoFolderAndRunsAgainAlike) {
+  const std::string dir =
+      ::testing::TempDir() + "nidplan-eval-killed-" + std::to_string(::getpid());
+  std::string args = "evaluate " + kPrimitives + "homing.yaml --scenarios";
+  for (int k = 1; k <= 6; ++k)
+    args += " " + kPrimitives + "scenarios/home_" + std::to_string(k) + ".yaml";
+  args += " --noise 0:0.1:0.05 --samples 2 --threads 1 --out ";
+  const auto whole = nidplan::testing::runNidplan(args + dir + "/whole");
+  ASSERT_EQ(whole.code, 0) << whole.err;
+  const std::string out = dir + "/killed";
+  {
+    nidplan::testing::BackgroundNidplan run(args + out);
+    ASSERT_TRUE(run.waitForText("noise levels to run in this call")) << run.err();
+    // into its first trials (the first checkpoint comes some 40 trials, about 0.5 s, later):
+    // killed at once, it would not yet have come to where it made its folder before
+    ::usleep(50 * 1000);
+    ASSERT_TRUE(run.kill()) << run.err();
+  }
+  // as for tune: no folder without a checkpoint (the kill all but always precedes the first)
+  const bool checkpointed = std::filesystem::exists(out + "/checkpoint-evaluate.json");
+  EXPECT_TRUE(checkpointed || !std::filesystem::exists(out));
+  if (!checkpointed) {
+    const auto resume = nidplan::testing::runNidplan(args + out + " --resume");
+    EXPECT_EQ(resume.code, 2) << resume.err;
+    EXPECT_NE(resume.err.find(out + "/checkpoint-evaluate.json: no checkpoint to resume"),
+              std::string::npos)
+        << resume.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  const auto again = nidplan::testing::runNidplan(args + out + (checkpointed ? " --resume" : ""));
+  ASSERT_EQ(again.code, 0) << again.err;
+  for (const char* file :
+       {"/success_by_noise.csv", "/success_by_noise.svg", "/checkpoint-evaluate.json"})
+    EXPECT_EQ(nidplan::testing::readText(out + file),
+              nidplan::testing::readText(dir + "/whole" + file))
+        << file;
+  std::filesystem::remove_all(dir);
+}

@@ -345,6 +345,47 @@ TEST(TuneCommand, DamagedCheckpointIsAnInputError) {
   std::filesystem::remove_all(dir);
 }
 
+// A run killed before its first checkpoint (here during the expert's trials) leaves no folder, so
+// nothing that --resume would find empty and refuse;
+// --resume says there is no checkpoint, and the run started again ends as an uninterrupted one.
+TEST(TuneCommand, KilledBeforeItsFirstCheckpointItLeavesNoFolderAndRunsAgainAlike) {
+  const std::string dir =
+      ::testing::TempDir() + "nidplan-tune-killed-" + std::to_string(::getpid());
+  std::string args = "tune " + kPrimitives + "homing.yaml --scenarios";
+  for (int k = 1; k <= 6; ++k)  // six scenarios: the expert's trials take a while
+    args += " " + kPrimitives + "scenarios/home_" + std::to_string(k) + ".yaml";
+  args += " --evaluations 11 --restarts 1 --lambda 5 --threads 1 --out ";
+  const auto whole = nidplan::testing::runNidplan(args + dir + "/whole");
+  ASSERT_TRUE(whole.code == 0 || whole.code == 1) << whole.err;
+  const std::string out = dir + "/killed";
+  {
+    nidplan::testing::BackgroundNidplan run(args + out);
+    ASSERT_TRUE(run.waitForText("nidplan tune homing: ")) << run.err();
+    // into its first trials (the first checkpoint comes some 40 trials, about 0.5 s, later):
+    // killed at once, it would not yet have come to where it made its folder before
+    ::usleep(50 * 1000);
+    ASSERT_TRUE(run.kill()) << run.err();
+  }
+  // Killed before its first checkpoint, as it all but always is here, it left no folder; in
+  // the unlikely case that the kill came later, the folder holds the checkpoint to resume.
+  const bool checkpointed = std::filesystem::exists(out + "/checkpoint-cma.json");
+  EXPECT_TRUE(checkpointed || !std::filesystem::exists(out));
+  if (!checkpointed) {
+    const auto resume = nidplan::testing::runNidplan(args + out + " --resume");
+    EXPECT_EQ(resume.code, 2) << resume.err;
+    EXPECT_NE(resume.err.find(out + "/checkpoint-cma.json: no checkpoint to resume (a run "
+                                    "stopped before its first checkpoint leaves none: start it "
+                                    "again without --resume)"),
+              std::string::npos)
+        << resume.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  const auto again = nidplan::testing::runNidplan(args + out + (checkpointed ? " --resume" : ""));
+  EXPECT_EQ(again.code, whole.code) << again.err;
+  EXPECT_EQ(folderFiles(out), folderFiles(dir + "/whole"));
+  std::filesystem::remove_all(dir);
+}
+
 // A run killed after a checkpoint resumes to the uninterrupted run's files, making only the
 // evaluations the checkpoint had not (a resume that started over would write the same files);
 // the same checkpoint damaged is refused, named, before any trial.

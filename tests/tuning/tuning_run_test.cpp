@@ -456,6 +456,36 @@ TEST(TuningRun, AResumedCallMakesOnlyTheEvaluationsLeft) {
     }
 }
 
+// The checkpoint's folder is made with the first checkpoint, so that a run stopped before it
+// leaves nothing that --resume would find and refuse; resuming where there is none says so.
+TEST(TuningRun, TheCheckpointsFolderIsMadeWithTheFirstCheckpoint) {
+  const std::string dir = tempFile("folder");
+  TuningSettings s = settings();
+  s.checkpoint = dir + "/inner/checkpoint.json";
+  try {
+    tune(synthetic, box(), s, true);
+    ADD_FAILURE() << "resumed without a checkpoint";
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.where().file, s.checkpoint);
+    EXPECT_NE(e.message().find("no checkpoint to resume"), std::string::npos) << e.message();
+  }
+  std::atomic<int> before{0}, runs{0};
+  auto watching = [&](const Eigen::VectorXd& y, std::size_t k, std::uint64_t seed) {
+    // the first parent's runs and the first generation's come before the first checkpoint
+    if (++runs <= 3 * 11 && std::filesystem::exists(dir))
+      ++before;
+    return synthetic(y, k, seed);
+  };
+  s.capping = false;
+  s.stop_after_generations = 1;
+  tune(watching, box(), s);
+  EXPECT_EQ(before.load(), 0);
+  EXPECT_TRUE(std::ifstream(s.checkpoint).good());
+  std::remove(s.checkpoint.c_str());
+  std::remove((dir + "/inner").c_str());
+  std::remove(dir.c_str());
+}
+
 TEST(TuningRun, CmaEsFindsTheSuccessfulRegionAndBeatsMonteCarlo) {
   TuningSettings cma = settings(), mc = settings();
   mc.optimizer = OptimizerKind::MonteCarlo;

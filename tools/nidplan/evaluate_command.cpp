@@ -78,6 +78,10 @@ std::vector<double> noiseLevels(const std::string& spec) {
 // missing, damaged or of an evaluation with other settings.
 nlohmann::json readCheckpoint(const std::string& file, const std::string& key) {
   const util::SourceLocation at{file, 0, 0};
+  if (!fs::exists(file))
+    throw util::InputError(at,
+                           "no checkpoint to resume (an evaluation stopped before its first level "
+                           "leaves none: start it again without --resume)");
   try {
     const nlohmann::json cp = nlohmann::json::parse(util::readFile(file));
     if (!cp.is_object() || cp.value("version", 0) != 1 || !cp.contains("levels") ||

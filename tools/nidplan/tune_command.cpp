@@ -127,7 +127,7 @@ int run(const TuneOptions& o) {
     outputs.push_back(out + "/checkpoint-" + name + ".json");
   }
   for (const std::string& f : outputs)
-    util::checkWritable(f, !(o.in_place && f == tuned_file));  // out/ is made before the run
+    util::checkWritable(f, !(o.in_place && f == tuned_file));  // out/ is made with a checkpoint
   // The tuned file is the primitive's own text with new values in its `precision:` maps; a
   // file the writer cannot edit (a block-style map, say) is refused now, not after the run.
   (void)motion::tunedPrimitiveText(base, fs::path(tuned_file).parent_path().string());
@@ -160,25 +160,8 @@ int run(const TuneOptions& o) {
       if (name == optimizers.front() || fs::exists(s.checkpoint))
         tuning::checkResumable(s, box);
     }
-  // only now: a refused run leaves no empty folder; nor does one that fails before its first
-  // checkpoint (a trial's error)
-  // (create_directories may make folders above it too: those go as well)
-  std::vector<fs::path> made;
-  for (fs::path f = fs::absolute(out).lexically_normal(); !f.empty() && !fs::exists(f);
-       f = f.parent_path())
-    made.push_back(f);
-  fs::create_directories(out);
-  struct EmptyFolderRemover {
-    std::vector<fs::path> folders;  // innermost first
-    ~EmptyFolderRemover() {
-      if (std::uncaught_exceptions() == 0)
-        return;
-      std::error_code ec;
-      for (const fs::path& f : folders)
-        if (!fs::is_empty(f, ec) || ec || !fs::remove(f, ec))
-          break;
-    }
-  } remover{made};
+  // The folder is made with the first checkpoint (tune() makes it): a run refused, failed or
+  // killed before that leaves none behind, and nothing that --resume would refuse.
 
   // the expert: the primitive's own precisions
   std::vector<Contestant> rows;

@@ -37,7 +37,8 @@ struct TuningSettings {
   GammaConstants constants;
   double sigma0 = 0.25;      // initial step size, as a fraction of the box's widest side
   double box_penalty = 1.0;  // gamma penalty per squared decade outside the box
-  std::string checkpoint;    // file written after every generation; empty: none
+  // File written after every generation (its folder made with the first); empty: none.
+  std::string checkpoint;
   // What the evaluations depend on beyond these settings (e.g. the planner's options), kept in
   // the checkpoint so that --resume refuses a run evaluated otherwise; empty: nothing.
   std::string evaluation_key;
