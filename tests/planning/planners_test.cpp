@@ -184,6 +184,33 @@ TEST(Planners, AdaptivePradaOutOfTimeKeepsThePlanUndropped) {
   EXPECT_GT(dropped, 0);  // with time, the drops happen: without it they were skipped
 }
 
+// PRADA's value of fixed sequences, worked out by hand on the coins (every context static, so
+// each rule applies with certainty): the goal heads(a) red(a) with reward 1, the discounted sum
+// over t = 0..4 (horizon 4, discount 0.95) of P(heads(a)) P(red(a)). flip(a) makes heads(a)
+// with 0.6 and tails with 0.3 (0.1 noise), paint(a) makes red(a) with 0.5: from P(heads) = 0,
+// one flip gives 0.6 and a second 0.6 + 0.6 (1 - 0.6) + 0.3 (0 - 0.6) = 0.66.
+TEST(Planners, PradaValuesFixedSequencesAsWorkedOutByHand) {
+  const relational::Domain d = nidplan::testing::loadProblem(nidplan::testing::dataPath("coins"));
+  const PlanningTask task(d);
+  PradaPlanner prada(task);
+  using nidplan::testing::actionIndex;
+  const std::size_t flip = actionIndex(task, "flip(a)"), paint = actionIndex(task, "paint(a)"),
+                    tally = actionIndex(task, "tally(a)");
+  // P(goal) = 0.6 x 0.5 from t = 2 on: 0.3 (0.95^2 + 0.95^3 + 0.95^4)
+  EXPECT_NEAR(prada.sequenceValue(d.state, {flip, paint}), 0.3 * (0.9025 + 0.857375 + 0.81450625),
+              1e-12);
+  // 0.66 x 0.5 from t = 3 on
+  EXPECT_NEAR(prada.sequenceValue(d.state, {flip, flip, paint}), 0.33 * (0.857375 + 0.81450625),
+              1e-12);
+  // a tally changes neither heads nor red: it only delays the goal by one step
+  EXPECT_NEAR(prada.sequenceValue(d.state, {flip, tally, flip, paint}), 0.33 * 0.81450625, 1e-12);
+  // three flips: 0.66 + 0.6 (1 - 0.66) + 0.3 (0 - 0.66) = 0.666, then paint: 0.333 at t = 4
+  EXPECT_NEAR(prada.sequenceValue(d.state, {flip, flip, flip, paint}), 0.333 * 0.81450625, 1e-12);
+  // five actions stretch the horizon to 5: the same 0.333 at t = 5, 0.95^5 = 0.7737809375
+  EXPECT_NEAR(prada.sequenceValue(d.state, {flip, flip, flip, tally, paint}), 0.333 * 0.7737809375,
+              1e-12);
+}
+
 TEST(Planners, RegistryKnowsEveryPlannerAndRejectsOthers) {
   EXPECT_EQ(plannerNames(), "prada|aprada|uct|sst|replan|random");
   const relational::Domain d =
