@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+
 #include "nidplan/util/error.h"
 #include "sim/scene_builders.h"
 
@@ -36,6 +39,30 @@ TEST(GraspTest, OpenHandDropsTheCylinderAtOnce) {
     EXPECT_FALSE(r.held);
     EXPECT_GT(r.drift, 0.02);
     EXPECT_EQ(r.closing.configuration.size(), 0);
+  }
+}
+
+// The jiggle is what tests the grasp: fingertips of little friction (0.2 or 0.3 against the
+// SDH's 1.5) hold the cylinder at rest for all 1000 steps, but once the hand turns after the
+// hold they lose it, so a test that never moved the hand would call such a grasp perfect.
+TEST(GraspTest, ALooselyHeldCylinderHoldsAtRestAndFallsInTheJiggle) {
+  for (const auto& [a6, friction] : {std::pair{0.0, 0.2}, std::pair{1.0, 0.3}}) {
+    SCOPED_TRACE("a6 = " + std::to_string(a6) + ", friction " + std::to_string(friction));
+    GraspTestSettings loose;
+    loose.fingertip_friction = friction;
+    GraspTestSettings at_rest = loose;
+    at_rest.jiggle_amplitude = 0.0;  // the hand stays where it closed
+    PhysicsWorld still(openHandAroundCylinder(a6));
+    const GraspTestResult rest = GraspTest(at_rest).run(still, "a");
+    EXPECT_EQ(rest.g, 1000);
+    EXPECT_LT(rest.drift, 0.005);
+    PhysicsWorld jiggled(openHandAroundCylinder(a6));
+    const GraspTestResult r = GraspTest(loose).run(jiggled, "a");
+    EXPECT_EQ(r.closing.touching_fingers, 3);
+    EXPECT_GT(r.g, loose.hold_steps);  // held through the rest, as above
+    EXPECT_LT(r.g, 1000);              // dropped while the hand turned
+    EXPECT_FALSE(r.held);
+    EXPECT_GT(r.drift, loose.position_threshold);
   }
 }
 
