@@ -7,19 +7,76 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "support/run_nidplan.h"
 
 namespace {
 const std::string kPrimitives = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
+
+// The verdicts the shipped scenarios get now, pinned so that a change of them shows: planned by
+// AICO alone (`motion P S --planner aico --json`: exit 0 and "success": true, or exit 1 and
+// false) and then executed in Bullet (`... --execute`: exit 0 and "action succeeded", or exit 1
+// and "action failed"). A deliberate change of the motion layer's defaults updates this table:
+// run those two commands for each row.
+struct Verdict {
+  const char* primitive;
+  const char* scenario;
+  bool planned, executed;
+};
+constexpr Verdict kShipped[] = {
+    {"grasp_cylinder", "grasp_1", true, false},
+    {"grasp_cylinder", "grasp_2", false, false},
+    {"grasp_cylinder", "grasp_3", false, false},
+    {"grasp_cylinder", "grasp_4", false, false},
+    {"grasp_cylinder", "grasp_5", false, false},
+    {"grasp_cylinder", "grasp_6", true, true},
+    {"place_cylinder", "place_1", true, false},
+    {"place_cylinder", "place_2", true, false},
+    {"place_cylinder", "place_3", true, true},
+    {"place_cylinder", "place_4", true, false},
+    {"place_cylinder", "place_5", true, false},
+    {"place_cylinder", "place_6", false, false},
+    {"homing", "home_1", true, true},
+    {"homing", "home_2", true, true},
+    {"homing", "home_3", true, true},
+    {"homing", "home_4", true, true},
+    {"homing", "home_5", true, true},
+    {"homing", "home_6", true, true},
+};
+
+const Verdict& shipped(const std::string& scenario) {
+  for (const Verdict& v : kShipped)
+    if (scenario == v.scenario)
+      return v;
+  throw std::logic_error("no pinned verdict for " + scenario);
+}
 }  // namespace
+
+TEST(MotionCommand, ShippedScenariosGetTheirPinnedVerdicts) {
+  for (const Verdict& v : kShipped) {
+    SCOPED_TRACE(std::string(v.primitive) + " in " + v.scenario);
+    const std::string args = "motion " + kPrimitives + v.primitive + ".yaml " + kPrimitives +
+                             "scenarios/" + v.scenario + ".yaml --planner aico";
+    const auto planned = nidplan::testing::runNidplan(args + " --json");
+    EXPECT_EQ(planned.code, v.planned ? 0 : 1) << planned.err;
+    const auto j = nlohmann::json::parse(planned.out, nullptr, false);
+    ASSERT_FALSE(j.is_discarded()) << planned.out;
+    EXPECT_EQ(j.value("success", !v.planned), v.planned) << planned.out;
+    const auto executed = nidplan::testing::runNidplan(args + " --execute");
+    EXPECT_EQ(executed.code, v.executed ? 0 : 1) << executed.out << executed.err;
+    EXPECT_NE(executed.out.find(v.executed ? "\naction succeeded" : "\naction failed"),
+              std::string::npos)
+        << executed.out;
+  }
+}
 
 TEST(MotionCommand, PlansWritesTrajectoryAndMeasures) {
   const std::string out = ::testing::TempDir() + "nidplan-motion-" + std::to_string(::getpid());
   const auto r =
       nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
                                    "scenarios/grasp_1.yaml --planner aico -o " + out + ".csv");
-  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  ASSERT_EQ(r.code, shipped("grasp_1").planned ? 0 : 1) << r.err;
   EXPECT_NE(r.out.find("success"), std::string::npos);
   const auto j = nlohmann::json::parse(nidplan::testing::readText(out + ".json"));
   EXPECT_EQ(j["planner"], "aico");
@@ -42,7 +99,7 @@ TEST(MotionCommand, AicoAndOmplSettingsByName) {
                            "scenarios/grasp_1.yaml --planner aico --json ";
   // two sweeps are not enough: AICO reports the limit, not convergence
   auto r = nidplan::testing::runNidplan(args + "--aico max_iterations=2");
-  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  ASSERT_EQ(r.code, 1) << r.err;  // two sweeps do not reach the cylinder
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["i"], 2);
   EXPECT_EQ(j["converged"], false);
@@ -149,7 +206,7 @@ TEST(MotionCommand, ExecuteReportsContactsTheGraspTestAndTheObservedState) {
       nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
                                    "scenarios/grasp_1.yaml --planner aico --execute --domain " +
                                    std::string(NIDPLAN_SOURCE_DIR) + "/domains/robot_table");
-  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  ASSERT_EQ(r.code, shipped("grasp_1").executed ? 0 : 1) << r.out << r.err;
   EXPECT_NE(r.out.find("executed in Bullet: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("grasp test on cyl1: g = "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("observed start: [table cyl1 cyl2 robot]"), std::string::npos) << r.out;

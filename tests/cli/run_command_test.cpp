@@ -51,11 +51,16 @@ TEST(RunCommand, JsonHasEveryStep) {
 TEST(RunCommand, TrialsOnNoisyWorldsGetATallyEach) {
   const auto r = nidplan::testing::runNidplan(runArgs(
       "--trials 2 --noise 0.02 --reward " + kSource + "/domains/robot_table/reward-stack.dat"));
-  EXPECT_TRUE(r.code == 0 || r.code == 1) << r.err;
-  EXPECT_NE(r.out.find("trial 1: "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("trial 2: "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("(noise 0.02 m)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("graspCylinder"), std::string::npos) << r.out;
+  // the verdict the shipped world gets now, pinned: both noisy trials stack the cylinder (a
+  // deliberate change of the motion layer's defaults may change it: update these lines then)
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  for (const char* line :
+       {"trial 1: goal reached after 2 actions: graspCylinder(a) placeCylinder(a b)\n",
+        "trial 2: goal reached after 2 actions: graspCylinder(a) placeCylinder(a b)\n",
+        "  trials     goal  mean actions   (noise 0.02 m)\n       2   100.0%          2.00\n",
+        "graspCylinder         2                2   1.00\n",
+        "placeCylinder         2                2   1.00\n"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << r.out;
   const auto bad = nidplan::testing::runNidplan(runArgs("--trials 0"));
   EXPECT_EQ(bad.code, 2);
 }
