@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
+#include "checkpoint_consistency.h"
 #include "nidplan/tuning/elitist_cma_es.h"
 #include "nidplan/tuning/monte_carlo_search.h"
 #include "nidplan/util/atomic_file.h"
@@ -116,6 +119,10 @@ namespace {
 json resumableCheckpoint(const TuningSettings& s, const SearchBox& box) {
   if (s.checkpoint.empty())
     throw util::InputError("--resume needs a checkpoint file");
+  if (!std::filesystem::exists(s.checkpoint))
+    throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
+                           "no checkpoint to resume (a run stopped before its first checkpoint "
+                           "leaves none: start it again without --resume)");
   json cp;
   try {
     cp = json::parse(util::readFile(s.checkpoint));
@@ -162,23 +169,33 @@ Resumed resumedRun(const TuningSettings& s, const SearchBox& box) {
     r.evals = cp.at("evaluations").get<std::size_t>();
     if (r.restart > s.restarts || r.evals > s.evaluations || r.restarts.size() != r.restart)
       throw std::runtime_error("restart or evaluation counts beyond the run's budget");
+    if (cp.contains("current") != cp.contains("search"))
+      throw std::runtime_error("a search without its current best, or a best without its search");
+    std::optional<double> search_fitness;
+    std::optional<std::size_t> generations;
     if (cp.contains("current"))
       r.current = bestFrom(cp.at("current"), n);
     if (cp.contains("search")) {
       const std::string state = cp.at("search").get<std::string>();
       // the settings matched, so the search must be this run's: its size, its lambda, its box
+      // (compared by restore() before it allocates anything the state's sizes ask for)
       if (s.optimizer == OptimizerKind::Cma) {
-        r.search.cma = std::make_unique<ElitistCmaEs>(ElitistCmaEs::restore(state));
-        if (r.search.cma->dimension() != n || r.search.cma->lambda() != s.lambda)
-          throw std::runtime_error("the CMA-ES state is not of " + std::to_string(n) +
-                                   " precisions and lambda " + std::to_string(s.lambda));
+        r.search.cma = std::make_unique<ElitistCmaEs>(
+            ElitistCmaEs::restore(state, static_cast<int>(n), s.lambda));
+        search_fitness = r.search.cma->parentFitness();
+        generations = r.search.cma->generation();
       } else {
-        r.search.mc = std::make_unique<MonteCarloSearch>(MonteCarloSearch::restore(state));
-        if (r.search.mc->lower().size() != n || r.search.mc->batch() != s.lambda ||
-            r.search.mc->lower() != box.lower || r.search.mc->upper() != box.upper)
-          throw std::runtime_error("the Monte Carlo state is not of this run's box and batch");
+        r.search.mc = std::make_unique<MonteCarloSearch>(
+            MonteCarloSearch::restore(state, box.lower, box.upper, s.lambda));
+        if (!r.search.mc->hasBest())
+          throw std::runtime_error("the Monte Carlo state has no best after a generation");
+        search_fitness = r.search.mc->bestFitness();
       }
     }
+    detail::checkConsistent(
+        {r.log, r.restarts, r.restart, r.evals, cp.contains("current") ? &r.current : nullptr,
+         search_fitness, generations},
+        s, box);
   } catch (const util::InputError&) {
     throw;
   } catch (const std::exception& e) {  // right settings, but a damaged body
@@ -289,6 +306,7 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
         }
       });
     }
+    result.evaluations += count;
     for (std::size_t c = 0; c < count; ++c) {
       result.scenario_runs += done[c];
       for (std::size_t i = 0; i < done[c]; ++i)
@@ -326,6 +344,10 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
       cp["search"] = search.save();
       cp["current"] = toJson(current);
     }
+    // the folder only now: a run stopped before its first checkpoint leaves no empty one
+    const std::filesystem::path folder = std::filesystem::path(s.checkpoint).parent_path();
+    if (!folder.empty())
+      std::filesystem::create_directories(folder);
     util::writeFileAtomically(s.checkpoint, cp.dump());
   };
 

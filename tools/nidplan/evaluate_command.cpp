@@ -78,6 +78,10 @@ std::vector<double> noiseLevels(const std::string& spec) {
 // missing, damaged or of an evaluation with other settings.
 nlohmann::json readCheckpoint(const std::string& file, const std::string& key) {
   const util::SourceLocation at{file, 0, 0};
+  if (!fs::exists(file))
+    throw util::InputError(at,
+                           "no checkpoint to resume (an evaluation stopped before its first level "
+                           "leaves none: start it again without --resume)");
   try {
     const nlohmann::json cp = nlohmann::json::parse(util::readFile(file));
     if (!cp.is_object() || cp.value("version", 0) != 1 || !cp.contains("levels") ||
@@ -156,6 +160,9 @@ int run(const EvaluateOptions& o) {
       by_tuned.push_back(t);
     }
   }
+  // what this call runs, so that a resume is told from an evaluation started over
+  std::fprintf(stderr, "nidplan evaluate: %zu of %zu noise levels to run in this call\n",
+               levels.size() - by_expert.size(), levels.size());
   // a level the sampler cannot arrange is found before the trials of any
   for (std::size_t l = by_expert.size(); l < levels.size(); ++l)
     tuning::checkNoiseLevel(context, levels[l], o.samples, util::Rng::derive(o.seed, l));

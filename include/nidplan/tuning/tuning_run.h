@@ -37,7 +37,8 @@ struct TuningSettings {
   GammaConstants constants;
   double sigma0 = 0.25;      // initial step size, as a fraction of the box's widest side
   double box_penalty = 1.0;  // gamma penalty per squared decade outside the box
-  std::string checkpoint;    // file written after every generation; empty: none
+  // File written after every generation (its folder made with the first); empty: none.
+  std::string checkpoint;
   // What the evaluations depend on beyond these settings (e.g. the planner's options), kept in
   // the checkpoint so that --resume refuses a run evaluated otherwise; empty: nothing.
   std::string evaluation_key;
@@ -70,6 +71,9 @@ struct TuningResult {
   std::vector<LogRow> log;
   std::vector<BestCandidate> restarts;  // the best of each finished restart
   bool finished = false;
+  /// Evaluations (candidates, the first parents included) made by this call: a resumed call
+  /// makes only those its checkpoint had not.
+  std::size_t evaluations = 0;
   /// Scenario runs made by this call (with capping, fewer than candidates x scenarios).
   std::size_t scenario_runs = 0;
   /// The best over the finished restarts (lowest gamma).
