@@ -1,5 +1,5 @@
 // What a motion plan's distance queries cost, and why the issue's 20 ms grasp plan is out of
-// reach with FCL and the reference note's AICO (issue 4). Two parts, in one run:
+// reach with FCL and the reference note's AICO. Two parts, in one run:
 //
 // 1. FCL's distance between the shapes our robot and scenes are made of, for poses within a
 //    proximity margin (0 to 4 cm apart, as the queries of a plan are): the finger-sized link

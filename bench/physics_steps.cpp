@@ -1,4 +1,4 @@
-// Physics speed (issue 5): Bullet steps per second for the lwr_sdh arm with six cylinders on
+// Physics speed: Bullet steps per second for the lwr_sdh arm with six cylinders on
 // the table (the arm at rest, and the arm sweeping over the table), and the time of one grasp
 // test (closing the fingers, then 1000 steps of hold and jiggle in free space). Each for the
 // physics' version 2 (argument 2: objects as polyhedra, the default) and version 1 (Bullet's

@@ -1,12 +1,12 @@
-// Tuning speed (issue 6). A scenario evaluation is one physics trial (sim::runTrial): the
+// Tuning speed. A scenario evaluation is one physics trial (sim::runTrial): the
 // motion plan (AICO), its measures d, c, m, l, i, the Bullet execution, the observed states
 // and, for a grasp, the grasp test g. This program measures, for each primitive on its six
 // scenarios, where the time of an evaluation goes and how many evaluations a second one core
 // and all cores give, for the expert precisions and for candidates drawn uniformly from the
 // tuning box (what CMA-ES and Monte Carlo actually try). With --full it also times one whole
 // tuning trial as thesis chapter V ran it: CMA(1+40), 2000 evaluations x 6 scenarios, for the
-// grasp (the thesis: more than 12 hours on a laptop; the target here: under 5 minutes), with
-// the reference AICO and again without relocation.
+// grasp (the thesis: more than 12 hours on a laptop), with the reference motion layer and with
+// the fast one (AICO's Gauss-Newton form on sphere-covered links), side by side in one run.
 //
 //   build/bench/tuning_throughput [--repeats N] [--threads N] [--full] [--out DIR]
 
@@ -51,19 +51,30 @@ motion::MotionPrimitive randomCandidate(const motion::MotionPrimitive& base, uti
   return tuning::withPrecisions(base, y);
 }
 
+// The motion layers: the reference note's AICO on FCL's distances, and the fast one.
+motion::AicoOptions fastLayer() {
+  motion::AicoOptions a;
+  a.gauss_newton = 1;
+  a.proximity_spheres = 0.003;
+  return a;
+}
+
 struct Row {
-  std::string primitive, candidates;
+  std::string layer, primitive, candidates;
   std::size_t evaluations = 0;
   double plan_ms = 0, execution_ms = 0, grasp_ms = 0, total_ms = 0;  // medians
   double per_second_one = 0, per_second_all = 0;
   double success = 0;
 };
 
-Row measure(const std::string& name, bool random, const Options& o) {
+Row measure(const std::string& layer, const motion::AicoOptions& aico, const std::string& name,
+            bool random, const Options& o) {
   const std::string file = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/" + name + ".yaml";
   const motion::MotionPrimitive base = motion::MotionPrimitive::fromFile(file);
+  sim::TrialSettings trial;
+  trial.aico = aico;
   const tuning::TrialContext context =
-      tuning::TrialContext::load(base, base.scenarioFiles(), "", sim::TrialSettings{});
+      tuning::TrialContext::load(base, base.scenarioFiles(), "", trial);
   const std::size_t n = context.scenes.size() * static_cast<std::size_t>(o.repeats);
   std::vector<motion::MotionPrimitive> candidates;
   util::Rng rng(7);
@@ -71,6 +82,7 @@ Row measure(const std::string& name, bool random, const Options& o) {
     candidates.push_back(random ? randomCandidate(base, rng) : base);
 
   Row row;
+  row.layer = layer;
   row.primitive = name;
   row.candidates = random ? "uniform in the box" : "expert";
   row.evaluations = n;
@@ -157,57 +169,59 @@ int main(int argc, char** argv) {
   }
   const std::size_t cores = util::ThreadPool(o.threads).size();
   std::vector<Row> rows;
-  for (const char* p : {"grasp_cylinder", "place_cylinder", "homing"})
-    for (bool random : {false, true}) {
-      std::fprintf(stderr, "measuring %s (%s)\n", p, random ? "random candidates" : "expert");
-      rows.push_back(measure(p, random, o));
-    }
+  const std::vector<std::pair<std::string, motion::AicoOptions>> layers = {
+      {"reference", motion::AicoOptions()}, {"fast", fastLayer()}};
+  for (const auto& [layer, aico] : layers)
+    for (const char* p : {"grasp_cylinder", "place_cylinder", "homing"})
+      for (bool random : {false, true}) {
+        std::fprintf(stderr, "measuring %s, %s layer (%s)\n", p, layer.c_str(),
+                     random ? "random candidates" : "expert");
+        rows.push_back(measure(layer, aico, p, random, o));
+      }
 
   std::string md =
-      "| primitive | candidates | scenario runs | plan [ms] | execution [ms] | grasp test [ms] | "
-      "total [ms] | per s, 1 core | per s, " +
-      std::to_string(cores) + " threads | success |\n|---|---|---|---|---|---|---|---|---|---|\n";
+      "| layer | primitive | candidates | scenario runs | plan [ms] | execution [ms] | grasp test "
+      "[ms] | total [ms] | per s, 1 core | per s, " +
+      std::to_string(cores) +
+      " threads | success |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::string csv =
-      "primitive,candidates,scenario_runs,plan_ms,execution_ms,grasp_ms,total_ms,per_second_one,"
+      "layer,primitive,candidates,scenario_runs,plan_ms,execution_ms,grasp_ms,total_ms,per_second_"
+      "one,"
       "per_second_all,threads,success\n";
   char line[1024];
   for (const Row& r : rows) {
-    std::snprintf(
-        line, sizeof line, "| %s | %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f |\n",
-        r.primitive.c_str(), r.candidates.c_str(), r.evaluations, r.plan_ms, r.execution_ms,
-        r.grasp_ms, r.total_ms, r.per_second_one, r.per_second_all, r.success);
+    std::snprintf(line, sizeof line,
+                  "| %s | %s | %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f |\n",
+                  r.layer.c_str(), r.primitive.c_str(), r.candidates.c_str(), r.evaluations,
+                  r.plan_ms, r.execution_ms, r.grasp_ms, r.total_ms, r.per_second_one,
+                  r.per_second_all, r.success);
     md += line;
-    std::snprintf(line, sizeof line, "%s,%s,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%zu,%.4f\n",
-                  r.primitive.c_str(), r.candidates.c_str(), r.evaluations, r.plan_ms,
-                  r.execution_ms, r.grasp_ms, r.total_ms, r.per_second_one, r.per_second_all, cores,
-                  r.success);
+    std::snprintf(line, sizeof line, "%s,%s,%s,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%zu,%.4f\n",
+                  r.layer.c_str(), r.primitive.c_str(), r.candidates.c_str(), r.evaluations,
+                  r.plan_ms, r.execution_ms, r.grasp_ms, r.total_ms, r.per_second_one,
+                  r.per_second_all, cores, r.success);
     csv += line;
   }
   md +=
       "\nTimes are medians of one scenario run (one scenario, one candidate) on one core; the "
       "rates count scenario runs.\n";
   if (o.full) {
-    // The reference AICO (relocation up to max_relocations times a step and sweep) with every
-    // scenario run and with adaptive capping (the default; the same search), then without
-    // relocation, one after the other in this run: the relinearisations are most of a plan.
-    const motion::AicoOptions reference;
-    motion::AicoOptions no_relocation;
-    no_relocation.max_relocations = 0;
+    // The reference layer with adaptive capping (the default; the same search), then the fast
+    // layer with every scenario run and with capping, one after the other in this run.
     struct Variant {
       std::string name;
       motion::AicoOptions aico;
       bool capping;
     };
     const std::vector<Variant> variants = {
-        {"reference (max_relocations=" + std::to_string(reference.max_relocations) +
-             "), every scenario run",
-         reference, false},
-        {"reference, adaptive capping (the default)", reference, true},
-        {"without relocation (max_relocations=0), adaptive capping", no_relocation, true}};
+        {"reference layer, adaptive capping (the default)", motion::AicoOptions(), true},
+        {"fast layer (gauss_newton=1 proximity_spheres=0.003), every scenario run", fastLayer(),
+         false},
+        {"fast layer, adaptive capping", fastLayer(), true}};
     std::snprintf(line, sizeof line,
                   "\nOne full tuning trial (grasp, CMA(1+40), 2000 evaluations x 6 scenarios, "
-                  "%zu threads; target: under 300 s; the thesis: more than 12 h):\n\n"
-                  "| AICO | scenario runs | wall time [s] | ratio | best gamma | its s |\n"
+                  "%zu threads; the thesis: more than 12 h):\n\n"
+                  "| motion layer | scenario runs | wall time [s] | ratio | best gamma | its s |\n"
                   "|---|---|---|---|---|---|\n",
                   cores);
     md += line;

@@ -1,6 +1,6 @@
 #pragma once
-// Planning one primitive in one scenario: AICO, OMPL, or AICO with OMPL as the fallback
-// (issue 4): when AICO does not converge, its trajectory collides (at the states or between
+// Planning one primitive in one scenario: AICO, OMPL, or AICO with OMPL as the fallback:
+// when AICO does not converge, its trajectory collides (at the states or between
 // them) or it converged short of success (a local optimum, e.g. stopped by an obstacle before
 // the target), RRTConnect plans from the start to AICO's final configuration if that is free and
 // reaches the target, else to an inverse-kinematics solution of the primitive's end tasks.

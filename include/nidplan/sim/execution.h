@@ -1,5 +1,5 @@
 #pragma once
-// Executing a planned trajectory in the physics world (issue 5, thesis 3.1): the robot follows
+// Executing a planned trajectory in the physics world (thesis 3.1): the robot follows
 // the (T + 1) x n trajectory, linearly interpolated over fixed physics steps, while every
 // contact of a link with an object is recorded, and objects that moved or were knocked over
 // on the way are reported: the symbolic level alone would not see them.

@@ -1,5 +1,5 @@
 #pragma once
-// The symbolic state read off the geometry of a physics world (issue 5): on(A, B) as thesis
+// The symbolic state read off the geometry of a physics world: on(A, B) as thesis
 // eq. 2.1 with tolerances, inhand(X) from fingers touching X from opposite sides (or X held,
 // attached to the hand), home(R) from the configuration near a home posture, and the static
 // literals cylinder(X), table(T) and robot(R). The state is over a relational::Domain's objects;
