@@ -7,10 +7,11 @@
 // point that better primitives make the symbolic plans more feasible, measured in the loop.
 //
 //   build/bench/integrated_loop [--trials N] [--noise a,b,...] [--variant NAME=PRECISIONS]...
-//                               [--goal stack|full] [--out DIR]
+//                               [--goal stack|full] [--layer reference|fast] [--out DIR]
 //
 // Writes DIR/integrated_loop{.csv,.md,_actions.svg,_grasps.svg} (integrated_loop_full* for
-// --goal full).
+// --goal full; with "_fast" for --layer fast: AICO's Gauss-Newton form on sphere-covered
+// links).
 
 #include <cstdio>
 #include <cstdlib>
@@ -37,7 +38,8 @@ struct Options {
   int trials = 20;
   std::vector<double> noise = {0.0, 0.02, 0.04, 0.06};
   std::string out = kSource + "/bench/results";
-  bool full_goal = false;  // the domain's reward.dat instead of reward-stack.dat
+  bool full_goal = false;   // the domain's reward.dat instead of reward-stack.dat
+  bool fast_layer = false;  // --layer fast
   std::vector<std::pair<std::string, std::string>> variants;  // more grasp precisions to try
 };
 
@@ -89,6 +91,9 @@ int main(int argc, char** argv) {
     else if (a == "--goal" && i + 1 < argc &&
              (std::string(argv[i + 1]) == "stack" || std::string(argv[i + 1]) == "full"))
       o.full_goal = std::string(argv[++i]) == "full";
+    else if (a == "--layer" && i + 1 < argc &&
+             (std::string(argv[i + 1]) == "reference" || std::string(argv[i + 1]) == "fast"))
+      o.fast_layer = std::string(argv[++i]) == "fast";
     else if (a == "--variant" && i + 1 < argc &&
              std::string(argv[i + 1]).find('=') != std::string::npos) {
       const std::string v = argv[++i];
@@ -96,7 +101,8 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: integrated_loop [--trials N] [--noise a,b,...] "
-                   "[--variant NAME=PRECISIONS]... [--goal stack|full] [--out DIR]\n");
+                   "[--variant NAME=PRECISIONS]... [--goal stack|full] [--layer reference|fast] "
+                   "[--out DIR]\n");
       return 2;
     }
   }
@@ -106,7 +112,8 @@ int main(int argc, char** argv) {
     files.reward =
         kSource + "/domains/robot_table/" + (o.full_goal ? "reward.dat" : "reward-stack.dat");
     const std::string goal = o.full_goal ? "on(a b) and home(robot)" : "on(a b)";
-    const std::string stem = o.full_goal ? "integrated_loop_full" : "integrated_loop";
+    const std::string stem = std::string(o.full_goal ? "integrated_loop_full" : "integrated_loop") +
+                             (o.fast_layer ? "_fast" : "");
     const relational::Domain domain = relational::io::loadDomain(files);
     const planning::PlanningTask task(domain);
     auto planner = planning::makePlanner("prada", task);
@@ -114,6 +121,10 @@ int main(int argc, char** argv) {
         motion::Scene::fromFile(kSource + "/primitives/worlds/robot_table.yaml");
     agent::LoopSettings settings;
     settings.trial.planner = motion::PlannerChoice::AicoThenOmpl;
+    if (o.fast_layer) {
+      settings.trial.aico.gauss_newton = 1;
+      settings.trial.aico.proximity_spheres = 0.003;
+    }
     settings.max_steps = 8;
 
     std::vector<Variant> variants = {
@@ -149,6 +160,7 @@ int main(int argc, char** argv) {
         " trials per cell (PRADA, AICO with the OMPL fallback, at most 8 actions; "
         "`build/bench/integrated_loop" +
         std::string(o.full_goal ? " --goal full" : "") +
+        std::string(o.fast_layer ? " --layer fast" : "") +
         "`). CMA grasp: the precisions of "
         "docs/chapter5/grasp_cylinder (10 restarts of 2000 evaluations).\n\n"
         "| grasp precisions | noise (m) | goal reached | mean actions | grasps held / tried |\n"

@@ -241,6 +241,24 @@ TEST(TuneCommand, BothOptimizersTheTableAndTheTunedPrimitiveInPlace) {
   std::filesystem::remove_all(dir);
 }
 
+// A summary made with the fast motion layer says so in its title, naming the AICO settings
+// that are not the defaults (and the defaults' summaries name none: the test above).
+TEST(TuneCommand, SummaryNamesTheMotionLayer) {
+  const std::string dir = ::testing::TempDir() + "nidplan-tune-layer-" + std::to_string(::getpid());
+  const auto r = nidplan::testing::runNidplan(
+      "tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+      "scenarios/home_1.yaml --evaluations 6 --restarts 1 --lambda 5 --aico gauss_newton=1 "
+      "--aico proximity_spheres=0.003 --out " +
+      dir);
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  const std::string summary = nidplan::testing::readText(dir + "/summary.md");
+  const std::string title = summary.substr(0, summary.find('\n'));
+  const std::string tail = ", AICO gauss_newton=1 proximity_spheres=0.003";
+  ASSERT_GE(title.size(), tail.size()) << title;
+  EXPECT_EQ(title.substr(title.size() - tail.size()), tail) << title;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TuneCommand, OneAndTwoThreadsWriteTheSameLogFromPhysicsTrials) {
   const std::string out =
       ::testing::TempDir() + "nidplan-tune-threads-" + std::to_string(::getpid());

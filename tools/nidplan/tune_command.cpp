@@ -76,6 +76,22 @@ struct Contestant {
   tuning::Measures measures;
 };
 
+// ", AICO gauss_newton=1 proximity_spheres=0.003": the AICO settings of the trials that are not
+// the defaults, so that a summary says which motion layer made it.
+std::string changedAicoSettings(const motion::AicoOptions& aico) {
+  const std::vector<motion::TunableParameter> defaults = motion::AicoOptions::declared();
+  const std::vector<motion::TunableParameter> now = aico.parameters();
+  std::string out;
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    if (now[i].value == defaults[i].value)
+      continue;
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", now[i].value);
+    out += (out.empty() ? ", AICO " : " ") + now[i].name + "=" + value;
+  }
+  return out;
+}
+
 std::string summaryTable(const std::vector<Contestant>& rows, bool grasp) {
   std::string out = std::string("| | gamma | s | d [m] | c | m | l [rad] | i |") +
                     (grasp ? " g |\n|---|---|---|---|---|---|---|---|---|\n"
@@ -281,7 +297,7 @@ int run(const TuneOptions& o) {
           " restarts, " +
           (o.motion_only ? std::string("success from the trajectory alone")
                          : "physics version " + std::to_string(sim::kPhysicsVersion)) +
-          "\n\n" + table + means);
+          changedAicoSettings(trial.aico) + "\n\n" + table + means);
   util::writeFilesAtomically(written);
   std::printf("%s%s", table.c_str(), means.c_str());
   std::printf("wrote %s, and %s/{precisions.yaml,summary.md,gamma.svg,success.svg,log-*.csv}\n",
