@@ -22,7 +22,7 @@ KinematicWorld::KinematicWorld(const Scene& scene)
   // the hand holds a held object by touching it
   for (const SceneObject& o : scene.objects)
     if (o.role == ObjectRole::Held)
-      collisions_->ignoreCurrentContacts(o.name);
+      collisions().ignoreCurrentContacts(o.name);  // at the start: the FCL bodies follow first
 }
 
 void KinematicWorld::setConfiguration(const Eigen::VectorXd& q) {

@@ -4,7 +4,10 @@
 #include "nidplan/motion/scene_contacts.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -79,6 +82,36 @@ TEST(SceneContacts, AnObjectAgainstTheHeldCylinderTouchesTheRobotButTheTableDoes
   ASSERT_GE(held, 0);
   box.shape.origin.translation() = world.collisions().bodyPose(held).translation();
   EXPECT_EQ(objectTouchingRobot(scene), "box1");
+}
+
+// The pairs left out for a held object are those that touch it at the scene's start. Here a
+// ball in the hand touches the straight fingers of the zero configuration, and one finger is
+// bent away from it at the start: that finger's pair with the ball stays checked.
+TEST(SceneContacts, AHeldObjectsIgnoredPairsAreThoseTouchingAtTheStart) {
+  const std::string file =
+      ::testing::TempDir() + "nidplan-held-ball-" + std::to_string(::getpid()) + ".yaml";
+  {
+    std::ofstream f(file);
+    f << "robot:\n  file: " << NIDPLAN_SOURCE_DIR << "/primitives/robots/lwr_sdh.urdf\n"
+      << "  start: {a2: 0.3, a4: 1.6, a6: -0.6, finger1_proximal_joint: -0.8}\n"
+      << "objects:\n  - {name: ball, shape: sphere, size: [0.05], role: held, "
+         "link: grasp_center, position: [0, 0, 0]}\n";
+  }
+  const Scene scene = Scene::fromFile(file);
+  std::filesystem::remove(file);
+  const KinematicWorld world(scene);
+  const CollisionWorld& cw = world.collisions();
+  const int ball = cw.linkBody("ball");
+  auto checked = [&](const std::string& link) {
+    const int l = cw.linkBody(link);
+    for (const BodyPair& p : cw.linkLinkPairs())
+      if ((p.a == l && p.b == ball) || (p.a == ball && p.b == l))
+        return true;
+    return false;
+  };
+  EXPECT_TRUE(checked("finger1_distal"));   // bent away at the start
+  EXPECT_FALSE(checked("finger2_distal"));  // straight, touching it
+  EXPECT_FALSE(cw.anyCollision());
 }
 
 }  // namespace

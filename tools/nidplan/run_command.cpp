@@ -1,4 +1,4 @@
-// nidplan run DOMAIN --world WORLD --primitives DIR: the integrated loop (DESIGN.md "run"):
+// nidplan run DOMAIN --world WORLD --primitives DIR: the integrated loop:
 // the relational planner chooses an action for the state read off the physics world, the
 // action's motion primitive is planned and executed there, the state is read again, replan.
 

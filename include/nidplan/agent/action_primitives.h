@@ -1,5 +1,5 @@
 #pragma once
-// Which motion primitive executes which action of a relational domain (DESIGN.md: a primitive
+// Which motion primitive executes which action of a relational domain (a primitive
 // file names the action symbol it implements; that is the link between the two worlds), and
 // how a ground action's objects bind the primitive's arguments.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The integrated loop (DESIGN.md "run"; thesis 3.1, figure 3.1): read the symbolic state off
+// The integrated loop (thesis 3.1, figure 3.1): read the symbolic state off
 // the physics world, let the relational planner choose an action, plan its motion primitive
 // with the action's objects bound (AICO, OMPL fallback) from where the robot and the objects
 // are now, execute the trajectory in the same Bullet world, and read the state again: the

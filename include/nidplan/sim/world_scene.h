@@ -1,8 +1,8 @@
 #pragma once
-// The motion layer's view of a physics world as it is now (the integrated loop, DESIGN.md
-// "run"): the scene the world was built from, with the robot at its present configuration and
-// every object at its present pose; an object the hand holds becomes a held object of its link
-// at its present offset. The next primitive plans from there.
+// The motion layer's view of a physics world as it is now (the integrated loop): the scene the
+// world was built from, with the robot at its present configuration and every object at its present
+// pose; an object the hand holds becomes a held object of its link at its present offset. The next
+// primitive plans from there.
 
 #include "nidplan/motion/scene.h"
 #include "nidplan/sim/physics_world.h"
