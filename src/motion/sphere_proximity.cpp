@@ -1,5 +1,6 @@
 #include "nidplan/motion/sphere_proximity.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -66,10 +67,14 @@ Proximity SphereProximity::nearest(const Kinematics& kin, const BodyPair& pair,
   const CoverSphere* best_a = nullptr;
   const CoverSphere* best_b = nullptr;
   const bool link_link = b.link >= 0;
+  // Spheres are passed over by squared distances, without a square root, when they cannot come
+  // nearer than the margin or the best so far.
+  auto beyond = [](const Eigen::Vector3d& u, const Eigen::Vector3d& v, double reach) {
+    return reach > 0.0 && (u - v).squaredNorm() >= reach * reach;
+  };
   for (const CoverSphere& sa : worldSpheres(kin, pair.a, link_link)) {
-    // a lower bound of this sphere's distance to all of b
-    const double bound = (sa.centre - b_centre).norm() - sa.radius - b_radius;
-    if (bound >= margin || bound >= best.distance)
+    // b's bounding sphere bounds this sphere's distance to all of b from below
+    if (beyond(sa.centre, b_centre, std::min(margin, best.distance) + sa.radius + b_radius))
       continue;
     if (!link_link) {
       ++queries_;
@@ -79,6 +84,8 @@ Proximity SphereProximity::nearest(const Kinematics& kin, const BodyPair& pair,
       continue;
     }
     for (const CoverSphere& sb : worldSpheres(kin, pair.b, true)) {
+      if (beyond(sa.centre, sb.centre, std::min(margin, best.distance) + sa.radius + sb.radius))
+        continue;
       ++queries_;
       const double d = (sa.centre - sb.centre).norm() - sa.radius - sb.radius;
       if (d < best.distance) {
