@@ -164,10 +164,6 @@ struct Sweeper {
   }
 };
 
-}  // namespace
-
-namespace {
-
 // Sets the world's proximity geometry for one solve and puts the caller's back.
 class ProximityGeometry {
  public:
