@@ -17,16 +17,18 @@ std::vector<TunableParameter> AicoOptions::declared() {
 std::vector<TunableParameter> AicoOptions::parameters() const {
   const AicoOptions& d = *this;
   return {
-      {"max_iterations", "sweeps before giving up", double(d.max_iterations), 1, 1000, true},
-      {"tolerance", "stop when no belief moves more than this in a sweep", d.tolerance, 1e-8, 1.0,
-       false},
-      {"damping", "initial damping of the belief towards the last sweep's", d.damping, 0.0, 1e3,
-       false},
-      {"max_relocations", "relinearisations per step and sweep", double(d.max_relocations), 0, 20,
-       true},
-      {"max_step", "largest joint change of one relocation", d.max_step, 1e-3, 10.0, false},
-      {"terminal_precision", "precision of the regulariser at t = T", d.terminal_precision, 1e-6,
+      {"max_iterations", "sweeps (or Gauss-Newton iterations) before giving up",
+       double(d.max_iterations), 1, 1000, true},
+      {"tolerance", "stop when no joint moves more than this in a sweep or step", d.tolerance, 1e-8,
+       1.0, false},
+      {"damping", "initial damping towards the last sweep's belief or trajectory", d.damping, 0.0,
        1e3, false},
+      {"max_relocations", "relinearisations per step and sweep (the sweeps only)",
+       double(d.max_relocations), 0, 20, true},
+      {"max_step", "largest joint change of one relocation or Gauss-Newton step", d.max_step, 1e-3,
+       10.0, false},
+      {"terminal_precision", "precision of the regulariser at t = T (the sweeps only)",
+       d.terminal_precision, 1e-6, 1e3, false},
       {"start_precision", "precision of q_0", d.start_precision, 1e3, 1e12, false},
       {"gauss_newton",
        "1: solve the whole linearised trajectory at once each iteration (Levenberg-Marquardt "
