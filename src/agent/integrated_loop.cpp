@@ -135,7 +135,8 @@ LoopResult runIntegratedLoop(planning::Planner& planner, const ActionPrimitives&
     }
     step.motion_success = step.plan.measures.s;
     if (!step.motion_success)
-      step.notes.push_back("the trajectory's measures fail eq. 4.20");
+      step.notes.push_back("the trajectory's measures fail eq. 4.20: " +
+                           step.plan.measures.brokenText());
 
     clock.restart();
     if (step.plan.trajectory.rows() == 0) {

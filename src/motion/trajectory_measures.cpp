@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace nidplan::motion {
 
@@ -44,9 +45,35 @@ TrajectoryMeasures measureTrajectory(KinematicWorld& world, const Eigen::MatrixX
     if (t == T)
       out.d = finalDistance(world, settings);
   }
+  out.thresholds = settings;
   out.s = out.c < settings.max_collision && out.m < settings.max_limits &&
           out.d < settings.max_distance && out.i < settings.max_iterations;
   return out;
+}
+
+std::vector<std::string> TrajectoryMeasures::brokenThresholds() const {
+  std::vector<std::string> out;
+  auto add = [&](const char* format, double value, double limit) {
+    char line[96];
+    std::snprintf(line, sizeof line, format, value, limit);
+    out.push_back(line);
+  };
+  if (!(d < thresholds.max_distance))
+    add("d = %.4f m >= max_distance %g", d, thresholds.max_distance);
+  if (!(c < thresholds.max_collision))
+    add("c = %.3f >= max_collision %g", c, thresholds.max_collision);
+  if (!(m < thresholds.max_limits))
+    add("m = %.3f >= max_limits %g", m, thresholds.max_limits);
+  if (!(i < thresholds.max_iterations))
+    add("i = %.0f >= max_iterations %g", i, thresholds.max_iterations);
+  return out;
+}
+
+std::string TrajectoryMeasures::brokenText() const {
+  std::string text;
+  for (const std::string& b : brokenThresholds())
+    text += (text.empty() ? "" : ", ") + b;
+  return text;
 }
 
 }  // namespace nidplan::motion

@@ -164,9 +164,7 @@ TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Sce
   const motion::TrajectoryMeasures& m = out.plan.measures;
   out.motion_success = m.s;
   if (!m.s)
-    out.failures.push_back(
-        fmt("trajectory measures fail eq. 4.20: d = %.4f m, c = %.3f", m.d, m.c) +
-        fmt(", m = %.3f, i = %.0f", m.m, m.i));
+    out.failures.push_back("trajectory measures fail eq. 4.20: " + m.brokenText());
   if (!settings.physics) {
     out.success = out.motion_success;
     return out;

@@ -53,6 +53,25 @@ const Verdict& shipped(const std::string& scenario) {
 }
 }  // namespace
 
+// A plan that fails eq. 4.20 says which threshold it broke, with its value and limit (grasp_2:
+// the fingers sweep into the obstacle cylinder), and the column is eq. 4.20's, not the trial's.
+TEST(MotionCommand, AFailedPlanNamesTheBrokenThreshold) {
+  ASSERT_FALSE(shipped("grasp_2").planned);
+  const auto r =
+      nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
+                                   "scenarios/grasp_2.yaml --planner aico");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.out.find("\neq. 4.20 "), std::string::npos) << r.out;
+  const std::size_t at = r.out.find("eq. 4.20 fails: c = ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" >= max_collision 1\n", at), std::string::npos) << r.out;
+  const auto executed =
+      nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
+                                   "scenarios/grasp_2.yaml --planner aico --execute");
+  EXPECT_NE(executed.out.find("trajectory measures fail eq. 4.20: c = "), std::string::npos)
+      << executed.out;
+}
+
 TEST(MotionCommand, ShippedScenariosGetTheirPinnedVerdicts) {
   for (const Verdict& v : kShipped) {
     SCOPED_TRACE(std::string(v.primitive) + " in " + v.scenario);
@@ -77,7 +96,7 @@ TEST(MotionCommand, PlansWritesTrajectoryAndMeasures) {
       nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
                                    "scenarios/grasp_1.yaml --planner aico -o " + out + ".csv");
   ASSERT_EQ(r.code, shipped("grasp_1").planned ? 0 : 1) << r.err;
-  EXPECT_NE(r.out.find("success"), std::string::npos);
+  EXPECT_NE(r.out.find("eq. 4.20 "), std::string::npos);  // the measures' column
   const auto j = nlohmann::json::parse(nidplan::testing::readText(out + ".json"));
   EXPECT_EQ(j["planner"], "aico");
   EXPECT_EQ(r.code, j["success"].get<bool>() ? 0 : 1);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace nidplan::motion {
 namespace {
@@ -51,6 +52,41 @@ TEST_F(Measures, CollisionAndLimitsFail) {
   EXPECT_NE(m.worst_pair.find("crate"), std::string::npos) << m.worst_pair;
   EXPECT_NEAR(m.m, 1.0, 1e-12);  // at the limit exactly
   EXPECT_FALSE(m.s);
+}
+
+// Each broken threshold named with its value and its limit, in the order d, c, m, i; none when
+// the measures succeed.
+TEST(BrokenThresholds, NameEachBrokenLimitWithItsValue) {
+  TrajectoryMeasures m;
+  m.thresholds.max_distance = 0.05;
+  m.thresholds.max_collision = 1.0;
+  m.thresholds.max_limits = 1.0;
+  m.thresholds.max_iterations = 100;
+  m.d = 0.0116;
+  m.c = 2.2571;
+  m.m = 0.5;
+  m.i = 27;
+  EXPECT_EQ(m.brokenThresholds(), std::vector<std::string>{"c = 2.257 >= max_collision 1"});
+  m.d = 0.07;
+  m.m = 1.0;  // at the threshold: eq. 4.20 wants m < theta_m
+  m.i = 100;
+  EXPECT_EQ(
+      m.brokenThresholds(),
+      (std::vector<std::string>{"d = 0.0700 m >= max_distance 0.05", "c = 2.257 >= max_collision 1",
+                                "m = 1.000 >= max_limits 1", "i = 100 >= max_iterations 100"}));
+  EXPECT_EQ(m.brokenText(),
+            "d = 0.0700 m >= max_distance 0.05, c = 2.257 >= max_collision 1, m = 1.000 >= "
+            "max_limits 1, i = 100 >= max_iterations 100");
+  m.d = m.c = m.m = 0.0;
+  m.i = 3;
+  EXPECT_TRUE(m.brokenThresholds().empty());
+}
+
+// measureTrajectory keeps the thresholds it decided s with.
+TEST_F(Measures, KeepTheirThresholds) {
+  const TrajectoryMeasures m = measureTrajectory(world, Eigen::MatrixXd::Zero(4, 3), 5, settings);
+  EXPECT_EQ(m.thresholds.max_distance, 0.4);
+  EXPECT_EQ(m.s, m.brokenThresholds().empty());
 }
 
 TEST(LimitMeasure, HingeInsideTheMargin) {

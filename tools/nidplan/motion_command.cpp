@@ -157,11 +157,14 @@ int run(const MotionOptions& o) {
     std::printf("nidplan motion %s in %s: planner %s (asked %s), %.3f s\n",
                 primitive.action().c_str(), o.scenario.c_str(), plan.planner.c_str(),
                 o.planner.c_str(), plan.seconds);
-    std::printf("%-10s %10s %10s %10s %10s %6s %10s %8s\n", "success", "d [m]", "c", "m", "l [rad]",
-                "i", "converged", "free");
+    // eq. 4.20 on the measures alone; with --execute the trial's verdict follows below
+    std::printf("%-10s %10s %10s %10s %10s %6s %10s %8s\n", "eq. 4.20", "d [m]", "c", "m",
+                "l [rad]", "i", "converged", "free");
     std::printf("%-10s %10.4f %10.4f %10.4f %10.4f %6d %10s %8s\n", m.s ? "yes" : "no", m.d, m.c,
                 m.m, m.l, m.i, plan.aico.converged ? "yes" : "no",
                 plan.collision_free ? "yes" : "no");
+    for (const std::string& b : m.brokenThresholds())
+      std::printf("eq. 4.20 fails: %s\n", b.c_str());
     if (!m.worst_pair.empty())
       std::printf("closest pair: %s\n", m.worst_pair.c_str());
     // The fallback ran and gave nothing better: say why, so the user knows what to change.

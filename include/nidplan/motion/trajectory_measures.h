@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "nidplan/motion/kinematic_world.h"
 
@@ -24,13 +25,20 @@ struct MeasureSettings {
 };
 
 struct TrajectoryMeasures {
-  double d = 0.0;          // |grasp centre - object centre| at t = T
-  double c = 0.0;          // max over checked pairs and t of c_{i,t}
-  double m = 0.0;          // max over joints and t of m_{i,t}
-  double l = 0.0;          // sum_t |q_t - q_{t-1}|_2
-  int i = 0;               // planner iterations
-  bool s = false;          // c < theta_c and m < theta_m and d < theta_d and i < theta_i
-  std::string worst_pair;  // "link - object" where c was reached, for reports
+  double d = 0.0;              // |grasp centre - object centre| at t = T
+  double c = 0.0;              // max over checked pairs and t of c_{i,t}
+  double m = 0.0;              // max over joints and t of m_{i,t}
+  double l = 0.0;              // sum_t |q_t - q_{t-1}|_2
+  int i = 0;                   // planner iterations
+  bool s = false;              // c < theta_c and m < theta_m and d < theta_d and i < theta_i
+  std::string worst_pair;      // "link - object" where c was reached, for reports
+  MeasureSettings thresholds;  // the settings s was decided with
+
+  /// Each threshold of eq. 4.20 that is broken, with its value and its limit, in the order
+  /// d, c, m, i: {"c = 2.257 >= max_collision 1", ...}; empty when s holds.
+  std::vector<std::string> brokenThresholds() const;
+  /// The same joined by ", ": the reason a report gives.
+  std::string brokenText() const;
 };
 
 /// m_{i,t} for one joint: max(0, (lo + mr - q) / mr, (q - hi + mr) / mr), mr = margin (hi - lo):
