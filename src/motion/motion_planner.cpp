@@ -72,11 +72,19 @@ MotionPlan planPrimitive(const MotionPrimitive& primitive, const Scene& scene,
       times.push_back(t);
     }
   }
+  constexpr int kGoalRestarts = 10;
   if (!have_goal)
     have_goal = configurationAt(world, problem, problem.horizon, way.back(), aico_options,
-                                ompl_options.seed, 10, &goal);
+                                ompl_options.seed, kGoalRestarts, &goal);
   if (!have_goal) {
-    plan.ompl.message = "no collision-free end configuration";
+    // what was searched: "not found", not "none exists"
+    plan.ompl.message =
+        std::string("no collision-free end configuration found: ") +
+        (choice == PlannerChoice::Ompl ? "" : "AICO's end collides or misses the target; ") +
+        "inverse kinematics from " +
+        (times.size() > 1 ? "the last via configuration" : "the start") + " and " +
+        std::to_string(kGoalRestarts) + " seeded perturbations of it (seed " +
+        std::to_string(ompl_options.seed) + ") all collide";
   } else {
     way.push_back(goal);
     times.push_back(problem.horizon);

@@ -72,6 +72,21 @@ TEST(MotionCommand, AFailedPlanNamesTheBrokenThreshold) {
       << executed.out;
 }
 
+// OMPL alone that finds no end configuration says so, and what it searched, instead of a row
+// of zeros alone (grasp_2: every IK solution of the grasp collides).
+TEST(MotionCommand, NoTrajectorySaysWhyAndWhatWasSearched) {
+  const auto r =
+      nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
+                                   "scenarios/grasp_2.yaml --planner ompl");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.out.find("planner none (asked ompl)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\nno trajectory: OMPL: no collision-free end configuration found: "
+                       "inverse kinematics from the last via configuration and 10 seeded "
+                       "perturbations of it (seed 1) all collide\n"),
+            std::string::npos)
+      << r.out;
+}
+
 TEST(MotionCommand, ShippedScenariosGetTheirPinnedVerdicts) {
   for (const Verdict& v : kShipped) {
     SCOPED_TRACE(std::string(v.primitive) + " in " + v.scenario);

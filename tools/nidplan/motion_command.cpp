@@ -170,6 +170,10 @@ int run(const MotionOptions& o) {
     // The fallback ran and gave nothing better: say why, so the user knows what to change.
     if (plan.planner == "aico" && !plan.ompl.solved && !plan.ompl.message.empty())
       std::printf("OMPL fallback: %s\n", plan.ompl.message.c_str());
+    // No planner produced a trajectory: the row above is of nothing; say why.
+    if (plan.planner == "none")
+      std::printf("no trajectory: OMPL: %s\n",
+                  plan.ompl.message.empty() ? "no path" : plan.ompl.message.c_str());
     if (plan.ompl.solved && !plan.ompl.via_times.empty()) {
       std::printf("%s via the task windows' ends at t =",
                   plan.planner == "ompl" ? "OMPL path" : "OMPL path (AICO's seed)");
