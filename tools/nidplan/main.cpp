@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "misspelt_option.h"
 #include "nidplan/sim/physics_world.h"
 #include "nidplan/util/error.h"
 
@@ -23,6 +24,11 @@ int main(int argc, char** argv) {
                                  addMotionCommand(app),      addTuneCommand(app),
                                  addExportRulesCommand(app), addEvaluateCommand(app),
                                  addRunCommand(app),         addLearnCommand(app)};
+  if (const auto misspelt = misspeltOption(app, argc, argv)) {
+    std::cerr << "nidplan: " << *misspelt << "\n";
+    std::cerr << "Run with --help for more information.\n";
+    return kInputError;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
