@@ -259,6 +259,26 @@ TEST(TuneCommand, SummaryNamesTheMotionLayer) {
   std::filesystem::remove_all(dir);
 }
 
+// A second run into a folder that holds an earlier run's results is refused, the files left
+// as they were, unless --force (or --resume) says what to do with them.
+TEST(TuneCommand, AnEarlierRunIsNotOverwrittenWithoutForce) {
+  const std::string dir = ::testing::TempDir() + "nidplan-tune-again-" + std::to_string(::getpid());
+  const std::string call = "tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+                           "scenarios/home_1.yaml --evaluations 6 --restarts 1 --lambda 5 " +
+                           "--motion-only --out " + dir;
+  const auto first = nidplan::testing::runNidplan(call);
+  ASSERT_TRUE(first.code == 0 || first.code == 1) << first.err;
+  const std::string summary = nidplan::testing::readText(dir + "/summary.md");
+  const auto again = nidplan::testing::runNidplan(call + " --seed 7");
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find(dir + " holds an earlier run ("), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("--resume continues it, --force overwrites it"), std::string::npos);
+  EXPECT_EQ(nidplan::testing::readText(dir + "/summary.md"), summary);
+  const auto forced = nidplan::testing::runNidplan(call + " --seed 7 --force");
+  EXPECT_TRUE(forced.code == 0 || forced.code == 1) << forced.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TuneCommand, OneAndTwoThreadsWriteTheSameLogFromPhysicsTrials) {
   const std::string out =
       ::testing::TempDir() + "nidplan-tune-threads-" + std::to_string(::getpid());

@@ -45,6 +45,7 @@ struct TuneOptions {
   std::string domain;
   bool motion_only = false;
   bool resume = false;
+  bool force = false;  // overwrite an earlier run's files in --out
   bool in_place = false;
   bool no_capping = false;
   MotionSettings motion;  // --aico, --ompl
@@ -143,6 +144,13 @@ int run(const TuneOptions& o) {
   }
   for (const std::string& f : outputs)
     util::checkWritable(f, !(o.in_place && f == tuned_file));  // out/ is made with a checkpoint
+  // An earlier run's results are not overwritten unless asked: --resume continues it, --force
+  // replaces it.
+  if (!o.resume && !o.force)
+    for (const std::string& f : outputs)
+      if (f != tuned_file && fs::exists(f))
+        throw util::InputError(out + " holds an earlier run (" + fs::path(f).filename().string() +
+                               "): --resume continues it, --force overwrites it");
   // The tuned file is the primitive's own text with new values in its `precision:` maps; a
   // file the writer cannot edit (a block-style map, say) is refused now, not after the run.
   (void)motion::tunedPrimitiveText(base, fs::path(tuned_file).parent_path().string());
@@ -339,6 +347,7 @@ Subcommand addTuneCommand(CLI::App& app) {
                 "success from the trajectory's measures alone: no physics, no grasp test");
   sub->add_flag("--resume", o->resume,
                 "continue an interrupted run from OUT/checkpoint-OPTIMIZER.json");
+  sub->add_flag("--force", o->force, "overwrite an earlier run's files in OUT");
   sub->add_flag(
       "--no-capping", o->no_capping,
       "run every candidate on every scenario (the same search and result, more runs; "
