@@ -69,8 +69,35 @@ std::string measuresJson(const MotionPlan& plan) {
   return out.str();
 }
 
+namespace {
+
+// A tuned primitive (what `tune` writes as OUT/PRIMITIVE.tuned.yaml) given where precisions
+// were asked for: its tunable precisions, which must be the primitive's own.
+void applyTunedPrimitive(MotionPrimitive& primitive, const std::string& path) {
+  const MotionPrimitive tuned = MotionPrimitive::fromFile(path);
+  if (tuned.action() != primitive.action())
+    throw util::InputError(path + ": a primitive of " + tuned.action() + ", not of " +
+                           primitive.action());
+  for (const TunableParameter& t : primitive.tunables()) {
+    bool found = false;
+    for (const TunableParameter& u : tuned.tunables())
+      if (u.name == t.name) {
+        primitive.setPrecision(t.name, u.value);
+        found = true;
+      }
+    if (!found)
+      throw util::InputError(path + ": the tuned primitive has no precision " + t.name);
+  }
+}
+
+}  // namespace
+
 void applyPrecisionsFile(MotionPrimitive& primitive, const std::string& path) {
   const YAML::Node root = loadYamlMap(path, "a precisions file (TASK.FIELD: value)");
+  if (root["tasks"]) {
+    applyTunedPrimitive(primitive, path);
+    return;
+  }
   for (const auto& kv : root) {
     const util::SourceLocation at{path, kv.first.Mark().line + 1, kv.first.Mark().column + 1};
     double value = 0;

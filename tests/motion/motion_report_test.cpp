@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
 #include <sstream>
 #include <string>
 
+#include "nidplan/motion/primitive_writer.h"
 #include "nidplan/util/error.h"
 
 namespace nidplan::motion {
@@ -74,6 +77,39 @@ TEST(MotionReport, PrecisionsFileSetsAlpha) {
     EXPECT_EQ(e.where().line, 2) << e.what();
     EXPECT_NE(std::string(e.what()).find("reach.middle"), std::string::npos) << e.what();
   }
+}
+
+// What tune writes as OUT/PRIMITIVE.tuned.yaml is taken where a precisions file is asked for
+// (motion --precisions, export-rules and run --tuned): its tunable precisions.
+TEST(MotionReport, ATunedPrimitiveGivesItsPrecisions) {
+  MotionPrimitive tuned = MotionPrimitive::fromFile(kPrimitives + "grasp_cylinder.yaml");
+  tuned.setPrecision("reach.end", 1234.5);
+  tuned.setPrecision("collision.constant", 0.25);
+  const std::string dir = ::testing::TempDir();
+  const std::string file = dir + "/grasp_cylinder.tuned.yaml";
+  {
+    std::ofstream f(file);
+    f << tunedPrimitiveText(tuned, dir);
+  }
+  MotionPrimitive p = MotionPrimitive::fromFile(kPrimitives + "grasp_cylinder.yaml");
+  applyPrecisionsFile(p, file);
+  for (const TunableParameter& a : p.tunables())
+    for (const TunableParameter& b : tuned.tunables()) {
+      if (a.name == b.name) {
+        EXPECT_DOUBLE_EQ(a.value, b.value) << a.name;
+      }
+    }
+  EXPECT_DOUBLE_EQ(p.tasks()[0].precision.end, 1234.5);
+  // a tuned primitive of another action is refused, naming both
+  MotionPrimitive home = MotionPrimitive::fromFile(kPrimitives + "homing.yaml");
+  try {
+    applyPrecisionsFile(home, file);
+    FAIL();
+  } catch (const util::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a primitive of graspCylinder, not of"), std::string::npos)
+        << e.what();
+  }
+  std::remove(file.c_str());
 }
 
 }  // namespace

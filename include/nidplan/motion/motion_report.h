@@ -17,7 +17,9 @@ std::string trajectoryCsv(const RobotModel& robot, const Eigen::MatrixXd& trajec
 ///  "converged": ..., "collision_free": ..., "seconds": ..., "worst_pair": ...}
 std::string measuresJson(const MotionPlan& plan);
 
-/// A YAML map "TASK.FIELD: value" (as MotionPrimitive::tunables names them); sets each.
+/// A YAML map "TASK.FIELD: value" (as MotionPrimitive::tunables names them); sets each. A
+/// tuned primitive file (one with `tasks:`, as tune writes) gives its tunable precisions, which
+/// must be those of `primitive` (the same action and names; util::InputError otherwise).
 /// util::IoError if unreadable; util::InputError (FILE:LINE:COL) for an unknown name or a
 /// value outside its bounds.
 void applyPrecisionsFile(MotionPrimitive& primitive, const std::string& path);
