@@ -81,9 +81,25 @@ TEST(PlanCommand, MissingFolderAndBadOptionsAreInputErrors) {
   r = run("plan " + kDomains + "desktop/p4 --discount nan");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("must be a number in [0, 1], got nan"), std::string::npos) << r.err;
-  r = run("plan " + kDomains + "desktop/p4 --planner random --horizon 3");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("planner 'random' has no --horizon setting"), std::string::npos) << r.err;
+  // a common option the planner has no setting for is ignored, and said to be (one command
+  // line compares planners); the trials are those without it
+  r = run("plan " + kDomains + "desktop/p4 --planner random --horizon 3 --trials 2 --json");
+  EXPECT_NE(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("planner 'random' has no horizon setting: --horizon ignored"),
+            std::string::npos)
+      << r.err;
+  const CommandResult plain =
+      run("plan " + kDomains + "desktop/p4 --planner random --trials 2 --json");
+  const auto strip = [](const std::string& j) {
+    std::string out;
+    std::istringstream in(j);
+    for (std::string line; std::getline(in, line);)
+      if (line.find("seconds") == std::string::npos && line.find("time") == std::string::npos)
+        out += line + "\n";
+    return out;
+  };
+  EXPECT_EQ(r.code, plain.code);
+  EXPECT_EQ(strip(r.out), strip(plain.out));
   r = run("plan " + kDomains + "desktop/p4 --set c=2");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("unknown parameter 'c'"), std::string::npos) << r.err;

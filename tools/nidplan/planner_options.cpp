@@ -1,5 +1,7 @@
 #include "planner_options.h"
 
+#include <cstdio>
+
 #include "nidplan/planning/registry.h"
 #include "nidplan/util/error.h"
 #include "option_checks.h"
@@ -22,9 +24,15 @@ void PlannerOptions::addTo(CLI::App* sub) {
 std::unique_ptr<planning::Planner> PlannerOptions::make(const planning::PlanningTask& task) const {
   auto p = planning::makePlanner(planner, task);
   planning::ParameterSet& params = p->parameters();
+  // The common options reach every planner that has the setting; one that has not says so and
+  // goes on, so that one command line can compare planners (--set stays strict: it names a
+  // parameter of one planner).
   auto setIf = [&](const char* name, double v, const char* option) {
-    if (!params.has(name))
-      throw util::InputError("planner '" + planner + "' has no " + option + " setting");
+    if (!params.has(name)) {
+      std::fprintf(stderr, "nidplan: planner '%s' has no %s setting: %s ignored\n", planner.c_str(),
+                   name, option);
+      return;
+    }
     params.set(name, v);
   };
   if (horizon > 0)

@@ -20,8 +20,9 @@ struct PlannerOptions {
 
   /// Registers the options on a subcommand.
   void addTo(CLI::App* sub);
-  /// The planner with the options applied; util::InputError for an unknown planner, a setting
-  /// the planner does not have, or a value outside its range.
+  /// The planner with the options applied; util::InputError for an unknown planner, a --set
+  /// parameter the planner does not have, or a value outside its range. --horizon, --samples
+  /// and --discount that the planner has no setting for are ignored, with a note on stderr.
   std::unique_ptr<planning::Planner> make(const planning::PlanningTask& task) const;
 };
 
