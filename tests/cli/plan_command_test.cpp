@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "support/run_nidplan.h"
 
@@ -40,6 +42,31 @@ TEST(PlanCommand, JsonResultsMatchTheSummaryAndTheExitCode) {
   }
   EXPECT_EQ(j["summary"]["successes"], successes);
   EXPECT_EQ(r.code, successes == 5 ? 0 : 1);
+}
+
+// One numbering: the JSON's outcome of a step is the text's "outcome k" (from 1), null for
+// noise, step by step in the same seeded trials.
+TEST(PlanCommand, JsonAndTextNumberOutcomesAlike) {
+  const std::string call = "plan " + kDomains + "robot_table --trials 3 --seed 5";
+  const CommandResult text = run(call);
+  const CommandResult j = run(call + " --json");
+  const auto result = nlohmann::json::parse(j.out);
+  std::vector<std::string> from_text, from_json;
+  std::istringstream lines(text.out);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t at = line.find(" outcome ");
+    if (at != std::string::npos)
+      from_text.push_back(line.substr(at + 9, line.find(' ', at + 9) - at - 9));
+    else if (line.find(" noise ") != std::string::npos)
+      from_text.push_back("noise");
+  }
+  for (const auto& trial : result["trials"])
+    for (const auto& step : trial["steps"])
+      from_json.push_back(step["outcome"].is_null() ? "noise"
+                                                    : std::to_string(step["outcome"].get<int>()));
+  ASSERT_FALSE(from_text.empty()) << text.out;
+  EXPECT_EQ(from_json, from_text);
+  EXPECT_NE(std::find(from_json.begin(), from_json.end(), "1"), from_json.end());
 }
 
 TEST(PlanCommand, PeopleGetPerTrialLinesAndASummaryTable) {

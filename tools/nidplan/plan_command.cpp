@@ -43,7 +43,9 @@ nlohmann::json toJson(const planning::TrialResults& r, const planning::Planner& 
       json step = {{"action", s.action_name},
                    {"rule", s.rule},
                    {"default_rule", s.default_rule},
-                   {"outcome", s.outcome},
+                   // numbered from 1 as the text numbers it and the rules file lists them;
+                   // null for the noise outcome
+                   {"outcome", s.outcome >= 0 ? json(s.outcome + 1) : json(nullptr)},
                    {"noise", s.noise},
                    {"reward", s.reward},
                    {"value", s.value},
