@@ -1,10 +1,37 @@
 #include "nidplan/planning/prada.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "nidplan/util/stopwatch.h"
 
 namespace nidplan::planning {
+
+namespace {
+
+// Why PRADA chose nothing, with the figures it saw and what would let it choose: a threshold
+// below the best raise seen, more samples, a longer horizon, another planner.
+std::string noSensibleActionReason(std::size_t horizon, double threshold, std::size_t samples,
+                                   double best_raise, double best_gain) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "no sampled sequence of %zu steps raises P(goal) or the reward by more than the "
+                "reward_threshold %g (%zu samples; the best raised P(goal) by %.3g and the reward "
+                "by %.3g)",
+                horizon, threshold, samples, best_raise, best_gain);
+  std::string reason = line;
+  const double best = std::max(best_raise, best_gain);
+  if (best > 0.0) {
+    std::snprintf(line, sizeof line, "; --set reward_threshold=%.2g would take the best",
+                  0.5 * best);
+    reason += line;
+  }
+  return reason + "; more --samples or a longer --horizon may find one, or --planner uct";
+}
+
+}  // namespace
 
 PradaPlanner::PradaPlanner(const PlanningTask& task, bool adaptive)
     : Planner(task), adaptive_(adaptive) {
@@ -97,6 +124,9 @@ Decision PradaPlanner::prada(const State& state, const Budget& budget) {
   PradaModel::Slice slice;
   std::vector<double> weights;
   std::size_t used = 0;
+  // the largest raise of P(goal) and of the outcomes' reward any sample reached, for the
+  // message when none reaches the threshold
+  double best_raise = 0.0, best_gain = 0.0;
   for (; used < samples; ++used) {
     if (used > 0 && clock.seconds() > budget.seconds)
       break;
@@ -147,15 +177,17 @@ Decision PradaPlanner::prada(const State& state, const Budget& budget) {
     best_r = std::max(best_r, slice.goal_probability);
     seq.value = value;
     seq.sensible = !seq.actions.empty() && (best_r - r0 > threshold || reward_gain > threshold);
+    if (!seq.actions.empty()) {
+      best_raise = std::max(best_raise, best_r - r0);
+      best_gain = std::max(best_gain, reward_gain);
+    }
     if (seq.sensible && seq.value > best.value)
       best = std::move(seq);
   }
   d.samples = used;
   if (!best.sensible) {
     d.status = DecisionStatus::NoSensibleAction;
-    d.reason = "no sampled sequence of " + std::to_string(horizon) +
-               " steps raises P(goal) by more than " + std::to_string(threshold) + " (" +
-               std::to_string(used) + " samples)";
+    d.reason = noSensibleActionReason(horizon, threshold, used, best_raise, best_gain);
     return d;
   }
   d.status = DecisionStatus::Chosen;

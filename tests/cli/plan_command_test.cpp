@@ -69,6 +69,29 @@ TEST(PlanCommand, JsonAndTextNumberOutcomesAlike) {
   EXPECT_NE(std::find(from_json.begin(), from_json.end(), "1"), from_json.end());
 }
 
+// When PRADA gives up it says what it saw and what would help; the threshold it suggests does
+// let it choose.
+TEST(PlanCommand, PradaGivingUpSaysWhatWouldHelp) {
+  const std::string call = "plan " + kDomains + "robot_table --trials 1 --max-steps 3";
+  const CommandResult stuck = run(call + " --set reward_threshold=0.9");
+  EXPECT_EQ(stuck.code, 1);
+  EXPECT_NE(stuck.out.find("no-sensible-action: no sampled sequence of 4 steps raises P(goal) or "
+                           "the reward by more than the reward_threshold 0.9 (500 samples; the "
+                           "best raised P(goal) by "),
+            std::string::npos)
+      << stuck.out;
+  const std::string key = "--set reward_threshold=";
+  const std::size_t at = stuck.out.find(key);
+  ASSERT_NE(at, std::string::npos) << stuck.out;
+  const std::string threshold =
+      stuck.out.substr(at + key.size(), stuck.out.find(' ', at + key.size()) - at - key.size());
+  EXPECT_NE(stuck.out.find("more --samples or a longer --horizon may find one, or --planner uct"),
+            std::string::npos);
+  const CommandResult moving = run(call + " --set reward_threshold=" + threshold);
+  EXPECT_EQ(moving.out.find("after 0 steps"), std::string::npos) << threshold << moving.out;
+  EXPECT_NE(moving.out.find("    1. "), std::string::npos) << threshold << "\n" << moving.out;
+}
+
 TEST(PlanCommand, PeopleGetPerTrialLinesAndASummaryTable) {
   const CommandResult r = run("plan " + kDomains + "desktop/p4 --planner uct --trials 2");
   EXPECT_NE(r.out.find("trial 1:"), std::string::npos);
