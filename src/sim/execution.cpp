@@ -29,7 +29,8 @@ void checkInput(const PhysicsWorld& world, const Eigen::MatrixXd& trajectory,
     throw util::InputError("the trajectory has values that are not finite");
   if (!std::isfinite(s.duration) || s.duration < 0.0 || !std::isfinite(s.move_tolerance) ||
       s.move_tolerance < 0.0 || !std::isfinite(s.tilt_threshold) || s.tilt_threshold < 0.0 ||
-      !std::isfinite(s.contact_distance) || s.settle_steps < 0 || s.release_steps < 1)
+      !std::isfinite(s.contact_distance) || s.settle_steps < 0 || s.release_steps < 1 ||
+      !(s.unstable_speed > 0.0))
     throw util::InputError("bad execution settings");
   const double steps = s.duration / world.settings().time_step;
   if (steps + s.settle_steps + s.release_steps + static_cast<double>(trajectory.rows()) > kMaxSteps)
@@ -105,6 +106,10 @@ ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& tr
   std::vector<Eigen::Isometry3d> released;
   for (const ObjectOutcome& o : result.objects)
     released.push_back(o.start);
+  std::vector<Eigen::Vector3d> last;  // each object's centre at the step before
+  for (const ObjectOutcome& o : result.objects)
+    last.push_back(o.start.translation());
+  const double dt = world.settings().time_step;
   std::map<std::pair<int, int>, ContactRecord> records;
   auto observe = [&](int step) {
     std::map<std::pair<int, int>, std::pair<double, double>> now;  // depth, impulse
@@ -126,9 +131,12 @@ ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& tr
     }
     for (std::size_t k = 0; k < dynamic.size(); ++k) {
       ObjectOutcome& out = result.objects[k];
+      const Eigen::Isometry3d pose = world.objectPose(dynamic[k]), &from = released[k];
+      const double speed = (pose.translation() - last[k]).norm() / dt;
+      last[k] = pose.translation();
       if (out.held && world.isHeld(dynamic[k]))
         continue;  // carried by the hand
-      const Eigen::Isometry3d pose = world.objectPose(dynamic[k]), &from = released[k];
+      out.max_speed = std::max(out.max_speed, speed);
       out.max_displacement =
           std::max(out.max_displacement, (pose.translation() - from.translation()).norm());
       out.max_tilt = std::max(out.max_tilt, tiltAngle(from, pose));
@@ -177,12 +185,17 @@ ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& tr
     out.final = world.objectPose(dynamic[k]);
     out.moved = !out.held && out.max_displacement > settings.move_tolerance;
     out.knocked_over = out.max_tilt > settings.tilt_threshold;
+    out.unstable = out.max_speed > settings.unstable_speed;
   }
   return result;
 }
 
 bool ExecutionResult::anyMoved() const {
   return std::any_of(objects.begin(), objects.end(), [](const auto& o) { return o.moved; });
+}
+
+bool ExecutionResult::unstable() const {
+  return std::any_of(objects.begin(), objects.end(), [](const auto& o) { return o.unstable; });
 }
 
 bool ExecutionResult::anyKnockedOver() const {
@@ -198,6 +211,15 @@ const ObjectOutcome& ExecutionResult::object(const std::string& name) const {
 
 std::vector<std::string> ExecutionResult::reportLines() const {
   std::vector<std::string> lines;
+  for (const ObjectOutcome& o : objects) {
+    if (!o.unstable)
+      continue;
+    std::ostringstream s;
+    s << "warning: the physics is unstable: " << o.name << " reached " << o.max_speed
+      << " m/s, faster than any push (a blow-up of the contact solver; the outcome below is "
+         "the simulator's, not the motion's)";
+    lines.push_back(s.str());
+  }
   for (const ContactRecord& c : contacts) {
     std::ostringstream s;
     s << "contact " << c.link << " - " << c.object << ": depth " << c.max_depth << " m, impulse "

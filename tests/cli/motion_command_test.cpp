@@ -87,6 +87,25 @@ TEST(MotionCommand, NoTrajectorySaysWhyAndWhatWasSearched) {
       << r.out;
 }
 
+// A physics blow-up is told apart from a push: in grasp_2 the fingers' contact with cyl2 throws
+// it 13 m at 16 m/s, and the report warns first; grasp_1 and home_1 run quietly.
+TEST(MotionCommand, AnUnstableSimulationIsWarnedOf) {
+  const auto execute = [](const std::string& primitive, const std::string& scenario) {
+    return nidplan::testing::runNidplan("motion " + kPrimitives + primitive + ".yaml " +
+                                        kPrimitives + "scenarios/" + scenario +
+                                        ".yaml --planner aico --execute");
+  };
+  const auto thrown = execute("grasp_cylinder", "grasp_2");
+  EXPECT_NE(thrown.out.find("warning: the physics is unstable: cyl2 reached "), std::string::npos)
+      << thrown.out;
+  EXPECT_NE(thrown.out.find(" m/s, faster than any push"), std::string::npos);
+  for (const auto& [primitive, scenario] :
+       {std::pair<std::string, std::string>{"grasp_cylinder", "grasp_1"}, {"homing", "home_1"}}) {
+    const auto quiet = execute(primitive, scenario);
+    EXPECT_EQ(quiet.out.find("unstable"), std::string::npos) << scenario << "\n" << quiet.out;
+  }
+}
+
 TEST(MotionCommand, ShippedScenariosGetTheirPinnedVerdicts) {
   for (const Verdict& v : kShipped) {
     SCOPED_TRACE(std::string(v.primitive) + " in " + v.scenario);

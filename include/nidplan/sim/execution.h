@@ -25,6 +25,9 @@ struct ExecutionSettings {
   double move_tolerance = 0.01;   // m: an object displaced farther than this has moved
   double tilt_threshold = 0.5;    // rad: an object tilted farther than this is knocked over
   double contact_distance = 0.0;  // m: closer than this counts as contact (0: touching)
+  // m/s: an object faster than this was thrown by the solver, not pushed by the hand (a hand
+  // moves at well under 1 m/s; a fall from the table reaches about 3 m/s): the run is unstable
+  double unstable_speed = 5.0;
   // Letting go of held objects at the end (a place action): the hand moves to the release
   // posture (joint name -> angle; the lwr_sdh's fingers opened; joints the robot lacks are
   // left alone) in release_steps, with the objects still attached, then lets go of them before
@@ -56,6 +59,8 @@ struct ObjectOutcome {
   bool held = false;              // it was held at the start: carried by design, never "moved"
   bool moved = false;             // max_displacement > move_tolerance
   bool knocked_over = false;      // max_tilt > tilt_threshold
+  double max_speed = 0.0;         // m/s, of the centre between two steps
+  bool unstable = false;          // max_speed > unstable_speed: a blow-up of the simulation
 };
 
 struct ExecutionResult {
@@ -66,9 +71,13 @@ struct ExecutionResult {
 
   bool anyMoved() const;
   bool anyKnockedOver() const;
+  /// Whether an object moved faster than any push could make it: the physics blew up, and
+  /// the run's outcome says more about the simulator than about the motion.
+  bool unstable() const;
   /// util::InputError if no such dynamic object.
   const ObjectOutcome& object(const std::string& name) const;
-  /// One line per contact and per disturbed object, for reports.
+  /// One line per contact and per disturbed object, for reports; first a warning for each
+  /// object the simulation threw.
   std::vector<std::string> reportLines() const;
 };
 
