@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
+#include "nidplan/relational/io/libprada_form.h"
 #include "nidplan/relational/io/prada_files.h"
 #include "prada_syntax.h"
 
@@ -319,7 +321,18 @@ RuleSet readRules(const std::string& text, const std::string& file, const Symbol
 
 std::string writeRules(const RuleSet& set, const SymbolTable& symbols, const ObjectTable& objects) {
   std::string out = "#rules = " + std::to_string(set.rules.size()) + "\n";
-  for (const Rule& r : set.rules) {
+  for (std::size_t k = 0; k < set.rules.size(); ++k) {
+    const PradaRule prada = toPradaForm(set.rules[k]);
+    const Rule& r = prada.rule;
+    if (!prada.fits) {
+      // written all the same: nidplan reads it, and the file is right in everything else
+      const std::string from = r.where.file.empty() ? "" : ", read from " + r.where.str();
+      std::fprintf(stderr,
+                   "nidplan: warning: rule %zu (%s%s) has more than %d variables; libPRADA "
+                   "cannot read it, so it keeps its own variable names\n",
+                   k + 1, formatLiteral(r.action, symbols, objects, r.variable_names).c_str(),
+                   from.c_str(), kPradaVariables);
+    }
     out += "\n";
     for (const std::string& c : r.comments)
       out += c + "\n";

@@ -22,6 +22,9 @@ std::string writeSymbols(const SymbolTable& symbols);
 
 RuleSet readRules(const std::string& text, const std::string& file, const SymbolTable& symbols,
                   ObjectTable& objects, NewObjects policy = NewObjects::Add);
+/// Each rule in the form libPRADA's reader takes (io/libprada_form.h: variables X Y Z V W U,
+/// negated context literals last). A rule with more than six variables is written with its
+/// own names, and a warning on stderr names it.
 std::string writeRules(const RuleSet& rules, const SymbolTable& symbols,
                        const ObjectTable& objects);
 
