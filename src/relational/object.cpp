@@ -17,10 +17,16 @@ ObjectIndex ObjectTable::intern(const std::string& name) {
 }
 
 std::optional<ObjectIndex> ObjectTable::find(const std::string& name) const {
+  if (auto n = numbers_.find(name); n != numbers_.end())
+    return n->second;
   auto it = index_.find(name);
   if (it == index_.end())
     return std::nullopt;
   return it->second;
+}
+
+void ObjectTable::addNumber(const std::string& number, ObjectIndex i) {
+  numbers_[number] = i;
 }
 
 }  // namespace nidplan::relational

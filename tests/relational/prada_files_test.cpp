@@ -198,7 +198,7 @@ TEST(PradaFiles, LoadDomainRejectsRuleObjectsOutsideTheState) {
   // the rules name object 60, which this state does not have: refused at its place
   const std::string d = kData + "/libprada/";
   const DomainFiles files{d + "symbols.dat", d + "rules.dat", d + "state_without_60.dat",
-                          d + "reward.dat"};
+                          d + "reward.dat", ""};
   try {
     loadDomain(files);
     FAIL() << "no error";

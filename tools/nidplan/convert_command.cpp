@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "nidplan/relational/io/object_numbers.h"
 #include "nidplan/relational/io/ppddl_to_nid.h"
 #include "nidplan/relational/io/prada_files.h"
 #include "nidplan/util/atomic_file.h"
@@ -29,18 +30,24 @@ int run(const ConvertOptions& o) {
   const auto [d, p] = ppddl::readPpddl(o.files[0], o.files.size() > 1 ? o.files[1] : "");
   const ConvertedProblem c = convertToNid(d, p);
   const relational::Domain& dom = c.domain;
-  // everything is converted and formatted before the first file is written
+  // everything is converted and formatted before the first file is written. Always numbered:
+  // libPRADA names objects by numbers only, and a PPDDL problem's objects have names, which
+  // objects.dat keeps (also their order, and the objects no literal of the state names, since
+  // libPRADA's state file has no object list); nidplan reads it and speaks in names again.
+  const relational::ObjectTable numbers = numberedObjects(dom.objects);
   const std::string symbols = "# " + d.name + " / " + p.name +
                               ", converted from PPDDL by nidplan\n" + writeSymbols(dom.symbols);
-  const std::string rules = writeRules(dom.rules, dom.symbols, dom.objects);
-  const std::string state = writeState(dom.state, dom.symbols, dom.objects);
-  const std::string reward = writeGoal(dom.goal, dom.symbols, dom.objects);
+  const std::string rules = writeRules(dom.rules, dom.symbols, numbers);
+  const std::string state = writePradaState(dom.state, dom.symbols, numbers);
+  const std::string reward = writeGoal(dom.goal, dom.symbols, numbers);
+  const std::string names = writeObjectNames(dom.objects);
   const std::string dir = o.out + "/";
   const std::vector<std::pair<std::string, std::string>> files = {{dir + "symbols.dat", symbols},
                                                                   {dir + "rules.dat", rules},
                                                                   {dir + "state.dat", state},
-                                                                  {dir + "reward.dat", reward}};
-  // all four or none: a folder in the way of one must not leave the others new
+                                                                  {dir + "reward.dat", reward},
+                                                                  {dir + kObjectNamesFile, names}};
+  // all five or none: a folder in the way of one must not leave the others new
   for (const auto& f : files) {
     util::checkWritable(f.first, true);
     util::checkNotAnInput(f.first, o.files);  // a PPDDL file named rules.dat, say
@@ -65,7 +72,7 @@ Subcommand addConvertCommand(CLI::App& app) {
       app.add_subcommand("convert", "Convert a PPDDL problem into libPRADA files (NID rules)");
   sub->add_option("PPDDL", o->files, "domain.pddl [problem.pddl]")->required()->expected(1, 2);
   sub->add_option("-o,--out", o->out,
-                  "folder to write symbols.dat, rules.dat, state.dat, reward.dat")
+                  "folder to write symbols.dat, rules.dat, state.dat, reward.dat, objects.dat")
       ->required();
   return {sub, [o]() { return run(*o); }};
 }

@@ -64,6 +64,8 @@ LoadedProblem loadProblem(const ProblemInput& in) {
   out.domain = relational::io::loadDomain(files);
   out.name = in.paths[0];
   out.files = {files.symbols, files.rules, files.state, files.reward};
+  if (relational::io::hasObjectNames(files))
+    out.files.push_back(files.objects);
   return out;
 }
 

@@ -47,6 +47,8 @@ std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& 
   if (trial.physics && !domain.empty()) {
     const relational::io::DomainFiles d = relational::io::DomainFiles::inFolder(domain);
     files.insert(files.end(), {d.symbols, d.rules, d.state, d.reward});
+    if (relational::io::hasObjectNames(d))  // the names the trials' states speak in
+      files.push_back(d.objects);
   }
   std::uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
   for (const std::string& f : files) {

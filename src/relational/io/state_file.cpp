@@ -119,6 +119,11 @@ std::string writeState(const State& state, const SymbolTable& symbols, const Obj
   return out + "]\n" + writeStateLiterals(state, symbols, objects) + "\n";
 }
 
+std::string writePradaState(const State& state, const SymbolTable& symbols,
+                            const ObjectTable& objects) {
+  return writeStateLiterals(state, symbols, objects) + "\n";
+}
+
 std::string writeStateChange(const State& before, const State& after, const SymbolTable& symbols,
                              const ObjectTable& objects) {
   const State b = before.primitivePart(symbols), a = after.primitivePart(symbols);

@@ -12,13 +12,20 @@ struct DomainFiles {
   std::string rules;
   std::string state;
   std::string reward;
+  /// The numbered objects' names (io/object_numbers.h): read first when it exists, so that
+  /// numbered files speak in names; empty or missing for a folder without it.
+  std::string objects;
 
-  /// DIR/symbols.dat, DIR/rules.dat, DIR/state.dat, DIR/reward.dat.
+  /// DIR/symbols.dat, DIR/rules.dat, DIR/state.dat, DIR/reward.dat, DIR/objects.dat.
   static DomainFiles inFolder(const std::string& dir);
 };
 
-/// Reads symbols, state (which defines the objects), rules and reward, in that order. Rules and
-/// goal may only name objects the state has. Throws util::InputError / util::IoError.
+/// Reads the objects' names (if there are any), symbols, state (which defines the objects when
+/// there are no names), rules and reward, in that order. Rules and goal may only name objects
+/// the state has, or the names file. Throws util::InputError / util::IoError.
 Domain loadDomain(const DomainFiles& files);
+
+/// Whether `files` has an objects file that exists (what loadDomain reads).
+bool hasObjectNames(const DomainFiles& files);
 
 }  // namespace nidplan::relational::io

@@ -32,8 +32,14 @@ std::string writeRules(const RuleSet& rules, const SymbolTable& symbols,
 /// `first_line`: the line number of the text's first line in `file` (for messages).
 State readState(const std::string& text, const std::string& file, const SymbolTable& symbols,
                 ObjectTable& objects, NewObjects policy = NewObjects::Add, int first_line = 1);
-/// The object list and the primitive literals that hold (derived ones are recomputed on read).
+/// The object list and the primitive literals that hold (derived ones are recomputed on read):
+/// nidplan's own form, for messages and for reading back with every object in its order.
 std::string writeState(const State& state, const SymbolTable& symbols, const ObjectTable& objects);
+/// The state file as libPRADA's planning reads it: the primitive literals that hold, on one
+/// line, without the object list (its reader halts on one). The objects' order, and objects no
+/// literal names, are kept by the objects file (io/object_numbers.h) where they matter.
+std::string writePradaState(const State& state, const SymbolTable& symbols,
+                            const ObjectTable& objects);
 /// The primitive literals that hold, on one line (a state file's second line).
 std::string writeStateLiterals(const State& state, const SymbolTable& symbols,
                                const ObjectTable& objects);
