@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/libprada_checks.h"
 #include "support/run_nidplan.h"
 
 namespace {
@@ -107,7 +108,17 @@ TEST(ConvertCommand, ConvertedFilesPlanLikeThePpddlFiles) {
   const CommandResult c = run("convert " + ippc + "triangle-tireworld/p02.pddl -o " + out);
   ASSERT_EQ(c.code, 0) << c.err;
   EXPECT_NE(c.out.find("ground actions"), std::string::npos);
-  // the same seed gives the same trials on the PPDDL files and on the converted ones
+  // in the form libPRADA reads: numbered objects (the names in objects.dat), a state without
+  // an object list, negated context literals last
+  using nidplan::testing::readText;
+  EXPECT_EQ(nidplan::testing::pradaRulesProblems(readText(out + "/rules.dat"), true), "");
+  EXPECT_EQ(nidplan::testing::pradaStateProblems(readText(out + "/state.dat"), true), "");
+  EXPECT_NE(readText(out + "/state.dat").find("vehicle_at(60)"), std::string::npos);
+  EXPECT_NE(readText(out + "/reward.dat").find("vehicle_at("), std::string::npos);
+  EXPECT_EQ(readText(out + "/reward.dat").find("l_"), std::string::npos);
+  EXPECT_NE(readText(out + "/objects.dat").find("\n60 l_1_1\n"), std::string::npos);
+  // the same seed gives the same trials on the PPDDL files and on the converted ones, which
+  // speak in the PPDDL names again
   const std::string opts = " --planner uct --trials 4 --seed 5 --json";
   const CommandResult a = run("plan " + ippc + "triangle-tireworld/p02.pddl" + opts);
   const CommandResult b = run("plan " + out + opts);
@@ -118,6 +129,7 @@ TEST(ConvertCommand, ConvertedFilesPlanLikeThePpddlFiles) {
       for (auto& step : t["steps"])
         step.erase("decision_seconds");  // the only difference
   EXPECT_EQ(ja["trials"], jb["trials"]);
+  EXPECT_NE(b.out.find("l_1_1"), std::string::npos);
   EXPECT_EQ(ja["summary"]["mean_reward"], jb["summary"]["mean_reward"]);
   // goal reward 100 carries over through the reward file
   if (ja["summary"]["successes"] > 0) {
@@ -132,13 +144,13 @@ TEST(ConvertCommand, ConvertedFilesPlanLikeThePpddlFiles) {
   EXPECT_NE(e.err.find("unknown_predicate.pddl:5:25: unknown predicate 'q'"), std::string::npos)
       << e.err;
   EXPECT_FALSE(std::ifstream(out2 + "/rules.dat").good());
-  // all four files or none: a folder where the last one goes leaves the other three unwritten
+  // all five files or none: a folder where one goes leaves the others unwritten
   const std::string out3 = out + "-busy";
   std::filesystem::create_directories(out3 + "/reward.dat");
   const CommandResult busy = run("convert " + ippc + "triangle-tireworld/p02.pddl -o " + out3);
   EXPECT_EQ(busy.code, 2);
   EXPECT_NE(busy.err.find("reward.dat: it is a folder"), std::string::npos) << busy.err;
-  for (const char* f : {"/symbols.dat", "/rules.dat", "/state.dat"})
+  for (const char* f : {"/symbols.dat", "/rules.dat", "/state.dat", "/objects.dat"})
     EXPECT_FALSE(std::filesystem::exists(out3 + f)) << f;
   std::filesystem::remove_all(out3);
   // an input where an output goes (a PPDDL problem saved as rules.dat): refused, kept

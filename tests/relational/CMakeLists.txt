@@ -4,3 +4,4 @@ nidplan_test(test_relational_derivation SOURCES derivation_test.cpp DEPENDS nidp
 nidplan_test(test_relational_coverage SOURCES coverage_test.cpp DEPENDS nidplan::relational)
 nidplan_test(test_relational_ppddl SOURCES ppddl_test.cpp DEPENDS nidplan::relational)
 nidplan_test(test_relational_outcome_text SOURCES outcome_text_test.cpp DEPENDS nidplan::relational)
+nidplan_test(test_relational_libprada_form SOURCES libprada_form_test.cpp DEPENDS nidplan::relational nidplan::planning)
