@@ -75,7 +75,7 @@ TEST(EvaluateCommand, RulesAtTheAskedLevelsCarryTheMeasuredRates) {
   const double expert = std::stod(at_01.substr(at_01.find(',', 4) + 1));
   char cell[96];
   std::snprintf(cell, sizeof cell,
-                "| 0.1 | `homing(): -home(R) robot(R) -> %.2f home(R); %.2f <noise>` |", expert,
+                "| 0.1 | `homing(): robot(X) -home(X) -> %.2f home(X); %.2f <noise>` |", expert,
                 1 - expert);
   const std::string md = nidplan::testing::readText(out + "/rules.md");
   EXPECT_NE(md.find(cell), std::string::npos) << md << "\n" << cell;

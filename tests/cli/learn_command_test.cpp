@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "support/libprada_checks.h"
 #include "support/run_nidplan.h"
 
 namespace {
@@ -25,6 +26,10 @@ TEST(LearnCommand, LearnsRulesThatPlan) {
   const std::string rules = nidplan::testing::readText(out);
   EXPECT_NE(rules.find("graspCylinder(X)"), std::string::npos) << rules;
   EXPECT_NE(rules.find("placeCylinder(X Y)"), std::string::npos) << rules;
+  // in the form libPRADA reads: its variables only, negated context literals last (one
+  // learned grasp's context has the negated -home(Z))
+  EXPECT_EQ(nidplan::testing::pradaRulesProblems(rules, true), "") << rules;
+  EXPECT_NE(rules.find("robot(Z) -home(Z)"), std::string::npos) << rules;
   // the learned rules load and plan the stacking
   const auto p = nidplan::testing::runNidplan("plan " + kSource + "/domains/robot_table --rules " +
                                               out + " --reward " + kSource +

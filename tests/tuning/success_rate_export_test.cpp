@@ -12,6 +12,7 @@
 #include "nidplan/relational/io/prada_files.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
+#include "support/libprada_checks.h"
 
 namespace fs = std::filesystem;
 using namespace nidplan;
@@ -19,6 +20,22 @@ using namespace nidplan::tuning;
 
 namespace {
 const std::string kDomain = std::string(NIDPLAN_SOURCE_DIR) + "/domains/robot_table/";
+}
+
+TEST(SuccessRateExport, ExportedRulesAreInTheFormLibpradaReads) {
+  // rules written with their own names (the robot R, homing's context -home(R) robot(R)):
+  // export-rules writes them with libPRADA's variables, negated context literals last
+  const std::string own = std::string(NIDPLAN_TEST_DATA) + "/libprada/robot_table_own_names.dat";
+  ASSERT_NE(nidplan::testing::pradaRulesProblems(util::readFile(own), false), "");
+  const std::string out =
+      ::testing::TempDir() + "nidplan-export-prada-" + std::to_string(::getpid()) + ".dat";
+  exportSuccessRates(kDomain + "symbols.dat", own, {{"homing", "home(R)", 0.75}}, out);
+  const std::string text = util::readFile(out);
+  EXPECT_EQ(nidplan::testing::pradaRulesProblems(text, true), "") << text;
+  EXPECT_NE(text.find("  robot(X) -home(X)\nOUTCOMES:\n  0.75 home(X)\n  0.25 <noise>\n"),
+            std::string::npos)
+      << text;
+  std::remove(out.c_str());
 }
 
 TEST(SuccessRateExport, ExportedRulesReadBackWithTheMeasuredRates) {
@@ -98,7 +115,7 @@ TEST(SuccessRateExport, TheActionsRuleAtARateAloneAndOnOneLine) {
       relational::io::readRules(util::readFile(kDomain + "rules.dat"), "rules", symbols, objects);
   const std::string text = rulesWithSuccessRate(
       rules, symbols, objects, {"placeCylinder", "on(X Y) -inhand(X) -home(R)", 0.68});
-  EXPECT_NE(text.find("  0.68 on(X Y) -inhand(X) -home(R)\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  0.68 on(X Y) -inhand(X) -home(V)\n"), std::string::npos) << text;
   // it reads back as one rule with the rate, the same rule as in the file otherwise
   relational::ObjectTable again;
   const relational::RuleSet one = relational::io::readRules(text, "one", symbols, again);
