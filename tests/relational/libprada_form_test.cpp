@@ -223,10 +223,12 @@ TEST(LibpradaForm, StatesReadInBothFormsWithAndWithoutTheObjectList) {
   EXPECT_EQ(with.names(), without.names());
   EXPECT_TRUE(a == b);
   EXPECT_EQ(writePradaState(a, symbols, with), writeStateLiterals(a, symbols, with) + "\n");
-  // the shipped states are in libPRADA's form
+  // the shipped states and goals are in libPRADA's form (robot_table's numbered)
   for (const char* s : {"robot_table/state.dat", "desktop/p4/state.dat", "desktop/p6/state.dat",
                         "desktop/p10/state.dat", "desktop/p20/state.dat"})
-    EXPECT_EQ(pradaStateProblems(util::readFile(kDomains + s), false), "") << s;
+    EXPECT_EQ(pradaStateProblems(util::readFile(kDomains + s), true), "") << s;
+  for (const char* s : {"robot_table/reward.dat", "robot_table/reward-stack.dat"})
+    EXPECT_EQ(pradaStateProblems(util::readFile(kDomains + s), true), "") << s;
 }
 
 TEST(LibpradaForm, ABrokenObjectsFileIsRefusedAtItsPlace) {

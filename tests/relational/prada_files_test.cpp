@@ -76,8 +76,9 @@ TEST(PradaFiles, DesktopDomainRoundTrips) {
 }
 
 TEST(PradaFiles, RobotTableDomainRoundTrips) {
-  const std::string d = kDomains + "/robot_table/";
-  const Loaded l = load(d + "symbols.dat", d + "rules.dat", d + "state.dat", d + "reward.dat");
+  // numbered files, the names in objects.dat: read with it, the objects have their names
+  const Domain dom = loadDomain(DomainFiles::inFolder(kDomains + "/robot_table/"));
+  const Loaded l{dom.symbols, dom.objects, dom.rules, dom.state, dom.goal};
   EXPECT_EQ(l.objects.names(), (std::vector<std::string>{"a", "b", "c", "table", "robot"}));
   expectRoundTrip(l);
 }

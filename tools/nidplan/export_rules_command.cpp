@@ -56,7 +56,8 @@ int run(const ExportOptions& o) {
   // -o the domain's rules.dat is --in-place; its other files, a primitive, a precisions file,
   // a scenario or a robot are not rules (the scenarios' files are known once they are read)
   std::vector<std::string> inputs = primitiveInputFiles(primitives, tuned);
-  inputs.insert(inputs.end(), {symbols_file, o.domain + "/state.dat", o.domain + "/reward.dat"});
+  inputs.insert(inputs.end(), {symbols_file, o.domain + "/state.dat", o.domain + "/reward.dat",
+                               o.domain + "/objects.dat"});
   util::checkNotAnInput(target, inputs);
   // every primitive's scenarios loaded, and drawn under the noise, before the first trial
   std::vector<tuning::TrialContext> contexts;
