@@ -112,7 +112,8 @@ TEST(Ppddl, NestedProbabilitiesAndConditionsConvertToKnownRules) {
   const Domain& dom = c.domain;
   ASSERT_EQ(dom.rules.rules.size(), 3u);  // default; act(t) with d; act(t) without d
   const std::string text = writeRules(dom.rules, dom.symbols, dom.objects);
-  EXPECT_NE(text.find("ACTION:\n  act(t)\nCONTEXT:\n  -c(t) d()\nOUTCOMES:\n"
+  // the negated context literal after the positive one, as libPRADA's reader needs
+  EXPECT_NE(text.find("ACTION:\n  act(t)\nCONTEXT:\n  d() -c(t)\nOUTCOMES:\n"
                       "  0.2 a(t) b(t) -d()\n  = REWARD 3\n"
                       "  0.3 a(t) -d()\n  = REWARD 3\n"
                       "  0.2 c(t) -d()\n  = REWARD 3\n"

@@ -210,10 +210,11 @@ TEST(PradaFiles, LoadDomainRejectsRuleObjectsOutsideTheState) {
 
 namespace {
 
-// domains/robot_table, and its start state after a grasp of a
+// domains/robot_table (its objects named through objects.dat), and its start state after a
+// grasp of a
 Loaded robotTable() {
-  const std::string dir = kDomains + "/robot_table";
-  return load(dir + "/symbols.dat", dir + "/rules.dat", dir + "/state.dat", dir + "/reward.dat");
+  const Domain dom = loadDomain(DomainFiles::inFolder(kDomains + "/robot_table"));
+  return {dom.symbols, dom.objects, dom.rules, dom.state, dom.goal};
 }
 
 State afterGraspingA(const Loaded& d) {

@@ -124,8 +124,8 @@ TEST(SuccessRateExport, TheActionsRuleAtARateAloneAndOnOneLine) {
   EXPECT_NEAR(one.rules[0].noise_probability, 0.32, 1e-12);
   EXPECT_EQ(text.rfind('#'), 0u);  // the "#rules = 1" header, no comments
   EXPECT_EQ(ruleOnOneLine(text),
-            "placeCylinder(X Y): inhand(X) on(Y Z) table(Z) cylinder(X) robot(R) -> "
-            "0.68 on(X Y) -inhand(X) -home(R); 0.32 <noise>");
+            "placeCylinder(X Y): inhand(X) on(Y Z) table(Z) cylinder(X) robot(V) -> "
+            "0.68 on(X Y) -inhand(X) -home(V); 0.32 <noise>");
   EXPECT_EQ(ruleOnOneLine("ACTION:\n  homing()\nCONTEXT:\n  --\nOUTCOMES:\n  1 home(R)\n  0 "
                           "<noise>\n"),
             "homing():  -> 1.00 home(R); 0.00 <noise>");
