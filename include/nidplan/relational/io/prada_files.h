@@ -1,7 +1,10 @@
 #pragma once
 // libPRADA's four file kinds: symbols, rules, state and reward (goal), read and written
-// exactly as reference/nid-rules-and-prada.md section 1 describes. Readers throw
-// util::InputError with FILE:LINE:COL; writers return text that reads back identically.
+// in libPRADA's file formats. Readers throw util::InputError with FILE:LINE:COL and take a
+// wider form than libPRADA does; writers return text in the form libPRADA's readers take, which
+// reads back identically (rules up to their variables' names and the order of negated context
+// literals, see libprada_form.h). writeState alone keeps nidplan's object list, for messages;
+// state files are written by writePradaState.
 
 #include <string>
 
