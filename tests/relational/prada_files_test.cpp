@@ -76,8 +76,9 @@ TEST(PradaFiles, DesktopDomainRoundTrips) {
 }
 
 TEST(PradaFiles, RobotTableDomainRoundTrips) {
-  const std::string d = kDomains + "/robot_table/";
-  const Loaded l = load(d + "symbols.dat", d + "rules.dat", d + "state.dat", d + "reward.dat");
+  // numbered files, the names in objects.dat: read with it, the objects have their names
+  const Domain dom = loadDomain(DomainFiles::inFolder(kDomains + "/robot_table/"));
+  const Loaded l{dom.symbols, dom.objects, dom.rules, dom.state, dom.goal};
   EXPECT_EQ(l.objects.names(), (std::vector<std::string>{"a", "b", "c", "table", "robot"}));
   expectRoundTrip(l);
 }
@@ -198,7 +199,7 @@ TEST(PradaFiles, LoadDomainRejectsRuleObjectsOutsideTheState) {
   // the rules name object 60, which this state does not have: refused at its place
   const std::string d = kData + "/libprada/";
   const DomainFiles files{d + "symbols.dat", d + "rules.dat", d + "state_without_60.dat",
-                          d + "reward.dat"};
+                          d + "reward.dat", ""};
   try {
     loadDomain(files);
     FAIL() << "no error";
@@ -209,10 +210,11 @@ TEST(PradaFiles, LoadDomainRejectsRuleObjectsOutsideTheState) {
 
 namespace {
 
-// domains/robot_table, and its start state after a grasp of a
+// domains/robot_table (its objects named through objects.dat), and its start state after a
+// grasp of a
 Loaded robotTable() {
-  const std::string dir = kDomains + "/robot_table";
-  return load(dir + "/symbols.dat", dir + "/rules.dat", dir + "/state.dat", dir + "/reward.dat");
+  const Domain dom = loadDomain(DomainFiles::inFolder(kDomains + "/robot_table"));
+  return {dom.symbols, dom.objects, dom.rules, dom.state, dom.goal};
 }
 
 State afterGraspingA(const Loaded& d) {

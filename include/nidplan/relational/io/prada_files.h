@@ -1,7 +1,10 @@
 #pragma once
 // libPRADA's four file kinds: symbols, rules, state and reward (goal), read and written
-// exactly as reference/nid-rules-and-prada.md section 1 describes. Readers throw
-// util::InputError with FILE:LINE:COL; writers return text that reads back identically.
+// in libPRADA's file formats. Readers throw util::InputError with FILE:LINE:COL and take a
+// wider form than libPRADA does; writers return text in the form libPRADA's readers take, which
+// reads back identically (rules up to their variables' names and the order of negated context
+// literals, see libprada_form.h). writeState alone keeps nidplan's object list, for messages;
+// state files are written by writePradaState.
 
 #include <string>
 
@@ -22,6 +25,9 @@ std::string writeSymbols(const SymbolTable& symbols);
 
 RuleSet readRules(const std::string& text, const std::string& file, const SymbolTable& symbols,
                   ObjectTable& objects, NewObjects policy = NewObjects::Add);
+/// Each rule in the form libPRADA's reader takes (io/libprada_form.h: variables X Y Z V W U,
+/// negated context literals last). A rule with more than six variables is written with its
+/// own names, and a warning on stderr names it.
 std::string writeRules(const RuleSet& rules, const SymbolTable& symbols,
                        const ObjectTable& objects);
 
@@ -29,8 +35,14 @@ std::string writeRules(const RuleSet& rules, const SymbolTable& symbols,
 /// `first_line`: the line number of the text's first line in `file` (for messages).
 State readState(const std::string& text, const std::string& file, const SymbolTable& symbols,
                 ObjectTable& objects, NewObjects policy = NewObjects::Add, int first_line = 1);
-/// The object list and the primitive literals that hold (derived ones are recomputed on read).
+/// The object list and the primitive literals that hold (derived ones are recomputed on read):
+/// nidplan's own form, for messages and for reading back with every object in its order.
 std::string writeState(const State& state, const SymbolTable& symbols, const ObjectTable& objects);
+/// The state file as libPRADA's planning reads it: the primitive literals that hold, on one
+/// line, without the object list (its reader halts on one). The objects' order, and objects no
+/// literal names, are kept by the objects file (io/object_numbers.h) where they matter.
+std::string writePradaState(const State& state, const SymbolTable& symbols,
+                            const ObjectTable& objects);
 /// The primitive literals that hold, on one line (a state file's second line).
 std::string writeStateLiterals(const State& state, const SymbolTable& symbols,
                                const ObjectTable& objects);
