@@ -68,8 +68,8 @@ TEST(IntegratedLoop, GraspsAndPlacesACylinderOnTheBoxThroughPhysics) {
   ASSERT_EQ(r.status, LoopStatus::GoalReached) << r.reason;
   ASSERT_EQ(r.steps.size(), 2u);
   EXPECT_EQ(run.reported, 2u);
-  // b is a box: the state file's cylinder(b) is not what the geometry shows
-  EXPECT_EQ(r.start_difference, "-cylinder(b)");
+  // the domain's state file says what the world's geometry shows (b is a box)
+  EXPECT_EQ(r.start_difference, "<no-change>");
   const LoopStep& grasp = r.steps[0];
   EXPECT_EQ(grasp.action_text, "graspCylinder(a)");
   EXPECT_EQ(grasp.bindings.at("X"), "a");

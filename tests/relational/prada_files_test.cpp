@@ -220,7 +220,7 @@ Loaded robotTable() {
 State afterGraspingA(const Loaded& d) {
   ObjectTable objects = d.objects;
   return readState(
-      "cylinder(a) cylinder(b) cylinder(c) table(table) robot(robot) inhand(a) on(b table) "
+      "cylinder(a) cylinder(c) table(table) robot(robot) inhand(a) on(b table) "
       "on(c table)",
       "grasped", d.symbols, objects, NewObjects::Reject);
 }
