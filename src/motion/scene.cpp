@@ -3,8 +3,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <vector>
 
 #include "nidplan/motion/kinematics.h"
+#include "nidplan/motion/scene_contacts.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 #include "yaml_reader.h"
@@ -97,6 +100,34 @@ Scene Scene::fromFile(const std::string& path) {
 
 namespace {
 
+// A scene that cannot be: objects inside each other or inside the robot at its start. A
+// cylinder sunk into the table would otherwise be planned for, and the user would learn it only
+// from the physics. Touching is fine (objects stand on the table); deeper than this is not.
+constexpr double kOverlapTolerance = 0.002;  // m
+
+void checkPhysical(const Scene& scene, const std::vector<YAML::Node>& nodes, const SceneReader& r) {
+  for (std::size_t j = 0; j < scene.objects.size(); ++j)
+    for (std::size_t i = 0; i < j; ++i) {
+      const SceneObject &a = scene.objects[i], &b = scene.objects[j];
+      if (a.role == ObjectRole::Held || b.role == ObjectRole::Held)
+        continue;  // held in the hand: part of the robot
+      const double depth = objectOverlap(a, b);
+      if (depth > kOverlapTolerance) {
+        char m[160];
+        std::snprintf(m, sizeof m, "%.3f m deep in ", depth);
+        r.fail(nodes[j], "object '" + b.name + "' is " + m + "'" + a.name +
+                             "': objects may touch, not overlap (tolerance 2 mm)");
+      }
+    }
+  const auto [o, depth] = deepestRobotOverlap(scene);
+  if (o >= 0 && depth > kOverlapTolerance) {
+    char m[64];
+    std::snprintf(m, sizeof m, "%.3f m", depth);
+    r.fail(nodes[o], "object '" + scene.objects[o].name + "' overlaps the robot at its start by " +
+                         m + " (tolerance 2 mm)");
+  }
+}
+
 Scene readScene(const std::string& path) {
   SceneReader r;
   r.file = path;
@@ -148,8 +179,11 @@ Scene readScene(const std::string& path) {
   if (const YAML::Node home = robot["home"])
     scene.home = configuration(home, "home");
 
-  if (const YAML::Node table = root["table"])
+  std::vector<YAML::Node> nodes;  // each object's, for the scene's own checks below
+  if (const YAML::Node table = root["table"]) {
     scene.objects.push_back(r.object(table, "table", ObjectRole::Support, "box"));
+    nodes.push_back(table);
+  }
   if (const YAML::Node objects = root["objects"]) {
     if (!objects.IsSequence())
       r.fail(objects, "objects: expected a list");
@@ -175,8 +209,10 @@ Scene readScene(const std::string& path) {
         obj.shape.origin = kin.linkPose(obj.held_by) * obj.held_offset;
       }
       scene.objects.push_back(obj);
+      nodes.push_back(o);
     }
   }
+  checkPhysical(scene, nodes, r);
   return scene;
 }
 

@@ -73,7 +73,12 @@ INSTANTIATE_TEST_SUITE_P(
                       BadScene{"bad_recursive_alias.yaml", 5, "recursive alias"},
                       BadScene{"bad_misspelt_position.yaml", 5, "unknown key 'positon'"},
                       // 10^9 values once its aliases are expanded, in 566 bytes
-                      BadScene{"bad_alias_fan_out.yaml", 3, "aliases of aliases"}));
+                      BadScene{"bad_alias_fan_out.yaml", 3, "aliases of aliases"},
+                      BadScene{"bad_sunk_cylinder.yaml", 7,
+                               "object 'cyl1' is 0.045 m deep in 'table': objects may touch, not "
+                               "overlap"},
+                      BadScene{"bad_object_in_robot.yaml", 5,
+                               "object 'ball' overlaps the robot at its start by"}));
 
 TEST(Scene, AHeldObjectSitsInItsLinkAtTheStart) {
   const Scene s = Scene::fromFile(kScenes + "held_scene.yaml");

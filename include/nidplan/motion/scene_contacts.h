@@ -4,6 +4,7 @@
 // chapter V: objects must not touch; an object inside the hand at the start is no scene).
 
 #include <string>
+#include <utility>
 
 #include "nidplan/motion/scene.h"
 
@@ -11,6 +12,14 @@ namespace nidplan::motion {
 
 /// Whether the shapes of two objects, at their poses, touch or overlap (FCL's narrow phase).
 bool objectsTouch(const SceneObject& a, const SceneObject& b);
+
+/// How deep the shapes of two objects overlap at their poses (FCL's contact depth); 0 when
+/// they are apart or only touch (a cylinder standing on the table).
+double objectOverlap(const SceneObject& a, const SceneObject& b);
+
+/// The deepest overlap of a target or obstacle object with a link of the robot at the
+/// scene's start: the object's index and the depth; {-1, 0} if none overlaps.
+std::pair<int, double> deepestRobotOverlap(const Scene& scene);
 
 /// A target or obstacle object that touches a link of the robot, or the object the robot
 /// holds, at the scene's start configuration; empty if none does.
