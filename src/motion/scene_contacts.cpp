@@ -29,11 +29,17 @@ double objectOverlap(const SceneObject& a, const SceneObject& b) {
   return std::max(0.0, result.getContact(0).penetration_depth);
 }
 
-std::pair<int, double> deepestRobotOverlap(const Scene& scene) {
+namespace {
+
+// Calls f(cw, pair, object index) for each pair of a robot link and a target or obstacle
+// object at the scene's start, until f returns true. Not KinematicWorld(scene): that one drops
+// the held object's pairs that touch at the start, and an object pushed against the held one
+// must count here. The table carries the robot's objects; a held object is part of the hand.
+template <typename F>
+void forEachRobotObjectPair(const Scene& scene, F f) {
   KinematicWorld world(scene.robot, scene.robot_base, scene.objects);
   world.setConfiguration(scene.start);
   const CollisionWorld& cw = world.collisions();
-  std::pair<int, double> deepest{-1, 0.0};
   for (const BodyPair& pair : cw.linkObjectPairs()) {
     const int o = cw.body(pair.b).object;
     if (o < 0)
@@ -41,32 +47,34 @@ std::pair<int, double> deepestRobotOverlap(const Scene& scene) {
     const ObjectRole role = scene.objects[o].role;
     if (role != ObjectRole::Target && role != ObjectRole::Obstacle)
       continue;
-    if (cw.boundDistance(pair) > 0.0)
-      continue;
-    const double depth = -cw.distance(pair).distance;
-    if (depth > deepest.second)
-      deepest = {o, depth};
+    if (f(cw, pair, o))
+      return;
   }
+}
+
+}  // namespace
+
+std::pair<int, double> deepestRobotOverlap(const Scene& scene) {
+  std::pair<int, double> deepest{-1, 0.0};
+  forEachRobotObjectPair(scene, [&](const CollisionWorld& cw, const BodyPair& pair, int o) {
+    if (cw.boundDistance(pair) <= 0.0) {
+      const double depth = -cw.distance(pair).distance;
+      if (depth > deepest.second)
+        deepest = {o, depth};
+    }
+    return false;
+  });
   return deepest;
 }
 
 std::string objectTouchingRobot(const Scene& scene) {
-  // Not KinematicWorld(scene): that one drops the held object's pairs that touch at the start,
-  // and an object pushed against the held one must count here.
-  KinematicWorld world(scene.robot, scene.robot_base, scene.objects);
-  world.setConfiguration(scene.start);
-  const CollisionWorld& cw = world.collisions();
-  for (const BodyPair& pair : cw.linkObjectPairs()) {
-    const int o = cw.body(pair.b).object;
-    if (o < 0)
-      continue;
-    const ObjectRole role = scene.objects[o].role;
-    if (role != ObjectRole::Target && role != ObjectRole::Obstacle)
-      continue;  // the table carries the robot's objects; a held object is part of the hand
+  std::string touching;
+  forEachRobotObjectPair(scene, [&](const CollisionWorld& cw, const BodyPair& pair, int o) {
     if (cw.inCollision(pair))
-      return scene.objects[o].name;
-  }
-  return {};
+      touching = scene.objects[o].name;
+    return !touching.empty();
+  });
+  return touching;
 }
 
 }  // namespace nidplan::motion
