@@ -1,3 +1,4 @@
 nidplan_module(agent
-  SOURCES action_primitives.cpp integrated_loop.cpp loop_trials.cpp
-  DEPENDS nidplan::planning nidplan::motion nidplan::sim nidplan::tuning nidplan::relational)
+  SOURCES action_primitives.cpp integrated_loop.cpp loop_trials.cpp primitive_folder.cpp rule_export.cpp
+  DEPENDS nidplan::planning nidplan::motion nidplan::sim nidplan::tuning nidplan::relational
+  PRIVATE_DEPENDS yaml-cpp)

@@ -1,10 +1,11 @@
 set(NIDPLAN_TUNING_SOURCES
   elitist_cma_es.cpp monte_carlo_search.cpp measures.cpp gamma.cpp tuning_run.cpp
-  checkpoint_consistency.cpp success_rate_export.cpp)
+  checkpoint_consistency.cpp checkpoint_file.cpp success_rate_export.cpp)
 set(NIDPLAN_TUNING_DEPENDS nidplan::relational Eigen3::Eigen)
 if(TARGET nidplan_sim)
   # what runs primitives: scenario noise and the trials of tuning, evaluation and rule export
-  list(APPEND NIDPLAN_TUNING_SOURCES scenario_noise.cpp primitive_trials.cpp primitive_tuning.cpp)
+  list(APPEND NIDPLAN_TUNING_SOURCES scenario_noise.cpp primitive_trials.cpp primitive_tuning.cpp
+    trial_inputs_key.cpp tune_experiment.cpp noise_evaluation.cpp)
   list(APPEND NIDPLAN_TUNING_DEPENDS nidplan::motion nidplan::sim)
 endif()
 nidplan_module(tuning

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "checkpoint_consistency.h"
+#include "checkpoint_file.h"
 #include "nidplan/tuning/elitist_cma_es.h"
 #include "nidplan/tuning/monte_carlo_search.h"
 #include "nidplan/util/atomic_file.h"
@@ -115,29 +116,21 @@ const BestCandidate& TuningResult::best() const {
 
 namespace {
 
+// The file tune() checkpoints to.
+detail::CheckpointFile checkpointFile(const TuningSettings& s) {
+  return {s.checkpoint, "tune", "a run stopped before its first checkpoint leaves none"};
+}
+
 // The checkpoint of a run with these settings, read and checked.
 json resumableCheckpoint(const TuningSettings& s, const SearchBox& box) {
   if (s.checkpoint.empty())
     throw util::InputError("--resume needs a checkpoint file");
-  if (!std::filesystem::exists(s.checkpoint))
-    throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
-                           "no checkpoint to resume (a run stopped before its first checkpoint "
-                           "leaves none: start it again without --resume)");
-  json cp;
-  try {
-    cp = json::parse(util::readFile(s.checkpoint));
-  } catch (const json::exception& e) {
-    throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
-                           std::string("not a checkpoint: ") + e.what());
-  }
-  if (!cp.is_object() || !cp.contains("version") || !cp["version"].is_number_integer())
-    throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
-                           "not a checkpoint of nidplan tune");
+  const detail::CheckpointFile file = checkpointFile(s);
+  const json cp = file.read();
   const json now = settingsJson(s, box);
   if (cp["version"].get<int>() != 1 || !cp.contains("settings") || cp["settings"] != now)
-    throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
-                           "the checkpoint belongs to a run with other settings" +
-                               settingsDifference(cp.value("settings", json()), now));
+    throw file.error("the checkpoint belongs to a run with other settings" +
+                     settingsDifference(cp.value("settings", json()), now));
   return cp;
 }
 
@@ -199,8 +192,7 @@ Resumed resumedRun(const TuningSettings& s, const SearchBox& box) {
   } catch (const util::InputError&) {
     throw;
   } catch (const std::exception& e) {  // right settings, but a damaged body
-    throw util::InputError(util::SourceLocation{s.checkpoint, 0, 0},
-                           std::string("damaged checkpoint: ") + e.what());
+    throw checkpointFile(s).error(std::string("damaged checkpoint: ") + e.what());
   }
   return r;
 }
@@ -211,6 +203,288 @@ void checkResumable(const TuningSettings& settings, const SearchBox& box) {
   resumedRun(settings, box);
 }
 
+namespace {
+
+// The scenario runs of a generation's candidates, and their gamma; a NaN or an overflow counts
+// as the largest finite value, which no optimiser prefers and a checkpoint can hold (JSON has
+// no infinity). With no cap, all runs go to the pool at once. With a finite cap, adaptive
+// capping (Hutter, Hoos, Leyton-Brown & Stuetzle, ParamILS, JAIR 36, 2009): a candidate's
+// scenarios run one after another, and once those already run prove its gamma above the cap,
+// the rest are skipped and its gamma is given as that bound. The cap is the value the
+// optimiser compares candidates with (see TuningRun::runGeneration), so it takes the same steps
+// as with every run made.
+class CandidateRuns {
+ public:
+  CandidateRuns(const ScenarioEvaluation& evaluate, const TuningSettings& s, const Box& box,
+                TuningResult& counts)
+      : evaluate_(evaluate),
+        s_(s),
+        box_(box),
+        pool_(s.threads),
+        counts_(counts),
+        failures_(s.scenarios, 0) {}
+
+  struct Scores {
+    std::vector<double> gammas;
+    std::vector<Measures> means;  // of the candidates not capped
+  };
+
+  /// Candidates `ys` of restart `restart`, numbered first, first + 1, ... in it.
+  Scores score(const std::vector<Eigen::VectorXd>& ys, std::size_t restart, std::size_t first,
+               double cap) {
+    Batch b(ys, s_.scenarios);
+    const std::uint64_t stream = util::Rng::derive(s_.seed, restart);
+    b.run = [&, stream](std::size_t c, std::size_t sc) {
+      return evaluate_(box_.project(ys[c]), sc,
+                       util::Rng::derive(stream, (first + c) * s_.scenarios + sc));
+    };
+    b.order = failingFirst();
+    if (std::isfinite(cap))
+      runCapped(b, cap);
+    else
+      runAll(b);
+    return finish(b);
+  }
+
+ private:
+  // One generation's runs in flight.
+  struct Batch {
+    Batch(const std::vector<Eigen::VectorXd>& candidates, std::size_t k)
+        : ys(candidates),
+          runs(ys.size() * k),
+          done(ys.size(), 0),
+          capped(ys.size(), 0),
+          gammas(ys.size(), 0.0) {}
+    const std::vector<Eigen::VectorXd>& ys;
+    std::function<Measures(std::size_t candidate, std::size_t scenario)> run;
+    std::vector<std::size_t> order;  // of the scenarios
+    std::vector<Measures> runs;      // candidate-major
+    std::vector<std::size_t> done;   // runs made per candidate
+    std::vector<char> capped;
+    std::vector<double> gammas;  // the bound, for a capped candidate
+  };
+
+  // The scenarios that failed most often so far come first: they raise the bound fastest.
+  // Only how many runs are skipped depends on this order, not the result: a finished
+  // candidate's mean adds its runs in scenario order, and the bound's own order is covered by
+  // the margin in runCapped.
+  std::vector<std::size_t> failingFirst() const {
+    std::vector<std::size_t> order(s_.scenarios);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return failures_[a] > failures_[b]; });
+    return order;
+  }
+
+  void runAll(Batch& b) {
+    const std::size_t k = s_.scenarios;
+    pool_.parallelFor(b.runs.size(), [&](std::size_t j) { b.runs[j] = b.run(j / k, j % k); });
+    b.done.assign(b.ys.size(), k);
+  }
+
+  // The next run goes to the candidate least far along, so that the candidates finish
+  // together; as one candidate's runs are one after another, a pool of more threads than
+  // candidates is not filled.
+  void runCapped(Batch& b, double cap) {
+    const std::size_t k = s_.scenarios, count = b.ys.size();
+    std::vector<Measures> sums(count);  // of the runs so far
+    std::vector<char> running(count, 0);
+    std::mutex mutex;
+    pool_.parallelFor(pool_.size(), [&](std::size_t) {
+      std::unique_lock<std::mutex> lock(mutex);
+      for (;;) {
+        std::size_t c = count;
+        for (std::size_t i = 0; i < count; ++i)
+          if (!running[i] && !b.capped[i] && b.done[i] < k && (c == count || b.done[i] < b.done[c]))
+            c = i;
+        if (c == count)
+          return;  // what is left runs on other threads
+        running[c] = 1;
+        const std::size_t sc = b.order[b.done[c]];
+        lock.unlock();
+        const Measures m = b.run(c, sc);
+        lock.lock();
+        running[c] = 0;
+        b.runs[c * k + sc] = m;
+        add(sums[c], m);
+        ++b.done[c];
+        if (b.done[c] < k) {
+          const double bound = gammaLowerBound(sums[c], b.done[c], k, s_.thresholds, s_.constants) +
+                               box_.penaltyOf(b.ys[c]);
+          // the margin covers pow(), which need not be correctly rounded, and the sum's order
+          if (bound > cap + 1e-9 * std::fabs(cap)) {
+            b.capped[c] = 1;
+            b.gammas[c] = bound;
+          }
+        }
+      }
+    });
+  }
+
+  // The counts, each scenario's failures, and the gamma of every candidate not capped.
+  Scores finish(Batch& b) {
+    const std::size_t k = s_.scenarios, count = b.ys.size();
+    Scores out{std::move(b.gammas), std::vector<Measures>(count)};
+    counts_.evaluations += count;
+    for (std::size_t c = 0; c < count; ++c) {
+      counts_.scenario_runs += b.done[c];
+      for (std::size_t i = 0; i < b.done[c]; ++i)
+        failures_[b.order[i]] += b.runs[c * k + b.order[i]].s < 1.0;
+      if (b.capped[c])
+        continue;  // its means were not all measured; nothing reads them
+      out.means[c] =
+          mean(std::vector<Measures>(b.runs.begin() + static_cast<std::ptrdiff_t>(c * k),
+                                     b.runs.begin() + static_cast<std::ptrdiff_t>((c + 1) * k)));
+      const double g =
+          gamma(out.means[c], s_.thresholds, s_.grasp, s_.constants) + box_.penaltyOf(b.ys[c]);
+      out.gammas[c] = std::isfinite(g) ? g : std::numeric_limits<double>::max();
+    }
+    return out;
+  }
+
+  const ScenarioEvaluation& evaluate_;
+  const TuningSettings& s_;
+  const Box& box_;
+  util::ThreadPool pool_;
+  TuningResult& counts_;               // evaluations and scenario runs of this call
+  std::vector<std::size_t> failures_;  // per scenario, over this call's runs
+};
+
+// A tuning run's restarts, generation by generation, with a checkpoint after each.
+class TuningRun {
+ public:
+  TuningRun(const ScenarioEvaluation& evaluate, const SearchBox& box, const TuningSettings& s,
+            const std::function<void(const TuningProgress&)>& progress)
+      : box_(box),
+        s_(s),
+        progress_(progress),
+        penalty_box_{box.lower, box.upper, s.box_penalty},
+        settings_(settingsJson(s, box)),
+        runs_(evaluate, s, penalty_box_, result_) {}
+
+  void resumeFrom(Resumed r) {
+    result_.log = std::move(r.log);
+    result_.restarts = std::move(r.restarts);
+    restart_ = r.restart;
+    evals_ = r.evals;
+    current_ = std::move(r.current);
+    search_ = std::move(r.search);
+  }
+
+  TuningResult run() {
+    std::size_t generations = 0;
+    while (restart_ < s_.restarts) {
+      if (!search_.cma && !search_.mc)
+        startRestart();
+      while (evals_ < s_.evaluations) {
+        if (s_.stop_after_generations > 0 && generations >= s_.stop_after_generations)
+          return result_;
+        runGeneration();
+        ++generations;
+      }
+      finishRestart();
+    }
+    result_.finished = true;
+    return result_;
+  }
+
+ private:
+  // A fresh restart: the first parent uniform in the box (thesis chapter V).
+  void startRestart() {
+    const auto n = box_.lower.size();
+    util::Rng rng(util::Rng::derive(s_.seed ^ 0x5EED, restart_));
+    Eigen::VectorXd y0(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      y0[i] = rng.uniform(box_.lower[i], box_.upper[i]);
+    current_ = BestCandidate{};
+    const std::uint64_t search_seed = util::Rng::derive(s_.seed, 1000 + restart_);
+    if (s_.optimizer == OptimizerKind::Cma) {
+      const CandidateRuns::Scores first = runs_.score({y0}, restart_, 0, INFINITY);
+      consider({y0}, first);
+      evals_ = 1;
+      const double width = (box_.upper - box_.lower).maxCoeff();
+      search_.cma = std::make_unique<ElitistCmaEs>(y0, first.gammas[0], s_.sigma0 * width,
+                                                   s_.lambda, search_seed);
+      result_.log.push_back({restart_, evals_, current_.gamma, current_.measures.s});
+    } else {
+      search_.mc =
+          std::make_unique<MonteCarloSearch>(box_.lower, box_.upper, s_.lambda, search_seed);
+      evals_ = 0;
+    }
+  }
+
+  void runGeneration() {
+    std::vector<Eigen::VectorXd> ys = search_.ask();
+    // the last generation: the budget is exact, so the remaining candidates are not run; the
+    // optimiser sees them as no better than its parent
+    if (ys.size() > s_.evaluations - evals_)
+      ys.resize(s_.evaluations - evals_);
+    // current.gamma is the parent's fitness (CMA: the best offspring replaces the parent when
+    // not worse, and current when better, so their values stay equal) or the best so far (MC)
+    const bool cap = s_.capping && current_.y.size() > 0;
+    const CandidateRuns::Scores scores =
+        runs_.score(ys, restart_, evals_, cap ? current_.gamma : INFINITY);
+    consider(ys, scores);
+    std::vector<double> all = scores.gammas;
+    all.resize(static_cast<std::size_t>(s_.lambda), INFINITY);
+    search_.tell(all);
+    evals_ += ys.size();
+    result_.log.push_back({restart_, evals_, current_.gamma, current_.measures.s});
+    if (progress_)
+      progress_(
+          {restart_, evals_, s_.evaluations * s_.restarts, current_.gamma, current_.measures.s});
+    writeCheckpoint(true);
+  }
+
+  void finishRestart() {
+    result_.restarts.push_back(current_);
+    search_ = Search{};
+    ++restart_;
+    evals_ = 0;
+    writeCheckpoint(false);
+  }
+
+  void consider(const std::vector<Eigen::VectorXd>& ys, const CandidateRuns::Scores& scores) {
+    for (std::size_t c = 0; c < ys.size(); ++c)
+      if (current_.y.size() == 0 || scores.gammas[c] < current_.gamma)
+        current_ = {penalty_box_.project(ys[c]), scores.gammas[c], scores.means[c]};
+  }
+
+  // Mid-restart, with the search and its best so far.
+  void writeCheckpoint(bool with_search) const {
+    if (s_.checkpoint.empty())
+      return;
+    json cp = {
+        {"version", 1}, {"settings", settings_}, {"restart", restart_}, {"evaluations", evals_}};
+    json log = json::array();
+    for (const LogRow& r : result_.log)
+      log.push_back({r.restart, r.evaluation, r.best_gamma, r.best_success});
+    cp["log"] = log;
+    json done = json::array();
+    for (const BestCandidate& b : result_.restarts)
+      done.push_back(toJson(b));
+    cp["restarts"] = done;
+    if (with_search) {
+      cp["search"] = search_.save();
+      cp["current"] = toJson(current_);
+    }
+    checkpointFile(s_).write(cp);
+  }
+
+  const SearchBox& box_;
+  const TuningSettings& s_;
+  const std::function<void(const TuningProgress&)>& progress_;
+  const Box penalty_box_;
+  const json settings_;
+  TuningResult result_;
+  CandidateRuns runs_;
+  std::size_t restart_ = 0, evals_ = 0;
+  Search search_;
+  BestCandidate current_;  // best of the running restart
+};
+
+}  // namespace
+
 TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, const TuningSettings& s,
                   bool resume, const std::function<void(const TuningProgress&)>& progress) {
   const auto n = box.lower.size();
@@ -218,200 +492,10 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
     throw util::InputError("the search box is empty");
   if (s.scenarios == 0)
     throw util::InputError("tuning needs at least one scenario");
-  util::ThreadPool pool(s.threads);
-  const Box penalty_box{box.lower, box.upper, s.box_penalty};
-
-  TuningResult result;
-  std::size_t restart = 0, evals = 0;
-  std::vector<std::size_t> failures(s.scenarios, 0);  // per scenario, over this call's runs
-  Search search;
-  BestCandidate current;  // best of the running restart
-  const json settings = settingsJson(s, box);
-
-  if (resume) {
-    Resumed r = resumedRun(s, box);
-    result.log = std::move(r.log);
-    result.restarts = std::move(r.restarts);
-    restart = r.restart;
-    evals = r.evals;
-    current = std::move(r.current);
-    search = std::move(r.search);
-  }
-
-  // gamma of candidates (evaluation numbers first, first + 1, ...); a NaN or an overflow counts
-  // as the largest finite value, which no optimiser prefers and a checkpoint can hold (JSON has
-  // no infinity). With no cap, all runs go to the pool at once. With a finite `cap`, adaptive
-  // capping (Hutter, Hoos, Leyton-Brown & Stuetzle, ParamILS, JAIR 36, 2009): a candidate's
-  // scenarios run one after another, and once those already run prove its gamma above the cap,
-  // the rest are skipped and its gamma is given as that bound. The cap is the value the
-  // optimiser compares candidates with (see the call), so it takes the same steps as with every
-  // run made. The next run goes to the candidate least far along, so that the candidates finish
-  // together; as one candidate's runs are one after another, a pool of more threads than
-  // candidates is not filled.
-  auto evaluateBatch = [&](const std::vector<Eigen::VectorXd>& ys, std::size_t first, double cap,
-                           std::vector<double>& gammas, std::vector<Measures>& means) {
-    const std::size_t k = s.scenarios, count = ys.size();
-    const std::uint64_t stream = util::Rng::derive(s.seed, restart);
-    auto run = [&](std::size_t c, std::size_t sc) {
-      return evaluate(penalty_box.project(ys[c]), sc,
-                      util::Rng::derive(stream, (first + c) * k + sc));
-    };
-    // The scenarios that failed most often so far come first: they raise the bound fastest.
-    // Only how many runs are skipped depends on this order, not the result: a finished
-    // candidate's mean adds its runs in scenario order, and the bound's own order is covered by
-    // the margin below.
-    std::vector<std::size_t> order(k);
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return failures[a] > failures[b]; });
-    std::vector<Measures> runs(count * k);
-    std::vector<std::size_t> done(count, 0);
-    std::vector<char> capped(count, 0);
-    gammas.assign(count, 0.0);
-    means.assign(count, Measures{});
-    if (!std::isfinite(cap)) {
-      pool.parallelFor(runs.size(), [&](std::size_t j) { runs[j] = run(j / k, j % k); });
-      done.assign(count, k);
-    } else {
-      std::vector<Measures> sums(count);  // of the runs so far
-      std::vector<char> running(count, 0);
-      std::mutex mutex;
-      pool.parallelFor(pool.size(), [&](std::size_t) {
-        std::unique_lock<std::mutex> lock(mutex);
-        for (;;) {
-          std::size_t c = count;
-          for (std::size_t i = 0; i < count; ++i)
-            if (!running[i] && !capped[i] && done[i] < k && (c == count || done[i] < done[c]))
-              c = i;
-          if (c == count)
-            return;  // what is left runs on other threads
-          running[c] = 1;
-          const std::size_t sc = order[done[c]];
-          lock.unlock();
-          const Measures b = run(c, sc);
-          lock.lock();
-          running[c] = 0;
-          runs[c * k + sc] = b;
-          add(sums[c], b);
-          ++done[c];
-          if (done[c] < k) {
-            const double bound = gammaLowerBound(sums[c], done[c], k, s.thresholds, s.constants) +
-                                 penalty_box.penaltyOf(ys[c]);
-            // the margin covers pow(), which need not be correctly rounded, and the sum's order
-            if (bound > cap + 1e-9 * std::fabs(cap)) {
-              capped[c] = 1;
-              gammas[c] = bound;
-            }
-          }
-        }
-      });
-    }
-    result.evaluations += count;
-    for (std::size_t c = 0; c < count; ++c) {
-      result.scenario_runs += done[c];
-      for (std::size_t i = 0; i < done[c]; ++i)
-        failures[order[i]] += runs[c * k + order[i]].s < 1.0;
-      if (capped[c])
-        continue;  // its means were not all measured; nothing reads them
-      means[c] =
-          mean(std::vector<Measures>(runs.begin() + static_cast<std::ptrdiff_t>(c * k),
-                                     runs.begin() + static_cast<std::ptrdiff_t>((c + 1) * k)));
-      const double g =
-          gamma(means[c], s.thresholds, s.grasp, s.constants) + penalty_box.penaltyOf(ys[c]);
-      gammas[c] = std::isfinite(g) ? g : std::numeric_limits<double>::max();
-    }
-  };
-  auto consider = [&](const std::vector<Eigen::VectorXd>& ys, const std::vector<double>& g,
-                      const std::vector<Measures>& m) {
-    for (std::size_t c = 0; c < ys.size(); ++c)
-      if (current.y.size() == 0 || g[c] < current.gamma)
-        current = {penalty_box.project(ys[c]), g[c], m[c]};
-  };
-  auto checkpoint = [&](bool with_search) {
-    if (s.checkpoint.empty())
-      return;
-    json cp = {
-        {"version", 1}, {"settings", settings}, {"restart", restart}, {"evaluations", evals}};
-    json log = json::array();
-    for (const LogRow& r : result.log)
-      log.push_back({r.restart, r.evaluation, r.best_gamma, r.best_success});
-    cp["log"] = log;
-    json done = json::array();
-    for (const BestCandidate& b : result.restarts)
-      done.push_back(toJson(b));
-    cp["restarts"] = done;
-    if (with_search) {
-      cp["search"] = search.save();
-      cp["current"] = toJson(current);
-    }
-    // the folder only now: a run stopped before its first checkpoint leaves no empty one
-    const std::filesystem::path folder = std::filesystem::path(s.checkpoint).parent_path();
-    if (!folder.empty())
-      std::filesystem::create_directories(folder);
-    util::writeFileAtomically(s.checkpoint, cp.dump());
-  };
-
-  std::size_t generations = 0;
-  const double width = (box.upper - box.lower).maxCoeff();
-  while (restart < s.restarts) {
-    if (!search.cma && !search.mc) {
-      // a fresh restart: the first parent uniform in the box (thesis chapter V)
-      util::Rng rng(util::Rng::derive(s.seed ^ 0x5EED, restart));
-      Eigen::VectorXd y0(n);
-      for (Eigen::Index i = 0; i < n; ++i)
-        y0[i] = rng.uniform(box.lower[i], box.upper[i]);
-      std::vector<double> g;
-      std::vector<Measures> m;
-      current = BestCandidate{};
-      if (s.optimizer == OptimizerKind::Cma) {
-        evaluateBatch({y0}, 0, INFINITY, g, m);
-        consider({y0}, g, m);
-        evals = 1;
-        search.cma = std::make_unique<ElitistCmaEs>(y0, g[0], s.sigma0 * width, s.lambda,
-                                                    util::Rng::derive(s.seed, 1000 + restart));
-      } else {
-        search.mc = std::make_unique<MonteCarloSearch>(box.lower, box.upper, s.lambda,
-                                                       util::Rng::derive(s.seed, 1000 + restart));
-        evals = 0;
-      }
-      if (evals > 0)
-        result.log.push_back({restart, evals, current.gamma, current.measures.s});
-    }
-    while (evals < s.evaluations) {
-      if (s.stop_after_generations > 0 && generations >= s.stop_after_generations)
-        return result;
-      std::vector<Eigen::VectorXd> ys = search.ask();
-      if (ys.size() > s.evaluations - evals) {
-        // the last generation: the budget is exact, so the remaining candidates are not run;
-        // the optimiser sees them as no better than its parent
-        ys.resize(s.evaluations - evals);
-      }
-      std::vector<double> g;
-      std::vector<Measures> m;
-      // current.gamma is the parent's fitness (CMA: the best offspring replaces the parent
-      // when not worse, and current when better, so their values stay equal) or the best so
-      // far (MC)
-      const bool cap = s.capping && current.y.size() > 0;
-      evaluateBatch(ys, evals, cap ? current.gamma : INFINITY, g, m);
-      consider(ys, g, m);
-      std::vector<double> all = g;
-      all.resize(static_cast<std::size_t>(s.lambda), INFINITY);
-      search.tell(all);
-      evals += ys.size();
-      ++generations;
-      result.log.push_back({restart, evals, current.gamma, current.measures.s});
-      if (progress)
-        progress({restart, evals, s.evaluations * s.restarts, current.gamma, current.measures.s});
-      checkpoint(true);
-    }
-    result.restarts.push_back(current);
-    search = Search{};
-    ++restart;
-    evals = 0;
-    checkpoint(false);
-  }
-  result.finished = true;
-  return result;
+  TuningRun run(evaluate, box, s, progress);
+  if (resume)
+    run.resumeFrom(resumedRun(s, box));
+  return run.run();
 }
 
 std::string logCsv(const TuningResult& r) {

@@ -13,13 +13,13 @@
 #include "exit_codes.h"
 #include "motion_settings.h"
 #include "nidplan/agent/loop_trials.h"
+#include "nidplan/agent/primitive_folder.h"
 #include "nidplan/relational/io/experience_file.h"
 #include "nidplan/relational/io/prada_files.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 #include "option_checks.h"
 #include "planner_options.h"
-#include "primitive_folder.h"
 #include "problem_input.h"
 
 namespace nidplan::cli {
@@ -160,14 +160,15 @@ int run(const RunOptions& o) {
   if (o.time_limit > 0)
     settings.budget.seconds = o.time_limit;
   const motion::Scene world = motion::Scene::fromFile(o.world);
-  const std::map<std::string, std::string> tuned = parseTunedOptions(o.tuned);
-  std::vector<FolderPrimitive> folder = loadPrimitiveFolder(o.primitives, tuned, domain.symbols);
+  const std::map<std::string, std::string> tuned = agent::parseTunedOptions(o.tuned);
+  std::vector<agent::FolderPrimitive> folder =
+      agent::loadPrimitiveFolder(o.primitives, tuned, domain.symbols);
   // what the run reads, which --experience must not replace
-  std::vector<std::string> inputs = primitiveInputFiles(folder, tuned);
+  std::vector<std::string> inputs = agent::primitiveInputFiles(folder, tuned);
   inputs.insert(inputs.end(), loaded.files.begin(), loaded.files.end());
   inputs.insert(inputs.end(), {o.world, world.robot_file});
   std::vector<motion::MotionPrimitive> primitives;
-  for (FolderPrimitive& p : folder)
+  for (agent::FolderPrimitive& p : folder)
     primitives.push_back(std::move(p.primitive));
   const agent::ActionPrimitives actions(std::move(primitives), domain);
   agent::checkLoopInputs(domain, actions, world, settings);  // before anything is printed

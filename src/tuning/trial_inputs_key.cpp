@@ -1,4 +1,4 @@
-#include "trial_inputs_key.h"
+#include "nidplan/tuning/trial_inputs_key.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -7,11 +7,11 @@
 #include "nidplan/relational/io/domain_folder.h"
 #include "nidplan/util/atomic_file.h"
 
-namespace nidplan::cli {
+namespace nidplan::tuning {
 
 std::vector<std::string> sceneFiles(const std::vector<std::string>& scenario_paths,
-                                    const tuning::TrialContext& context) {
-  std::vector<std::string> files = tuning::expandScenarioPaths(scenario_paths);
+                                    const TrialContext& context) {
+  std::vector<std::string> files = expandScenarioPaths(scenario_paths);
   for (const motion::Scene& scene : context.scenes)
     if (std::find(files.begin(), files.end(), scene.robot_file) == files.end())
       files.push_back(scene.robot_file);
@@ -19,8 +19,7 @@ std::vector<std::string> sceneFiles(const std::vector<std::string>& scenario_pat
 }
 
 std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& trial,
-                           const motion::MotionPrimitive& primitive,
-                           const tuning::TrialContext& context) {
+                           const motion::MotionPrimitive& primitive, const TrialContext& context) {
   std::string key;
   auto settings = [&key](const char* owner, const std::vector<motion::TunableParameter>& now) {
     for (const motion::TunableParameter& p : now) {
@@ -62,4 +61,4 @@ std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& 
   return key + hash;
 }
 
-}  // namespace nidplan::cli
+}  // namespace nidplan::tuning

@@ -1,4 +1,4 @@
-#include "primitive_folder.h"
+#include "nidplan/agent/primitive_folder.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,7 +8,7 @@
 #include "nidplan/motion/motion_report.h"
 #include "nidplan/util/error.h"
 
-namespace nidplan::cli {
+namespace nidplan::agent {
 
 namespace {
 
@@ -82,4 +82,4 @@ std::vector<std::string> primitiveInputFiles(const std::vector<FolderPrimitive>&
   return files;
 }
 
-}  // namespace nidplan::cli
+}  // namespace nidplan::agent

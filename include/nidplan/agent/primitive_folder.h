@@ -10,7 +10,7 @@
 #include "nidplan/motion/motion_primitive.h"
 #include "nidplan/relational/symbol.h"
 
-namespace nidplan::cli {
+namespace nidplan::agent {
 
 /// --tuned ACTION=PRECISIONS_FILE, each; util::InputError for one without '='.
 std::map<std::string, std::string> parseTunedOptions(const std::vector<std::string>& tuned);
@@ -33,4 +33,4 @@ std::vector<FolderPrimitive> loadPrimitiveFolder(const std::string& folder,
 std::vector<std::string> primitiveInputFiles(const std::vector<FolderPrimitive>& primitives,
                                              const std::map<std::string, std::string>& tuned);
 
-}  // namespace nidplan::cli
+}  // namespace nidplan::agent

@@ -9,7 +9,7 @@
 #include "nidplan/sim/primitive_trial.h"
 #include "nidplan/tuning/primitive_trials.h"
 
-namespace nidplan::cli {
+namespace nidplan::tuning {
 
 struct TrialInputs {
   std::string planner;  // the --planner name
@@ -22,14 +22,13 @@ struct TrialInputs {
 /// The scenario files the paths name (folders expanded) and the robot files of the context's
 /// scenes, each once, in that order: what trials read besides the primitive and the domain.
 std::vector<std::string> sceneFiles(const std::vector<std::string>& scenario_paths,
-                                    const tuning::TrialContext& context);
+                                    const TrialContext& context);
 
 /// The planner and all its settings by value, in declared order (so that a changed default is
 /// noticed too), and an FNV-1a hash of every file the trials read (each file's length, then its
 /// bytes): the primitive, the scenarios, their robots, the extra files and, for physics trials,
 /// the domain whose rule judges the outcome.
 std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& trial,
-                           const motion::MotionPrimitive& primitive,
-                           const tuning::TrialContext& context);
+                           const motion::MotionPrimitive& primitive, const TrialContext& context);
 
-}  // namespace nidplan::cli
+}  // namespace nidplan::tuning

@@ -1,0 +1,81 @@
+#pragma once
+// The tuning experiment of thesis chapter V as one call: the expert (the primitive's own
+// precisions) measured on the scenarios, then each optimizer's restarts (tune()), the best
+// candidate written as a tuned primitive, and the summary of thesis table 5.2 with the curves
+// of figure 5.2. Every output file is checked writable before the first trial; the
+// checkpoints go as the run goes, each optimizer's log when it is done, the rest at the end.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "nidplan/sim/primitive_trial.h"
+#include "nidplan/tuning/measures.h"
+#include "nidplan/tuning/tuning_run.h"
+
+namespace nidplan::tuning {
+
+/// "cma", "mc" or "both" (CMA then MC, thesis table 5.2); util::InputError otherwise.
+std::vector<OptimizerKind> optimizersFromName(const std::string& name);
+/// "cma" or "mc": the name in file names (log-cma.csv) and progress lines.
+std::string optimizerName(OptimizerKind kind);
+
+struct TuneExperimentSettings {
+  std::string primitive_file;
+  std::vector<std::string> scenarios;  // files, or folders of them
+  std::string domain;                  // of the action's rule; "" for the primitive's own
+  std::vector<OptimizerKind> optimizers = {OptimizerKind::Cma};
+  std::size_t evaluations = 2000;  // per restart
+  std::size_t restarts = 10;
+  int lambda = 40;  // 1 to 10000
+  std::uint64_t seed = 1;
+  std::size_t threads = 0;  // 0: all cores; the results are the same for any number
+  bool capping = true;
+  std::string planner = "aico";  // the motion planner's name, as its trials' key records it
+  sim::TrialSettings trial;      // how one scenario run is made (planner, physics, settings)
+  std::string out;               // output folder; "" for tune-PRIMITIVE
+  bool in_place = false;         // the tuned precisions into primitive_file itself
+  bool resume = false;           // continue from the checkpoints in out
+  bool force = false;            // replace an earlier run's files in out
+};
+
+/// What the run is about to do, once its inputs are read and checked.
+struct TuneExperimentPlan {
+  std::string action;
+  std::size_t precisions = 0, scenarios = 0;
+  bool grasp = false;  // gamma with the grasp test (eq. 4.23), else eq. 4.24
+  std::string out, tuned_file;
+};
+
+/// What the caller is told as the run goes (a command line prints it); every call is made on
+/// the thread that called runTuneExperiment.
+class TuneObserver {
+ public:
+  virtual ~TuneObserver() = default;
+  virtual void started(const TuneExperimentPlan&) {}
+  virtual void optimizerStarted(OptimizerKind) {}
+  virtual void progress(OptimizerKind, const TuningProgress&) {}
+  virtual void optimizerDone(OptimizerKind, const TuningResult&) {}
+};
+
+/// One row of table 5.2: an optimizer's best candidate, or the expert.
+struct Contestant {
+  std::string name;  // "CMA(1+40)", "MC", "expert"
+  double gamma = 0.0;
+  Measures measures;
+};
+
+struct TuneExperimentResult {
+  std::vector<Contestant> contestants;  // the optimizers' best in run order, the expert last
+  std::string table;                    // summary.md's table (Markdown)
+  std::string means;                    // its line of the means over the restarts
+  std::string out, tuned_file;          // where the files went
+  Measures best;  // of the tuned primitive: the best candidate, or the expert if none is better
+};
+
+/// Runs the experiment. util::InputError (before any trial) for bad inputs, an earlier run in
+/// `out` without resume or force, or a checkpoint that cannot be resumed.
+TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& settings,
+                                       TuneObserver* observer = nullptr);
+
+}  // namespace nidplan::tuning

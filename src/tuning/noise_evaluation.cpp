@@ -1,0 +1,232 @@
+#include "nidplan/tuning/noise_evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <utility>
+
+#include "checkpoint_file.h"
+#include "nidplan/motion/motion_report.h"
+#include "nidplan/tuning/scenario_noise.h"
+#include "nidplan/tuning/success_rate_export.h"
+#include "nidplan/tuning/trial_inputs_key.h"
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/error.h"
+#include "nidplan/util/key_difference.h"
+#include "nidplan/util/random.h"
+#include "nidplan/util/svg_plot.h"
+
+namespace nidplan::tuning {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+bool sameLevel(double a, double b) {
+  return std::fabs(a - b) < 1e-9;
+}
+
+detail::CheckpointFile checkpointFile(const std::string& out) {
+  return {out + "/checkpoint-evaluate.json", "evaluate",
+          "an evaluation stopped before its first level leaves none"};
+}
+
+// What the levels' runs depend on: the trials' inputs and the evaluation's own settings.
+std::string evaluationKey(const NoiseEvaluationSettings& s, const motion::MotionPrimitive& expert,
+                          const TrialContext& context) {
+  std::vector<std::string> extra;
+  if (!s.tuned_file.empty())
+    extra.push_back(s.tuned_file);
+  return trialInputsKey({s.planner, s.primitive_file, s.scenarios, s.domain, extra}, s.trial,
+                        expert, context) +
+         ";noise " + s.noise + ";samples " + std::to_string(s.samples) + ";seed " +
+         std::to_string(s.seed) + ";perturbation " + std::to_string(kPerturbationVersion);
+}
+
+// The levels a checkpoint of an evaluation with this key holds, each checked: every level ran
+// exactly runs_per_level times (the key fixed the scenarios and samples).
+std::vector<NoiseLevelResult> resumedLevels(const detail::CheckpointFile& file,
+                                            const std::string& key,
+                                            const std::vector<double>& levels,
+                                            std::size_t runs_per_level, const std::string& range) {
+  json cp;
+  try {
+    cp = file.read();
+    if (cp["version"].get<int>() != 1 || !cp.contains("levels") || !cp["levels"].is_array())
+      throw file.error("not a checkpoint of nidplan evaluate");
+    const std::string was = cp.value("key", std::string());
+    if (was != key) {
+      const std::string what = util::keyDifference(was, key);
+      throw file.error("the checkpoint belongs to an evaluation with other settings" +
+                       (what.empty() ? std::string() : ": " + what));
+    }
+  } catch (const json::exception& e) {
+    throw file.error(std::string("not a checkpoint: ") + e.what());
+  }
+  std::vector<NoiseLevelResult> done;
+  for (const auto& level : cp.at("levels")) {
+    const std::string at = "damaged checkpoint: level " + std::to_string(done.size() + 1);
+    auto damaged = [&](const std::string& why) { throw file.error(at + " " + why); };
+    if (done.size() >= levels.size())
+      damaged("is beyond the " + std::to_string(levels.size()) + " levels of --noise " + range);
+    if (!level.is_array() || level.size() != 4 ||
+        !std::all_of(level.begin(), level.end(),
+                     [](const json& v) { return v.is_number_unsigned(); }))
+      damaged("is not [runs, successes] x 2 in counts");
+    const SuccessCount e{level[0].get<std::size_t>(), level[1].get<std::size_t>()},
+        t{level[2].get<std::size_t>(), level[3].get<std::size_t>()};
+    if (e.runs != runs_per_level || t.runs != runs_per_level)
+      damaged("holds " + std::to_string(e.runs) + " and " + std::to_string(t.runs) +
+              " runs, not the " + std::to_string(runs_per_level) + " of its scenarios x samples");
+    if (e.successes > runs_per_level || t.successes > runs_per_level)
+      damaged("holds more successes than runs");
+    done.push_back({levels[done.size()], e, t});
+  }
+  return done;
+}
+
+void writeCheckpoint(const detail::CheckpointFile& file, const std::string& key,
+                     const std::vector<NoiseLevelResult>& done) {
+  json levels = json::array();
+  for (const NoiseLevelResult& l : done)
+    levels.push_back({l.expert.runs, l.expert.successes, l.tuned.runs, l.tuned.successes});
+  file.write(json{{"version", 1}, {"key", key}, {"levels", levels}});
+}
+
+// Thesis tables 5.4 and 5.5: the action's rule with the rates measured at each rules_at level.
+std::vector<RuleAtNoise> rulesAtLevels(const NoiseEvaluationSettings& s,
+                                       const NoiseEvaluationResult& r,
+                                       const relational::Domain& domain) {
+  std::vector<RuleAtNoise> out;
+  auto rule = [&](double rate) {
+    if (domain.rules.rules.empty())
+      return std::string();
+    return ruleOnOneLine(rulesWithSuccessRate(domain.rules, domain.symbols, domain.objects,
+                                              {r.action, r.outcome, rate}));
+  };
+  for (const NoiseLevelResult& l : r.levels)
+    for (double at : s.rules_at)
+      if (sameLevel(at, l.noise)) {
+        const double re = l.expert.rate(), rt = l.tuned.rate();
+        out.push_back({l.noise, re, rt, rule(re), rule(rt)});
+      }
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> outputFiles(const NoiseEvaluationSettings& s,
+                                                             const NoiseEvaluationResult& r) {
+  std::string csv = "noise,runs,expert_success,tuned_success\n";
+  util::PlotSeries se{"expert", {}, {}, true},
+      st{s.tuned_file.empty() ? "tuned (= expert)" : "tuned", {}, {}, false};
+  for (const NoiseLevelResult& l : r.levels) {
+    char line[128];
+    std::snprintf(line, sizeof line, "%g,%zu,%.6g,%.6g\n", l.noise, l.expert.runs, l.expert.rate(),
+                  l.tuned.rate());
+    csv += line;
+    se.x.push_back(l.noise);
+    se.y.push_back(l.expert.rate());
+    st.x.push_back(l.noise);
+    st.y.push_back(l.tuned.rate());
+  }
+  util::PlotOptions po;
+  po.title = r.action + ": success rate under noise";
+  po.x_label = "noise delta [m]";
+  po.y_label = "success rate";
+  std::vector<std::pair<std::string, std::string>> files = {
+      {r.out + "/success_by_noise.csv", csv},
+      {r.out + "/success_by_noise.svg", util::renderLinePlot({se, st}, po)}};
+  std::string rows;
+  for (const RuleAtNoise& rule : r.rules)
+    if (!rule.expert_rule.empty()) {
+      char level[32];
+      std::snprintf(level, sizeof level, "%g", rule.noise);
+      rows += std::string("| ") + level + " | `" + rule.expert_rule + "` | `" + rule.tuned_rule +
+              "` |\n";
+    }
+  if (!rows.empty())
+    files.emplace_back(
+        r.out + "/rules.md",
+        "# " + r.action + ": the rule at the measured success rates\n\n" +
+            "| noise | with the expert's precisions | with the tuned precisions |\n" +
+            "|---|---|---|\n" + rows);
+  return files;
+}
+
+}  // namespace
+
+std::vector<double> noiseLevels(const std::string& spec) {
+  double from = 0, to = 0, step = 0;
+  char c1 = 0, c2 = 0;
+  std::istringstream in(spec);
+  if (!(in >> from >> c1 >> to >> c2 >> step) || c1 != ':' || c2 != ':' || step <= 0 || to < from ||
+      from < 0 || !std::isfinite(to) || (in >> std::ws, !in.eof()))
+    throw util::InputError("--noise takes FROM:TO:STEP with 0 <= FROM <= TO and STEP > 0, got '" +
+                           spec + "'");
+  constexpr int kMaxLevels = 10000;  // each level is a whole experiment
+  const double count = std::floor((to - from + 1e-9) / step) + 1;
+  if (count > kMaxLevels)
+    throw util::InputError("--noise " + spec + " gives more than " + std::to_string(kMaxLevels) +
+                           " levels");
+  // counted, not stepped until past TO: a step below the rounding gap at FROM never gets there
+  std::vector<double> out;
+  for (int k = 0; k < static_cast<int>(count); ++k)
+    out.push_back(from + k * step);
+  if (out.size() > 1 && out[1] == out[0])
+    throw util::InputError("--noise " + spec + ": the step is lost in rounding at " +
+                           std::to_string(from));
+  return out;
+}
+
+NoiseEvaluationResult evaluateUnderNoise(
+    const NoiseEvaluationSettings& s,
+    const std::function<void(std::size_t to_run, std::size_t total)>& started) {
+  const motion::MotionPrimitive expert = motion::MotionPrimitive::fromFile(s.primitive_file);
+  motion::MotionPrimitive tuned = expert;
+  if (!s.tuned_file.empty())
+    motion::applyPrecisionsFile(tuned, s.tuned_file);
+  const TrialContext context = TrialContext::load(expert, s.scenarios, s.domain, s.trial);
+  if (s.samples < 1)
+    throw util::InputError("--samples must be at least 1");
+  const std::vector<double> levels = noiseLevels(s.noise);
+  for (double at : s.rules_at)
+    if (std::none_of(levels.begin(), levels.end(), [at](double l) { return sameLevel(at, l); }))
+      throw util::InputError("--rules-at " + std::to_string(at) + " is not one of the --noise " +
+                             "levels (" + s.noise + ")");
+  NoiseEvaluationResult r;
+  r.action = expert.action();
+  r.outcome = expert.outcome();
+  r.out = s.out.empty() ? "evaluate-" + fs::path(s.primitive_file).stem().string() : s.out;
+  for (const char* name : {"/success_by_noise.csv", "/success_by_noise.svg", "/rules.md"})
+    util::checkWritable(r.out + name, true);  // the folder is made at the end
+  const detail::CheckpointFile checkpoint = checkpointFile(r.out);
+  util::checkWritable(checkpoint.path(), true);
+
+  const std::string key = evaluationKey(s, expert, context);
+  if (s.resume)
+    r.levels = resumedLevels(checkpoint, key, levels,
+                             context.scenes.size() * static_cast<std::size_t>(s.samples), s.noise);
+  if (started)
+    started(levels.size() - r.levels.size(), levels.size());
+  // a level the sampler cannot arrange is found before the trials of any
+  for (std::size_t l = r.levels.size(); l < levels.size(); ++l)
+    checkNoiseLevel(context, levels[l], s.samples, util::Rng::derive(s.seed, l));
+  // both precisions at every level, the same perturbed scenes for both (same seeds)
+  for (std::size_t l = r.levels.size(); l < levels.size(); ++l) {
+    const std::uint64_t seed = util::Rng::derive(s.seed, l);
+    r.levels.push_back({levels[l],
+                        measureSuccess(context, expert, levels[l], s.samples, seed, s.threads),
+                        measureSuccess(context, tuned, levels[l], s.samples, seed, s.threads)});
+    writeCheckpoint(checkpoint, key, r.levels);
+  }
+  r.rules = rulesAtLevels(s, r, context.domain);
+  const auto files = outputFiles(s, r);
+  r.rules_file = files.size() > 2;
+  fs::create_directories(r.out);  // only now: a failed run leaves no empty folder
+  util::writeFilesAtomically(files);
+  return r;
+}
+
+}  // namespace nidplan::tuning

@@ -1,0 +1,271 @@
+#include "nidplan/tuning/tune_experiment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <utility>
+
+#include "nidplan/motion/primitive_writer.h"
+#include "nidplan/sim/physics_world.h"
+#include "nidplan/tuning/primitive_tuning.h"
+#include "nidplan/tuning/trial_inputs_key.h"
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/error.h"
+#include "nidplan/util/svg_plot.h"
+
+namespace nidplan::tuning {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using Files = std::vector<std::pair<std::string, std::string>>;  // (file, contents)
+
+std::string precisionsYaml(const std::vector<motion::TunableParameter>& tunables,
+                           const Eigen::VectorXd& y) {
+  std::string out = "# tuned precisions (alpha), for nidplan motion --precisions\n";
+  char line[160];
+  for (std::size_t i = 0; i < tunables.size(); ++i) {
+    std::snprintf(line, sizeof line, "%s: %.17g\n", tunables[i].name.c_str(),
+                  std::pow(10.0, y[static_cast<Eigen::Index>(i)]));
+    out += line;
+  }
+  return out;
+}
+
+// ", AICO gauss_newton=1 proximity_spheres=0.003": the AICO settings of the trials that are not
+// the defaults, so that a summary says which motion layer made it.
+std::string changedAicoSettings(const motion::AicoOptions& aico) {
+  const std::vector<motion::TunableParameter> defaults = motion::AicoOptions::declared();
+  const std::vector<motion::TunableParameter> now = aico.parameters();
+  std::string out;
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    if (now[i].value == defaults[i].value)
+      continue;
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", now[i].value);
+    out += (out.empty() ? ", AICO " : " ") + now[i].name + "=" + value;
+  }
+  return out;
+}
+
+std::string contestantName(OptimizerKind kind, int lambda) {
+  return kind == OptimizerKind::MonteCarlo ? "MC" : "CMA(1+" + std::to_string(lambda) + ")";
+}
+
+std::string summaryTable(const std::vector<Contestant>& rows, bool grasp) {
+  std::string out = std::string("| | gamma | s | d [m] | c | m | l [rad] | i |") +
+                    (grasp ? " g |\n|---|---|---|---|---|---|---|---|---|\n"
+                           : "\n|---|---|---|---|---|---|---|---|\n");
+  char line[256];
+  for (const Contestant& c : rows) {
+    const Measures& b = c.measures;
+    std::snprintf(line, sizeof line, "| %s | %.4g | %.2f | %.4f | %.3f | %.3f | %.3f | %.1f |",
+                  c.name.c_str(), c.gamma, b.s, b.d, b.c, b.m, b.l, b.i);
+    out += line;
+    if (grasp) {
+      std::snprintf(line, sizeof line, " %.0f |", b.g);
+      out += line;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+// One optimizer's finished run.
+struct OptimizerRun {
+  OptimizerKind kind;
+  TuningResult result;
+};
+
+// The tables' line of means over the restarts (the thesis's tables give means; ours the best).
+std::string meansLine(const std::vector<OptimizerRun>& runs, int lambda) {
+  std::string means;
+  for (const OptimizerRun& r : runs) {
+    const TuningCurve c = meanCurve(r.result);
+    if (c.evaluations.empty())
+      continue;
+    char text[96];
+    std::snprintf(text, sizeof text, "%s%s %.3f (s %.2f)", means.empty() ? "" : ", ",
+                  contestantName(r.kind, lambda).c_str(), c.gamma.back(), c.success.back());
+    means += text;
+  }
+  return "\nMeans over the restarts of each one's best, as the thesis's tables give them: " +
+         means + ".\n";
+}
+
+// The curves of thesis figure 5.2, gamma and success against evaluations, the expert flat.
+Files curvePlots(const std::vector<OptimizerRun>& runs, const Contestant& expert,
+                 const TuneExperimentSettings& s, const std::string& action,
+                 const std::string& out) {
+  std::vector<util::PlotSeries> gamma_plot, success_plot;
+  double last = 1.0;
+  for (const OptimizerRun& r : runs) {
+    const TuningCurve c = meanCurve(r.result);
+    const std::string name = optimizerName(r.kind);
+    gamma_plot.push_back({name, c.evaluations, c.gamma, false});
+    success_plot.push_back({name, c.evaluations, c.success, false});
+    if (!c.evaluations.empty())
+      last = std::max(last, c.evaluations.back());
+  }
+  gamma_plot.push_back({"expert", {1.0, last}, {expert.gamma, expert.gamma}, true});
+  success_plot.push_back({"expert", {1.0, last}, {expert.measures.s, expert.measures.s}, true});
+  util::PlotOptions po;
+  po.x_label = "evaluations";
+  po.title = action + ": best gamma (mean of " + std::to_string(s.restarts) + " restarts)";
+  po.y_label = "gamma";
+  po.log_y = true;
+  Files files;
+  files.emplace_back(out + "/gamma.svg", util::renderLinePlot(gamma_plot, po));
+  po.title = action + ": success rate of the best candidate";
+  po.y_label = "success rate";
+  po.log_y = false;
+  files.emplace_back(out + "/success.svg", util::renderLinePlot(success_plot, po));
+  return files;
+}
+
+std::string checkpointOf(const std::string& out, OptimizerKind kind) {
+  return out + "/checkpoint-" + optimizerName(kind) + ".json";
+}
+
+// Every file the run writes, checked before its trials; an earlier run's results are not
+// overwritten unless asked (resume continues it, force replaces it).
+void checkOutputs(const TuneExperimentSettings& s, const std::string& out,
+                  const std::string& tuned_file) {
+  std::vector<std::string> outputs = {out + "/precisions.yaml", tuned_file, out + "/gamma.svg",
+                                      out + "/success.svg", out + "/summary.md"};
+  for (OptimizerKind kind : s.optimizers) {
+    outputs.push_back(out + "/log-" + optimizerName(kind) + ".csv");
+    outputs.push_back(checkpointOf(out, kind));
+  }
+  for (const std::string& f : outputs)
+    util::checkWritable(f, !(s.in_place && f == tuned_file));  // out/ is made with a checkpoint
+  if (!s.resume && !s.force)
+    for (const std::string& f : outputs)
+      if (f != tuned_file && fs::exists(f))
+        throw util::InputError(out + " holds an earlier run (" + fs::path(f).filename().string() +
+                               "): --resume continues it, --force overwrites it");
+}
+
+// Whether this optimizer's run continues from its checkpoint: with several, a later one's
+// only once it has begun.
+bool resumes(const TuneExperimentSettings& s, OptimizerKind kind, const std::string& out) {
+  return s.resume && (kind == s.optimizers.front() || fs::exists(checkpointOf(out, kind)));
+}
+
+}  // namespace
+
+std::vector<OptimizerKind> optimizersFromName(const std::string& name) {
+  if (name == "cma")
+    return {OptimizerKind::Cma};
+  if (name == "mc")
+    return {OptimizerKind::MonteCarlo};
+  if (name == "both")
+    return {OptimizerKind::Cma, OptimizerKind::MonteCarlo};
+  throw util::InputError("--optimizer is cma, mc or both, got '" + name + "'");
+}
+
+std::string optimizerName(OptimizerKind kind) {
+  return kind == OptimizerKind::MonteCarlo ? "mc" : "cma";
+}
+
+TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObserver* observer) {
+  TuneObserver silent;
+  TuneObserver& tell = observer ? *observer : silent;
+  const motion::MotionPrimitive base = motion::MotionPrimitive::fromFile(s.primitive_file);
+  const TrialContext context = TrialContext::load(base, s.scenarios, s.domain, s.trial);
+  const std::vector<motion::TunableParameter> tunables = base.tunables();
+  if (tunables.empty())
+    throw util::InputError(s.primitive_file + ": the primitive declares no tunable precision");
+  if (s.optimizers.empty())
+    throw util::InputError("no optimizer to tune with");
+  // a generation's candidates are held at once: more than any population a CMA-ES is run
+  // with is a typing error, not a run
+  if (s.lambda < 1 || s.lambda > 10000)
+    throw util::InputError("--lambda must be from 1 to 10000, got " + std::to_string(s.lambda));
+  const std::string stem = fs::path(s.primitive_file).stem().string();
+  TuneExperimentResult result;
+  result.out = s.out.empty() ? "tune-" + stem : s.out;
+  const std::string& out = result.out;
+  result.tuned_file = s.in_place ? s.primitive_file : out + "/" + stem + ".tuned.yaml";
+  checkOutputs(s, out, result.tuned_file);
+  // The tuned file is the primitive's own text with new values in its `precision:` maps; a
+  // file the writer cannot edit (a block-style map, say) is refused now, not after the run.
+  (void)motion::tunedPrimitiveText(base, fs::path(result.tuned_file).parent_path().string());
+
+  TuningSettings ts = primitiveSettings(base, context);
+  ts.lambda = s.lambda;
+  ts.evaluations = s.evaluations;
+  ts.restarts = s.restarts;
+  ts.seed = s.seed;
+  ts.capping = s.capping;
+  ts.threads = s.threads;
+  ts.evaluation_key = trialInputsKey({s.planner, s.primitive_file, s.scenarios, s.domain, {}},
+                                     s.trial, base, context);
+  tell.started(
+      {base.action(), tunables.size(), context.scenes.size(), ts.grasp, out, result.tuned_file});
+
+  const SearchBox box = searchBox(tunables);
+  // A run that cannot resume is refused before the expert's trials, which take a while.
+  for (OptimizerKind kind : s.optimizers)
+    if (resumes(s, kind, out)) {
+      ts.optimizer = kind;
+      ts.checkpoint = checkpointOf(out, kind);
+      checkResumable(ts, box);
+    }
+  // The folder is made with the first checkpoint (tune() makes it): a run refused, failed or
+  // killed before that leaves none behind, and nothing that a resume would refuse.
+
+  const Measures expert_measures = meanMeasures(context, base, s.seed, s.threads);
+  const Contestant expert{"expert", gamma(expert_measures, ts.thresholds, ts.grasp),
+                          expert_measures};
+  const ScenarioEvaluation evaluate = scenarioEvaluation(context, base);
+  std::vector<OptimizerRun> runs;
+  Eigen::VectorXd best_y = currentY(base);
+  double best_gamma = expert.gamma;
+  result.best = expert.measures;
+  for (OptimizerKind kind : s.optimizers) {
+    ts.optimizer = kind;
+    ts.checkpoint = checkpointOf(out, kind);
+    tell.optimizerStarted(kind);
+    TuningResult r = tune(evaluate, box, ts, resumes(s, kind, out),
+                          [&](const TuningProgress& p) { tell.progress(kind, p); });
+    tell.optimizerDone(kind, r);
+    // each optimizer's log as soon as it is done: with both, CMA's while MC runs
+    util::writeFileAtomically(out + "/log-" + optimizerName(kind) + ".csv", logCsv(r));
+    const BestCandidate& best = r.best();
+    result.contestants.push_back({contestantName(kind, s.lambda), best.gamma, best.measures});
+    if (best.gamma < best_gamma) {
+      best_gamma = best.gamma;
+      best_y = best.y;
+      result.best = best.measures;
+    }
+    runs.push_back({kind, std::move(r)});
+  }
+  result.contestants.push_back(expert);  // last, as in table 5.2
+
+  // the tuned primitive: the best candidate over the optimizers (the expert if none is better)
+  const motion::MotionPrimitive tuned = withPrecisions(base, best_y);
+  Files written;
+  written.emplace_back(out + "/precisions.yaml", precisionsYaml(tunables, best_y));
+  written.emplace_back(
+      result.tuned_file,
+      motion::tunedPrimitiveText(tuned, fs::path(result.tuned_file).parent_path().string()));
+  for (auto& plot : curvePlots(runs, expert, s, base.action(), out))
+    written.push_back(std::move(plot));
+  result.table = summaryTable(result.contestants, ts.grasp);
+  result.means = meansLine(runs, s.lambda);
+  written.emplace_back(
+      out + "/summary.md",
+      "# " + base.action() + ": " + std::to_string(context.scenes.size()) + " scenarios, " +
+          std::to_string(s.evaluations) + " evaluations x " + std::to_string(s.restarts) +
+          " restarts, " +
+          (!s.trial.physics ? std::string("success from the trajectory alone")
+                            : "physics version " + std::to_string(sim::kPhysicsVersion)) +
+          changedAicoSettings(s.trial.aico) + "\n\n" + result.table + result.means);
+  util::writeFilesAtomically(written);
+  return result;
+}
+
+}  // namespace nidplan::tuning
