@@ -217,3 +217,38 @@ TEST(EvaluateCommand, KilledBeforeItsFirstCheckpointItLeavesNoFolderAndRunsAgain
         << file;
   std::filesystem::remove_all(dir);
 }
+
+TEST(EvaluateCommand, TunedTakesActionEqualsFileAsExportRulesAndRunDo) {
+  // precisions far from the expert's, so that a file not applied would show
+  const std::string dir =
+      ::testing::TempDir() + "nidplan-evaluate-tuned-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string precisions = dir + "/precisions.yaml";
+  std::ofstream(precisions) << "home.end: 0.1\nhome.mid: 0.0001\n";  // loose: the arm stops short
+  std::string common = "evaluate " + kPrimitives +
+                       "homing.yaml --noise 0:0:1 --motion-only "
+                       "--motion-planner aico --scenarios";
+  for (int k = 1; k <= 6; ++k)
+    common += " " + kPrimitives + "scenarios/home_" + std::to_string(k) + ".yaml";
+  const auto as_file =
+      nidplan::testing::runNidplan(common + " --tuned " + precisions + " --out " + dir + "/a");
+  ASSERT_EQ(as_file.code, 0) << as_file.err;
+  const auto as_pair = nidplan::testing::runNidplan(common + " --tuned homing=" + precisions +
+                                                    " --out " + dir + "/b");
+  ASSERT_EQ(as_pair.code, 0) << as_pair.err;
+  const std::string a = nidplan::testing::readText(dir + "/a/success_by_noise.csv");
+  EXPECT_EQ(a, nidplan::testing::readText(dir + "/b/success_by_noise.csv"));
+  // the tuned column is below the expert's: the file was applied
+  std::istringstream row(a.substr(a.find('\n') + 1));
+  double noise = 0, runs = 0, expert = 0, tuned = 0;
+  char c1 = 0, c2 = 0, c3 = 0;
+  ASSERT_TRUE(row >> noise >> c1 >> runs >> c2 >> expert >> c3 >> tuned) << a;
+  EXPECT_EQ(runs, 6);
+  EXPECT_LT(tuned, expert) << a;
+  const auto wrong = nidplan::testing::runNidplan(common + " --tuned graspCylinder=" + precisions +
+                                                  " --out " + dir + "/c");
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_NE(wrong.err.find("executes homing, not graspCylinder"), std::string::npos) << wrong.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/c"));
+  std::filesystem::remove_all(dir);
+}

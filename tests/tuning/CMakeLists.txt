@@ -11,3 +11,8 @@ endif()
 if(TARGET nidplan_motion)
   nidplan_test(test_tuning_scenario_noise SOURCES scenario_noise_test.cpp DEPENDS nidplan::tuning)
 endif()
+if(TARGET nidplan_motion)
+  nidplan_test(test_tuning_tune_experiment SOURCES tune_experiment_test.cpp DEPENDS nidplan::tuning)
+  nidplan_test(test_tuning_noise_evaluation SOURCES noise_evaluation_test.cpp
+    DEPENDS nidplan::tuning)
+endif()

@@ -1,16 +1,13 @@
-// nidplan evaluate PRIMITIVE --scenarios FILES --noise FROM:TO:STEP: the generalisation
-// experiment of thesis chapter V. For each noise level delta, every scenario is perturbed
-// (uniform noise U(-delta, delta) on each object's x and y, redrawn until no objects touch and
-// all stay on the table) and tried (plan, physics, observed outcome) with the expert and the
-// tuned precisions: the success rate
-// per level, as CSV, an SVG plot (thesis figure 5.5) and the rule with the measured
-// probabilities at chosen levels (thesis table 5.3).
+// nidplan evaluate PRIMITIVE --scenarios FILES --noise FROM:TO:STEP: the options of
+// tuning::evaluateUnderNoise (the generalisation experiment of thesis chapter V) and its table
+// of success rates per noise level, with the rule at the --rules-at levels.
 
 #include <cstdio>
 
 #include "commands.h"
 #include "exit_codes.h"
 #include "motion_settings.h"
+#include "nidplan/motion/motion_primitive.h"
 #include "nidplan/tuning/noise_evaluation.h"
 #include "option_checks.h"
 
@@ -38,7 +35,10 @@ struct EvaluateOptions {
 int run(const EvaluateOptions& o) {
   tuning::NoiseEvaluationSettings s;
   s.primitive_file = o.primitive;
-  s.tuned_file = o.tuned;
+  const TunedOption tuned = parseTunedOption(o.tuned);
+  if (!tuned.action.empty())
+    checkTunedAction(tuned, motion::MotionPrimitive::fromFile(o.primitive).action(), o.primitive);
+  s.tuned_file = tuned.file;
   s.scenarios = o.scenarios;
   s.domain = o.domain;
   s.planner = o.planner;
@@ -79,13 +79,14 @@ Subcommand addEvaluateCommand(CLI::App& app) {
       app.add_subcommand("evaluate", "Success rate of a primitive under noise on its scenarios");
   sub->add_option("PRIMITIVE", o->primitive, "primitive file (YAML)")->required();
   sub->add_option("--scenarios", o->scenarios, "scenario files, or folders of them")->required();
-  sub->add_option("--noise", o->noise, "noise levels FROM:TO:STEP in metres")
-      ->capture_default_str();
+  addNoiseRangeOption(sub, &o->noise);
   sub->add_option("--samples", o->samples, "perturbed runs per scenario and level")
       ->capture_default_str();
   sub->add_option("--tuned", o->tuned,
-                  "tuned precisions (from nidplan tune) to compare with the expert's");
-  sub->add_option("--planner", o->planner, "aico, ompl or aico+ompl")->capture_default_str();
+                  "tuned precisions to compare with the expert's: ACTION=PRECISIONS_FILE (or the "
+                  "file alone), e.g. from nidplan tune");
+  sub->add_option("--planner,--motion-planner", o->planner, "aico, ompl or aico+ompl")
+      ->capture_default_str();
   o->motion.addTo(sub);
   sub->add_option("--domain", o->domain,
                   "domain folder of the action's rule (default: the primitive's domain:)");

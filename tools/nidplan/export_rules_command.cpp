@@ -1,6 +1,6 @@
-// nidplan export-rules DOMAIN_DIR --primitives DIR: measure each primitive's success rate on its
-// scenarios (optionally perturbed by noise, thesis chapter V) and write it into the rule of the
-// action it executes: the desired outcome gets s, noise 1 - s (thesis table 5.3).
+// nidplan export-rules DOMAIN_DIR --primitives DIR: the options of agent::exportRules (each
+// primitive's measured success rate written into its action's rule, thesis table 5.3) and the
+// rates as they are measured.
 
 #include <cstdio>
 
@@ -64,14 +64,13 @@ Subcommand addExportRulesCommand(CLI::App& app) {
       "export-rules", "Measure primitives' success rates and write them into the rules");
   sub->add_option("DOMAIN_DIR", o->domain, "folder with symbols.dat and rules.dat")->required();
   sub->add_option("--primitives", o->primitives, "folder of primitive files")->required();
-  sub->add_option("--noise", o->noise, "uniform noise on objects' x and y, in metres")
-      ->capture_default_str()
-      ->check(kNonNegative);
+  addNoiseLevelOption(sub, &o->noise, "uniform noise on the objects' x and y in each run");
   sub->add_option("--samples", o->samples, "runs per scenario (default 1, or 10 with noise)")
       ->check(kNonNegative);
   sub->add_option("--tuned", o->tuned,
                   "use tuned precisions for an action: ACTION=PRECISIONS_FILE");
-  sub->add_option("--planner", o->planner, "aico, ompl or aico+ompl")->capture_default_str();
+  sub->add_option("--planner,--motion-planner", o->planner, "aico, ompl or aico+ompl")
+      ->capture_default_str();
   o->motion.addTo(sub);
   addSeedOption(sub, &o->seed, "random seed (noise and the OMPL fallback)");
   addThreadsOption(sub, &o->threads,

@@ -69,8 +69,11 @@ int run(const MotionOptions& o) {
   if (o.execute && o.json)
     throw util::InputError("--execute prints a report for people: leave out --json");
   motion::MotionPrimitive primitive = motion::MotionPrimitive::fromFile(o.primitive);
-  if (!o.precisions.empty())
-    motion::applyPrecisionsFile(primitive, o.precisions);
+  if (!o.precisions.empty()) {
+    const TunedOption tuned = parseTunedOption(o.precisions);
+    checkTunedAction(tuned, primitive.action(), o.primitive);
+    motion::applyPrecisionsFile(primitive, tuned.file);
+  }
   const motion::Scene scene = motion::Scene::fromFile(o.scenario);
   std::map<std::string, std::string> bindings = primitive.defaultBindings(scene);
   std::set<std::string> bound_by_option;
@@ -203,9 +206,12 @@ Subcommand addMotionCommand(CLI::App& app) {
   sub->add_option("SCENARIO", o->scenario,
                   "scenario file (YAML), e.g. primitives/scenarios/grasp_1.yaml")
       ->required();
-  sub->add_option("--planner", o->planner, "aico, ompl or aico+ompl")->capture_default_str();
+  sub->add_option("--planner,--motion-planner", o->planner, "aico, ompl or aico+ompl")
+      ->capture_default_str();
   o->motion.addTo(sub);
-  sub->add_option("--precisions", o->precisions, "tuned precisions (YAML: TASK.FIELD: value)");
+  sub->add_option("--tuned,--precisions", o->precisions,
+                  "tuned precisions: ACTION=PRECISIONS_FILE (or the file alone; YAML: "
+                  "TASK.FIELD: value)");
   sub->add_option("--bind", o->binds, "bind a primitive argument to a scene object, ARG=OBJECT");
   addSeedOption(sub, &o->seed, "seed of the OMPL fallback");
   sub->add_option("--time-limit", o->time_limit, "seconds for RRTConnect")

@@ -3,6 +3,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+
+#include "nidplan/util/error.h"
 
 namespace nidplan::cli {
 
@@ -68,6 +71,33 @@ CLI::Option* addSeedOption(CLI::App* sub, std::uint64_t* seed, const std::string
       },
       "0..2^64-1");
   return sub->add_option("--seed", *seed, what)->check(whole)->capture_default_str();
+}
+
+CLI::Option* addNoiseLevelOption(CLI::App* sub, double* noise, const std::string& what) {
+  return sub->add_option("--noise", *noise, "noise level in metres: " + what)
+      ->capture_default_str()
+      ->check(kNonNegative);
+}
+
+CLI::Option* addNoiseRangeOption(CLI::App* sub, std::string* range) {
+  return sub
+      ->add_option("--noise", *range,
+                   "noise levels FROM:TO:STEP in metres (uniform noise on the objects' x and y)")
+      ->capture_default_str();
+}
+
+TunedOption parseTunedOption(const std::string& value) {
+  const auto eq = value.find('=');
+  if (eq == std::string::npos || eq == 0 || std::filesystem::is_regular_file(value))
+    return {"", value};
+  return {value.substr(0, eq), value.substr(eq + 1)};
+}
+
+void checkTunedAction(const TunedOption& tuned, const std::string& action,
+                      const std::string& primitive_file) {
+  if (!tuned.action.empty() && tuned.action != action)
+    throw util::InputError("--tuned " + tuned.action + "=" + tuned.file + ": " + primitive_file +
+                           " executes " + action + ", not " + tuned.action);
 }
 
 }  // namespace nidplan::cli

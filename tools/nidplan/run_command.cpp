@@ -279,7 +279,7 @@ Subcommand addRunCommand(CLI::App& app) {
   sub->add_option("--tuned", o->tuned,
                   "use tuned precisions for an action: ACTION=PRECISIONS_FILE");
   o->planner.addTo(sub);
-  sub->add_option("--motion-planner", o->motion_planner, "aico, ompl or aico+ompl")
+  sub->add_option("--motion-planner", o->motion_planner, "motion planner: aico, ompl or aico+ompl")
       ->capture_default_str();
   o->motion.addTo(sub);
   sub->add_option("--time-limit", o->time_limit, "seconds per decision (default: no limit)")
@@ -290,10 +290,8 @@ Subcommand addRunCommand(CLI::App& app) {
   sub->add_option("--trials", o->trials, "loops to run, each on its own copy of the world")
       ->capture_default_str()
       ->check(kPositive);
-  sub->add_option("--noise", o->noise,
-                  "uniform noise on the objects' x and y in each trial's world, in metres")
-      ->capture_default_str()
-      ->check(kNonNegative);
+  addNoiseLevelOption(sub, &o->noise,
+                      "uniform noise on the objects' x and y in each trial's world");
   addSeedOption(sub, &o->seed,
                 "random seed; trial k seeds its world, planner and OMPL from (seed, k)");
   sub->add_flag("--json", o->json, "print every step and the summary as JSON");

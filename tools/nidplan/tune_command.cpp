@@ -1,7 +1,5 @@
-// nidplan tune PRIMITIVE --scenarios FILES...: tune a primitive's precisions (thesis 4.4). A
-// scenario run is a physics trial (sim::runTrial): the motion's measures d, c, m, l, i, the
-// grasp test g for a grasping action, and success s, which also needs the desired outcome
-// observed and nothing disturbed. --motion-only measures the trajectory alone (eq. 4.24).
+// nidplan tune PRIMITIVE --scenarios FILES...: the options of tuning::runTuneExperiment (thesis
+// 4.4 and chapter V), its progress on stderr and table 5.2 on stdout.
 
 #include <unistd.h>
 
@@ -167,7 +165,7 @@ Subcommand addTuneCommand(CLI::App& app) {
   addSeedOption(sub, &o->seed, "random seed");
   addThreadsOption(sub, &o->threads, "threads (0: all cores); the log is the same for any number");
   // OMPL alone would ignore the precisions being tuned (but for its IK goal).
-  sub->add_option("--planner", o->planner, "aico or aico+ompl")
+  sub->add_option("--planner,--motion-planner", o->planner, "aico or aico+ompl")
       ->check(CLI::IsMember({"aico", "aico+ompl"}))
       ->capture_default_str();
   o->motion.addTo(sub);

@@ -31,9 +31,10 @@ struct MeasuredRate {
 };
 
 /// Measures every primitive of the domain's actions and writes the rules to settings.target
-/// (atomically). `measured` is told each rate as it is known. util::InputError, before the
-/// first trial, for bad inputs, a target that is one of the inputs (other than the domain's
-/// rules.dat), a noise level the sampler cannot arrange, or no primitive for the domain.
+/// (atomically). `measured` is told each rate as it is known. Before the first trial:
+/// util::InputError for bad inputs, a noise level the sampler cannot arrange, or no primitive
+/// for the domain; util::IoError for a target that cannot be written or is one of the inputs
+/// (other than the domain's rules.dat).
 std::vector<MeasuredRate> exportRules(
     const RuleExportSettings& settings,
     const std::function<void(const MeasuredRate&)>& measured = {});

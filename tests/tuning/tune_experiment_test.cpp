@@ -1,0 +1,157 @@
+// The tune experiment as a library call: what the observer hears, the table and the files
+// agreeing with the result, an earlier run refused before any trial, and a forced run again
+// writing the same files.
+
+#include "nidplan/tuning/tune_experiment.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "nidplan/motion/motion_primitive.h"
+#include "nidplan/util/atomic_file.h"
+#include "nidplan/util/error.h"
+#include "support/temp_folder.h"
+
+using namespace nidplan;
+
+namespace {
+
+const std::string kPrimitives = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
+
+class Recorder : public tuning::TuneObserver {
+ public:
+  void started(const tuning::TuneExperimentPlan& p) override {
+    ++starts;
+    plan = p;
+  }
+  void optimizerStarted(tuning::OptimizerKind k) override { order.push_back(k); }
+  void progress(tuning::OptimizerKind k, const tuning::TuningProgress& p) override {
+    ++generations[k == tuning::OptimizerKind::Cma ? 0 : 1];
+    last_evaluations = p.evaluations;
+  }
+  void optimizerDone(tuning::OptimizerKind k, const tuning::TuningResult& r) override {
+    done_evaluations[k == tuning::OptimizerKind::Cma ? 0 : 1] = r.evaluations;
+  }
+  int starts = 0;
+  tuning::TuneExperimentPlan plan;
+  std::vector<tuning::OptimizerKind> order;
+  int generations[2] = {0, 0};
+  std::size_t done_evaluations[2] = {0, 0};
+  std::size_t last_evaluations = 0;
+};
+
+tuning::TuneExperimentSettings smallHomingRun(const std::string& out) {
+  tuning::TuneExperimentSettings s;
+  s.primitive_file = kPrimitives + "homing.yaml";
+  s.scenarios = {kPrimitives + "scenarios/home_1.yaml", kPrimitives + "scenarios/home_2.yaml"};
+  s.optimizers = tuning::optimizersFromName("both");
+  s.evaluations = 11;
+  s.restarts = 1;
+  s.lambda = 5;
+  s.threads = 2;
+  s.trial.physics = false;  // the trajectory's measures alone: fast
+  s.out = out;
+  return s;
+}
+
+// "name: value" lines of a precisions file.
+std::map<std::string, double> precisionLines(const std::string& file) {
+  std::map<std::string, double> out;
+  std::istringstream in(util::readFile(file));
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] != '#') {
+      const auto colon = line.find(':');
+      out[line.substr(0, colon)] = std::stod(line.substr(colon + 1));
+    }
+  return out;
+}
+
+}  // namespace
+
+TEST(TuneExperiment, TheObserverHearsEveryGenerationAndTheFilesAgreeWithTheResult) {
+  const std::string out = nidplan::testing::freshTempFolder("tune-experiment");
+  Recorder seen;
+  const tuning::TuneExperimentResult r = tuning::runTuneExperiment(smallHomingRun(out), &seen);
+  const motion::MotionPrimitive base =
+      motion::MotionPrimitive::fromFile(kPrimitives + "homing.yaml");
+  EXPECT_EQ(seen.starts, 1);
+  EXPECT_EQ(seen.plan.action, base.action());
+  EXPECT_EQ(seen.plan.precisions, base.tunables().size());
+  EXPECT_EQ(seen.plan.scenarios, 2u);
+  EXPECT_EQ(seen.plan.out, out);
+  ASSERT_EQ(seen.order.size(), 2u);
+  EXPECT_EQ(seen.order[0], tuning::OptimizerKind::Cma);
+  EXPECT_EQ(seen.order[1], tuning::OptimizerKind::MonteCarlo);
+  // CMA: the first parent, then 5 + 5 offspring; MC: 5 + 5 + 1
+  EXPECT_EQ(seen.generations[0], 2);
+  EXPECT_EQ(seen.generations[1], 3);
+  EXPECT_EQ(seen.done_evaluations[0], 11u);
+  EXPECT_EQ(seen.done_evaluations[1], 11u);
+  EXPECT_EQ(seen.last_evaluations, 11u);
+
+  // table 5.2's rows: the optimizers in run order, the expert last; the tuned primitive is the
+  // best of them
+  ASSERT_EQ(r.contestants.size(), 3u);
+  EXPECT_EQ(r.contestants[0].name, "CMA(1+5)");
+  EXPECT_EQ(r.contestants[1].name, "MC");
+  EXPECT_EQ(r.contestants[2].name, "expert");
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < r.contestants.size(); ++i)
+    if (r.contestants[i].gamma < r.contestants[best].gamma)
+      best = i;
+  EXPECT_EQ(r.best.s, r.contestants[best].measures.s);
+  EXPECT_EQ(r.best.d, r.contestants[best].measures.d);
+  EXPECT_NE(util::readFile(out + "/summary.md").find(r.table + r.means), std::string::npos);
+  for (const char* f : {"log-cma.csv", "log-mc.csv", "checkpoint-cma.json", "checkpoint-mc.json",
+                        "gamma.svg", "success.svg", "precisions.yaml"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  // the tuned primitive holds the precisions of precisions.yaml
+  EXPECT_EQ(r.tuned_file, out + "/homing.tuned.yaml");
+  const motion::MotionPrimitive tuned = motion::MotionPrimitive::fromFile(r.tuned_file);
+  const std::map<std::string, double> written = precisionLines(out + "/precisions.yaml");
+  ASSERT_EQ(written.size(), base.tunables().size());
+  for (const motion::TunableParameter& p : tuned.tunables()) {
+    ASSERT_TRUE(written.count(p.name)) << p.name;
+    EXPECT_NEAR(std::log10(p.value), std::log10(written.at(p.name)), 1e-9) << p.name;
+  }
+  std::filesystem::remove_all(out);
+}
+
+TEST(TuneExperiment, AnEarlierRunIsRefusedBeforeAnyTrialAndAForcedOneWritesTheSameFiles) {
+  const std::string out = nidplan::testing::freshTempFolder("tune-experiment-force");
+  tuning::TuneExperimentSettings s = smallHomingRun(out);
+  s.optimizers = {tuning::OptimizerKind::Cma};
+  tuning::runTuneExperiment(s);
+  const std::string log = util::readFile(out + "/log-cma.csv");
+  const std::string summary = util::readFile(out + "/summary.md");
+  Recorder seen;
+  EXPECT_THROW(tuning::runTuneExperiment(s, &seen), util::InputError);
+  EXPECT_EQ(seen.starts, 0);  // refused before it began
+  s.force = true;
+  s.threads = 1;  // and on another number of threads
+  tuning::runTuneExperiment(s);
+  EXPECT_EQ(util::readFile(out + "/log-cma.csv"), log);
+  EXPECT_EQ(util::readFile(out + "/summary.md"), summary);
+  std::filesystem::remove_all(out);
+}
+
+TEST(TuneExperiment, BadSettingsAreInputErrors) {
+  const std::string out = nidplan::testing::freshTempFolder("tune-experiment-bad");
+  EXPECT_THROW(tuning::optimizersFromName("cmaes"), util::InputError);
+  tuning::TuneExperimentSettings s = smallHomingRun(out);
+  s.lambda = 0;
+  EXPECT_THROW(tuning::runTuneExperiment(s), util::InputError);
+  s = smallHomingRun(out);
+  s.optimizers.clear();
+  EXPECT_THROW(tuning::runTuneExperiment(s), util::InputError);
+  s = smallHomingRun(out);
+  s.resume = true;  // nothing to resume
+  EXPECT_THROW(tuning::runTuneExperiment(s), util::InputError);
+  EXPECT_FALSE(std::filesystem::exists(out));  // no trial ran, no folder made
+}
