@@ -51,22 +51,44 @@ TrajectoryMeasures measureTrajectory(KinematicWorld& world, const Eigen::MatrixX
   return out;
 }
 
+namespace {
+
+// A limit of eq. 4.20: the measure must stay below it.
+struct Limit {
+  const char* name;
+  const char* format;  // the broken limit's text, of (value, limit)
+  double value, limit;
+  bool broken() const { return !(value < limit); }
+};
+
+std::vector<Limit> limitsOf(const TrajectoryMeasures& t) {
+  const MeasureSettings& th = t.thresholds;
+  return {{"max_distance", "d = %.4f m >= max_distance %g", t.d, th.max_distance},
+          {"max_collision", "c = %.3f >= max_collision %g", t.c, th.max_collision},
+          {"max_limits", "m = %.3f >= max_limits %g", t.m, th.max_limits},
+          {"max_iterations", "i = %.0f >= max_iterations %g", static_cast<double>(t.i),
+           static_cast<double>(th.max_iterations)}};
+}
+
+}  // namespace
+
 std::vector<std::string> TrajectoryMeasures::brokenThresholds() const {
   std::vector<std::string> out;
-  auto add = [&](const char* format, double value, double limit) {
-    char line[96];
-    std::snprintf(line, sizeof line, format, value, limit);
-    out.push_back(line);
-  };
-  if (!(d < thresholds.max_distance))
-    add("d = %.4f m >= max_distance %g", d, thresholds.max_distance);
-  if (!(c < thresholds.max_collision))
-    add("c = %.3f >= max_collision %g", c, thresholds.max_collision);
-  if (!(m < thresholds.max_limits))
-    add("m = %.3f >= max_limits %g", m, thresholds.max_limits);
-  if (!(i < thresholds.max_iterations))
-    add("i = %.0f >= max_iterations %g", i, thresholds.max_iterations);
+  for (const Limit& limit : limitsOf(*this))
+    if (limit.broken()) {
+      char line[96];
+      std::snprintf(line, sizeof line, limit.format, limit.value, limit.limit);
+      out.push_back(line);
+    }
   return out;
+}
+
+std::string TrajectoryMeasures::brokenLimits() const {
+  std::string text;
+  for (const Limit& limit : limitsOf(*this))
+    if (limit.broken())
+      text += (text.empty() ? "" : ", ") + std::string(limit.name);
+  return text;
 }
 
 std::string TrajectoryMeasures::brokenText() const {

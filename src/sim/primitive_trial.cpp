@@ -25,7 +25,19 @@ std::string fmt(const char* format, double a, double b) {
   return buf;
 }
 
+// A failure of the trial: its line, and its kind if it is the first.
+void fail(TrialResult& out, const std::string& kind, const std::string& line) {
+  if (out.failures.empty())
+    out.failure_kind = kind;
+  out.failures.push_back(line);
+}
+
 }  // namespace
+
+bool TrialResult::unstable() const {
+  return std::any_of(execution.objects.begin(), execution.objects.end(),
+                     [](const ObjectOutcome& o) { return o.unstable; });
+}
 
 relational::Domain actionDomain(const motion::MotionPrimitive& primitive,
                                 const std::string& folder) {
@@ -164,13 +176,14 @@ TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Sce
   const motion::TrajectoryMeasures& m = out.plan.measures;
   out.motion_success = m.s;
   if (!m.s)
-    out.failures.push_back("trajectory measures fail eq. 4.20: " + m.brokenText());
+    fail(out, "eq. 4.20 (" + m.brokenLimits() + ")",
+         "trajectory measures fail eq. 4.20: " + m.brokenText());
   if (!settings.physics) {
     out.success = out.motion_success;
     return out;
   }
   if (out.plan.trajectory.rows() == 0) {
-    out.failures.push_back("no planner produced a trajectory");
+    fail(out, "no trajectory", "no planner produced a trajectory");
     return out;
   }
 
@@ -190,8 +203,8 @@ TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Sce
     const std::string& name = rule.variable_names[t.index];
     const auto b = bindings.find(name);
     if (b == bindings.end() || !out.domain.objects.find(b->second)) {
-      out.failures.push_back("the scenario binds no object to " + primitive.action() +
-                             "'s argument " + name);
+      fail(out, "unbound argument",
+           "the scenario binds no object to " + primitive.action() + "'s argument " + name);
       bound = false;
       continue;
     }
@@ -213,9 +226,10 @@ TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Sce
     out.grasp = GraspTest(settings.grasp).run(world, out.grasp_object);
     out.grasp_seconds = clock.seconds();
     if (out.grasp->g < settings.min_grasp_steps)
-      out.failures.push_back("the grasp of " + out.grasp_object + " held " +
-                             std::to_string(out.grasp->g) + " steps of the jiggle test, " +
-                             std::to_string(settings.min_grasp_steps) + " needed");
+      fail(out, "grasp did not hold",
+           "the grasp of " + out.grasp_object + " held " + std::to_string(out.grasp->g) +
+               " steps of the jiggle test, " + std::to_string(settings.min_grasp_steps) +
+               " needed");
   }
   out.observed_end = observeState(world, out.domain, observation).state;
 
@@ -226,12 +240,12 @@ TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Sce
       return !covering.by_default && d.first == covering.rule;
     });
     if (match == desired.end()) {
-      out.failures.push_back(
-          "no rule for " + primitive.action() + " with the outcome '" + primitive.outcome() +
-          "' (as at " + rule.where.str() + ") covers " +
-          relational::toString(action, out.domain.symbols, out.domain.objects) +
-          " in the observed start state " +
-          relational::io::writeState(out.observed_start, out.domain.symbols, out.domain.objects));
+      // the observed start state is its own line of a report (observed_start), not part of this
+      fail(out, "start not covered by the rule",
+           "no rule for " + primitive.action() + " with the outcome '" + primitive.outcome() +
+               "' (as at " + rule.where.str() + ") covers " +
+               relational::toString(action, out.domain.symbols, out.domain.objects) +
+               " in the observed start state");
     } else {
       out.outcome_observed = true;
       for (const Literal& l : match->second) {
@@ -241,9 +255,9 @@ TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Sce
           Literal ground = l;
           for (int i = 0; i < l.arity; ++i)
             ground.args[i] = relational::Term::object(relational::resolve(l.args[i], covering.sub));
-          out.failures.push_back(
-              relational::io::format(ground, out.domain.symbols, out.domain.objects) +
-              " does not hold in the observed end state");
+          fail(out, "outcome not observed",
+               relational::io::format(ground, out.domain.symbols, out.domain.objects) +
+                   " does not hold in the observed end state");
         }
       }
     }
@@ -258,9 +272,9 @@ TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Sce
       for (const ContactRecord& c : out.execution.contacts)
         if (c.object == o.name)
           by += (by.empty() ? ", touched by " : ", ") + c.link;
-      out.failures.push_back((o.knocked_over ? "knocked over " : "moved ") + o.name +
-                             fmt(" (by %.3f m, tilted %.2f rad", o.max_displacement, o.max_tilt) +
-                             by + ")");
+      fail(out, o.knocked_over ? "knocked over" : "moved",
+           (o.knocked_over ? "knocked over " : "moved ") + o.name +
+               fmt(" (by %.3f m, tilted %.2f rad", o.max_displacement, o.max_tilt) + by + ")");
     }
   }
   out.success = out.motion_success && out.outcome_observed && out.undisturbed &&

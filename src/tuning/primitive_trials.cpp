@@ -88,6 +88,25 @@ bool hasGraspTest(const motion::MotionPrimitive& primitive, const TrialContext& 
          !sim::graspedObject(primitive, primitive.defaultBindings(context.scenes.front())).empty();
 }
 
+std::string endKind(const sim::TrialResult& trial) {
+  if (trial.unstable())
+    return "physics unstable";
+  return trial.success ? "success" : trial.failure_kind;
+}
+
+std::vector<ScenarioOutcome> scenarioOutcomes(const TrialContext& context,
+                                              const motion::MotionPrimitive& primitive,
+                                              std::uint64_t seed, std::size_t threads) {
+  std::vector<ScenarioOutcome> out(context.scenes.size());
+  util::ThreadPool pool(threads);
+  pool.parallelFor(out.size(), [&](std::size_t k) {
+    const sim::TrialResult t = runScenario(context, primitive, k, 0.0, 0, seed);
+    out[k] = {std::filesystem::path(context.scenes[k].file).filename().string(), measuresOf(t),
+              t.failures.empty() ? std::string() : t.failures.front(), endKind(t)};
+  });
+  return out;
+}
+
 sim::TrialResult runScenario(const TrialContext& context, const motion::MotionPrimitive& primitive,
                              std::size_t k, double noise, std::uint64_t noise_seed,
                              std::uint64_t trial_seed) {

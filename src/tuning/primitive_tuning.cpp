@@ -53,11 +53,9 @@ ScenarioEvaluation scenarioEvaluation(const TrialContext& context,
 
 Measures meanMeasures(const TrialContext& context, const motion::MotionPrimitive& primitive,
                       std::uint64_t seed, std::size_t threads) {
-  std::vector<Measures> runs(context.scenes.size());
-  util::ThreadPool pool(threads);
-  pool.parallelFor(runs.size(), [&](std::size_t k) {
-    runs[k] = measuresOf(runScenario(context, primitive, k, 0.0, 0, seed));
-  });
+  std::vector<Measures> runs;
+  for (const ScenarioOutcome& o : scenarioOutcomes(context, primitive, seed, threads))
+    runs.push_back(o.measures);
   return mean(runs);
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
 #include <utility>
 
 #include "nidplan/motion/primitive_writer.h"
@@ -72,6 +73,60 @@ std::string summaryTable(const std::vector<Contestant>& rows, bool grasp) {
   }
   return out;
 }
+
+// summary.md's table of the scenarios: how each ended with the tuned and the expert's precisions.
+std::string scenarioTable(const std::vector<ScenarioOutcome>& tuned,
+                          const std::vector<ScenarioOutcome>& expert, bool grasp) {
+  std::string out = std::string("\n## By scenario\n\n| scenario | precisions | s | d [m] | c |") +
+                    (grasp ? " g |" : "") + " first failure |\n|---|---|---|---|---|" +
+                    (grasp ? "---|" : "") + "---|\n";
+  char line[160];
+  for (std::size_t k = 0; k < tuned.size(); ++k)
+    for (const ScenarioOutcome* o : {&tuned[k], &expert[k]}) {
+      std::snprintf(line, sizeof line, "| %s | %s | %.0f | %.4f | %.3f |", o->scenario.c_str(),
+                    o == &tuned[k] ? "tuned" : "expert", o->measures.s, o->measures.d,
+                    o->measures.c);
+      out += line;
+      if (grasp) {
+        std::snprintf(line, sizeof line, " %.0f |", o->measures.g);
+        out += line;
+      }
+      out += " " +
+             (o->kind == "physics unstable" ? "physics unstable: " + o->failure : o->failure) +
+             " |\n";
+    }
+  return out;
+}
+
+// The scenario runs of tune(), counted by how they ended, for each optimizer's call.
+class CountedEvaluation {
+ public:
+  CountedEvaluation(const TrialContext& context, const motion::MotionPrimitive& base)
+      : context_(context), base_(base) {}
+
+  ScenarioEvaluation evaluation() {
+    return [this](const Eigen::VectorXd& y, std::size_t k, std::uint64_t seed) {
+      const sim::TrialResult t = runScenario(context_, withPrecisions(base_, y), k, 0.0, 0, seed);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++ends_[endKind(t)];
+      }
+      return measuresOf(t);
+    };
+  }
+
+  /// The counts so far, which start again from none.
+  RunCounts take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return std::exchange(ends_, {});
+  }
+
+ private:
+  const TrialContext& context_;
+  const motion::MotionPrimitive& base_;
+  std::mutex mutex_;
+  RunCounts ends_;
+};
 
 // One optimizer's finished run.
 struct OptimizerRun {
@@ -217,10 +272,15 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
   // The folder is made with the first checkpoint (tune() makes it): a run refused, failed or
   // killed before that leaves none behind, and nothing that a resume would refuse.
 
-  const Measures expert_measures = meanMeasures(context, base, s.seed, s.threads);
+  result.expert_scenarios = scenarioOutcomes(context, base, s.seed, s.threads);
+  std::vector<Measures> expert_runs;
+  for (const ScenarioOutcome& o : result.expert_scenarios)
+    expert_runs.push_back(o.measures);
+  const Measures expert_measures = mean(expert_runs);  // as meanMeasures gives it
   const Contestant expert{"expert", gamma(expert_measures, ts.thresholds, ts.grasp),
                           expert_measures};
-  const ScenarioEvaluation evaluate = scenarioEvaluation(context, base);
+  CountedEvaluation counted(context, base);
+  const ScenarioEvaluation evaluate = counted.evaluation();
   std::vector<OptimizerRun> runs;
   Eigen::VectorXd best_y = currentY(base);
   double best_gamma = expert.gamma;
@@ -231,7 +291,7 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
     tell.optimizerStarted(kind);
     TuningResult r = tune(evaluate, box, ts, resumes(s, kind, out),
                           [&](const TuningProgress& p) { tell.progress(kind, p); });
-    tell.optimizerDone(kind, r);
+    tell.optimizerDone(kind, r, counted.take());
     // each optimizer's log as soon as it is done: with both, CMA's while MC runs
     util::writeFileAtomically(out + "/log-" + optimizerName(kind) + ".csv", logCsv(r));
     const BestCandidate& best = r.best();
@@ -247,6 +307,7 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
 
   // the tuned primitive: the best candidate over the optimizers (the expert if none is better)
   const motion::MotionPrimitive tuned = withPrecisions(base, best_y);
+  result.tuned_scenarios = scenarioOutcomes(context, tuned, s.seed, s.threads);
   Files written;
   written.emplace_back(out + "/precisions.yaml", precisionsYaml(tunables, best_y));
   written.emplace_back(
@@ -263,7 +324,8 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
           " restarts, " +
           (!s.trial.physics ? std::string("success from the trajectory alone")
                             : "physics version " + std::to_string(sim::kPhysicsVersion)) +
-          changedAicoSettings(s.trial.aico) + "\n\n" + result.table + result.means);
+          changedAicoSettings(s.trial.aico) + "\n\n" + result.table + result.means +
+          scenarioTable(result.tuned_scenarios, result.expert_scenarios, ts.grasp));
   util::writeFilesAtomically(written);
   return result;
 }

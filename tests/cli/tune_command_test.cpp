@@ -11,6 +11,7 @@
 #include <iomanip>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 #include "support/background_nidplan.h"
@@ -498,4 +499,45 @@ TEST(TuneCommand, BadInputIsAnInputError) {
                                    kPrimitives + "scenarios/home_1.yaml --planner ompl");
   EXPECT_EQ(r.code, 2);  // OMPL alone would not use the precisions it tunes
   EXPECT_NE(r.err.find("--planner"), std::string::npos) << r.err;
+}
+
+// summary.md says which scenario each precisions succeeded in and why the others failed, and
+// stderr how the run's trials ended.
+TEST(TuneCommand, TheSummaryGivesEachScenarioAndTheRunCountsHowTrialsEnded) {
+  const std::string out =
+      ::testing::TempDir() + "nidplan-tune-by-scenario-" + std::to_string(::getpid());
+  std::filesystem::remove_all(out);
+  const auto r = nidplan::testing::runNidplan(
+      "tune " + kPrimitives + "grasp_cylinder.yaml --scenarios " + kPrimitives +
+      "scenarios/grasp_1.yaml " + kPrimitives +
+      "scenarios/grasp_2.yaml --motion-only --evaluations 5 --restarts 1 --lambda 4 --out " + out);
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  const std::string summary = nidplan::testing::readText(out + "/summary.md");
+  const std::size_t table = summary.find("## By scenario");
+  ASSERT_NE(table, std::string::npos) << summary;
+  for (const char* row : {"| grasp_1.yaml | tuned |", "| grasp_1.yaml | expert |",
+                          "| grasp_2.yaml | tuned |", "| grasp_2.yaml | expert |"})
+    EXPECT_NE(summary.find(row, table), std::string::npos) << row << "\n" << summary;
+  // the expert's grasp_2 collides: its row names the broken limit, value and threshold
+  const std::size_t expert2 = summary.find("| grasp_2.yaml | expert | 0 |", table);
+  ASSERT_NE(expert2, std::string::npos) << summary;
+  const std::string row = summary.substr(expert2, summary.find('\n', expert2) - expert2);
+  EXPECT_NE(row.find("trajectory measures fail eq. 4.20: c = "), std::string::npos) << row;
+  EXPECT_NE(row.find(">= max_collision 1 |"), std::string::npos) << row;
+  // every scenario run of the call, counted by how it ended
+  const std::size_t ended = r.err.find("cma: how this call's runs ended: ");
+  ASSERT_NE(ended, std::string::npos) << r.err;
+  const std::string counts = r.err.substr(ended, r.err.find('\n', ended) - ended);
+  EXPECT_NE(counts.find("eq. 4.20 (max_collision"), std::string::npos) << counts;
+  // "4 eq. 4.20 (max_collision), 2 success, 1 eq. 4.20 (max_distance, max_collision)"
+  std::size_t total = 0;
+  const std::regex item("(?:: |, )([0-9]+) ");
+  for (auto m = std::sregex_iterator(counts.begin(), counts.end(), item);
+       m != std::sregex_iterator(); ++m)
+    total += std::stoul((*m)[1].str());
+  const std::size_t runs_at = r.err.find(" scenario runs in this call");
+  ASSERT_NE(runs_at, std::string::npos) << r.err;
+  const std::size_t number = r.err.rfind(' ', r.err.rfind("and", runs_at) + 4);
+  EXPECT_EQ(std::to_string(total), r.err.substr(number + 1, runs_at - number - 1)) << r.err;
+  std::filesystem::remove_all(out);
 }

@@ -34,7 +34,11 @@ class Recorder : public tuning::TuneObserver {
     ++generations[k == tuning::OptimizerKind::Cma ? 0 : 1];
     last_evaluations = p.evaluations;
   }
-  void optimizerDone(tuning::OptimizerKind k, const tuning::TuningResult& r) override {
+  void optimizerDone(tuning::OptimizerKind k, const tuning::TuningResult& r,
+                     const tuning::RunCounts& ends) override {
+    for (const auto& [end, count] : ends)
+      ended += count;
+    scenario_runs += r.scenario_runs;
     done_evaluations[k == tuning::OptimizerKind::Cma ? 0 : 1] = r.evaluations;
   }
   int starts = 0;
@@ -43,6 +47,8 @@ class Recorder : public tuning::TuneObserver {
   int generations[2] = {0, 0};
   std::size_t done_evaluations[2] = {0, 0};
   std::size_t last_evaluations = 0;
+  std::size_t ended = 0;  // scenario runs counted by how they ended
+  std::size_t scenario_runs = 0;
 };
 
 tuning::TuneExperimentSettings smallHomingRun(const std::string& out) {
@@ -111,6 +117,23 @@ TEST(TuneExperiment, TheObserverHearsEveryGenerationAndTheFilesAgreeWithTheResul
   for (const char* f : {"log-cma.csv", "log-mc.csv", "checkpoint-cma.json", "checkpoint-mc.json",
                         "gamma.svg", "success.svg", "precisions.yaml"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  // every scenario run is counted by how it ended
+  EXPECT_GT(seen.scenario_runs, 0u);
+  EXPECT_EQ(seen.ended, seen.scenario_runs);
+  // each scenario's trial with both precisions; the expert's average to its row of the table
+  ASSERT_EQ(r.expert_scenarios.size(), 2u);
+  ASSERT_EQ(r.tuned_scenarios.size(), 2u);
+  EXPECT_EQ(r.expert_scenarios[0].scenario, "home_1.yaml");
+  EXPECT_EQ(r.tuned_scenarios[1].scenario, "home_2.yaml");
+  const double expert_d = (r.expert_scenarios[0].measures.d + r.expert_scenarios[1].measures.d) / 2;
+  EXPECT_NEAR(r.contestants.back().measures.d, expert_d, 1e-12);
+  const double tuned_s = (r.tuned_scenarios[0].measures.s + r.tuned_scenarios[1].measures.s) / 2;
+  EXPECT_EQ(tuned_s, r.best.s);
+  for (const tuning::ScenarioOutcome& o : r.tuned_scenarios)
+    EXPECT_EQ(o.kind == "success", o.failure.empty()) << o.kind << ": " << o.failure;
+  const std::string summary = util::readFile(out + "/summary.md");
+  EXPECT_NE(summary.find("| home_1.yaml | tuned |"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("| home_2.yaml | expert |"), std::string::npos) << summary;
   // the tuned primitive holds the precisions of precisions.yaml
   EXPECT_EQ(r.tuned_file, out + "/homing.tuned.yaml");
   const motion::MotionPrimitive tuned = motion::MotionPrimitive::fromFile(r.tuned_file);

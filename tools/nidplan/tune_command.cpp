@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "commands.h"
 #include "exit_codes.h"
@@ -95,7 +97,8 @@ class ProgressLines : public tuning::TuneObserver {
       std::fflush(stderr);
   }
 
-  void optimizerDone(tuning::OptimizerKind kind, const tuning::TuningResult& r) override {
+  void optimizerDone(tuning::OptimizerKind kind, const tuning::TuningResult& r,
+                     const tuning::RunCounts& ends) override {
     if (tty_)
       std::fprintf(stderr, "\n");
     // what this call did, so that a resume is told from a run started over
@@ -103,6 +106,18 @@ class ProgressLines : public tuning::TuneObserver {
         stderr, "%s: %zu of the run's %zu evaluations and %zu scenario runs in this call%s\n",
         tuning::optimizerName(kind).c_str(), r.evaluations, total(), r.scenario_runs,
         o_.no_capping ? "" : " (capping skipped the runs that could not change the search)");
+    // how those runs ended, most often first: what the search fought against
+    std::vector<std::pair<std::size_t, std::string>> by_count;
+    for (const auto& [end, count] : ends)
+      by_count.emplace_back(count, end);
+    std::stable_sort(by_count.begin(), by_count.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::string line;
+    for (const auto& [count, end] : by_count)
+      line += (line.empty() ? "" : ", ") + std::to_string(count) + " " + end;
+    if (!line.empty())
+      std::fprintf(stderr, "%s: how this call's runs ended: %s\n",
+                   tuning::optimizerName(kind).c_str(), line.c_str());
   }
 
  private:

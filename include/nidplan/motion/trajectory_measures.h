@@ -39,6 +39,8 @@ struct TrajectoryMeasures {
   std::vector<std::string> brokenThresholds() const;
   /// The same joined by ", ": the reason a report gives.
   std::string brokenText() const;
+  /// The names of the broken limits alone, "max_collision, max_iterations".
+  std::string brokenLimits() const;
 };
 
 /// m_{i,t} for one joint: max(0, (lo + mr - q) / mr, (q - hi + mr) / mr), mr = margin (hi - lo):

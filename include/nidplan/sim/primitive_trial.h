@@ -53,10 +53,18 @@ struct TrialResult {
   bool success = false;
   /// Why the trial failed, one line each ("knocked over cyl2", "inhand(cyl1) does not hold").
   std::vector<std::string> failures;
+  /// The kind of the first failure, without its particulars (objects, values), so that runs can
+  /// be counted by it: "eq. 4.20 (max_collision)", "no trajectory", "unbound argument", "grasp
+  /// did not hold", "start not covered by the rule", "outcome not observed", "knocked over",
+  /// "moved"; empty for a success.
+  std::string failure_kind;
   // Where the time went (s): the motion plan is plan.seconds.
   double execution_seconds = 0.0;  // building the world, observing, executing
   double grasp_seconds = 0.0;      // the grasp test
 
+  /// Whether an object left the simulation's bounds of speed (ObjectOutcome::unstable): the
+  /// physics, not the motion, may be what failed.
+  bool unstable() const;
   /// g for the tuning objective: the grasp test's steps, 0 when there was none.
   int g() const { return grasp ? grasp->g : 0; }
 };

@@ -50,6 +50,24 @@ sim::TrialResult runScenario(const TrialContext& context, const motion::MotionPr
                              std::size_t k, double noise, std::uint64_t noise_seed,
                              std::uint64_t trial_seed);
 
+/// How one scenario's trial ended, for a table of the scenarios.
+struct ScenarioOutcome {
+  std::string scenario;  // the scenario file's name
+  Measures measures;
+  std::string failure;  // the first failure's line; empty for a success
+  std::string kind;     // "success", "physics unstable" or the first failure's kind
+};
+
+/// The kind of end of a trial, as runs are counted by it: "success", "physics unstable" when
+/// an object blew up (whatever else failed), else the first failure's kind.
+std::string endKind(const sim::TrialResult& trial);
+
+/// Each scenario's trial of `primitive`, trial k seeded by seed (as meanMeasures runs them), on
+/// `threads` threads (0: all cores).
+std::vector<ScenarioOutcome> scenarioOutcomes(const TrialContext& context,
+                                              const motion::MotionPrimitive& primitive,
+                                              std::uint64_t seed, std::size_t threads);
+
 struct SuccessCount {
   std::size_t runs = 0, successes = 0;
   double rate() const { return runs ? static_cast<double>(successes) / runs : 0.0; }

@@ -6,11 +6,13 @@
 // checkpoints go as the run goes, each optimizer's log when it is done, the rest at the end.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "nidplan/sim/primitive_trial.h"
 #include "nidplan/tuning/measures.h"
+#include "nidplan/tuning/primitive_trials.h"
 #include "nidplan/tuning/tuning_run.h"
 
 namespace nidplan::tuning {
@@ -47,6 +49,10 @@ struct TuneExperimentPlan {
   std::string out, tuned_file;
 };
 
+/// Scenario runs counted by how they ended (tuning::endKind: "success", "physics unstable", or
+/// the kind of the first failure).
+using RunCounts = std::map<std::string, std::size_t>;
+
 /// What the caller is told as the run goes (a command line prints it); every call is made on
 /// the thread that called runTuneExperiment.
 class TuneObserver {
@@ -55,7 +61,8 @@ class TuneObserver {
   virtual void started(const TuneExperimentPlan&) {}
   virtual void optimizerStarted(OptimizerKind) {}
   virtual void progress(OptimizerKind, const TuningProgress&) {}
-  virtual void optimizerDone(OptimizerKind, const TuningResult&) {}
+  /// `ends`: this call's scenario runs of the optimizer by how they ended.
+  virtual void optimizerDone(OptimizerKind, const TuningResult&, const RunCounts& /*ends*/) {}
 };
 
 /// One row of table 5.2: an optimizer's best candidate, or the expert.
@@ -71,6 +78,9 @@ struct TuneExperimentResult {
   std::string means;                    // its line of the means over the restarts
   std::string out, tuned_file;          // where the files went
   Measures best;  // of the tuned primitive: the best candidate, or the expert if none is better
+  /// Each scenario's trial with the tuned and with the expert's precisions (summary.md's table
+  /// of scenarios), seeded as the expert's mean is.
+  std::vector<ScenarioOutcome> tuned_scenarios, expert_scenarios;
 };
 
 /// Runs the experiment. util::InputError (before any trial) for bad inputs, an earlier run in
