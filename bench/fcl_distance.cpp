@@ -7,8 +7,8 @@
 //    and FCL's own) at several tolerances, FCL's own with its cached guess on coherent pose
 //    sequences (as relocations query), and the closed-form sphere distances for scale.
 //    Accuracy is against libccd at 1e-12.
-// 2. AICO on the six grasp scenarios with the expert precisions, in the world planPrimitive
-//    builds: task evaluations, FCL distance queries, and those queries' cost at the measured
+// 2. AICO on the six grasp scenarios with the expert precisions, in the world the motion planners
+//    build: task evaluations, FCL distance queries, and those queries' cost at the measured
 //    per-query time (libccd at 1e-7, the project's setting), beside AICO's own CPU time (the
 //    median of three runs); and what those task evaluations cost without any distance query
 //    (the same problem without its proximity task, per evaluation, times the plan's count).

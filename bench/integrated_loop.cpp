@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     const motion::Scene world =
         motion::Scene::fromFile(kSource + "/primitives/worlds/robot_table.yaml");
     agent::LoopSettings settings;
-    settings.trial.planner = motion::PlannerChoice::AicoThenOmpl;
+    settings.trial.planner = "aico+ompl";
     if (o.fast_layer) {
       settings.trial.aico.gauss_newton = 1;
       settings.trial.aico.proximity_spheres = 0.003;

@@ -31,7 +31,7 @@
 #include "bench_output.h"
 #include "bench_timing.h"
 #include "nidplan/motion/motion_planner.h"
-#include "nidplan/motion/parameter.h"
+#include "nidplan/util/error.h"
 #include "nidplan/util/stopwatch.h"
 
 using namespace nidplan;
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
   std::string out = std::string(NIDPLAN_SOURCE_DIR) + "/bench/results";
   std::string only;
   motion::AicoOptions aico;
-  std::vector<std::pair<std::string, double>> aico_settings;  // applied over each layer's own
+  std::vector<std::string> aico_settings;  // NAME=VALUE, applied over each layer's own
   motion::OmplOptions ompl;
   ompl.seed = 1;
   bool aico_only = false;
@@ -88,18 +88,14 @@ int main(int argc, char** argv) {
       layers = argv[i + 1];
       custom = custom || layers != "both";
     } else if (a == "--aico" || a == "--ompl") {
-      std::pair<std::string, double> setting;
       try {
-        setting = motion::parseSetting(argv[i + 1]);
         if (a == "--aico") {
-          aico.set(setting.first, setting.second);
-          aico_settings.push_back(setting);
+          aico.parameters().setFromString(argv[i + 1]);
+          aico_settings.push_back(argv[i + 1]);
         } else
-          ompl.set(setting.first, setting.second);
-      } catch (const std::invalid_argument& e) {
-        // a malformed setting's message names it already; a refused one's does not
-        std::fprintf(stderr, "%s %s%s%s\n", a.c_str(), setting.first.empty() ? "" : argv[i + 1],
-                     setting.first.empty() ? "" : ": ", e.what());
+          ompl.parameters().setFromString(argv[i + 1]);
+      } catch (const util::InputError& e) {
+        std::fprintf(stderr, "%s %s: %s\n", a.c_str(), argv[i + 1], e.what());
         return 2;
       }
       custom = true;
@@ -114,10 +110,6 @@ int main(int argc, char** argv) {
   const std::string dir = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
   const std::vector<std::pair<std::string, std::string>> kinds = {
       {"grasp", "grasp_cylinder.yaml"}, {"place", "place_cylinder.yaml"}, {"home", "homing.yaml"}};
-  const std::vector<std::pair<std::string, motion::PlannerChoice>> planners = {
-      {"aico", motion::PlannerChoice::Aico},
-      {"ompl", motion::PlannerChoice::Ompl},
-      {"aico+ompl", motion::PlannerChoice::AicoThenOmpl}};
   // The fast layer's settings over the reference's; --aico settings apply to both.
   std::vector<std::pair<std::string, motion::AicoOptions>> layer_options;
   if (layers != "fast")
@@ -126,8 +118,8 @@ int main(int argc, char** argv) {
     motion::AicoOptions fast;
     fast.gauss_newton = 1;
     fast.proximity_spheres = 0.003;
-    for (const auto& [name, value] : aico_settings)
-      fast.set(name, value);
+    for (const std::string& s : aico_settings)
+      fast.parameters().setFromString(s);
     layer_options.push_back({"fast", fast});
   }
   struct Row {
@@ -154,14 +146,15 @@ int main(int argc, char** argv) {
         const motion::Scene scene = motion::Scene::fromFile(dir + "scenarios/" + name + ".yaml");
         const auto bindings = primitive.defaultBindings(scene);
         Eigen::MatrixXd aico_trajectory;
-        for (const auto& [pname, choice] : planners) {
-          if (aico_only && choice != motion::PlannerChoice::Aico)
+        for (const motion::MotionPlannerEntry& entry : motion::motionPlannerRegistry()) {
+          const std::string& pname = entry.name;
+          if (aico_only && pname != "aico")
             continue;
+          const auto planner = entry.make({layer_aico, ompl});
           motion::MotionPlan plan;
-          const Timing t = timeMedian(repeats, [&, c = choice] {
-            plan = motion::planPrimitive(primitive, scene, bindings, c, layer_aico, ompl);
-          });
-          if (choice == motion::PlannerChoice::Aico) {
+          const Timing t =
+              timeMedian(repeats, [&] { plan = planner->plan(primitive, scene, bindings); });
+          if (pname == "aico") {
             aico_trajectory = plan.aico.trajectory;
             same_goal.push_back({layer, name, t, {}});
           }
@@ -172,8 +165,8 @@ int main(int argc, char** argv) {
                        plan.measures.s ? "ok  " : "FAIL", 1e3 * t.wall, 1e3 * t.cpu,
                        plan.measures.l, plan.measures.i);
         }
-        // RRTConnect + shortcutting to AICO's final configuration, in the world planPrimitive
-        // builds (the primitive's allowed contacts applied).
+        // RRTConnect + shortcutting to AICO's final configuration, in the world the planners
+        // build (the primitive's allowed contacts applied).
         const motion::PrimitiveInstance inst = primitive.instantiate(scene, bindings);
         motion::KinematicWorld world(scene);
         motion::applyAllowedContacts(world, inst);

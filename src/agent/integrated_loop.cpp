@@ -123,12 +123,11 @@ LoopResult runIntegratedLoop(planning::Planner& planner, const ActionPrimitives&
     step.primitive_file = primitive.file();
     step.bindings = primitives.bind(which, step.action, domain);
 
-    motion::OmplOptions ompl = trial.ompl;
-    ompl.seed = util::Rng::derive(settings.seed, static_cast<std::uint64_t>(s) + 1);
+    const auto motion_planner =
+        trial.motionPlanner(util::Rng::derive(settings.seed, static_cast<std::uint64_t>(s) + 1));
     const motion::Scene scene = sim::sceneOfWorld(world, world_scene);
     try {
-      step.plan =
-          motion::planPrimitive(primitive, scene, step.bindings, trial.planner, trial.aico, ompl);
+      step.plan = motion_planner->plan(primitive, scene, step.bindings);
     } catch (const util::InputError& e) {
       throw util::InputError("step " + std::to_string(s + 1) + ", " + step.action_text + ": " +
                              e.what());

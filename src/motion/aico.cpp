@@ -10,59 +10,45 @@
 
 namespace nidplan::motion {
 
-std::vector<TunableParameter> AicoOptions::declared() {
-  return AicoOptions().parameters();
+namespace {
+
+// The one declaration of AICO's settings, bound to `o` (an AicoOptions, or a const one for a
+// read-only set).
+template <typename Options>
+util::ParameterSet aicoParameters(Options& o) {
+  util::ParameterSet s("AICO");
+  s.declare("max_iterations", "sweeps (or Gauss-Newton iterations) before giving up",
+            &o.max_iterations, 1, 1000);
+  s.declare("tolerance", "stop when no joint moves more than this in a sweep or step", &o.tolerance,
+            1e-8, 1.0);
+  s.declare("damping", "initial damping towards the last sweep's belief or trajectory", &o.damping,
+            0.0, 1e3);
+  s.declare("max_relocations", "relinearisations per step and sweep (the sweeps only)",
+            &o.max_relocations, 0, 20);
+  s.declare("max_step", "largest joint change of one relocation or Gauss-Newton step", &o.max_step,
+            1e-3, 10.0);
+  s.declare("terminal_precision", "precision of the regulariser at t = T (the sweeps only)",
+            &o.terminal_precision, 1e-6, 1e3);
+  s.declare("start_precision", "precision of q_0", &o.start_precision, 1e3, 1e12);
+  s.declare("gauss_newton",
+            "1: solve the whole linearised trajectory at once each iteration (Levenberg-Marquardt "
+            "damping, no relocation); 0: the reference sweeps with relocation",
+            &o.gauss_newton, 0, 1);
+  s.declare("proximity_spheres",
+            "0: collision cost on the exact shapes (FCL); > 0: links covered by spheres sticking "
+            "out at most this far (m), closed-form distances",
+            &o.proximity_spheres, 0.0, 0.05);
+  return s;
 }
 
-std::vector<TunableParameter> AicoOptions::parameters() const {
-  const AicoOptions& d = *this;
-  return {
-      {"max_iterations", "sweeps (or Gauss-Newton iterations) before giving up",
-       double(d.max_iterations), 1, 1000, true},
-      {"tolerance", "stop when no joint moves more than this in a sweep or step", d.tolerance, 1e-8,
-       1.0, false},
-      {"damping", "initial damping towards the last sweep's belief or trajectory", d.damping, 0.0,
-       1e3, false},
-      {"max_relocations", "relinearisations per step and sweep (the sweeps only)",
-       double(d.max_relocations), 0, 20, true},
-      {"max_step", "largest joint change of one relocation or Gauss-Newton step", d.max_step, 1e-3,
-       10.0, false},
-      {"terminal_precision", "precision of the regulariser at t = T (the sweeps only)",
-       d.terminal_precision, 1e-6, 1e3, false},
-      {"start_precision", "precision of q_0", d.start_precision, 1e3, 1e12, false},
-      {"gauss_newton",
-       "1: solve the whole linearised trajectory at once each iteration (Levenberg-Marquardt "
-       "damping, no relocation); 0: the reference sweeps with relocation",
-       double(d.gauss_newton), 0, 1, true},
-      {"proximity_spheres",
-       "0: collision cost on the exact shapes (FCL); > 0: links covered by spheres sticking "
-       "out at most this far (m), closed-form distances",
-       d.proximity_spheres, 0.0, 0.05, false},
-  };
+}  // namespace
+
+util::ParameterSet AicoOptions::parameters() & {
+  return aicoParameters(*this);
 }
 
-void AicoOptions::set(const std::string& name, double value) {
-  checkedParameter(declared(), "AICO", name, value);
-  if (name == "max_iterations")
-    max_iterations = static_cast<int>(value);
-  else if (name == "tolerance")
-    tolerance = value;
-  else if (name == "damping")
-    damping = value;
-  else if (name == "max_relocations")
-    max_relocations = static_cast<int>(value);
-  else if (name == "max_step")
-    max_step = value;
-  else if (name == "terminal_precision")
-    terminal_precision = value;
-  else if (name == "start_precision")
-    start_precision = value;
-  else if (name == "gauss_newton")
-    gauss_newton = static_cast<int>(value);
-  else if (name == "proximity_spheres")
-    proximity_spheres = value;
-  else
-    throw std::logic_error("AicoOptions::set: declared but not settable: " + name);
+util::ParameterSet AicoOptions::parameters() const& {
+  return aicoParameters(*this);
 }
 
 namespace {

@@ -187,6 +187,21 @@ struct PrimitiveReader : YamlReader {
 double& scheduleField(PrecisionSchedule& p, const std::string& field) {
   return field == "end" ? p.end : p.mid;
 }
+const double& scheduleField(const PrecisionSchedule& p, const std::string& field) {
+  return field == "end" ? p.end : p.mid;
+}
+
+// The tunable precisions of `tasks` (const: read-only), each at its task's line.
+template <typename Tasks>
+util::ParameterSet precisionParameters(const std::string& file, Tasks& tasks) {
+  util::ParameterSet s("the primitive", util::SourceLocation{file, 0, 0});
+  for (auto& t : tasks)
+    for (const auto& [field, bounds] : t.tunable)
+      s.declare(t.name + "." + field, "precision of task " + t.name,
+                &scheduleField(t.precision, field), bounds.first, bounds.second)
+          .where = util::SourceLocation{file, t.line, 0};
+  return s;
+}
 
 }  // namespace
 
@@ -208,16 +223,46 @@ MotionPrimitive MotionPrimitive::fromFile(const std::string& path) {
   return withYamlErrors(path, [&] { return read(path); });
 }
 
-MotionPrimitive MotionPrimitive::read(const std::string& path) {
+// A primitive file read section by section, each step filling its part of the primitive;
+// errors at FILE:LINE:COL of the entry.
+class PrimitiveFile {
+ public:
+  explicit PrimitiveFile(const std::string& path) : root(loadYamlMap(path, "a primitive")) {
+    r.file = path;
+    p.file_ = path;
+  }
+
+  MotionPrimitive read() {
+    r.onlyKeys(root,
+               {"action", "arguments", "outcome", "held", "domain", "scenarios", "horizon",
+                "step_metric", "allow_contact", "tasks", "measures"},
+               "a primitive");
+    readAction();
+    readPaths(std::filesystem::path(p.file_).parent_path());
+    readHorizon();
+    readStepMetric();
+    readAllowedContacts();
+    readTasks();
+    readMeasures();
+    return p;
+  }
+
+ private:
+  void readAction();
+  void readPaths(const std::filesystem::path& folder);
+  void readHorizon();
+  void readStepMetric();
+  void readAllowedContacts();
+  void readTasks();
+  void readMeasures();
+
   PrimitiveReader r;
-  r.file = path;
-  const YAML::Node root = loadYamlMap(path, "a primitive");
+  const YAML::Node root;
   MotionPrimitive p;
-  p.file_ = path;
-  r.onlyKeys(root,
-             {"action", "arguments", "outcome", "held", "domain", "scenarios", "horizon",
-              "step_metric", "allow_contact", "tasks", "measures"},
-             "a primitive");
+};
+
+// The symbolic side: the action, its arguments, the desired outcome, the argument held.
+void PrimitiveFile::readAction() {
   if (!root["action"])
     r.fail(root, "missing action: (the symbol of the domain action the primitive executes)");
   p.action_ = r.text(root["action"], "action");
@@ -242,20 +287,28 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
     if (std::find(p.arguments_.begin(), p.arguments_.end(), p.held_) == p.arguments_.end())
       r.fail(root["held"], "held: '" + p.held_ + "' is not one of the arguments");
   }
-  // paths relative to the primitive file
-  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+}
+
+// The domain folder and the scenarios' pattern, relative to the primitive file.
+void PrimitiveFile::readPaths(const std::filesystem::path& folder) {
   if (root["domain"]) {
     p.domain_ = (folder / r.text(root["domain"], "domain")).lexically_normal().string();
     p.domain_line_ = r.at(root["domain"]).line;
   }
   if (root["scenarios"])
     p.scenarios_ = (folder / r.text(root["scenarios"], "scenarios")).string();
+}
+
+void PrimitiveFile::readHorizon() {
   if (root["horizon"]) {
     const double T = r.number(root["horizon"], "horizon");
     if (!(T >= 1 && T <= 10000) || T != static_cast<int>(T))
       r.fail(root["horizon"], "horizon must be a whole number from 1 to 10000");
     p.horizon_ = static_cast<int>(T);
   }
+}
+
+void PrimitiveFile::readStepMetric() {
   if (const YAML::Node w = root["step_metric"]) {
     if (!w.IsMap())
       r.fail(w, "step_metric: expected {diagonal: [...]} or {default: v, joints: {...}}");
@@ -285,6 +338,9 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
         p.step_joint_lines_[joint] = r.at(kv.first).line;
       }
   }
+}
+
+void PrimitiveFile::readAllowedContacts() {
   if (const YAML::Node ac = root["allow_contact"]) {
     r.map(ac, "allow_contact", "{object: X, links: [...]}");
     r.onlyKeys(ac, {"object", "links"}, "allow_contact");
@@ -296,6 +352,9 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
     for (const YAML::Node& l : ac["links"])
       p.allow_contact_.emplace_back(r.text(l, "link"), object);
   }
+}
+
+void PrimitiveFile::readTasks() {
   const YAML::Node tasks = root["tasks"];
   if (!tasks)
     r.fail(root, "missing tasks: (the list of task variables the motion is planned for)");
@@ -308,6 +367,9 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
         r.fail(t, "duplicate task name '" + spec.name + "'");
     p.tasks_.push_back(spec);
   }
+}
+
+void PrimitiveFile::readMeasures() {
   if (const YAML::Node m = root["measures"]) {
     r.map(m, "measures", "{link: ..., object: ..., max_distance: ...}");
     r.onlyKeys(m,
@@ -355,38 +417,18 @@ MotionPrimitive MotionPrimitive::read(const std::string& path) {
       p.measures_.max_iterations = static_cast<int>(it);
     }
   }
-  return p;
 }
 
-std::vector<TunableParameter> MotionPrimitive::tunables() const {
-  std::vector<TunableParameter> out;
-  for (const TaskSpec& t : tasks_) {
-    for (const auto& [field, bounds] : t.tunable) {
-      PrecisionSchedule p = t.precision;
-      out.push_back({t.name + "." + field, "precision of task " + t.name, scheduleField(p, field),
-                     bounds.first, bounds.second, false});
-    }
-  }
-  return out;
+MotionPrimitive MotionPrimitive::read(const std::string& path) {
+  return PrimitiveFile(path).read();
 }
 
-void MotionPrimitive::setPrecision(const std::string& name, double value) {
-  for (TaskSpec& t : tasks_) {
-    for (const auto& [field, bounds] : t.tunable) {
-      if (t.name + "." + field != name)
-        continue;
-      if (!(value >= bounds.first && value <= bounds.second)) {
-        char range[160];  // %g: a tiny precision is not "0.000000"
-        std::snprintf(range, sizeof range, " = %g is outside [%g, %g]", value, bounds.first,
-                      bounds.second);
-        throw util::InputError(util::SourceLocation{file_, t.line, 0}, "precision " + name + range);
-      }
-      scheduleField(t.precision, field) = value;
-      return;
-    }
-  }
-  throw util::InputError(util::SourceLocation{file_, 0, 0},
-                         "the primitive has no tunable precision '" + name + "'");
+util::ParameterSet MotionPrimitive::tunables() & {
+  return precisionParameters(file_, tasks_);
+}
+
+util::ParameterSet MotionPrimitive::tunables() const& {
+  return precisionParameters(file_, tasks_);
 }
 
 std::map<std::string, std::string> MotionPrimitive::defaultBindings(const Scene& scene) const {
@@ -424,142 +466,169 @@ void MotionPrimitive::checkBound(const Scene& scene,
                             "has too few"));
 }
 
-PrimitiveInstance MotionPrimitive::instantiate(
-    const Scene& scene, const std::map<std::string, std::string>& bindings) const {
-  const RobotModel& robot = *scene.robot;
-  const int n = robot.dof(), T = horizon_;
-  const std::vector<std::string> dof_names = robot.dofNames();
-  auto isJoint = [&](const std::string& j) {
-    return std::find(dof_names.begin(), dof_names.end(), j) != dof_names.end();
-  };
-  auto fail = [&](int line, const std::string& msg) -> void {
-    throw util::InputError(util::SourceLocation{file_, line, 0}, msg);
-  };
-  if (n == 0)
-    throw util::InputError(util::SourceLocation{scene.robot_file, 0, 0},
-                           "the robot has no moving joint: there is no motion to plan");
-  // An argument name resolves through the bindings; anything else is an object name.
-  auto object = [&](const std::string& ref, int line) -> const SceneObject& {
-    std::string name = ref;
-    if (std::find(arguments_.begin(), arguments_.end(), ref) != arguments_.end()) {
-      auto it = bindings.find(ref);
-      if (it == bindings.end())
-        fail(line, "argument " + ref + " of action " + action_ + " is not bound to an object");
-      name = it->second;
-    }
-    if (!scene.hasObject(name))
-      fail(line, "scenario " + scene.file + " has no object '" + name + "'");
-    return scene.object(name);
-  };
-  auto link = [&](const std::string& name, int line) {
-    if (!robot.hasLink(name))
-      fail(line, "robot " + robot.fileName() + " has no link '" + name + "'");
-    return robot.linkIndex(name);
-  };
+void MotionPrimitive::failAt(int line, const std::string& message) const {
+  throw util::InputError(util::SourceLocation{file_, line, 0}, message);
+}
 
-  PrimitiveInstance inst;
-  MotionProblem& p = inst.problem;
-  p.horizon = T;
-  p.start = scene.start;
+// An argument name resolves through the bindings; anything else is an object name.
+const SceneObject& MotionPrimitive::boundObject(const Scene& scene,
+                                                const std::map<std::string, std::string>& bindings,
+                                                const std::string& ref, int line) const {
+  std::string name = ref;
+  if (std::find(arguments_.begin(), arguments_.end(), ref) != arguments_.end()) {
+    auto it = bindings.find(ref);
+    if (it == bindings.end())
+      failAt(line, "argument " + ref + " of action " + action_ + " is not bound to an object");
+    name = it->second;
+  }
+  if (!scene.hasObject(name))
+    failAt(line, "scenario " + scene.file + " has no object '" + name + "'");
+  return scene.object(name);
+}
+
+int MotionPrimitive::linkOf(const RobotModel& robot, const std::string& name, int line) const {
+  if (!robot.hasLink(name))
+    failAt(line, "robot " + robot.fileName() + " has no link '" + name + "'");
+  return robot.linkIndex(name);
+}
+
+// W: the default weight, the diagonal's and the named joints' over it, scaled.
+Eigen::MatrixXd MotionPrimitive::stepMetric(const RobotModel& robot) const {
+  const int n = robot.dof();
+  const std::vector<std::string> dof_names = robot.dofNames();
   Eigen::VectorXd w = Eigen::VectorXd::Constant(n, step_default_);
   if (!step_diagonal_.empty()) {
     if (static_cast<int>(step_diagonal_.size()) > n)
-      fail(step_metric_line_, "step_metric: the diagonal has " +
-                                  std::to_string(step_diagonal_.size()) + " entries, the robot " +
-                                  std::to_string(n) + " moving joints");
+      failAt(step_metric_line_, "step_metric: the diagonal has " +
+                                    std::to_string(step_diagonal_.size()) + " entries, the robot " +
+                                    std::to_string(n) + " moving joints");
     for (std::size_t i = 0; i < step_diagonal_.size(); ++i)
       w[static_cast<int>(i)] = step_diagonal_[i];
   }
   for (const auto& [joint, value] : step_joints_) {
-    if (!isJoint(joint))
-      fail(step_joint_lines_.at(joint),
-           "step_metric: the robot has no moving joint '" + joint + "'");
+    if (std::find(dof_names.begin(), dof_names.end(), joint) == dof_names.end())
+      failAt(step_joint_lines_.at(joint),
+             "step_metric: the robot has no moving joint '" + joint + "'");
     w[robot.dofIndex(joint)] = value;
   }
-  p.step_metric = (step_scale_ * w).asDiagonal();
+  return (step_scale_ * w).asDiagonal();
+}
 
-  KinematicWorld world(scene);
-  for (const TaskSpec& spec : tasks_) {
-    Task task;
-    task.name = spec.name;
-    Eigen::VectorXd target;
-    if (spec.type == "position") {
-      task.map = std::make_shared<PositionTask>(link(spec.link, spec.line), spec.point);
-      if (!spec.target_object.empty())
-        target = object(spec.target_object, spec.line).pose().translation() + spec.target_offset;
-      else if (spec.target_values.size() == 3)
-        target = Eigen::Map<const Eigen::Vector3d>(spec.target_values.data());
-      else
-        fail(spec.line, "position task '" + spec.name + "' needs a target object or 3 numbers");
-    } else if (spec.type == "alignment") {
-      const Eigen::Vector3d axis = spec.world_axis_object.empty()
-                                       ? spec.world_axis
-                                       : object(spec.world_axis_object, spec.line).axis();
-      task.map = std::make_shared<AlignmentTask>(link(spec.link, spec.line), spec.axis, axis);
-      target =
-          Eigen::VectorXd::Constant(1, spec.target_values.empty() ? 1.0 : spec.target_values[0]);
-    } else if (spec.type == "posture") {
-      std::vector<int> idx;
-      for (const std::string& j : spec.joints) {
-        if (!isJoint(j))
-          fail(spec.line, "the robot has no moving joint '" + j + "'");
-        idx.push_back(robot.dofIndex(j));
-      }
-      if (idx.empty())
-        for (int i = 0; i < n; ++i)
-          idx.push_back(i);
-      task.map = std::make_shared<PostureTask>(idx, n);
-      target.resize(static_cast<int>(idx.size()));
-      if (spec.target_is_start) {
-        for (std::size_t k = 0; k < idx.size(); ++k)
-          target[static_cast<int>(k)] = scene.start[idx[k]];
-      } else if (spec.target_values.size() == idx.size()) {
-        for (std::size_t k = 0; k < idx.size(); ++k)
-          target[static_cast<int>(k)] = spec.target_values[k];
-      } else if (spec.target_values.size() == 1) {
-        target.setConstant(spec.target_values[0]);
-      } else {
-        fail(spec.line, "posture task '" + spec.name + "' needs 'start', one number or " +
+// One task variable in the scene: its map, its target (from the scene's start configuration,
+// the world's) and its precisions over the horizon.
+Task MotionPrimitive::task(const TaskSpec& spec, const Scene& scene,
+                           const std::map<std::string, std::string>& bindings,
+                           KinematicWorld& world) const {
+  const RobotModel& robot = *scene.robot;
+  const int n = robot.dof(), T = horizon_;
+  Task task;
+  task.name = spec.name;
+  Eigen::VectorXd target;
+  if (spec.type == "position") {
+    task.map = std::make_shared<PositionTask>(linkOf(robot, spec.link, spec.line), spec.point);
+    if (!spec.target_object.empty())
+      target = boundObject(scene, bindings, spec.target_object, spec.line).pose().translation() +
+               spec.target_offset;
+    else if (spec.target_values.size() == 3)
+      target = Eigen::Map<const Eigen::Vector3d>(spec.target_values.data());
+    else
+      failAt(spec.line, "position task '" + spec.name + "' needs a target object or 3 numbers");
+  } else if (spec.type == "alignment") {
+    const Eigen::Vector3d axis =
+        spec.world_axis_object.empty()
+            ? spec.world_axis
+            : boundObject(scene, bindings, spec.world_axis_object, spec.line).axis();
+    task.map =
+        std::make_shared<AlignmentTask>(linkOf(robot, spec.link, spec.line), spec.axis, axis);
+    target = Eigen::VectorXd::Constant(1, spec.target_values.empty() ? 1.0 : spec.target_values[0]);
+  } else if (spec.type == "posture") {
+    const std::vector<std::string> dof_names = robot.dofNames();
+    std::vector<int> idx;
+    for (const std::string& j : spec.joints) {
+      if (std::find(dof_names.begin(), dof_names.end(), j) == dof_names.end())
+        failAt(spec.line, "the robot has no moving joint '" + j + "'");
+      idx.push_back(robot.dofIndex(j));
+    }
+    if (idx.empty())
+      for (int i = 0; i < n; ++i)
+        idx.push_back(i);
+    task.map = std::make_shared<PostureTask>(idx, n);
+    target.resize(static_cast<int>(idx.size()));
+    if (spec.target_is_start) {
+      for (std::size_t k = 0; k < idx.size(); ++k)
+        target[static_cast<int>(k)] = scene.start[idx[k]];
+    } else if (spec.target_values.size() == idx.size()) {
+      for (std::size_t k = 0; k < idx.size(); ++k)
+        target[static_cast<int>(k)] = spec.target_values[k];
+    } else if (spec.target_values.size() == 1) {
+      target.setConstant(spec.target_values[0]);
+    } else {
+      failAt(spec.line, "posture task '" + spec.name + "' needs 'start', one number or " +
                             std::to_string(idx.size()) + " numbers");
-      }
-    } else if (spec.type == "proximity") {
-      task.map = std::make_shared<ProximityTask>(spec.margin);
-      target = Eigen::VectorXd::Zero(1);
-    } else {
-      task.map = std::make_shared<JointLimitTask>(spec.margin);
-      target = Eigen::VectorXd::Zero(1);
     }
-    if (spec.interpolate) {
-      Eigen::VectorXd from;
-      Eigen::MatrixXd J;
-      task.map->evaluate(world, from, J);
-      task.targets = schedule::interpolatedTarget(T, from, target);
-    } else {
-      task.targets = schedule::fixedTarget(T, target);
-    }
-    task.precisions = spec.precision.values(T);
-    p.tasks.push_back(task);
+  } else if (spec.type == "proximity") {
+    task.map = std::make_shared<ProximityTask>(spec.margin);
+    target = Eigen::VectorXd::Zero(1);
+  } else {
+    task.map = std::make_shared<JointLimitTask>(spec.margin);
+    target = Eigen::VectorXd::Zero(1);
   }
+  if (spec.interpolate) {
+    Eigen::VectorXd from;
+    Eigen::MatrixXd J;
+    task.map->evaluate(world, from, J);
+    task.targets = schedule::interpolatedTarget(T, from, target);
+  } else {
+    task.targets = schedule::fixedTarget(T, target);
+  }
+  task.precisions = spec.precision.values(T);
+  return task;
+}
 
-  for (const auto& [l, o] : allow_contact_)
-    inst.allowed_contacts.emplace_back(l, object(o, allow_contact_line_).name);
-  inst.measures = measures_;
+// The measures' link, point and target in the scene. Leaves the world at the measures'
+// configuration if they give one.
+MeasureSettings MotionPrimitive::measureSettings(const Scene& scene,
+                                                 const std::map<std::string, std::string>& bindings,
+                                                 KinematicWorld& world) const {
+  const RobotModel& robot = *scene.robot;
+  const int n = robot.dof();
+  MeasureSettings m = measures_;
   if (!measure_link_.empty())
-    inst.measures.distance_link = link(measure_link_, measure_link_line_);
-  inst.measures.distance_point = measure_point_;
-  inst.measures.target = measure_offset_;
+    m.distance_link = linkOf(robot, measure_link_, measure_link_line_);
+  m.distance_point = measure_point_;
+  m.target = measure_offset_;
   if (!measure_object_.empty())
-    inst.measures.target =
-        object(measure_object_, measure_object_line_).pose().translation() + measure_offset_;
+    m.target =
+        boundObject(scene, bindings, measure_object_, measure_object_line_).pose().translation() +
+        measure_offset_;
   if (!measure_configuration_.empty()) {
-    if (static_cast<int>(measure_configuration_.size()) != n || inst.measures.distance_link < 0)
-      fail(measure_configuration_line_,
-           "measures: configuration needs a link and one value per moving joint (" +
-               std::to_string(n) + ")");
+    if (static_cast<int>(measure_configuration_.size()) != n || m.distance_link < 0)
+      failAt(measure_configuration_line_,
+             "measures: configuration needs a link and one value per moving joint (" +
+                 std::to_string(n) + ")");
     world.setConfiguration(Eigen::Map<const Eigen::VectorXd>(measure_configuration_.data(), n));
-    inst.measures.target =
-        world.kinematics().pointPosition(inst.measures.distance_link, inst.measures.distance_point);
+    m.target = world.kinematics().pointPosition(m.distance_link, m.distance_point);
   }
+  return m;
+}
+
+PrimitiveInstance MotionPrimitive::instantiate(
+    const Scene& scene, const std::map<std::string, std::string>& bindings) const {
+  if (scene.robot->dof() == 0)
+    throw util::InputError(util::SourceLocation{scene.robot_file, 0, 0},
+                           "the robot has no moving joint: there is no motion to plan");
+  PrimitiveInstance inst;
+  MotionProblem& p = inst.problem;
+  p.horizon = horizon_;
+  p.start = scene.start;
+  p.step_metric = stepMetric(*scene.robot);
+  KinematicWorld world(scene);
+  for (const TaskSpec& spec : tasks_)
+    p.tasks.push_back(task(spec, scene, bindings, world));
+  for (const auto& [l, o] : allow_contact_)
+    inst.allowed_contacts.emplace_back(l,
+                                       boundObject(scene, bindings, o, allow_contact_line_).name);
+  inst.measures = measureSettings(scene, bindings, world);
   return inst;
 }
 

@@ -78,11 +78,11 @@ void applyTunedPrimitive(MotionPrimitive& primitive, const std::string& path) {
   if (tuned.action() != primitive.action())
     throw util::InputError(path + ": a primitive of " + tuned.action() + ", not of " +
                            primitive.action());
-  for (const TunableParameter& t : primitive.tunables()) {
+  for (const util::Parameter& t : primitive.tunables()) {
     bool found = false;
-    for (const TunableParameter& u : tuned.tunables())
+    for (const util::Parameter& u : tuned.tunables())
       if (u.name == t.name) {
-        primitive.setPrecision(t.name, u.value);
+        primitive.setPrecision(t.name, u.value());
         found = true;
       }
     if (!found)

@@ -63,34 +63,30 @@ bool configurationIsFree(KinematicWorld& world, const Eigen::VectorXd& q) {
 
 }  // namespace
 
-std::vector<TunableParameter> OmplOptions::declared() {
-  return OmplOptions().parameters();
+namespace {
+
+// The one declaration of the fallback's settings, bound to `o` (const: read-only).
+template <typename Options>
+util::ParameterSet omplParameters(Options& o) {
+  util::ParameterSet s("OMPL");
+  // beyond 600 s OMPL's timer overflows into an instant time-out
+  s.declare("time_limit", "seconds for RRTConnect", &o.time_limit, 0.01, 600);
+  s.declare("shortcut_attempts", "random shortcuts on the path", &o.shortcut_attempts, 0, 10000);
+  s.declare("range", "RRTConnect step in joint space (0: OMPL's default)", &o.range, 0.0, 10.0);
+  s.declare("via_points",
+            "pass the ends of the task windows, e.g. a pre-grasp (0: straight to the goal)",
+            &o.via_points);
+  return s;
 }
 
-std::vector<TunableParameter> OmplOptions::parameters() const {
-  const OmplOptions& d = *this;
-  return {
-      {"time_limit", "seconds for RRTConnect", d.time_limit, 0.01, 600, false},
-      {"shortcut_attempts", "random shortcuts on the path", double(d.shortcut_attempts), 0, 10000,
-       true},
-      {"range", "RRTConnect step in joint space (0: OMPL's default)", d.range, 0.0, 10.0, false},
-      {"via_points",
-       "pass the ends of the task windows, e.g. a pre-grasp (0: straight to the goal)",
-       d.via_points ? 1.0 : 0.0, 0, 1, true}};
+}  // namespace
+
+util::ParameterSet OmplOptions::parameters() & {
+  return omplParameters(*this);
 }
 
-void OmplOptions::set(const std::string& name, double value) {
-  checkedParameter(declared(), "OMPL", name, value);
-  if (name == "time_limit")
-    time_limit = value;
-  else if (name == "shortcut_attempts")
-    shortcut_attempts = static_cast<int>(value);
-  else if (name == "range")
-    range = value;
-  else if (name == "via_points")
-    via_points = value != 0;
-  else
-    throw std::logic_error("OmplOptions::set: declared but not settable: " + name);
+util::ParameterSet OmplOptions::parameters() const& {
+  return omplParameters(*this);
 }
 
 double jointStepForClearance(const RobotModel& robot, double clearance) {

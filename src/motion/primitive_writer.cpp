@@ -51,8 +51,8 @@ std::string tunedPrimitiveText(const MotionPrimitive& primitive, const std::stri
   }
   // each task's lines: from its own line to the next task's (file lines are 1-based)
   std::map<std::string, double> values;
-  for (const TunableParameter& p : primitive.tunables())
-    values[p.name] = p.value;
+  for (const util::Parameter& p : primitive.tunables())
+    values[p.name] = p.value();
   const std::vector<TaskSpec>& tasks = primitive.tasks();
   for (std::size_t t = 0; t < tasks.size(); ++t) {
     if (tasks[t].tunable.empty())

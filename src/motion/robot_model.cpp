@@ -125,6 +125,259 @@ urdf::ModelInterfaceSharedPtr parseWithMessages(const std::string& text, std::st
   return model;
 }
 
+// The robot file's text and name, for errors at a line of it.
+struct UrdfText {
+  const std::string& text;
+  const std::string& file;
+
+  [[noreturn]] void fail(int line, const std::string& msg) const {
+    throw util::InputError(util::SourceLocation{file, line, 0}, msg);
+  }
+  int lineOf(const std::string& name) const { return lineOfName(text, name); }
+};
+
+// tinyxml parses nested elements by recursion: a file nested some ten thousand deep
+// overflows its stack. A robot nests a few levels.
+void checkNestingDepth(const UrdfText& u) {
+  const std::string& text = u.text;
+  int depth = 0, line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\n')
+      ++line;
+    if (text[i] != '<' || i + 1 >= text.size())
+      continue;
+    // a commented-out block of links is common in robot files: its tags nest nothing
+    for (const auto& [open, close] :
+         {std::pair<std::string_view, std::string_view>{"<!--", "-->"}, {"<![CDATA[", "]]>"}}) {
+      if (text.compare(i, open.size(), open) != 0)
+        continue;
+      const std::size_t end = std::min(text.find(close, i + open.size()), text.size());
+      line += static_cast<int>(std::count(text.begin() + i, text.begin() + end, '\n'));
+      i = end;  // an unclosed comment is tinyxml's to report
+      break;
+    }
+    if (i >= text.size() || text[i] != '<')
+      continue;
+    const char next = text[i + 1];
+    if (next == '/')
+      --depth;
+    else if (next != '!' && next != '?') {
+      const std::size_t close = text.find('>', i);
+      if (close == std::string::npos || text[close - 1] != '/')
+        ++depth;
+    }
+    if (depth > kMaxXmlDepth)
+      u.fail(line, "elements nested more than " + std::to_string(kMaxXmlDepth) + " deep");
+  }
+}
+
+// urdfdom drops tinyxml's error position; ask tinyxml (urdfdom's own parser) for it.
+void checkXml(const UrdfText& u) {
+  TiXmlDocument doc;
+  doc.Parse(u.text.c_str());
+  if (doc.Error())
+    throw util::InputError(util::SourceLocation{u.file, doc.ErrorRow(), doc.ErrorCol()},
+                           std::string("unreadable XML: ") + doc.ErrorDesc());
+}
+
+// urdfdom's model of the file. It leaves out an element it cannot read (a collision shape with
+// a bad radius, say) and goes on; a robot without that shape would plan through obstacles, so
+// any message it gave is an error, at the line of a name the message gives.
+urdf::ModelInterfaceSharedPtr parseUrdf(const UrdfText& u) {
+  std::string message;
+  urdf::ModelInterfaceSharedPtr model = parseWithMessages(u.text, &message);
+  if (!model || !message.empty()) {
+    std::string joint_name;
+    int line = 0;
+    if (message.find("no known type") != std::string::npos ||
+        message.find("unknown type") != std::string::npos)
+      line = lineOfUnknownJointType(u.text, &joint_name);
+    for (const std::string& n : namesInMessage(message)) {
+      if (line == 0)
+        line = u.lineOf(n);
+    }
+    u.fail(line, "invalid robot file: " +
+                     (message.empty() ? std::string("urdfdom rejected it") : message));
+  }
+  return model;
+}
+
+// urdfdom keeps the last of two joints that share a child link: a loop it does not report.
+void checkOneParentEach(const UrdfText& u, const urdf::ModelInterface& model) {
+  std::map<std::string, std::vector<std::string>> parents_of;
+  for (const auto& [name, joint] : model.joints_)
+    parents_of[joint->child_link_name].push_back(name);
+  for (const auto& [child, joints] : parents_of) {
+    if (joints.size() < 2)
+      continue;
+    std::string later = joints[0];
+    for (const std::string& j : joints)
+      if (u.lineOf(j) > u.lineOf(later))
+        later = j;
+    std::string list;
+    for (const std::string& j : joints)
+      list += (list.empty() ? "'" : ", '") + j + "'";
+    u.fail(u.lineOf(later), "link '" + child + "' is the child of joints " + list +
+                                ": the robot is not a tree (a kinematic loop)");
+  }
+}
+
+// A joint whose parent lies below its child closes a loop that hangs from no root: urdfdom
+// takes the one link without a parent as the root and says nothing of the rest.
+void checkAllReachable(const UrdfText& u, const urdf::ModelInterface& model) {
+  std::set<std::string> reached;
+  std::vector<urdf::LinkConstSharedPtr> todo{model.getRoot()};
+  while (!todo.empty()) {
+    const urdf::LinkConstSharedPtr l = todo.back();
+    todo.pop_back();
+    if (!l || !reached.insert(l->name).second)
+      continue;
+    for (const urdf::LinkSharedPtr& c : l->child_links)
+      todo.push_back(c);
+  }
+  std::size_t cut_off = 0;
+  std::string cut_link;  // the unreached link written first
+  for (const auto& [name, link] : model.links_)
+    if (!reached.count(name)) {
+      ++cut_off;
+      if (cut_link.empty() || u.lineOf(name) < u.lineOf(cut_link))
+        cut_link = name;
+    }
+  if (cut_off == 0)
+    return;
+  // Up from it through parent joints until a link comes round again: the joint into that
+  // link closes the loop (the link may hang below the loop rather than on it).
+  std::set<std::string> on_path;
+  urdf::LinkConstSharedPtr l = model.getLink(cut_link);
+  while (l && l->parent_joint && on_path.insert(l->name).second)
+    l = model.getLink(l->parent_joint->parent_link_name);
+  const std::string joint = l && l->parent_joint ? l->parent_joint->name : cut_link;
+  u.fail(u.lineOf(joint), std::to_string(cut_off) + " link" + (cut_off == 1 ? "" : "s") +
+                              " cannot be reached from the root link '" + model.getRoot()->name +
+                              "' (joint '" + joint +
+                              "' closes a kinematic loop): the robot is not a tree");
+}
+
+// The joint urdfdom read, between links `parent` and `child` (indices of the robot's links);
+// its dof_index is left for the robot to give.
+Joint jointOf(const UrdfText& u, const urdf::Joint& uj, int parent, int child) {
+  Joint joint;
+  joint.name = uj.name;
+  joint.child_link = child;
+  joint.parent_link = parent;
+  joint.origin = toIsometry(uj.parent_to_joint_origin_transform);
+  const int line = u.lineOf(uj.name);
+  switch (uj.type) {
+    case urdf::Joint::REVOLUTE:
+      joint.type = JointType::Revolute;
+      break;
+    case urdf::Joint::CONTINUOUS:
+      joint.type = JointType::Continuous;
+      break;
+    case urdf::Joint::PRISMATIC:
+      joint.type = JointType::Prismatic;
+      break;
+    case urdf::Joint::FIXED:
+      joint.type = JointType::Fixed;
+      break;
+    default:
+      u.fail(line, "joint '" + uj.name +
+                       "': unsupported joint type (only revolute, continuous, prismatic and "
+                       "fixed are supported)");
+  }
+  if (uj.mimic)
+    u.fail(line, "joint '" + uj.name + "': mimic joints are not supported");
+  if (joint.type != JointType::Fixed) {
+    Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
+    if (axis.norm() < 1e-9)
+      u.fail(line, "joint '" + uj.name + "': zero axis");
+    joint.axis = axis.normalized();
+  }
+  if (joint.type == JointType::Continuous) {
+    joint.lower = -std::numeric_limits<double>::infinity();
+    joint.upper = std::numeric_limits<double>::infinity();
+  } else if (joint.type != JointType::Fixed) {
+    if (!uj.limits)
+      u.fail(line, "joint '" + uj.name + "': missing <limit>");
+    joint.lower = uj.limits->lower;
+    joint.upper = uj.limits->upper;
+    if (!(joint.lower < joint.upper))
+      u.fail(line, "joint '" + uj.name + "': lower limit " + std::to_string(joint.lower) +
+                       " is not below upper limit " + std::to_string(joint.upper));
+  }
+  return joint;
+}
+
+// A collision shape of link `link`: a box, a cylinder or a sphere of admissible size.
+CollisionShape shapeOf(const UrdfText& u, const urdf::Collision& c, const std::string& link) {
+  CollisionShape s;
+  s.origin = toIsometry(c.origin);
+  switch (c.geometry->type) {
+    case urdf::Geometry::BOX: {
+      const auto& b = static_cast<const urdf::Box&>(*c.geometry);
+      s.kind = CollisionShape::Kind::Box;
+      s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& y = static_cast<const urdf::Cylinder&>(*c.geometry);
+      s.kind = CollisionShape::Kind::Cylinder;
+      s.size = Eigen::Vector3d(y.radius, y.length, 0.0);
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto& p = static_cast<const urdf::Sphere&>(*c.geometry);
+      s.kind = CollisionShape::Kind::Sphere;
+      s.size = Eigen::Vector3d(p.radius, 0.0, 0.0);
+      break;
+    }
+    default:
+      u.fail(u.lineOf(link), "link '" + link +
+                                 "': only box, cylinder and sphere collision shapes are "
+                                 "supported");
+  }
+  const int dims = s.kind == CollisionShape::Kind::Box        ? 3
+                   : s.kind == CollisionShape::Kind::Cylinder ? 2
+                                                              : 1;
+  for (int k = 0; k < dims; ++k)
+    if (!CollisionShape::admissibleSize(s.size[k]))
+      u.fail(u.lineOf(link),
+             "link '" + link + "': a collision shape's sizes must be from 0.001 to 1000 m");
+  return s;
+}
+
+// The links below `link` as the depth-first stack takes them: last in the file first, so that
+// the first is visited first. urdfdom orders children by joint name; file order makes q follow
+// the file.
+std::vector<urdf::LinkConstSharedPtr> childrenForTheStack(const UrdfText& u,
+                                                          const urdf::Link& link) {
+  std::vector<std::pair<int, urdf::LinkConstSharedPtr>> children;
+  for (const urdf::LinkSharedPtr& c : link.child_links)
+    children.emplace_back(u.lineOf(c->parent_joint->name), c);
+  std::sort(children.begin(), children.end(),
+            [](const auto& x, const auto& y) { return x.first > y.first; });
+  std::vector<urdf::LinkConstSharedPtr> out;
+  for (const auto& c : children)
+    out.push_back(c.second);
+  return out;
+}
+
+// The moving joints' coordinates from the root to each link, root first.
+std::vector<std::vector<int>> ancestorDofsOf(const std::vector<Link>& links,
+                                             const std::vector<Joint>& joints) {
+  std::vector<std::vector<int>> out(links.size());
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const Link& l = links[i];
+    if (l.parent_link >= 0) {
+      out[i] = out[l.parent_link];
+      const Joint& j = joints[l.parent_joint];
+      if (j.dof_index >= 0)
+        out[i].push_back(j.dof_index);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 RobotModel RobotModel::fromFile(const std::string& path) {
@@ -132,252 +385,43 @@ RobotModel RobotModel::fromFile(const std::string& path) {
 }
 
 RobotModel RobotModel::fromString(const std::string& text, const std::string& file_name) {
-  auto fail = [&](int line, const std::string& msg) -> void {
-    throw util::InputError(util::SourceLocation{file_name, line, 0}, msg);
-  };
-
-  // tinyxml parses nested elements by recursion: a file nested some ten thousand deep
-  // overflows its stack. A robot nests a few levels.
-  {
-    int depth = 0, line = 1;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-      if (text[i] == '\n')
-        ++line;
-      if (text[i] != '<' || i + 1 >= text.size())
-        continue;
-      // a commented-out block of links is common in robot files: its tags nest nothing
-      for (const auto& [open, close] :
-           {std::pair<std::string_view, std::string_view>{"<!--", "-->"}, {"<![CDATA[", "]]>"}}) {
-        if (text.compare(i, open.size(), open) != 0)
-          continue;
-        const std::size_t end = std::min(text.find(close, i + open.size()), text.size());
-        line += static_cast<int>(std::count(text.begin() + i, text.begin() + end, '\n'));
-        i = end;  // an unclosed comment is tinyxml's to report
-        break;
-      }
-      if (i >= text.size() || text[i] != '<')
-        continue;
-      const char next = text[i + 1];
-      if (next == '/')
-        --depth;
-      else if (next != '!' && next != '?') {
-        const std::size_t close = text.find('>', i);
-        if (close == std::string::npos || text[close - 1] != '/')
-          ++depth;
-      }
-      if (depth > kMaxXmlDepth)
-        fail(line, "elements nested more than " + std::to_string(kMaxXmlDepth) + " deep");
-    }
-  }
-
-  // urdfdom drops tinyxml's error position; ask tinyxml (urdfdom's own parser) for it.
-  {
-    TiXmlDocument doc;
-    doc.Parse(text.c_str());
-    if (doc.Error())
-      throw util::InputError(util::SourceLocation{file_name, doc.ErrorRow(), doc.ErrorCol()},
-                             std::string("unreadable XML: ") + doc.ErrorDesc());
-  }
-
-  std::string message;
-  urdf::ModelInterfaceSharedPtr model = parseWithMessages(text, &message);
-  // urdfdom leaves out an element it cannot read (a collision shape with a bad radius, say)
-  // and goes on; a robot without that shape would plan through obstacles.
-  if (!model || !message.empty()) {
-    std::string joint_name;
-    int line = 0;
-    if (message.find("no known type") != std::string::npos ||
-        message.find("unknown type") != std::string::npos)
-      line = lineOfUnknownJointType(text, &joint_name);
-    for (const std::string& n : namesInMessage(message)) {
-      if (line == 0)
-        line = lineOfName(text, n);
-    }
-    fail(line,
-         "invalid robot file: " + (message.empty() ? std::string("urdfdom rejected it") : message));
-  }
-
-  // urdfdom keeps the last of two joints that share a child link: a loop it does not report.
-  {
-    std::map<std::string, std::vector<std::string>> parents_of;
-    for (const auto& [name, joint] : model->joints_)
-      parents_of[joint->child_link_name].push_back(name);
-    for (const auto& [child, joints] : parents_of) {
-      if (joints.size() < 2)
-        continue;
-      std::string later = joints[0];
-      for (const std::string& j : joints)
-        if (lineOfName(text, j) > lineOfName(text, later))
-          later = j;
-      std::string list;
-      for (const std::string& j : joints)
-        list += (list.empty() ? "'" : ", '") + j + "'";
-      fail(lineOfName(text, later), "link '" + child + "' is the child of joints " + list +
-                                        ": the robot is not a tree (a kinematic loop)");
-    }
-  }
-
-  // A joint whose parent lies below its child closes a loop that hangs from no root: urdfdom
-  // takes the one link without a parent as the root and says nothing of the rest.
-  {
-    std::set<std::string> reached;
-    std::vector<urdf::LinkConstSharedPtr> todo{model->getRoot()};
-    while (!todo.empty()) {
-      const urdf::LinkConstSharedPtr l = todo.back();
-      todo.pop_back();
-      if (!l || !reached.insert(l->name).second)
-        continue;
-      for (const urdf::LinkSharedPtr& c : l->child_links)
-        todo.push_back(c);
-    }
-    std::size_t cut_off = 0;
-    std::string cut_link;  // the unreached link written first
-    for (const auto& [name, link] : model->links_)
-      if (!reached.count(name)) {
-        ++cut_off;
-        if (cut_link.empty() || lineOfName(text, name) < lineOfName(text, cut_link))
-          cut_link = name;
-      }
-    if (cut_off > 0) {
-      // Up from it through parent joints until a link comes round again: the joint into that
-      // link closes the loop (the link may hang below the loop rather than on it).
-      std::set<std::string> on_path;
-      urdf::LinkConstSharedPtr l = model->getLink(cut_link);
-      while (l && l->parent_joint && on_path.insert(l->name).second)
-        l = model->getLink(l->parent_joint->parent_link_name);
-      const std::string joint = l && l->parent_joint ? l->parent_joint->name : cut_link;
-      fail(lineOfName(text, joint), std::to_string(cut_off) + " link" + (cut_off == 1 ? "" : "s") +
-                                        " cannot be reached from the root link '" +
-                                        model->getRoot()->name + "' (joint '" + joint +
-                                        "' closes a kinematic loop): the robot is not a tree");
-    }
-  }
+  const UrdfText u{text, file_name};
+  checkNestingDepth(u);
+  checkXml(u);
+  const urdf::ModelInterfaceSharedPtr model = parseUrdf(u);
+  checkOneParentEach(u, *model);
+  checkAllReachable(u, *model);
 
   RobotModel robot;
   robot.name_ = model->getName();
   robot.file_name_ = file_name;
-
   // Depth-first from the root, so that every link comes after its parent.
   std::vector<urdf::LinkConstSharedPtr> stack{model->getRoot()};
   while (!stack.empty()) {
-    urdf::LinkConstSharedPtr ul = stack.back();
+    const urdf::LinkConstSharedPtr ul = stack.back();
     stack.pop_back();
     Link link;
     link.name = ul->name;
-    const int link_index = static_cast<int>(robot.links_.size());
     if (ul->parent_joint) {
-      const urdf::Joint& uj = *ul->parent_joint;
-      Joint joint;
-      joint.name = uj.name;
-      joint.child_link = link_index;
-      joint.parent_link = robot.linkIndex(uj.parent_link_name);
-      joint.origin = toIsometry(uj.parent_to_joint_origin_transform);
-      const int line = lineOfName(text, uj.name);
-      switch (uj.type) {
-        case urdf::Joint::REVOLUTE:
-          joint.type = JointType::Revolute;
-          break;
-        case urdf::Joint::CONTINUOUS:
-          joint.type = JointType::Continuous;
-          break;
-        case urdf::Joint::PRISMATIC:
-          joint.type = JointType::Prismatic;
-          break;
-        case urdf::Joint::FIXED:
-          joint.type = JointType::Fixed;
-          break;
-        default:
-          fail(line, "joint '" + uj.name +
-                         "': unsupported joint type (only revolute, continuous, prismatic and "
-                         "fixed are supported)");
-      }
-      if (uj.mimic)
-        fail(line, "joint '" + uj.name + "': mimic joints are not supported");
+      Joint joint =
+          jointOf(u, *ul->parent_joint, robot.linkIndex(ul->parent_joint->parent_link_name),
+                  static_cast<int>(robot.links_.size()));
       if (joint.type != JointType::Fixed) {
-        Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
-        if (axis.norm() < 1e-9)
-          fail(line, "joint '" + uj.name + "': zero axis");
-        joint.axis = axis.normalized();
         joint.dof_index = static_cast<int>(robot.dof_joints_.size());
         robot.dof_joints_.push_back(static_cast<int>(robot.joints_.size()));
-      }
-      if (joint.type == JointType::Continuous) {
-        joint.lower = -std::numeric_limits<double>::infinity();
-        joint.upper = std::numeric_limits<double>::infinity();
-      } else if (joint.type != JointType::Fixed) {
-        if (!uj.limits)
-          fail(line, "joint '" + uj.name + "': missing <limit>");
-        joint.lower = uj.limits->lower;
-        joint.upper = uj.limits->upper;
-        if (!(joint.lower < joint.upper))
-          fail(line, "joint '" + uj.name + "': lower limit " + std::to_string(joint.lower) +
-                         " is not below upper limit " + std::to_string(joint.upper));
       }
       link.parent_joint = static_cast<int>(robot.joints_.size());
       link.parent_link = joint.parent_link;
       robot.joints_.push_back(joint);
     }
-    for (const urdf::CollisionSharedPtr& c : ul->collision_array) {
-      if (!c || !c->geometry)
-        continue;
-      CollisionShape s;
-      s.origin = toIsometry(c->origin);
-      switch (c->geometry->type) {
-        case urdf::Geometry::BOX: {
-          const auto& b = static_cast<const urdf::Box&>(*c->geometry);
-          s.kind = CollisionShape::Kind::Box;
-          s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
-          break;
-        }
-        case urdf::Geometry::CYLINDER: {
-          const auto& y = static_cast<const urdf::Cylinder&>(*c->geometry);
-          s.kind = CollisionShape::Kind::Cylinder;
-          s.size = Eigen::Vector3d(y.radius, y.length, 0.0);
-          break;
-        }
-        case urdf::Geometry::SPHERE: {
-          const auto& p = static_cast<const urdf::Sphere&>(*c->geometry);
-          s.kind = CollisionShape::Kind::Sphere;
-          s.size = Eigen::Vector3d(p.radius, 0.0, 0.0);
-          break;
-        }
-        default:
-          fail(lineOfName(text, ul->name),
-               "link '" + ul->name +
-                   "': only box, cylinder and sphere collision shapes are "
-                   "supported");
-      }
-      const int dims = s.kind == CollisionShape::Kind::Box        ? 3
-                       : s.kind == CollisionShape::Kind::Cylinder ? 2
-                                                                  : 1;
-      for (int k = 0; k < dims; ++k)
-        if (!CollisionShape::admissibleSize(s.size[k]))
-          fail(lineOfName(text, ul->name),
-               "link '" + ul->name + "': a collision shape's sizes must be from 0.001 to 1000 m");
-      link.shapes.push_back(s);
-    }
+    for (const urdf::CollisionSharedPtr& c : ul->collision_array)
+      if (c && c->geometry)
+        link.shapes.push_back(shapeOf(u, *c, ul->name));
     robot.links_.push_back(link);
-    // urdfdom orders children by joint name; visit them in file order instead, so that q
-    // follows the file. The stack takes them last first.
-    std::vector<std::pair<int, urdf::LinkConstSharedPtr>> children;
-    for (const urdf::LinkSharedPtr& c : ul->child_links)
-      children.emplace_back(lineOfName(text, c->parent_joint->name), c);
-    std::sort(children.begin(), children.end(),
-              [](const auto& x, const auto& y) { return x.first > y.first; });
-    for (const auto& c : children)
-      stack.push_back(c.second);
+    for (const urdf::LinkConstSharedPtr& c : childrenForTheStack(u, *ul))
+      stack.push_back(c);
   }
-
-  robot.ancestor_dofs_.resize(robot.links_.size());
-  for (std::size_t i = 0; i < robot.links_.size(); ++i) {
-    const Link& l = robot.links_[i];
-    if (l.parent_link >= 0) {
-      robot.ancestor_dofs_[i] = robot.ancestor_dofs_[l.parent_link];
-      const Joint& j = robot.joints_[l.parent_joint];
-      if (j.dof_index >= 0)
-        robot.ancestor_dofs_[i].push_back(j.dof_index);
-    }
-  }
+  robot.ancestor_dofs_ = ancestorDofsOf(robot.links_, robot.joints_);
   return robot;
 }
 

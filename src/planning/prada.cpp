@@ -36,30 +36,31 @@ std::string noSensibleActionReason(std::size_t horizon, double threshold, std::s
 PradaPlanner::PradaPlanner(const PlanningTask& task, bool adaptive)
     : Planner(task), adaptive_(adaptive) {
   // libPRADA's demo settings (reference/nid-rules-and-prada.md, section 1)
-  params_.declare("horizon", "length of the sampled action sequences", 4, 1, 1000, true);
-  params_.declare("samples", "number of sampled action sequences per decision", 500, 1, 1e8, true);
-  params_.declare("discount", "discount factor gamma of the reward sum", 0.95, 0, 1);
+  params_ = util::ParameterSet(name());
+  params_.declare("horizon", "length of the sampled action sequences", &horizon_, 1, 1000);
+  params_.declare("samples", "number of sampled action sequences per decision", &samples_, 1, 1e8);
+  params_.declare("discount", "discount factor gamma of the reward sum", &discount_, 0, 1);
   params_.declare("reward_threshold",
-                  "a plan must raise P(goal) above its value at t = 0 by more than this", 0.05, 0,
-                  1);
+                  "a plan must raise P(goal) above its value at t = 0 by more than this",
+                  &reward_threshold_, 0, 1);
   params_.declare("context_cutoff", "rule context and coverage probabilities below this count as 0",
-                  0.03, 0, 1);
+                  &context_cutoff_, 0, 1);
   params_.declare("context_conditioning",
                   "1: a changed variable's prior under a rule is what its context says (exact for "
                   "one uncertain step); 0: libPRADA's marginal prior",
-                  0, 0, 1, true);
+                  &context_conditioning_);
   params_.declare("noop_weight",
-                  "sampling weight of 'do nothing' after the first step (0: never sampled)", 0, 0,
-                  1e6);
+                  "sampling weight of 'do nothing' after the first step (0: never sampled)",
+                  &noop_weight_, 0, 1e6);
   if (adaptive_)
-    params_.declare("rounds", "A-PRADA: PRADA runs until a plan's first action is covered", 3, 1,
-                    100, true);
+    params_.declare("rounds", "A-PRADA: PRADA runs until a plan's first action is covered",
+                    &rounds_, 1, 100);
 }
 
 const PradaModel& PradaPlanner::model(const State& state) {
   PradaModel::Settings s;
-  s.context_cutoff = params_.get("context_cutoff");
-  s.condition_on_context = params_.get("context_conditioning") != 0.0;
+  s.context_cutoff = context_cutoff_;
+  s.condition_on_context = context_conditioning_;
   if (!model_ || s.context_cutoff != model_settings_.context_cutoff ||
       s.condition_on_context != model_settings_.condition_on_context ||
       !model_->sameStatics(state)) {
@@ -77,7 +78,7 @@ Decision PradaPlanner::decide(const State& state, const Budget& budget) {
   // The time budget is the whole decision's: the rounds and their drops share it.
   const util::Stopwatch clock;
   Decision last;
-  const int rounds = static_cast<int>(params_.get("rounds"));
+  const int rounds = rounds_;
   for (int round = 0; round < rounds; ++round) {
     if (round > 0 && clock.seconds() > budget.seconds)
       return last;
@@ -97,11 +98,11 @@ Decision PradaPlanner::decide(const State& state, const Budget& budget) {
 
 Decision PradaPlanner::prada(const State& state, const Budget& budget) {
   const PradaModel& m = model(state);
-  const std::size_t horizon = static_cast<std::size_t>(params_.get("horizon"));
+  const std::size_t horizon = static_cast<std::size_t>(horizon_);
   const std::size_t samples = sampleBudget(budget);
-  const double gamma = params_.get("discount");
-  const double threshold = params_.get("reward_threshold");
-  const double noop = params_.get("noop_weight");
+  const double gamma = discount_;
+  const double threshold = reward_threshold_;
+  const double noop = noop_weight_;
   const double goal_reward = task_->domain().goal.reward;
   util::Stopwatch clock;
 
@@ -213,8 +214,8 @@ std::vector<std::size_t> PradaPlanner::indices(const std::vector<GroundAction>& 
 double PradaPlanner::sequenceValue(const State& state, const std::vector<std::size_t>& actions) {
   const PradaModel& m = model(state);
   const std::size_t horizon =
-      std::max<std::size_t>(static_cast<std::size_t>(params_.get("horizon")), actions.size());
-  const double gamma = params_.get("discount");
+      std::max<std::size_t>(static_cast<std::size_t>(horizon_), actions.size());
+  const double gamma = discount_;
   Marginals mt = m.initial(state);
   PradaModel::Slice slice;
   double value = 0.0, discount = 1.0;

@@ -11,8 +11,9 @@ namespace nidplan::planning {
 using namespace relational;
 
 ReplanPlanner::ReplanPlanner(const PlanningTask& task) : Planner(task) {
-  params_.declare("heuristic", "0: h_add, 1: h_FF", 1, 0, 1, true);
-  params_.declare("samples", "node expansions allowed in one search", 100000, 1, 1e9, true);
+  params_ = util::ParameterSet(name());
+  params_.declare("heuristic", "0: h_add, 1: h_FF", &heuristic_choice_, 0, 1);
+  params_.declare("samples", "node expansions allowed in one search", &samples_, 1, 1e9);
 }
 
 Decision ReplanPlanner::decide(const State& state, const Budget& budget) {
@@ -34,7 +35,7 @@ Decision ReplanPlanner::decide(const State& state, const Budget& budget) {
 Decision ReplanPlanner::search(const State& start, const Budget& budget) {
   if (!heuristic_)
     heuristic_ = std::make_unique<RelaxedHeuristic>(*task_, start);
-  const bool ff = params_.get("heuristic") != 0.0;
+  const bool ff = heuristic_choice_ != 0;
   const std::size_t limit = sampleBudget(budget);
   util::Stopwatch clock;
   auto h = [&](const State& s) { return ff ? heuristic_->hFF(s) : heuristic_->hAdd(s); };

@@ -5,11 +5,13 @@
 namespace nidplan::planning {
 
 SstPlanner::SstPlanner(const PlanningTask& task) : Planner(task), sim_(task) {
-  params_.declare("horizon", "depth of the sampling tree", 2, 1, 100, true);
-  params_.declare("samples", "branching factor b: successors sampled per action and node", 3, 1,
-                  1e9, true);
-  params_.declare("discount", "discount factor gamma", 0.95, 0, 1);
-  params_.declare("noise_scaling", "factor on the value of a noise successor", 0.75, 0, 1);
+  params_ = util::ParameterSet(name());
+  params_.declare("horizon", "depth of the sampling tree", &horizon_, 1, 100);
+  params_.declare("samples", "branching factor b: successors sampled per action and node",
+                  &samples_, 1, 1e9);
+  params_.declare("discount", "discount factor gamma", &gamma_, 0, 1);
+  params_.declare("noise_scaling", "factor on the value of a noise successor", &noise_scaling_, 0,
+                  1);
 }
 
 double SstPlanner::qValue(const State& s, const relational::Covering& c, int depth) {
@@ -59,10 +61,8 @@ Decision SstPlanner::decide(const State& state, const Budget& budget) {
   Decision d;
   if (task_->isGoal(state))
     return Decision{DecisionStatus::GoalReached, {}, {}, 0, 0, "the goal holds"};
-  const int horizon = static_cast<int>(params_.get("horizon"));
+  const int horizon = horizon_;
   branching_ = sampleBudget(budget);
-  gamma_ = params_.get("discount");
-  noise_scaling_ = params_.get("noise_scaling");
   clock_.restart();
   deadline_ = budget.seconds;
   out_of_time_ = false;

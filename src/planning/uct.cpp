@@ -8,11 +8,13 @@
 namespace nidplan::planning {
 
 UctPlanner::UctPlanner(const PlanningTask& task) : Planner(task), sim_(task) {
-  params_.declare("horizon", "depth of an episode", 4, 1, 1000, true);
-  params_.declare("samples", "number of episodes per decision", 2000, 1, 1e8, true);
-  params_.declare("c", "exploration constant of the UCB1 bonus", 1.0, 0, 1e6);
-  params_.declare("discount", "discount factor gamma", 0.95, 0, 1);
-  params_.declare("noise_scaling", "factor on the value of a noise successor", 0.75, 0, 1);
+  params_ = util::ParameterSet(name());
+  params_.declare("horizon", "depth of an episode", &horizon_, 1, 1000);
+  params_.declare("samples", "number of episodes per decision", &samples_, 1, 1e8);
+  params_.declare("c", "exploration constant of the UCB1 bonus", &c_, 0, 1e6);
+  params_.declare("discount", "discount factor gamma", &discount_, 0, 1);
+  params_.declare("noise_scaling", "factor on the value of a noise successor", &noise_scaling_, 0,
+                  1);
 }
 
 namespace {
@@ -31,10 +33,9 @@ Decision UctPlanner::decide(const State& state, const Budget& budget) {
   Decision d;
   if (task_->isGoal(state))
     return Decision{DecisionStatus::GoalReached, {}, {}, 0, 0, "the goal holds"};
-  const int horizon = static_cast<int>(params_.get("horizon"));
+  const int horizon = horizon_;
   const std::size_t episodes = sampleBudget(budget);
-  const double c = params_.get("c"), gamma = params_.get("discount"),
-               noise_scaling = params_.get("noise_scaling");
+  const double c = c_, gamma = discount_, noise_scaling = noise_scaling_;
   util::Stopwatch clock;
 
   std::vector<std::unordered_map<State, Node, relational::StateHash>> tree(

@@ -145,6 +145,12 @@ std::string graspedObject(const motion::MotionPrimitive& primitive,
   return "";
 }
 
+std::unique_ptr<motion::MotionPlanner> TrialSettings::motionPlanner(std::uint64_t seed) const {
+  motion::MotionPlannerSettings s{aico, ompl};
+  s.ompl.seed = seed;
+  return motion::makeMotionPlanner(planner, s);
+}
+
 TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Scene& scene,
                      const std::map<std::string, std::string>& bindings,
                      const relational::Domain& domain, const TrialSettings& settings,
@@ -157,10 +163,7 @@ TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Sce
     out.domain = sceneDomain(domain, scene, settings.observation.robot_object);
   }
 
-  motion::OmplOptions ompl = settings.ompl;
-  ompl.seed = seed;
-  out.plan =
-      motion::planPrimitive(primitive, scene, bindings, settings.planner, settings.aico, ompl);
+  out.plan = settings.motionPlanner(seed)->plan(primitive, scene, bindings);
   const motion::TrajectoryMeasures& m = out.plan.measures;
   out.motion_success = m.s;
   if (!m.s)

@@ -8,7 +8,7 @@
 
 namespace nidplan::tuning {
 
-SearchBox searchBox(const std::vector<motion::TunableParameter>& tunables) {
+SearchBox searchBox(const util::ParameterSet& tunables) {
   const auto n = static_cast<Eigen::Index>(tunables.size());
   SearchBox box{Eigen::VectorXd(n), Eigen::VectorXd(n)};
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -21,7 +21,7 @@ SearchBox searchBox(const std::vector<motion::TunableParameter>& tunables) {
 motion::MotionPrimitive withPrecisions(const motion::MotionPrimitive& base,
                                        const Eigen::VectorXd& y) {
   motion::MotionPrimitive p = base;
-  const std::vector<motion::TunableParameter> tunables = base.tunables();
+  const util::ParameterSet tunables = base.tunables();
   for (std::size_t i = 0; i < tunables.size(); ++i)
     p.setPrecision(tunables[i].name, std::clamp(std::pow(10.0, y[static_cast<Eigen::Index>(i)]),
                                                 tunables[i].min, tunables[i].max));
@@ -29,10 +29,10 @@ motion::MotionPrimitive withPrecisions(const motion::MotionPrimitive& base,
 }
 
 Eigen::VectorXd currentY(const motion::MotionPrimitive& primitive) {
-  const std::vector<motion::TunableParameter> tunables = primitive.tunables();
+  const util::ParameterSet tunables = primitive.tunables();
   Eigen::VectorXd y(static_cast<Eigen::Index>(tunables.size()));
   for (std::size_t i = 0; i < tunables.size(); ++i)
-    y[static_cast<Eigen::Index>(i)] = std::log10(tunables[i].value);
+    y[static_cast<Eigen::Index>(i)] = std::log10(tunables[i].value());
   return y;
 }
 

@@ -52,7 +52,7 @@ struct LoopRun {
     const planning::PlanningTask task(domain);
     auto planner = planning::makePlanner("prada", task);
     LoopSettings settings;
-    settings.trial.planner = motion::PlannerChoice::AicoThenOmpl;
+    settings.trial.planner = "aico+ompl";
     settings.max_steps = 6;
     result = runIntegratedLoop(*planner, ActionPrimitives(robotTablePrimitives(), domain),
                                world(world_file), settings, [&](const LoopStep&) { ++reported; });
@@ -162,7 +162,7 @@ TEST(LoopTrials, NoisyWorldsAreSeededPerTrialAndTallied) {
   auto planner = planning::makePlanner("prada", task);
   const ActionPrimitives primitives(robotTablePrimitives(), domain);
   LoopSettings settings;
-  settings.trial.planner = motion::PlannerChoice::AicoThenOmpl;
+  settings.trial.planner = "aico+ompl";
   settings.max_steps = 6;
   int reported = 0;
   const std::vector<LoopTrial> a = runLoopTrials(*planner, primitives, world(), settings, 2, 0.02,

@@ -158,27 +158,32 @@ TEST(MotionCommand, AicoAndOmplSettingsByName) {
   EXPECT_EQ(j["converged"], false);
   r = nidplan::testing::runNidplan(args + "--aico bogus=1");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("unknown AICO option 'bogus' (max_iterations, tolerance"), std::string::npos)
+  EXPECT_NE(r.err.find("--aico bogus=1: unknown parameter 'bogus' (AICO has: max_iterations, "
+                       "tolerance"),
+            std::string::npos)
       << r.err;
+  r = nidplan::testing::runNidplan(args + "--aico tolerence=0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("did you mean 'tolerance'?"), std::string::npos) << r.err;
   r = nidplan::testing::runNidplan(args + "--aico max_iterations=2.5");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("whole number in [1, 1000]"), std::string::npos) << r.err;
   r = nidplan::testing::runNidplan(args + "--ompl time_limit=0");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("OMPL option time_limit must be in [0.01, 600]"), std::string::npos)
+  EXPECT_NE(r.err.find("parameter 'time_limit' of OMPL must lie in [0.01, 600]"), std::string::npos)
       << r.err;
   // --time-limit is the same setting, in the same range (1e10 s overflowed OMPL's timer into
   // an instant time-out)
   for (const char* limit : {"1e10", "0.001"}) {
     r = nidplan::testing::runNidplan(args + "--time-limit " + limit);
     EXPECT_EQ(r.code, 2);
-    EXPECT_NE(r.err.find("--time-limit: OMPL option time_limit must be in [0.01, 600]"),
+    EXPECT_NE(r.err.find("--time-limit: parameter 'time_limit' of OMPL must lie in [0.01, 600]"),
               std::string::npos)
         << r.err;
   }
   r = nidplan::testing::runNidplan(args + "--aico tolerance");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("--aico takes NAME=VALUE"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--aico tolerance: expected NAME=VALUE"), std::string::npos) << r.err;
 }
 
 TEST(MotionCommand, BadFilesAreInputErrors) {

@@ -17,6 +17,7 @@
 #include "nidplan/motion/position_task.h"
 #include "nidplan/motion/posture_task.h"
 #include "nidplan/motion/proximity_task.h"
+#include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
 
 namespace nidplan::motion {
@@ -342,19 +343,25 @@ TEST(Aico, GaussNewtonHandsAStallToTheSweeps) {
 }
 
 TEST(AicoOptions, DeclaredWithRanges) {
-  std::vector<TunableParameter> declared = AicoOptions::declared();
-  ASSERT_FALSE(declared.empty());
   AicoOptions o;
-  for (const TunableParameter& p : declared) {
-    EXPECT_LE(p.min, p.value) << p.name;
-    EXPECT_LE(p.value, p.max) << p.name;
-    o.set(p.name, p.value);
+  util::ParameterSet declared = o.parameters();
+  ASSERT_FALSE(declared.empty());
+  for (const util::Parameter& p : declared) {
+    EXPECT_LE(p.min, p.value()) << p.name;
+    EXPECT_LE(p.value(), p.max) << p.name;
+    declared.set(p.name, p.value());
   }
-  o.set("tolerance", 1e-4);
+  declared.set("tolerance", 1e-4);
+  declared.set("gauss_newton", 1);
   EXPECT_DOUBLE_EQ(o.tolerance, 1e-4);
-  EXPECT_THROW(o.set("tolerance", 5.0), std::invalid_argument);
-  EXPECT_THROW(o.set("max_iterations", 2.5), std::invalid_argument);
-  EXPECT_THROW(o.set("speed", 1.0), std::invalid_argument);
+  EXPECT_EQ(o.gauss_newton, 1);
+  EXPECT_THROW(declared.set("tolerance", 5.0), util::InputError);
+  EXPECT_THROW(declared.set("max_iterations", 2.5), util::InputError);
+  EXPECT_THROW(declared.set("speed", 1.0), util::InputError);
+  // a read-only view of a const instance reads the same values
+  const AicoOptions& view = o;
+  EXPECT_EQ(view.parameters().get("tolerance"), 1e-4);
+  EXPECT_THROW(view.parameters().set("tolerance", 1e-3), std::logic_error);
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
-// Planning a primitive with AICO, OMPL, or AICO with the OMPL fallback.
+// The motion planners, made by name from their registry: AICO, OMPL, or AICO with the OMPL
+// fallback; their parameters; one planner shared by threads.
 
 #include "nidplan/motion/motion_planner.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
+#include <thread>
 
 #include "nidplan/util/error.h"
 
@@ -13,6 +15,12 @@ namespace {
 
 const std::string kScenes = std::string(NIDPLAN_TEST_DATA) + "/scenes/";
 const std::string kPrimitives = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
+
+MotionPlan planWith(const std::string& planner, const MotionPrimitive& primitive,
+                    const Scene& scene, const std::map<std::string, std::string>& bindings,
+                    const AicoOptions& aico = {}, const OmplOptions& ompl = {}) {
+  return makeMotionPlanner(planner, {aico, ompl})->plan(primitive, scene, bindings);
+}
 
 struct PlanarReach : ::testing::Test {
   MotionPrimitive reach = MotionPrimitive::fromFile(kScenes + "planar_reach.yaml");
@@ -23,9 +31,9 @@ struct PlanarReach : ::testing::Test {
 
 TEST_F(PlanarReach, RobotWithoutMovingJointsIsAnInputError) {
   const Scene fixed = Scene::fromFile(kScenes + "planar_fixed.yaml");
-  for (PlannerChoice c : {PlannerChoice::Aico, PlannerChoice::Ompl, PlannerChoice::AicoThenOmpl}) {
+  for (const char* planner : {"aico", "ompl", "aico+ompl"}) {
     try {
-      planPrimitive(reach, fixed, {}, c, {}, ompl);
+      planWith(planner, reach, fixed, {}, {}, ompl);
       FAIL() << "no error";
     } catch (const util::InputError& e) {
       EXPECT_NE(std::string(e.what()).find("no moving joint"), std::string::npos) << e.what();
@@ -35,14 +43,14 @@ TEST_F(PlanarReach, RobotWithoutMovingJointsIsAnInputError) {
 }
 
 TEST_F(PlanarReach, AicoAloneCrossesTheWall) {
-  MotionPlan plan = planPrimitive(reach, wall, {}, PlannerChoice::Aico, {}, ompl);
+  MotionPlan plan = planWith("aico", reach, wall, {}, {}, ompl);
   EXPECT_EQ(plan.planner, "aico");
   EXPECT_FALSE(plan.collision_free);
   EXPECT_GT(plan.aico.iterations, 0);
 }
 
 TEST_F(PlanarReach, FallbackProducesAFreePathToTheTarget) {
-  MotionPlan plan = planPrimitive(reach, wall, {}, PlannerChoice::AicoThenOmpl, {}, ompl);
+  MotionPlan plan = planWith("aico+ompl", reach, wall, {}, {}, ompl);
   // OMPL's path, possibly smoothed by AICO seeded with it.
   EXPECT_TRUE(plan.planner == "ompl" || plan.planner == "ompl+aico") << plan.planner;
   ASSERT_TRUE(plan.ompl.solved) << plan.ompl.message;
@@ -53,7 +61,7 @@ TEST_F(PlanarReach, FallbackProducesAFreePathToTheTarget) {
 }
 
 TEST_F(PlanarReach, OmplAlonePlansToAnEndConfiguration) {
-  MotionPlan plan = planPrimitive(reach, wall, {}, PlannerChoice::Ompl, {}, ompl);
+  MotionPlan plan = planWith("ompl", reach, wall, {}, {}, ompl);
   EXPECT_EQ(plan.planner, "ompl");
   EXPECT_EQ(plan.aico.iterations, 0);  // AICO did not run
   EXPECT_TRUE(plan.collision_free);
@@ -65,11 +73,9 @@ TEST_F(PlanarReach, OmplAlonePlansToAnEndConfiguration) {
 TEST(MotionPlanner, AicoKeepsItsPlanWhenItIsGood) {
   MotionPrimitive home = MotionPrimitive::fromFile(kPrimitives + "homing.yaml");
   Scene scene = Scene::fromFile(kPrimitives + "scenarios/home_1.yaml");
-  MotionPlan alone =
-      planPrimitive(home, scene, home.defaultBindings(scene), PlannerChoice::Aico, {}, {});
+  MotionPlan alone = planWith("aico", home, scene, home.defaultBindings(scene));
   ASSERT_TRUE(alone.aico.converged && alone.collision_free && alone.measures.s);
-  MotionPlan plan =
-      planPrimitive(home, scene, home.defaultBindings(scene), PlannerChoice::AicoThenOmpl, {}, {});
+  MotionPlan plan = planWith("aico+ompl", home, scene, home.defaultBindings(scene));
   EXPECT_EQ(plan.planner, "aico");
   EXPECT_EQ(plan.ompl.solved, false);  // OMPL did not run
   EXPECT_EQ(plan.trajectory, alone.trajectory);
@@ -85,10 +91,8 @@ TEST(MotionPlanner, FastLayerPlansTheGraspWithFewerEvaluations) {
   AicoOptions fast;
   fast.gauss_newton = 1;
   fast.proximity_spheres = 0.003;
-  const MotionPlan reference =
-      planPrimitive(grasp, scene, grasp.defaultBindings(scene), PlannerChoice::Aico, {}, {});
-  const MotionPlan plan =
-      planPrimitive(grasp, scene, grasp.defaultBindings(scene), PlannerChoice::Aico, fast, {});
+  const MotionPlan reference = planWith("aico", grasp, scene, grasp.defaultBindings(scene));
+  const MotionPlan plan = planWith("aico", grasp, scene, grasp.defaultBindings(scene), fast);
   ASSERT_TRUE(reference.measures.s && reference.collision_free);
   EXPECT_TRUE(plan.aico.converged);
   EXPECT_TRUE(plan.measures.s);
@@ -97,10 +101,64 @@ TEST(MotionPlanner, FastLayerPlansTheGraspWithFewerEvaluations) {
   EXPECT_LT(2 * plan.aico.task_evaluations, reference.aico.task_evaluations);
 }
 
-TEST(MotionPlanner, PlannerNames) {
-  EXPECT_EQ(plannerChoiceFromName("aico+ompl"), PlannerChoice::AicoThenOmpl);
-  EXPECT_EQ(plannerChoiceFromName("ompl"), PlannerChoice::Ompl);
-  EXPECT_THROW(plannerChoiceFromName("chomp"), util::InputError);
+TEST(MotionPlanner, TheRegistryMakesEachPlannerByName) {
+  std::vector<std::string> names;
+  for (const MotionPlannerEntry& e : motionPlannerRegistry()) {
+    names.push_back(e.name);
+    EXPECT_EQ(makeMotionPlanner(e.name)->name(), e.name);
+    EXPECT_FALSE(e.summary.empty()) << e.name;
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"aico", "ompl", "aico+ompl"}));
+  EXPECT_EQ(motionPlannerNames("|"), "aico|ompl|aico+ompl");
+  try {
+    makeMotionPlanner("chomp");
+    FAIL() << "no error";
+  } catch (const util::InputError& e) {
+    EXPECT_STREQ(e.what(), "unknown motion planner 'chomp' (known: aico, ompl, aico+ompl)");
+  }
+}
+
+// Each planner declares the settings it reads: aico AICO's, ompl the fallback's, aico+ompl both.
+TEST(MotionPlanner, EachPlannerDeclaresTheSettingsItUses) {
+  const auto aico = makeMotionPlanner("aico");
+  const auto ompl = makeMotionPlanner("ompl");
+  const auto both = makeMotionPlanner("aico+ompl");
+  EXPECT_TRUE(aico->parameters().has("max_iterations"));
+  EXPECT_FALSE(aico->parameters().has("time_limit"));
+  EXPECT_TRUE(ompl->parameters().has("time_limit"));
+  EXPECT_FALSE(ompl->parameters().has("max_iterations"));
+  EXPECT_EQ(both->parameters().size(), aico->parameters().size() + ompl->parameters().size());
+  both->parameters().set("time_limit", 7);
+  both->parameters().set("max_relocations", 2);
+  EXPECT_EQ(both->settings().ompl.time_limit, 7.0);
+  EXPECT_EQ(both->settings().aico.max_relocations, 2);
+  EXPECT_THROW(aico->parameters().set("time_limit", 7), util::InputError);
+}
+
+// A setting made through the planner's parameters is what its next plan runs with.
+TEST_F(PlanarReach, ASettingByNameChangesTheNextPlan) {
+  const auto planner = makeMotionPlanner("aico", {AicoOptions{}, ompl});
+  const MotionPlan before = planner->plan(reach, wall, {});
+  ASSERT_GT(before.aico.iterations, 2);
+  planner->parameters().setFromString("max_iterations=2");
+  const MotionPlan after = planner->plan(reach, wall, {});
+  EXPECT_EQ(after.aico.iterations, 2);
+  EXPECT_FALSE(after.aico.converged);
+}
+
+// plan() keeps no state: one planner planning on two threads at once gives each the plan it
+// gives alone (tuning runs its trials so).
+TEST_F(PlanarReach, OnePlannerPlansOnSeveralThreadsAsAlone) {
+  const auto planner = makeMotionPlanner("aico+ompl", {AicoOptions{}, ompl});
+  const MotionPlan alone = planner->plan(reach, wall, {});
+  MotionPlan a, b;
+  std::thread first([&] { a = planner->plan(reach, wall, {}); });
+  std::thread second([&] { b = planner->plan(reach, wall, {}); });
+  first.join();
+  second.join();
+  EXPECT_EQ(a.planner, alone.planner);
+  EXPECT_EQ(a.trajectory, alone.trajectory);
+  EXPECT_EQ(b.trajectory, alone.trajectory);
 }
 
 }  // namespace

@@ -26,15 +26,24 @@ TEST(MotionPrimitive, GraspFileHoldsTheSymbolTasksAndTunables) {
   ASSERT_EQ(p.tasks().size(), 9u);
   EXPECT_EQ(p.tasks()[0].type, "position");
   EXPECT_EQ(p.tasks()[0].precision.kind, PrecisionSchedule::Kind::MidEnd);
-  std::vector<TunableParameter> alpha = p.tunables();
+  const util::ParameterSet alpha = p.tunables();
   ASSERT_GE(alpha.size(), 6u);
   EXPECT_EQ(alpha[0].name, "reach.end");  // fields in name order
-  EXPECT_DOUBLE_EQ(alpha[0].value, 1e3);
+  EXPECT_DOUBLE_EQ(alpha[0].value(), 1e3);
   EXPECT_DOUBLE_EQ(alpha[0].min, 1e0);
   EXPECT_DOUBLE_EQ(alpha[0].max, 1e6);
   p.setPrecision("reach.end", 42.0);
   EXPECT_DOUBLE_EQ(p.tasks()[0].precision.end, 42.0);
-  EXPECT_THROW(p.setPrecision("reach.end", 1e9), util::InputError);
+  EXPECT_DOUBLE_EQ(alpha[0].value(), 42.0);  // the set reads the primitive
+  try {                                      // at the task's line
+    p.setPrecision("reach.end", 1e9);
+    FAIL() << "out of bounds and set";
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.where().line, p.tasks()[0].line) << e.what();
+    EXPECT_NE(std::string(e.what()).find("must lie in [1, 1e+06], got 1e+09"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_DOUBLE_EQ(p.tasks()[0].precision.end, 42.0);
   // the pre-grasp via point: a window of the horizon
   EXPECT_EQ(p.tasks()[1].name, "approach");
   EXPECT_EQ(p.tasks()[1].precision.kind, PrecisionSchedule::Kind::Window);

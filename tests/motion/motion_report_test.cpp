@@ -65,9 +65,9 @@ TEST(MotionReport, PrecisionsFileSetsAlpha) {
   MotionPrimitive p = MotionPrimitive::fromFile(kPrimitives + "grasp_cylinder.yaml");
   applyPrecisionsFile(p, kScenes + "precisions_grasp.yaml");
   EXPECT_DOUBLE_EQ(p.tasks()[0].precision.end, 2000.0);
-  for (const TunableParameter& a : p.tunables()) {
+  for (const util::Parameter& a : p.tunables()) {
     if (a.name == "collision.constant") {
-      EXPECT_DOUBLE_EQ(a.value, 0.5);
+      EXPECT_DOUBLE_EQ(a.value(), 0.5);
     }
   }
   try {
@@ -93,10 +93,10 @@ TEST(MotionReport, ATunedPrimitiveGivesItsPrecisions) {
   }
   MotionPrimitive p = MotionPrimitive::fromFile(kPrimitives + "grasp_cylinder.yaml");
   applyPrecisionsFile(p, file);
-  for (const TunableParameter& a : p.tunables())
-    for (const TunableParameter& b : tuned.tunables()) {
+  for (const util::Parameter& a : p.tunables())
+    for (const util::Parameter& b : tuned.tunables()) {
       if (a.name == b.name) {
-        EXPECT_DOUBLE_EQ(a.value, b.value) << a.name;
+        EXPECT_DOUBLE_EQ(a.value(), b.value()) << a.name;
       }
     }
   EXPECT_DOUBLE_EQ(p.tasks()[0].precision.end, 1234.5);

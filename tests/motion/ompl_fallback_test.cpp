@@ -10,10 +10,10 @@
 #include "nidplan/motion/aico.h"
 #include "nidplan/motion/motion_planner.h"
 #include "nidplan/motion/ompl_planner.h"
-#include "nidplan/motion/parameter.h"
 #include "nidplan/motion/position_task.h"
 #include "nidplan/motion/proximity_task.h"
 #include "nidplan/motion/trajectory_measures.h"
+#include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
 
 namespace nidplan::motion {
@@ -44,33 +44,44 @@ TEST(OmplFallback, JointStepBoundsEveryPointsMotion) {
 
 TEST(OmplFallback, OptionsAreSetByNameWithinTheirRanges) {
   OmplOptions o;
-  for (const TunableParameter& p : OmplOptions::declared()) {
-    EXPECT_LE(p.min, p.value) << p.name;
-    EXPECT_LE(p.value, p.max) << p.name;
+  util::ParameterSet parameters = o.parameters();
+  for (const util::Parameter& p : parameters) {
+    EXPECT_LE(p.min, p.value()) << p.name;
+    EXPECT_LE(p.value(), p.max) << p.name;
   }
-  o.set("time_limit", 5.0);
-  o.set("shortcut_attempts", 10);
-  o.set("range", 0.3);
+  parameters.set("time_limit", 5.0);
+  parameters.set("shortcut_attempts", 10);
+  parameters.set("range", 0.3);
+  parameters.set("via_points", 0);
   EXPECT_EQ(o.time_limit, 5.0);
   EXPECT_EQ(o.shortcut_attempts, 10);
   EXPECT_EQ(o.range, 0.3);
-  EXPECT_THROW(o.set("time_limit", 0.0), std::invalid_argument);
-  EXPECT_THROW(o.set("shortcut_attempts", 1.5), std::invalid_argument);
-  EXPECT_THROW(o.set("seed", 1.0), std::invalid_argument);  // not a planner setting
-  EXPECT_EQ(o.time_limit, 5.0);                             // a refused value changes nothing
+  EXPECT_FALSE(o.via_points);
+  EXPECT_THROW(parameters.set("time_limit", 0.0), util::InputError);
+  EXPECT_THROW(parameters.set("shortcut_attempts", 1.5), util::InputError);
+  EXPECT_THROW(parameters.set("via_points", 2), util::InputError);
+  EXPECT_THROW(parameters.set("seed", 1.0), util::InputError);  // not a planner setting
+  EXPECT_EQ(o.time_limit, 5.0);                                 // a refused value changes nothing
 }
 
 // NAME=VALUE as the command line and the benchmark give settings.
 TEST(OmplFallback, SettingsAreReadAsNameEqualsNumber) {
-  EXPECT_EQ(parseSetting("time_limit=2.5"), (std::pair<std::string, double>{"time_limit", 2.5}));
-  EXPECT_EQ(parseSetting("range=1e-2"), (std::pair<std::string, double>{"range", 0.01}));
+  OmplOptions o;
+  util::ParameterSet parameters = o.parameters();
+  parameters.setFromString("time_limit=2.5");
+  parameters.setFromString("range=1e-2");
+  parameters.setFromString("via_points=false");
+  EXPECT_EQ(o.time_limit, 2.5);
+  EXPECT_EQ(o.range, 0.01);
+  EXPECT_FALSE(o.via_points);
   for (const char* bad : {"time_limit", "=2", "time_limit=", "time_limit=2s", "range=abc"})
-    EXPECT_THROW(parseSetting(bad), std::invalid_argument) << bad;
+    EXPECT_THROW(parameters.setFromString(bad), util::InputError) << bad;
   try {
-    parseSetting("range=abc");
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "range=abc: 'abc' is not a number");
+    parameters.setFromString("range=abc");
+  } catch (const util::InputError& e) {
+    EXPECT_STREQ(e.what(), "parameter 'range' of OMPL: 'abc' is not a number");
   }
+  EXPECT_EQ(o.range, 0.01);
 }
 
 struct BehindTheWall : ::testing::Test {
@@ -215,7 +226,8 @@ TEST_F(BeforeTheThickWall, AicoStopsInFrontOfItInALocalOptimum) {
 TEST_F(BeforeTheThickWall, FallbackFindsAFreePathRoundIt) {
   OmplOptions options;
   options.seed = 17;
-  MotionPlan plan = planPrimitive(reach, scene, {}, PlannerChoice::AicoThenOmpl, {}, options);
+  MotionPlan plan =
+      makeMotionPlanner("aico+ompl", {AicoOptions{}, options})->plan(reach, scene, {});
   EXPECT_GT(plan.aico.iterations, 0);  // AICO ran first
   EXPECT_TRUE(plan.planner == "ompl" || plan.planner == "ompl+aico") << plan.planner;
   ASSERT_TRUE(plan.ompl.solved) << plan.ompl.message;
@@ -229,7 +241,8 @@ TEST_F(BeforeTheThickWall, FallbackFindsAFreePathRoundIt) {
   EXPECT_TRUE(trajectoryIsFree(world, plan.trajectory, 0.25 * step));
   EXPECT_LT(tipSide(plan.trajectory.row(inst.problem.horizon).transpose()), -halfThickness());
   // The same seed gives the same plan.
-  MotionPlan again = planPrimitive(reach, scene, {}, PlannerChoice::AicoThenOmpl, {}, options);
+  MotionPlan again =
+      makeMotionPlanner("aico+ompl", {AicoOptions{}, options})->plan(reach, scene, {});
   EXPECT_EQ(again.planner, plan.planner);
   EXPECT_EQ(again.trajectory, plan.trajectory);
 }

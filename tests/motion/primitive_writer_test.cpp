@@ -22,7 +22,7 @@ TEST(PrimitiveWriter, TunedPrecisionsReadBackExactlyWithCommentsAndPaths) {
   MotionPrimitive p = MotionPrimitive::fromFile(kPrimitives + "place_cylinder.yaml");
   // values that need all 17 digits, inside the bounds
   std::vector<double> values;
-  for (const TunableParameter& t : p.tunables()) {
+  for (const util::Parameter& t : p.tunables()) {
     const double v = std::sqrt(t.min * t.max) * (1.0 + 1.0 / 3.0);
     p.setPrecision(t.name, v);
     values.push_back(v);
@@ -33,10 +33,10 @@ TEST(PrimitiveWriter, TunedPrecisionsReadBackExactlyWithCommentsAndPaths) {
   const std::string file = (dir / "place.tuned.yaml").string();
   util::writeFileAtomically(file, tunedPrimitiveText(p, dir.string()));
   const MotionPrimitive back = MotionPrimitive::fromFile(file);
-  const std::vector<TunableParameter> read = back.tunables();
+  const util::ParameterSet read = back.tunables();
   ASSERT_EQ(read.size(), values.size());
   for (std::size_t i = 0; i < read.size(); ++i)
-    EXPECT_EQ(read[i].value, values[i]) << read[i].name;  // exactly
+    EXPECT_EQ(read[i].value(), values[i]) << read[i].name;  // exactly
   // the rest as it was: comments, the action, and paths that still find the same files
   const std::string text = util::readFile(file);
   EXPECT_NE(text.find("# Placing the cylinder X held in the hand"), std::string::npos);

@@ -141,8 +141,8 @@ TEST(ViaPoints, GraspFallbackPathPassesThePreGraspPoints) {
   const PrimitiveInstance inst = grasp.instantiate(scene, grasp.defaultBindings(scene));
   OmplOptions ompl;
   ompl.time_limit = 30;  // RRTConnect takes well under a second; room for a loaded machine
-  const MotionPlan plan =
-      planPrimitive(grasp, scene, grasp.defaultBindings(scene), PlannerChoice::Ompl, {}, ompl);
+  const MotionPlan plan = makeMotionPlanner("ompl", {AicoOptions{}, ompl})
+                              ->plan(grasp, scene, grasp.defaultBindings(scene));
   ASSERT_EQ(plan.planner, "ompl") << plan.ompl.message;
   EXPECT_EQ(plan.ompl.via_times, (std::vector<int>{75, 90}));
   EXPECT_TRUE(plan.collision_free);

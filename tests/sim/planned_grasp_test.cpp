@@ -21,8 +21,7 @@ motion::MotionPlan planTunedGrasp(const motion::Scene& scene) {
   motion::MotionPrimitive grasp =
       motion::MotionPrimitive::fromFile(kPrimitives + "grasp_cylinder.yaml");
   motion::applyPrecisionsFile(grasp, kPrimitives + "grasp_cylinder.tuned-by-hand.yaml");
-  return motion::planPrimitive(grasp, scene, grasp.defaultBindings(scene),
-                               motion::PlannerChoice::Aico, {}, {});
+  return motion::makeMotionPlanner("aico")->plan(grasp, scene, grasp.defaultBindings(scene));
 }
 
 TEST(PlannedGrasp, TunedGraspInGrasp1DisturbsNothingAndHolds) {

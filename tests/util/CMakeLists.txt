@@ -4,3 +4,5 @@ nidplan_test(test_util_line_lexer SOURCES line_lexer_test.cpp DEPENDS nidplan::u
 nidplan_test(test_util_svg_plot SOURCES svg_plot_test.cpp DEPENDS nidplan::util)
 nidplan_test(test_util_thread_pool SOURCES thread_pool_test.cpp DEPENDS nidplan::util)
 nidplan_test(test_util_key_difference SOURCES key_difference_test.cpp DEPENDS nidplan::util)
+nidplan_test(test_util_parameters SOURCES parameters_test.cpp DEPENDS nidplan::util)
+nidplan_test(test_util_nearest_name SOURCES nearest_name_test.cpp DEPENDS nidplan::util)

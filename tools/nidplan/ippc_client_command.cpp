@@ -44,7 +44,7 @@ nlohmann::json toJson(const ippc::SessionResult& r, const planning::Planner& pla
   using nlohmann::json;
   json params = json::object();
   for (const auto& p : planner.parameters().all())
-    params[p.name] = p.value;
+    params[p.name] = p.value();
   json rounds = json::array();
   for (const auto& x : r.rounds)
     rounds.push_back({{"round", x.round},

@@ -126,24 +126,23 @@ int run(const MotionOptions& o) {
   motion::OmplOptions ompl;
   ompl.seed = o.seed;
   try {  // the same range as --ompl time_limit=: beyond it OMPL's timer overflows
-    ompl.set("time_limit", o.time_limit);
-  } catch (const std::invalid_argument& e) {
+    ompl.parameters().set("time_limit", o.time_limit);
+  } catch (const util::InputError& e) {
     throw util::InputError(std::string("--time-limit: ") + e.what());
   }
   motion::AicoOptions aico;
   o.motion.applyTo(aico, ompl);
-  const motion::PlannerChoice choice = motion::plannerChoiceFromName(o.planner);
+  const auto planner = motion::makeMotionPlanner(o.planner, {aico, ompl});
   std::optional<sim::TrialResult> trial;
   if (o.execute) {
     const relational::Domain domain = sim::actionDomain(primitive, o.domain);
     sim::TrialSettings settings;
-    settings.planner = choice;
+    settings.planner = o.planner;
     settings.ompl = ompl;
     settings.aico = aico;
     trial = sim::runTrial(primitive, scene, bindings, domain, settings, o.seed);
   }
-  const motion::MotionPlan plan =
-      trial ? trial->plan : motion::planPrimitive(primitive, scene, bindings, choice, aico, ompl);
+  const motion::MotionPlan plan = trial ? trial->plan : planner->plan(primitive, scene, bindings);
   const std::string json = motion::measuresJson(plan);
   if (!o.out.empty()) {
     util::writeFilesAtomically(
@@ -203,7 +202,8 @@ Subcommand addMotionCommand(CLI::App& app) {
   sub->add_option("SCENARIO", o->scenario,
                   "scenario file (YAML), e.g. primitives/scenarios/grasp_1.yaml")
       ->required();
-  sub->add_option("--planner", o->planner, "aico, ompl or aico+ompl")->capture_default_str();
+  sub->add_option("--planner", o->planner, "motion planner: " + motion::motionPlannerNames("|"))
+      ->capture_default_str();
   o->motion.addTo(sub);
   sub->add_option("--precisions", o->precisions, "tuned precisions (YAML: TASK.FIELD: value)");
   sub->add_option("--bind", o->binds, "bind a primitive argument to a scene object, ARG=OBJECT");

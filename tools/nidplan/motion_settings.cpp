@@ -1,27 +1,18 @@
 #include "motion_settings.h"
 
-#include <stdexcept>
-
 #include "nidplan/motion/motion_planner.h"
-#include "nidplan/motion/parameter.h"
 #include "nidplan/util/error.h"
 
 namespace nidplan::cli {
 
 namespace {
 
-template <typename Options>
-void applyAll(const std::string& option, const std::vector<std::string>& settings, Options& o) {
+void applyAll(const std::string& option, const std::vector<std::string>& settings,
+              util::ParameterSet parameters) {
   for (const std::string& s : settings) {
-    std::pair<std::string, double> setting;
     try {
-      setting = motion::parseSetting(s);
-    } catch (const std::invalid_argument& e) {
-      throw util::InputError(option + " " + e.what());
-    }
-    try {
-      o.set(setting.first, setting.second);
-    } catch (const std::invalid_argument& e) {
+      parameters.setFromString(s);
+    } catch (const util::InputError& e) {
       throw util::InputError(option + " " + s + ": " + e.what());
     }
   }
@@ -39,14 +30,15 @@ void MotionSettings::addTo(CLI::App* sub) {
 
 void MotionSettings::applyTo(motion::AicoOptions& aico_options,
                              motion::OmplOptions& ompl_options) const {
-  applyAll("--aico", aico, aico_options);
-  applyAll("--ompl", ompl, ompl_options);
+  applyAll("--aico", aico, aico_options.parameters());
+  applyAll("--ompl", ompl, ompl_options.parameters());
 }
 
 sim::TrialSettings MotionSettings::trialSettings(const std::string& planner,
                                                  bool motion_only) const {
   sim::TrialSettings trial;
-  trial.planner = motion::plannerChoiceFromName(planner);
+  motion::makeMotionPlanner(planner);  // an unknown name fails here, before any trial
+  trial.planner = planner;
   trial.physics = !motion_only;
   applyTo(trial.aico, trial.ompl);
   return trial;

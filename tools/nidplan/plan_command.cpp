@@ -35,7 +35,7 @@ nlohmann::json toJson(const planning::TrialResults& r, const planning::Planner& 
   using nlohmann::json;
   json params = json::object();
   for (const auto& p : planner.parameters().all())
-    params[p.name] = p.value;
+    params[p.name] = p.value();
   json trials = json::array();
   for (const auto& t : r.trials) {
     json steps = json::array();
@@ -101,7 +101,7 @@ int run(const PlanOptions& o) {
   const Domain& domain = loaded.domain;
   const planning::PlanningTask task(domain);
   auto planner = o.planner.make(task);
-  planning::ParameterSet& params = planner->parameters();
+  util::ParameterSet& params = planner->parameters();
 
   planning::TrialSettings ts;
   ts.trials = o.trials;
@@ -117,7 +117,7 @@ int run(const PlanOptions& o) {
                 planner->name().c_str());
     bool first = true;
     for (const auto& p : params.all()) {
-      std::printf("%s%s %g", first ? "" : ", ", p.name.c_str(), p.value);
+      std::printf("%s%s %g", first ? "" : ", ", p.name.c_str(), p.value());
       first = false;
     }
     std::printf("), %zu objects, %zu ground actions, %zu trials, seed %llu\n",

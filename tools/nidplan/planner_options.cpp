@@ -23,7 +23,7 @@ void PlannerOptions::addTo(CLI::App* sub) {
 
 std::unique_ptr<planning::Planner> PlannerOptions::make(const planning::PlanningTask& task) const {
   auto p = planning::makePlanner(planner, task);
-  planning::ParameterSet& params = p->parameters();
+  util::ParameterSet& params = p->parameters();
   // The common options reach every planner that has the setting; one that has not says so and
   // goes on, so that one command line can compare planners (--set stays strict: it names a
   // parameter of one planner).

@@ -109,7 +109,7 @@ nlohmann::json toJson(const std::vector<agent::LoopTrial>& trials,
   using nlohmann::json;
   json params = json::object();
   for (const auto& p : planner.parameters().all())
-    params[p.name] = p.value;
+    params[p.name] = p.value();
   json all = json::array();
   for (const agent::LoopTrial& t : trials)
     all.push_back(trialJson(t, d));

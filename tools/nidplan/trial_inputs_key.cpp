@@ -22,14 +22,14 @@ std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& 
                            const motion::MotionPrimitive& primitive,
                            const tuning::TrialContext& context) {
   std::string key;
-  auto settings = [&key](const char* owner, const std::vector<motion::TunableParameter>& now) {
-    for (const motion::TunableParameter& p : now) {
+  auto settings = [&key](const char* owner, const util::ParameterSet& now) {
+    for (const util::Parameter& p : now) {
       char item[128];
-      std::snprintf(item, sizeof item, "%s %s=%.17g;", owner, p.name.c_str(), p.value);
+      std::snprintf(item, sizeof item, "%s %s=%.17g;", owner, p.name.c_str(), p.value());
       key += item;
     }
   };
-  if (trial.planner != motion::PlannerChoice::Aico)
+  if (trial.planner != "aico")
     key += "planner " + inputs.planner + ";";
   if (!trial.physics)
     key += "motion only;";
@@ -37,7 +37,7 @@ std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& 
     key += "physics " +
            std::to_string(trial.world.polyhedral_object_contacts ? sim::kPhysicsVersion : 1) + ";";
   settings("aico", trial.aico.parameters());
-  if (trial.planner != motion::PlannerChoice::Aico)
+  if (trial.planner != "aico")
     settings("ompl", trial.ompl.parameters());
   std::vector<std::string> files = sceneFiles(inputs.scenario_paths, context);
   files.insert(files.begin(), inputs.primitive_file);

@@ -51,8 +51,7 @@ struct TuneOptions {
   MotionSettings motion;  // --aico, --ompl
 };
 
-std::string precisionsYaml(const std::vector<motion::TunableParameter>& tunables,
-                           const Eigen::VectorXd& y) {
+std::string precisionsYaml(const util::ParameterSet& tunables, const Eigen::VectorXd& y) {
   std::string out = "# tuned precisions (alpha), for nidplan motion --precisions\n";
   char line[160];
   for (std::size_t i = 0; i < tunables.size(); ++i) {
@@ -80,14 +79,15 @@ struct Contestant {
 // ", AICO gauss_newton=1 proximity_spheres=0.003": the AICO settings of the trials that are not
 // the defaults, so that a summary says which motion layer made it.
 std::string changedAicoSettings(const motion::AicoOptions& aico) {
-  const std::vector<motion::TunableParameter> defaults = motion::AicoOptions::declared();
-  const std::vector<motion::TunableParameter> now = aico.parameters();
+  const motion::AicoOptions default_options;
+  const util::ParameterSet defaults = default_options.parameters();
+  const util::ParameterSet now = aico.parameters();
   std::string out;
   for (std::size_t i = 0; i < now.size(); ++i) {
-    if (now[i].value == defaults[i].value)
+    if (now[i].value() == defaults[i].value())
       continue;
     char value[32];
-    std::snprintf(value, sizeof value, "%g", now[i].value);
+    std::snprintf(value, sizeof value, "%g", now[i].value());
     out += (out.empty() ? ", AICO " : " ") + now[i].name + "=" + value;
   }
   return out;
@@ -117,7 +117,7 @@ int run(const TuneOptions& o) {
   const sim::TrialSettings trial = o.motion.trialSettings(o.planner, o.motion_only);
   const tuning::TrialContext context =
       tuning::TrialContext::load(base, o.scenarios, o.domain, trial);
-  const std::vector<motion::TunableParameter> tunables = base.tunables();
+  const util::ParameterSet tunables = base.tunables();
   if (tunables.empty())
     throw util::InputError(o.primitive + ": the primitive declares no tunable precision");
   std::vector<std::string> optimizers;

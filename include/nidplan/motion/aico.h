@@ -10,7 +10,7 @@
 
 #include "nidplan/motion/kinematic_world.h"
 #include "nidplan/motion/motion_problem.h"
-#include "nidplan/motion/parameter.h"
+#include "nidplan/util/parameters.h"
 
 namespace nidplan::motion {
 
@@ -29,12 +29,13 @@ struct AicoOptions {
   // covered by spheres sticking out at most this far (m), with closed-form distances.
   double proximity_spheres = 0.0;
 
-  /// The settings with their ranges and defaults, for a tuner or the command line.
-  static std::vector<TunableParameter> declared();
-  /// The same with this instance's values in place of the defaults.
-  std::vector<TunableParameter> parameters() const;
-  /// Sets one by name; std::invalid_argument if unknown or out of its range.
-  void set(const std::string& name, double value);
+  /// The settings by name with their ranges, bound to this instance (which must outlive the
+  /// set; not to a temporary): --aico NAME=VALUE and `nidplan planners` read them.
+  util::ParameterSet parameters() &;
+  /// The same, read-only.
+  util::ParameterSet parameters() const&;
+  util::ParameterSet parameters() && = delete;
+  util::ParameterSet parameters() const&& = delete;
 };
 
 struct AicoResult {

@@ -39,10 +39,10 @@
 
 #include "nidplan/motion/kinematic_world.h"
 #include "nidplan/motion/motion_problem.h"
-#include "nidplan/motion/parameter.h"
 #include "nidplan/motion/scene.h"
 #include "nidplan/motion/trajectory_measures.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/parameters.h"
 
 namespace nidplan::motion {
 
@@ -112,10 +112,16 @@ class MotionPrimitive {
   int horizon() const { return horizon_; }
   const std::vector<TaskSpec>& tasks() const { return tasks_; }
 
-  /// The tunable precisions, named "TASK.FIELD" (e.g. "reach.end"), with their bounds: alpha.
-  std::vector<TunableParameter> tunables() const;
+  /// The tunable precisions alpha, named "TASK.FIELD" (e.g. "reach.end"), with their bounds,
+  /// bound to this primitive (which must outlive the set); a value outside them is an
+  /// util::InputError at the task's line.
+  util::ParameterSet tunables() &;
+  /// The same, read-only.
+  util::ParameterSet tunables() const&;
+  util::ParameterSet tunables() && = delete;
+  util::ParameterSet tunables() const&& = delete;
   /// Sets one tunable precision; util::InputError if unknown or outside its bounds.
-  void setPrecision(const std::string& name, double value);
+  void setPrecision(const std::string& name, double value) { tunables().set(name, value); }
 
   /// Binds the arguments to scene objects (argument name -> object name) and builds the
   /// problem for that scene. util::InputError for an unbound argument, an unknown object, link
@@ -132,7 +138,21 @@ class MotionPrimitive {
   void checkBound(const Scene& scene, const std::map<std::string, std::string>& bindings) const;
 
  private:
+  friend class PrimitiveFile;  // reads the file's sections into one (motion_primitive.cpp)
   static MotionPrimitive read(const std::string& path);  // fromFile without the YAML guard
+  // The steps of instantiate(), each an util::InputError at the entry's line when the robot or
+  // the scene lacks what it names.
+  [[noreturn]] void failAt(int line, const std::string& message) const;
+  const SceneObject& boundObject(const Scene& scene,
+                                 const std::map<std::string, std::string>& bindings,
+                                 const std::string& ref, int line) const;
+  int linkOf(const RobotModel& robot, const std::string& name, int line) const;
+  Eigen::MatrixXd stepMetric(const RobotModel& robot) const;
+  Task task(const TaskSpec& spec, const Scene& scene,
+            const std::map<std::string, std::string>& bindings, KinematicWorld& world) const;
+  MeasureSettings measureSettings(const Scene& scene,
+                                  const std::map<std::string, std::string>& bindings,
+                                  KinematicWorld& world) const;
   std::string file_;
   std::string action_;
   std::vector<std::string> arguments_;

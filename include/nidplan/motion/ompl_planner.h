@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "nidplan/motion/kinematic_world.h"
-#include "nidplan/motion/parameter.h"
+#include "nidplan/util/parameters.h"
 
 namespace nidplan::motion {
 
@@ -19,13 +19,15 @@ struct OmplOptions {
   int shortcut_attempts = 200;     // random shortcuts tried on the found path
   double range = 0.0;              // RRTConnect's step in joint space; 0: OMPL's default
   double thinnest_obstacle = 0.0;  // metres; 0: the thinnest body of the world
-  bool via_points = true;          // planPrimitive: through the task windows' ends (via_points.h)
+  bool via_points = true;  // the motion planners: through the task windows' ends (via_points.h)
 
-  static std::vector<TunableParameter> declared();
-  /// The same with this instance's values in place of the defaults.
-  std::vector<TunableParameter> parameters() const;
-  /// Sets one by name; std::invalid_argument if unknown or out of its range.
-  void set(const std::string& name, double value);
+  /// The settings by name with their ranges (not seed and thinnest_obstacle, which the caller
+  /// sets), bound to this instance, which must outlive the set: --ompl NAME=VALUE.
+  util::ParameterSet parameters() &;
+  /// The same, read-only.
+  util::ParameterSet parameters() const&;
+  util::ParameterSet parameters() && = delete;
+  util::ParameterSet parameters() const&& = delete;
 };
 
 struct OmplResult {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "nidplan/planning/parameters.h"
 #include "nidplan/planning/task.h"
+#include "nidplan/util/parameters.h"
 #include "nidplan/util/random.h"
 
 namespace nidplan::planning {
@@ -49,8 +49,9 @@ class Planner {
   virtual Decision decide(const State& state, const Budget& budget) = 0;
 
   void seed(std::uint64_t s) { rng_.seed(s); }
-  ParameterSet& parameters() { return params_; }
-  const ParameterSet& parameters() const { return params_; }
+  /// Its settings, bound to the variables decide() reads.
+  util::ParameterSet& parameters() { return params_; }
+  const util::ParameterSet& parameters() const { return params_; }
   const PlanningTask& task() const { return *task_; }
 
  protected:
@@ -58,7 +59,7 @@ class Planner {
   std::size_t sampleBudget(const Budget& b) const;
 
   const PlanningTask* task_;
-  ParameterSet params_;
+  util::ParameterSet params_;  // a derived planner declares its own, named after it
   util::Rng rng_{1234};
 };
 

@@ -38,6 +38,10 @@ class PradaPlanner : public Planner {
   std::vector<std::size_t> indices(const std::vector<GroundAction>& plan) const;
 
   bool adaptive_;
+  // the parameters, declared (bound) in the constructor
+  int horizon_ = 4, samples_ = 500, rounds_ = 3;
+  double discount_ = 0.95, reward_threshold_ = 0.05, context_cutoff_ = 0.03, noop_weight_ = 0.0;
+  bool context_conditioning_ = false;
   std::unique_ptr<PradaModel> model_;
   PradaModel::Settings model_settings_;
 };

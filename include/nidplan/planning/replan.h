@@ -24,6 +24,8 @@ class ReplanPlanner : public Planner {
   std::vector<std::size_t> plan_;  // action indices
   std::vector<State> expected_;    // the state each step of the plan should lead to
   std::size_t next_ = 0;           // the plan step to take next
+  int heuristic_choice_ = 1;       // 0: h_add, 1: h_FF
+  int samples_ = 100000;
 };
 
 }  // namespace nidplan::planning

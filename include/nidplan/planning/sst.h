@@ -24,7 +24,8 @@ class SstPlanner : public Planner {
   double qValue(const State& s, const relational::Covering& c, int depth);
 
   RuleSimulator sim_;
-  std::size_t branching_ = 3;
+  int horizon_ = 2, samples_ = 3;
+  std::size_t branching_ = 3;  // this decision's: the budget's samples, else samples_
   double gamma_ = 0.95, noise_scaling_ = 0.75;
   std::size_t samples_used_ = 0;
   double deadline_ = 0.0;

@@ -16,6 +16,8 @@ class UctPlanner : public Planner {
 
  private:
   RuleSimulator sim_;
+  int horizon_ = 4, samples_ = 2000;
+  double c_ = 1.0, discount_ = 0.95, noise_scaling_ = 0.75;
 };
 
 }  // namespace nidplan::planning

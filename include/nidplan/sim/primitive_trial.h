@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,7 +28,7 @@
 namespace nidplan::sim {
 
 struct TrialSettings {
-  motion::PlannerChoice planner = motion::PlannerChoice::Aico;
+  std::string planner = "aico";  // a motion planner's name (motion::motionPlannerRegistry())
   motion::AicoOptions aico;
   motion::OmplOptions ompl;  // its seed is replaced by the trial's seed
   /// false: the motion layer alone decides (eq. 4.20 without g), no physics is run.
@@ -37,6 +38,10 @@ struct TrialSettings {
   GraspTestSettings grasp;
   ObservationSettings observation;  // its home posture is the scene's when the scene has one
   int min_grasp_steps = 1000;       // theta_g: the grasp must hold to the end of the test
+
+  /// The motion planner of a trial seeded `seed` (one per trial: trials run on several
+  /// threads); util::InputError for an unknown planner name.
+  std::unique_ptr<motion::MotionPlanner> motionPlanner(std::uint64_t seed) const;
 };
 
 struct TrialResult {

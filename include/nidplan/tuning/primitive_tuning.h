@@ -15,7 +15,7 @@
 namespace nidplan::tuning {
 
 /// The box of y = log10(alpha): each tunable precision's declared bounds.
-SearchBox searchBox(const std::vector<motion::TunableParameter>& tunables);
+SearchBox searchBox(const util::ParameterSet& tunables);
 
 /// `base` with alpha = 10^y, clamped into the bounds (y in base.tunables() order).
 motion::MotionPrimitive withPrecisions(const motion::MotionPrimitive& base,
