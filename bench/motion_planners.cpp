@@ -197,12 +197,12 @@ int main(int argc, char** argv) {
                    "| layer | planner | success | median time | median CPU | mean time | median "
                    "time, grasps | mean length (successes) |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& [layer, layer_aico] : layer_options)
-    for (const auto& pl : planners) {
+    for (const motion::MotionPlannerEntry& pl : motion::motionPlannerRegistry()) {
       std::vector<double> wall, cpu, grasp;
       int ok = 0;
       double len = 0.0, mean = 0.0;
       for (const Row& r : rows) {
-        if (r.planner != pl.first || r.layer != layer)
+        if (r.planner != pl.name || r.layer != layer)
           continue;
         wall.push_back(r.time.wall);
         cpu.push_back(r.time.cpu);
@@ -217,7 +217,7 @@ int main(int argc, char** argv) {
       if (wall.empty())
         continue;
       mean /= static_cast<double>(wall.size());
-      md += "| " + layer + " | " + pl.first + " | " + std::to_string(ok) + "/" +
+      md += "| " + layer + " | " + pl.name + " | " + std::to_string(ok) + "/" +
             std::to_string(wall.size()) + " | " + ms(median(wall)) + " | " + ms(median(cpu)) +
             " | " + ms(mean) + " | " + ms(median(grasp)) + " | " +
             number(ok ? len / ok : 0.0, "%.2f") + " rad |\n";
