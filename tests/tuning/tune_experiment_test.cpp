@@ -139,9 +139,10 @@ TEST(TuneExperiment, TheObserverHearsEveryGenerationAndTheFilesAgreeWithTheResul
   const motion::MotionPrimitive tuned = motion::MotionPrimitive::fromFile(r.tuned_file);
   const std::map<std::string, double> written = precisionLines(out + "/precisions.yaml");
   ASSERT_EQ(written.size(), base.tunables().size());
-  for (const motion::TunableParameter& p : tuned.tunables()) {
+  const util::ParameterSet precisions = tuned.tunables();
+  for (const util::Parameter& p : precisions) {
     ASSERT_TRUE(written.count(p.name)) << p.name;
-    EXPECT_NEAR(std::log10(p.value), std::log10(written.at(p.name)), 1e-9) << p.name;
+    EXPECT_NEAR(std::log10(p.value()), std::log10(written.at(p.name)), 1e-9) << p.name;
   }
   std::filesystem::remove_all(out);
 }
