@@ -12,12 +12,16 @@ endif()
 option(NIDPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NIDPLAN_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(NIDPLAN_WERROR "Treat warnings as errors" OFF)
+# The IPPC competition problems, which nidplan does not ship: the tests that need them skip,
+# and bench/ippc_benchmark stops, when they are missing. Relative to the repository root; the
+# environment variable of the same name overrides it when the tests run (docs/planners.md).
+set(NIDPLAN_IPPC_DIR "../shared/benchmarks/ippc" CACHE STRING "Folder of the IPPC problems")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(NidplanDependencies)
 include(NidplanModule)
 
-# Modules, lowest first (DESIGN.md): each may use only those before it.
+# Modules, lowest first (docs/architecture.md): each may use only those before it.
 foreach(module util relational planning learning ippc motion sim tuning agent)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})

@@ -1,5 +1,5 @@
 # Benchmarks and side-by-side comparisons. They are built with the project and run by hand
-# (see README, "Benchmarks"); tests never time anything.
+# (docs/benchmarks.md); tests never time anything.
 
 # nidplan_bench(NAME LIBRARY...): bench/NAME.cpp, linked to the libraries, knowing the source
 # tree (NIDPLAN_SOURCE_DIR, where it reads its inputs and writes bench/results).
@@ -12,6 +12,9 @@ endfunction()
 
 nidplan_bench(planner_decision_time nidplan::planning)
 nidplan_bench(ippc_benchmark nidplan::planning)
+# the IPPC problems are found as the tests find them (tests/support/ippc_problems.h)
+target_include_directories(ippc_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(ippc_benchmark PRIVATE NIDPLAN_IPPC_DEFAULT_DIR="${NIDPLAN_IPPC_DIR}")
 if(TARGET nidplan_motion)
   nidplan_bench(motion_planners nidplan::motion)
   nidplan_bench(fcl_distance nidplan::motion)
@@ -19,7 +22,7 @@ if(TARGET nidplan_motion)
 endif()
 if(TARGET nidplan_sim)
   nidplan_bench(physics_steps nidplan::sim benchmark::benchmark)
-  # Bullet itself beside nidplan's world: the limit of README's Physics section
+  # Bullet itself beside nidplan's world: the limit docs/physics.md describes
   nidplan_bench(bullet_cylinder_on_box nidplan::sim nidplan_bullet)
 endif()
 if(TARGET nidplan_tuning AND TARGET nidplan_sim)

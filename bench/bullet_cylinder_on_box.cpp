@@ -1,4 +1,4 @@
-// Why a cylinder did not stay on the 10 x 10 cm box, and what makes it stay (README, Physics).
+// Why a cylinder did not stay on the 10 x 10 cm box, and what makes it stay (docs/physics.md).
 // In Bullet alone, without any nidplan code, a cylinder let go of upright 1.5 mm above a small
 // box gets one contact point a step from GJK, near the middle of its base: it balances on it,
 // tips and walks off, while it stands on the table and a box of its size stands on the small

@@ -23,6 +23,7 @@
 #include "nidplan/relational/io/ppddl_to_nid.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/stopwatch.h"
+#include "support/ippc_problems.h"
 
 using namespace nidplan;
 namespace fs = std::filesystem;
@@ -66,7 +67,11 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const std::string root = std::string(NIDPLAN_SOURCE_DIR) + "/../shared/benchmarks/ippc";
+  const std::string root = nidplan::testing::ippcDir();
+  if (!nidplan::testing::ippcAvailable()) {
+    std::fprintf(stderr, "ippc_benchmark: %s\n", nidplan::testing::ippcMissingMessage().c_str());
+    return 2;
+  }
   std::vector<std::string> problems;
   for (const auto& e : fs::recursive_directory_iterator(root))
     if (e.path().extension() == ".pddl" && e.path().filename() != "domain.pddl" &&

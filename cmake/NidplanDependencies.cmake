@@ -1,5 +1,5 @@
-# The six core libraries and the tools libraries, as Debian 12 ships them
-# (see ../shared/reference/debian-deps.md for the pitfalls handled here).
+# The six core libraries and the tools libraries, as Debian 12 ships them, with the
+# pitfalls of its packages handled below (docs/architecture.md, "Dependencies").
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)               # Eigen3::Eigen
 find_package(fcl 0.7 REQUIRED)                            # target fcl

@@ -6,6 +6,7 @@ function(nidplan_cli_test name source)
 endfunction()
 
 nidplan_cli_test(test_cli_plan plan_command_test.cpp)
+nidplan_cli_test(test_cli_reference cli_reference_test.cpp)
 if(TARGET nidplan_motion)
   nidplan_cli_test(test_cli_motion motion_command_test.cpp)
   nidplan_cli_test(test_cli_tune tune_command_test.cpp)

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <vector>
 
+#include "support/ippc_problems.h"
 #include "support/libprada_checks.h"
 #include "support/run_nidplan.h"
 
@@ -169,7 +170,8 @@ TEST(PlanCommand, OptionsReachThePlanner) {
 }
 
 TEST(ConvertCommand, ConvertedFilesPlanLikeThePpddlFiles) {
-  const std::string ippc = std::string(NIDPLAN_SOURCE_DIR) + "/../shared/benchmarks/ippc/ippc2008/";
+  NIDPLAN_SKIP_WITHOUT_IPPC();
+  const std::string ippc = nidplan::testing::ippcFile("ippc2008/");
   const std::string out = ::testing::TempDir() + "nidplan-convert-" + std::to_string(::getpid());
   const CommandResult c = run("convert " + ippc + "triangle-tireworld/p02.pddl -o " + out);
   ASSERT_EQ(c.code, 0) << c.err;

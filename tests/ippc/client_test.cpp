@@ -103,6 +103,7 @@ void expectMatchesServer(const ippc::SessionResult& r, const ippc_test::ServerLo
 }
 
 TEST(IppcClient, ASessionWithAPlannerMatchesTheServersCounts) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   Client c;
   ServerConfig cfg;
   cfg.rounds = 6;
@@ -135,6 +136,7 @@ TEST(IppcClient, ASessionWithAPlannerMatchesTheServersCounts) {
 }
 
 TEST(IppcClient, TheSameSeedSendsTheSameActions) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   std::vector<std::vector<std::string>> runs;
   for (int k = 0; k < 2; ++k) {
     Client c;
@@ -153,6 +155,7 @@ TEST(IppcClient, TheSameSeedSendsTheSameActions) {
 }
 
 TEST(IppcClient, ADisabledActionEndsTheRound) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   Client c;
   ServerConfig cfg;
   cfg.rounds = 2;
@@ -181,6 +184,7 @@ TEST(IppcClient, ADisabledActionEndsTheRound) {
 }
 
 TEST(IppcClient, ABadActionEndsTheRound) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   Client c;
   ServerConfig cfg;
   cfg.rounds = 2;
@@ -197,6 +201,7 @@ TEST(IppcClient, ABadActionEndsTheRound) {
 }
 
 TEST(IppcClient, ThePlannerChoosingNothingSendsDone) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   Client c;
   ServerConfig cfg;
   cfg.rounds = 1;
@@ -215,6 +220,7 @@ TEST(IppcClient, ThePlannerChoosingNothingSendsDone) {
 }
 
 TEST(IppcClient, TheServerEnforcesTheTurnLimit) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   Client c;
   ServerConfig cfg;
   cfg.rounds = 2;
@@ -231,6 +237,7 @@ TEST(IppcClient, TheServerEnforcesTheTurnLimit) {
 }
 
 TEST(IppcClient, NoTimeLeftMeansNoTurns) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   Client c;
   ServerConfig cfg;
   cfg.rounds = 2;
@@ -249,6 +256,7 @@ TEST(IppcClient, NoTimeLeftMeansNoTurns) {
 }
 
 TEST(IppcClient, AnEmptyProblemNameIsRefusedBeforeSending) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   Client c;
   c.settings.problem = "";
   TestServer server(c.t.problem, ServerConfig{});
@@ -258,6 +266,7 @@ TEST(IppcClient, AnEmptyProblemNameIsRefusedBeforeSending) {
 }
 
 TEST(IppcClient, AnUnknownProblemIsACleanError) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   Client c;
   c.settings.problem = "nope";
   TestServer server(c.t.problem, ServerConfig{});
@@ -275,6 +284,7 @@ TEST(IppcClient, AnUnknownProblemIsACleanError) {
 }
 
 TEST(IppcClient, AServerThatStopsAnsweringTimesOut) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   Client c;
   c.settings.io_timeout_seconds = 0.3;
   ServerConfig cfg;
@@ -292,6 +302,7 @@ TEST(IppcClient, AServerThatStopsAnsweringTimesOut) {
 }
 
 TEST(IppcClient, AServerThatClosesMidMessageIsAnError) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   Client c;
   ServerConfig cfg;
   cfg.close_mid_state = true;
@@ -326,6 +337,7 @@ std::string brokenServerError(const std::string& raw_round) {
 }
 
 TEST(IppcClient, AServerThatBreaksTheProtocolIsAnInputError) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   const std::string init = "<round-init><round>1</round></round-init>\n";
   EXPECT_EQ(brokenServerError(init + "<banana/>\n"), "SERVER: unexpected <banana> in round 1");
   EXPECT_EQ(brokenServerError(init + "<state><atom></state>\n"),
@@ -342,6 +354,7 @@ TEST(IppcClient, AServerThatBreaksTheProtocolIsAnInputError) {
 }
 
 TEST(IppcClient, NoServerListeningIsAConnectionError) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   // a port that was just free: bind, read its number, close
   int port = 0;
   {

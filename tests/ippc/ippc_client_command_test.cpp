@@ -12,6 +12,7 @@
 
 #include "nidplan/relational/io/ppddl.h"
 #include "nidplan/relational/io/ppddl_to_nid.h"
+#include "support/ippc_problems.h"
 #include "support/run_nidplan.h"
 #include "test_server.h"
 
@@ -19,8 +20,7 @@ namespace {
 
 using namespace nidplan;
 
-const std::string kP01 = std::string(NIDPLAN_SOURCE_DIR) +
-                         "/../shared/benchmarks/ippc/ippc2008/triangle-tireworld/p01.pddl";
+const std::string kP01 = nidplan::testing::ippcFile("ippc2008/triangle-tireworld/p01.pddl");
 
 using nidplan::testing::CommandResult;
 CommandResult nidplanRun(const std::string& args) {
@@ -36,6 +36,7 @@ const relational::io::ConvertedProblem& p01() {
 }
 
 TEST(IppcClientCommand, JsonResultsMatchTheServerAndTheExitCode) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   ippc_test::ServerConfig cfg;
   cfg.rounds = 4;
   cfg.turns = 12;
@@ -65,6 +66,7 @@ TEST(IppcClientCommand, JsonResultsMatchTheServerAndTheExitCode) {
 }
 
 TEST(IppcClientCommand, PrintsARoundLineEachAndASummaryTable) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   ippc_test::ServerConfig cfg;
   cfg.rounds = 2;
   cfg.turns = 1;  // one move cannot reach l-1-3: every round fails at the turn limit
@@ -83,6 +85,7 @@ TEST(IppcClientCommand, PrintsARoundLineEachAndASummaryTable) {
 }
 
 TEST(IppcClientCommand, AnUnknownProblemExitsWithTheInputErrorCode) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   ippc_test::TestServer server(p01(), ippc_test::ServerConfig{});
   const CommandResult r = nidplanRun("ippc-client " + kP01 + " --port " +
                                      std::to_string(server.port()) + " --problem nope");
@@ -92,6 +95,7 @@ TEST(IppcClientCommand, AnUnknownProblemExitsWithTheInputErrorCode) {
 }
 
 TEST(IppcClientCommand, BadInputExitsWithTheInputErrorCode) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   EXPECT_EQ(nidplanRun("ippc-client " + kP01).code, 2);  // no --port
   const CommandResult missing = nidplanRun("ippc-client /nonexistent/p.pddl --port 1");
   EXPECT_EQ(missing.code, 2);

@@ -31,6 +31,7 @@ std::string stateError(const ippc::StateMapping& m, const std::string& xml) {
 }
 
 TEST(IppcStateMapping, StartStateAsTheServerSendsItWithoutStaticFacts) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   const Tireworld& t = tireworld();
   const ippc::StateMapping m(t.problem, ippc::staticPredicates(t.ppddl, t.problem));
   const std::string x = write(m.toXml(t.problem.domain.state, 0.0));
@@ -52,6 +53,7 @@ TEST(IppcStateMapping, StartStateAsTheServerSendsItWithoutStaticFacts) {
 }
 
 TEST(IppcStateMapping, ReadsServerStatesCaseInsensitively) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   const Tireworld& t = tireworld();
   const ippc::StateMapping m(t.problem, ippc::staticPredicates(t.ppddl, t.problem));
   const ippc::ServerState s = m.toState(
@@ -70,6 +72,7 @@ TEST(IppcStateMapping, ReadsServerStatesCaseInsensitively) {
 }
 
 TEST(IppcStateMapping, UnknownNamesInAServerStateAreErrors) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   const Tireworld& t = tireworld();
   const ippc::StateMapping m(t.problem, ippc::staticPredicates(t.ppddl, t.problem));
   EXPECT_EQ(stateError(m,
@@ -103,6 +106,7 @@ TEST(IppcStateMapping, UnknownNamesInAServerStateAreErrors) {
 }
 
 TEST(IppcStateMapping, ActionsBecomeCompactActMessages) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   const Tireworld& t = tireworld();
   const ippc::StateMapping m(t.problem);
   const relational::GroundAction move = t.action("move_car", {"l_1_1", "l_1_2"});
@@ -127,6 +131,7 @@ TEST(IppcStateMapping, ActionsBecomeCompactActMessages) {
 }
 
 TEST(IppcStateMapping, StaticPredicatesAreTheCompiledAwayOnes) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   const Tireworld& t = tireworld();
   EXPECT_EQ(ippc::staticPredicates(t.ppddl, t.problem), std::vector<std::string>{"road"});
 }

@@ -6,11 +6,12 @@
 
 #include "nidplan/relational/io/ppddl.h"
 #include "nidplan/relational/io/ppddl_to_nid.h"
+#include "support/ippc_problems.h"
 
 namespace nidplan::ippc_test {
 
-const std::string kP01 = std::string(NIDPLAN_SOURCE_DIR) +
-                         "/../shared/benchmarks/ippc/ippc2008/triangle-tireworld/p01.pddl";
+// tests that use it begin with NIDPLAN_SKIP_WITHOUT_IPPC()
+const std::string kP01 = nidplan::testing::ippcFile("ippc2008/triangle-tireworld/p01.pddl");
 
 struct Tireworld {
   relational::io::ppddl::Domain ppddl;

@@ -18,6 +18,7 @@
 #include "nidplan/relational/io/sexpr.h"
 #include "nidplan/util/atomic_file.h"
 #include "ppddl_reference_semantics.h"
+#include "support/ippc_problems.h"
 
 namespace fs = std::filesystem;
 using namespace nidplan;
@@ -26,7 +27,7 @@ using namespace nidplan::relational::io;
 
 namespace {
 
-const std::string kIppc = std::string(NIDPLAN_SOURCE_DIR) + "/../shared/benchmarks/ippc";
+const std::string kIppc = nidplan::testing::ippcDir();
 
 /// The domain a problem file is read with: its own (the 2008 files hold one) or domain.pddl.
 std::string domainFor(const std::string& problem) {
@@ -54,6 +55,7 @@ double chi2Critical(int dof) {
 }  // namespace
 
 TEST(Ppddl, ParsesAndGroundsEveryIppcFile) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   const auto problems = ippcProblems();
   ASSERT_EQ(problems.size(), 56u) << "expected the 56 IPPC problems in " << kIppc;
   for (const std::string& f : problems) {
@@ -79,6 +81,7 @@ TEST(Ppddl, ParsesAndGroundsEveryIppcFile) {
 }
 
 TEST(Ppddl, TireworldGroundingIsExact) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   // p01 of 2006: every road gives one move-car, every spare one loadtire, plus changetire
   const std::string f = kIppc + "/ippc2006/tireworld/p01.pddl";
   const auto [d, p] = ppddl::readPpddl(kIppc + "/ippc2006/tireworld/domain.pddl", f);
@@ -133,6 +136,7 @@ TEST(Ppddl, NestedProbabilitiesAndConditionsConvertToKnownRules) {
 }
 
 TEST(Ppddl, ConvertedRulesSampleLikeThePpddlSemantics) {
+  NIDPLAN_SKIP_WITHOUT_IPPC();
   // Random reachable states; for each, every ground action: the same applicability, and the
   // PPDDL interpreter's successors fit the rules' exact distribution (chi-squared, p = 1e-4).
   const std::vector<std::string> files = {

@@ -1,4 +1,4 @@
-// nidplan: a symbolic-planner-first task-and-motion planner. See README.md.
+// nidplan: a symbolic-planner-first task-and-motion planner. See README.md and docs/cli.md.
 
 #include <CLI/CLI.hpp>
 #include <exception>
@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "help_markdown.h"
 #include "misspelt_option.h"
 #include "nidplan/sim/physics_world.h"
 #include "nidplan/util/error.h"
@@ -19,11 +20,11 @@ int main(int argc, char** argv) {
   // the physics' version says which results a build reproduces (docs/chapter5, checkpoints)
   app.set_version_flag("--version", "nidplan 0.1.0, physics version " +
                                         std::to_string(nidplan::sim::kPhysicsVersion));
-  const Subcommand commands[] = {addPlanCommand(app),        addConvertCommand(app),
-                                 addPlannersCommand(app),    addIppcClientCommand(app),
-                                 addMotionCommand(app),      addTuneCommand(app),
-                                 addExportRulesCommand(app), addEvaluateCommand(app),
-                                 addRunCommand(app),         addLearnCommand(app)};
+  const Subcommand commands[] = {
+      addPlanCommand(app),        addConvertCommand(app),  addPlannersCommand(app),
+      addIppcClientCommand(app),  addMotionCommand(app),   addTuneCommand(app),
+      addExportRulesCommand(app), addEvaluateCommand(app), addRunCommand(app),
+      addLearnCommand(app),       addHelpCommand(app)};
   if (const auto misspelt = misspeltOption(app, argc, argv)) {
     std::cerr << "nidplan: " << *misspelt << "\n";
     std::cerr << "Run with --help for more information.\n";
