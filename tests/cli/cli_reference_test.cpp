@@ -41,7 +41,8 @@ TEST(CliReference, DocsCliMdIsTheProgramsOutput) {
 
 TEST(CliReference, EveryOptionOfEverySubcommandsHelpIsDocumentedInItsSection) {
   const std::string md = runNidplan("help --markdown").out;
-  const std::regex long_option("--[a-z][a-z0-9-]*");
+  // an option line of CLI11's help: "  -q,--quiet  ..." or "  --trials UINT:POSITIVE=10 ..."
+  const std::regex long_option("\\n +(?:-[a-zA-Z],)?(--[a-z][a-z0-9-]*)");
   for (const std::string& sub : kSubcommands) {
     SCOPED_TRACE(sub);
     const std::string text = section(md, sub);
@@ -51,7 +52,7 @@ TEST(CliReference, EveryOptionOfEverySubcommandsHelpIsDocumentedInItsSection) {
     std::set<std::string> options;
     for (auto it = std::sregex_iterator(help.out.begin(), help.out.end(), long_option);
          it != std::sregex_iterator(); ++it)
-      options.insert(it->str());
+      options.insert((*it)[1].str());
     options.erase("--help");
     EXPECT_FALSE(options.empty() && sub != "planners") << help.out;
     for (const std::string& o : options)

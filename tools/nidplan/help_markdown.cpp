@@ -68,7 +68,8 @@ std::string usage(const CLI::App& sub) {
        sub.get_options([](const CLI::Option* x) { return x->nonpositional(); }))
     if (o->get_required())
       u += " " + o->get_name(false, false) + " " +
-           o->get_type_name().substr(0, o->get_type_name().find(':'));  // without its checks
+           o->get_type_name().substr(0, o->get_type_name().find(':')) +  // without its checks
+           (o->get_expected_max() >= CLI::detail::expected_max_vector_size ? "..." : "");
   return u;
 }
 
@@ -137,7 +138,9 @@ Subcommand addHelpCommand(CLI::App& app) {
             if (*markdown)
               std::cout << cliMarkdown(*root);
             else
-              std::cout << root->help("", CLI::AppFormatMode::All);
+              // the formatter, not root->help(), which would describe `help` itself once parsed
+              std::cout << root->get_formatter()->make_help(root, "nidplan",
+                                                            CLI::AppFormatMode::All);
             return kSolved;
           }};
 }
