@@ -24,6 +24,7 @@ foreach(module util relational planning learning ippc motion sim tuning agent)
   endif()
 endforeach()
 add_subdirectory(tools/nidplan)
+include(NidplanPackage)
 
 if(NIDPLAN_BUILD_TESTS)
   enable_testing()

@@ -1,11 +1,18 @@
 # Benchmarks and side-by-side comparisons. They are built with the project and run by hand
 # (see README, "Benchmarks"); tests never time anything.
 
-# nidplan_bench(NAME LIBRARY...): bench/NAME.cpp, linked to the libraries, knowing the source
-# tree (NIDPLAN_SOURCE_DIR, where it reads its inputs and writes bench/results).
+# The nidplan program's checks of command-line numbers, for the same wording of a bad value.
+add_library(nidplan_bench_options STATIC ${PROJECT_SOURCE_DIR}/tools/nidplan/option_checks.cpp)
+target_include_directories(nidplan_bench_options PUBLIC ${PROJECT_SOURCE_DIR}/tools/nidplan)
+target_link_libraries(nidplan_bench_options PUBLIC CLI11::CLI11)
+nidplan_warnings(nidplan_bench_options)
+
+# nidplan_bench(NAME LIBRARY...): bench/NAME.cpp, linked to the libraries and CLI11 (its
+# options: bench_options.h), knowing the source tree (NIDPLAN_SOURCE_DIR, where it reads its
+# inputs and writes bench/results).
 function(nidplan_bench name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_link_libraries(${name} PRIVATE ${ARGN} nidplan_bench_options)
   target_compile_definitions(${name} PRIVATE NIDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   nidplan_warnings(${name})
 endfunction()

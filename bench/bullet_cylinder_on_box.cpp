@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_options.h"
 #include "bench_output.h"
 #include "nidplan/motion/scene.h"
 #include "nidplan/sim/physics_world.h"
@@ -206,14 +207,11 @@ std::string describeDrop(const Outcome& o) {
 
 int main(int argc, char** argv) {
   std::string out = kSource + "/bench/results";
-  for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--out" && i + 1 < argc) {
-      out = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: bullet_cylinder_on_box [--out DIR]\n");
-      return 2;
-    }
-  }
+  CLI::App app{"Why a cylinder did not stay on the small box: Bullet alone, and nidplan's world",
+               "bullet_cylinder_on_box"};
+  app.add_option("--out", out, "folder of bullet_cylinder_on_box.md")->capture_default_str();
+  if (const auto exit_code = nidplan::bench::parseOptions(app, argc, argv))
+    return *exit_code;
   using O = Variant::Object;
   std::vector<Variant> variants;
   variants.push_back({"cylinder on the table", false});

@@ -31,6 +31,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "bench_options.h"
 #include "bench_output.h"
 #include "bench_timing.h"
 #include "nidplan/motion/aico.h"
@@ -149,15 +150,10 @@ double queryTable(const std::string& name, const Object& object, std::string& md
 
 int main(int argc, char** argv) {
   std::string out = std::string(NIDPLAN_SOURCE_DIR) + "/bench/results";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--out" && i + 1 < argc) {
-      out = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: fcl_distance [--out DIR]\n");
-      return 2;
-    }
-  }
+  CLI::App app{"FCL distance queries and the cost of a grasp plan", "fcl_distance"};
+  app.add_option("--out", out, "folder of fcl_distance.md")->capture_default_str();
+  if (const auto exit_code = bench::parseOptions(app, argc, argv))
+    return *exit_code;
   std::string md =
       "# FCL distance queries and the cost of a grasp plan\n\n```\nbuild/bench/fcl_distance\n```"
       "\n\nOne query: the link cylinder (r 1.2 cm, 8 cm) 0 to 4 cm from the object, 20,000 "

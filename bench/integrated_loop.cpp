@@ -16,9 +16,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "bench_options.h"
 #include "bench_output.h"
 #include "nidplan/agent/loop_trials.h"
 #include "nidplan/motion/motion_report.h"
@@ -59,8 +61,14 @@ std::vector<double> parseList(const std::string& text) {
   std::vector<double> out;
   std::stringstream in(text);
   std::string item;
-  while (std::getline(in, item, ','))
-    out.push_back(std::stod(item));
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    out.push_back(std::stod(item, &used));
+    if (used != item.size())
+      throw std::invalid_argument(item);
+  }
+  if (out.empty())
+    throw std::invalid_argument(text);
   return out;
 }
 
@@ -80,32 +88,48 @@ double graspRate(const agent::LoopTrialsSummary& s) {
 
 int main(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--trials" && i + 1 < argc)
-      o.trials = std::atoi(argv[++i]);
-    else if (a == "--noise" && i + 1 < argc)
-      o.noise = parseList(argv[++i]);
-    else if (a == "--out" && i + 1 < argc)
-      o.out = argv[++i];
-    else if (a == "--goal" && i + 1 < argc &&
-             (std::string(argv[i + 1]) == "stack" || std::string(argv[i + 1]) == "full"))
-      o.full_goal = std::string(argv[++i]) == "full";
-    else if (a == "--layer" && i + 1 < argc &&
-             (std::string(argv[i + 1]) == "reference" || std::string(argv[i + 1]) == "fast"))
-      o.fast_layer = std::string(argv[++i]) == "fast";
-    else if (a == "--variant" && i + 1 < argc &&
-             std::string(argv[i + 1]).find('=') != std::string::npos) {
-      const std::string v = argv[++i];
-      o.variants.emplace_back(v.substr(0, v.find('=')), v.substr(v.find('=') + 1));
-    } else {
-      std::fprintf(stderr,
-                   "usage: integrated_loop [--trials N] [--noise a,b,...] "
-                   "[--variant NAME=PRECISIONS]... [--goal stack|full] [--layer reference|fast] "
-                   "[--out DIR]\n");
-      return 2;
-    }
-  }
+  std::string noise_option, goal_option = "stack", layer_option = "reference";
+  std::vector<std::string> variant_options;
+  CLI::App app{"The integrated loop on noisy worlds: actions to stack a on b, grasps that hold",
+               "integrated_loop"};
+  app.add_option("--trials", o.trials, "trials per variant and noise level")
+      ->capture_default_str()
+      ->check(cli::kPositive);
+  app.add_option("--noise", noise_option, "noise levels a,b,... [m] (default 0,0.02,0.04,0.06)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              (void)parseList(text);
+              return std::string();
+            } catch (const std::exception&) {
+              return "not a list of numbers a,b,...: " + text;
+            }
+          },
+          "a,b,..."));
+  app.add_option("--variant", variant_options,
+                 "more grasp precisions to try, NAME=PRECISIONS (a precisions or primitive file)")
+      ->allow_extra_args(false)
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            return text.find('=') == std::string::npos ? "not NAME=PRECISIONS: " + text
+                                                       : std::string();
+          },
+          "NAME=PRECISIONS"));
+  app.add_option("--goal", goal_option, "stack: on(a b); full: the domain's own goal")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"stack", "full"}));
+  app.add_option("--layer", layer_option, "the motion layer")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"reference", "fast"}));
+  app.add_option("--out", o.out, "folder of the results")->capture_default_str();
+  if (const auto exit_code = bench::parseOptions(app, argc, argv))
+    return *exit_code;
+  if (!noise_option.empty())
+    o.noise = parseList(noise_option);
+  o.full_goal = goal_option == "full";
+  o.fast_layer = layer_option == "fast";
+  for (const std::string& v : variant_options)
+    o.variants.emplace_back(v.substr(0, v.find('=')), v.substr(v.find('=') + 1));
   try {
     relational::io::DomainFiles files =
         relational::io::DomainFiles::inFolder(kSource + "/domains/robot_table");

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_options.h"
 #include "bench_output.h"
 #include "nidplan/planning/registry.h"
 #include "nidplan/planning/trials.h"
@@ -47,25 +48,23 @@ int main(int argc, char** argv) {
   std::size_t rounds = 30, turns = 100;
   double budget = 60.0, decision = 1.0;
   std::string only, out = std::string(NIDPLAN_SOURCE_DIR) + "/bench/results";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--rounds")
-      rounds = std::stoul(v);
-    else if (a == "--turns")
-      turns = std::stoul(v);
-    else if (a == "--budget")
-      budget = std::stod(v);
-    else if (a == "--decision")
-      decision = std::stod(v);
-    else if (a == "--only")
-      only = v;
-    else if (a == "--out")
-      out = v;
-    else {
-      std::fprintf(stderr, "unknown option %s\n", a.c_str());
-      return 2;
-    }
-  }
+  CLI::App app{"The IPPC 2006/2008 problems under the competition's rules", "ippc_benchmark"};
+  app.add_option("--rounds", rounds, "rounds per problem")
+      ->capture_default_str()
+      ->check(cli::kPositive);
+  app.add_option("--turns", turns, "turn limit per round")
+      ->capture_default_str()
+      ->check(cli::kPositive);
+  app.add_option("--budget", budget, "seconds per problem and planner")
+      ->capture_default_str()
+      ->check(cli::kPositive);
+  app.add_option("--decision", decision, "seconds per decision")
+      ->capture_default_str()
+      ->check(cli::kPositive);
+  app.add_option("--only", only, "the problems whose path contains SUBSTRING");
+  app.add_option("--out", out, "folder of ippc.csv")->capture_default_str();
+  if (const auto exit_code = bench::parseOptions(app, argc, argv))
+    return *exit_code;
   const std::string root = std::string(NIDPLAN_SOURCE_DIR) + "/../shared/benchmarks/ippc";
   std::vector<std::string> problems;
   for (const auto& e : fs::recursive_directory_iterator(root))

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_options.h"
 #include "bench_output.h"
 #include "bench_timing.h"
 #include "nidplan/motion/motion_planner.h"
@@ -67,48 +68,57 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, double>> aico_settings;  // applied over each layer's own
   motion::OmplOptions ompl;
   ompl.seed = 1;
-  bool aico_only = false;
+  std::string planners_option;
   std::string layers = "both";
-  bool custom = false, out_given = false;  // settings other than the defaults; --out given
-  std::string command = "build/bench/motion_planners";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
-    if (a == "--repeats")
-      repeats = std::max(1, std::atoi(argv[i + 1]));
-    else if (a == "--out") {
-      out = argv[i + 1];
-      out_given = true;
-    } else if (a == "--only")
-      only = argv[i + 1];
-    else if (a == "--planners" && std::string(argv[i + 1]) == "aico")
-      aico_only = custom = true;
-    else if (a == "--layers" &&
-             (std::string(argv[i + 1]) == "reference" || std::string(argv[i + 1]) == "fast" ||
-              std::string(argv[i + 1]) == "both")) {
-      layers = argv[i + 1];
-      custom = custom || layers != "both";
-    } else if (a == "--aico" || a == "--ompl") {
+  std::vector<std::string> aico_assignments, ompl_assignments;
+  CLI::App app{"AICO, OMPL and AICO with the OMPL fallback over the 18 shipped scenarios",
+               "motion_planners"};
+  app.add_option("--repeats", repeats, "runs per time (the median is reported)")
+      ->capture_default_str()
+      ->check(cli::kPositive);
+  CLI::Option* out_option =
+      app.add_option("--out", out, "folder of motion_planners{.csv,.md}")->capture_default_str();
+  app.add_option("--only", only, "the scenarios whose name starts with PREFIX; no files");
+  app.add_option("--aico", aico_assignments, "an AICO option NAME=VALUE over each layer's own")
+      ->allow_extra_args(false);
+  app.add_option("--ompl", ompl_assignments, "an OMPL option NAME=VALUE")->allow_extra_args(false);
+  app.add_option("--planners", planners_option, "aico: AICO alone")->check(CLI::IsMember({"aico"}));
+  app.add_option("--layers", layers, "the motion layers compared")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"reference", "fast", "both"}));
+  if (const auto exit_code = bench::parseOptions(app, argc, argv))
+    return *exit_code;
+  const bool aico_only = !planners_option.empty();
+  const bool out_given = out_option->count() > 0;
+  // settings other than the defaults
+  bool custom = aico_only || layers != "both";
+  // a setting's value is checked as the option would be used: in the order given
+  const auto applySettings = [&](const char* option, const std::vector<std::string>& texts) {
+    for (const std::string& text : texts) {
       std::pair<std::string, double> setting;
       try {
-        setting = motion::parseSetting(argv[i + 1]);
-        if (a == "--aico") {
+        setting = motion::parseSetting(text);
+        if (option[2] == 'a') {
           aico.set(setting.first, setting.second);
           aico_settings.push_back(setting);
         } else
           ompl.set(setting.first, setting.second);
       } catch (const std::invalid_argument& e) {
         // a malformed setting's message names it already; a refused one's does not
-        std::fprintf(stderr, "%s %s%s%s\n", a.c_str(), setting.first.empty() ? "" : argv[i + 1],
+        std::fprintf(stderr, "%s %s%s%s\n", option, setting.first.empty() ? "" : text.c_str(),
                      setting.first.empty() ? "" : ": ", e.what());
-        return 2;
+        return false;
       }
       custom = true;
-    } else {
-      std::fprintf(stderr, "unknown option %s\n", a.c_str());
-      return 2;
     }
-    command += " " + a + " " + argv[i + 1];
-  }
+    return true;
+  };
+  if (!applySettings("--aico", aico_assignments) || !applySettings("--ompl", ompl_assignments))
+    return bench::kBadOptions;
+  // the command as run, for the results' heading
+  std::string command = "build/bench/motion_planners";
+  for (int i = 1; i < argc; ++i)
+    command += std::string(" ") + argv[i];
   // The committed results are of the defaults: a run with other settings writes only to --out.
   const bool write_files = only.empty() && (!custom || out_given);
   const std::string dir = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";

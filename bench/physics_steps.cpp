@@ -10,6 +10,7 @@
 
 #include <string>
 
+#include "benchmark_main.h"
 #include "nidplan/motion/kinematics.h"
 #include "nidplan/motion/scene.h"
 #include "nidplan/sim/grasp_test.h"
@@ -115,4 +116,6 @@ BENCHMARK(OneGraspTest)->ArgName("physics")->Arg(2)->Arg(1)->Unit(benchmark::kMi
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  return nidplan::bench::runBenchmarks(argc, argv);
+}

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_options.h"
 #include "bench_output.h"
 #include "nidplan/planning/registry.h"
 #include "nidplan/relational/io/domain_folder.h"
@@ -25,17 +26,14 @@ using namespace nidplan;
 int main(int argc, char** argv) {
   int repeats = 5;
   std::string out = std::string(NIDPLAN_SOURCE_DIR) + "/bench/results";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--repeats" && i + 1 < argc) {
-      repeats = std::max(1, std::atoi(argv[++i]));
-    } else if (a == "--out" && i + 1 < argc) {
-      out = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: %s [--repeats K] [--out DIR]\n", argv[0]);
-      return 2;
-    }
-  }
+  CLI::App app{"Time per decision of PRADA, UCT and SST on the desktop problems",
+               "planner_decision_time"};
+  app.add_option("--repeats", repeats, "decisions per cell (the median is reported)")
+      ->capture_default_str()
+      ->check(cli::kPositive);
+  app.add_option("--out", out, "folder of the CSV and SVG")->capture_default_str();
+  if (const auto exit_code = bench::parseOptions(app, argc, argv))
+    return *exit_code;
   const std::vector<std::pair<std::string, int>> problems = {
       {"desktop/p4", 4}, {"desktop/p6", 6}, {"desktop/p10", 10}, {"desktop/p20", 20}};
   const std::vector<std::string> planners = {"prada", "uct", "sst"};

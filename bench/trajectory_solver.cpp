@@ -7,6 +7,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "benchmark_main.h"
 #include "nidplan/motion/aico_messages.h"
 #include "nidplan/motion/aico_sparse.h"
 #include "nidplan/motion/block_tridiagonal.h"
@@ -72,4 +73,6 @@ BENCHMARK(Messages)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  return nidplan::bench::runBenchmarks(argc, argv);
+}

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_options.h"
 #include "bench_output.h"
 #include "bench_timing.h"
 #include "nidplan/motion/motion_primitive.h"
@@ -151,22 +152,16 @@ FullTrial fullTrial(const Options& o, const motion::AicoOptions& aico, bool capp
 
 int main(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--repeats" && i + 1 < argc)
-      o.repeats = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--threads" && i + 1 < argc)
-      o.threads = static_cast<std::size_t>(std::atoi(argv[++i]));
-    else if (a == "--full")
-      o.full = true;
-    else if (a == "--out" && i + 1 < argc)
-      o.out = argv[++i];
-    else {
-      std::fprintf(stderr,
-                   "usage: tuning_throughput [--repeats N] [--threads N] [--full] [--out DIR]\n");
-      return 2;
-    }
-  }
+  CLI::App app{"Tuning speed: where an evaluation's time goes, evaluations per second",
+               "tuning_throughput"};
+  app.add_option("--repeats", o.repeats, "evaluations timed per row")
+      ->capture_default_str()
+      ->check(cli::kPositive);
+  cli::addThreadsOption(&app, &o.threads, "threads of the all-cores rate (0: all cores)");
+  app.add_flag("--full", o.full, "also time one whole tuning trial of the thesis (hours)");
+  app.add_option("--out", o.out, "folder of tuning_throughput{.csv,.md}")->capture_default_str();
+  if (const auto exit_code = bench::parseOptions(app, argc, argv))
+    return *exit_code;
   const std::size_t cores = util::ThreadPool(o.threads).size();
   std::vector<Row> rows;
   const std::vector<std::pair<std::string, motion::AicoOptions>> layers = {

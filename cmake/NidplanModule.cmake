@@ -1,5 +1,8 @@
 # nidplan_module(NAME SOURCES ... DEPENDS ...)
-# One static library per module, nidplan_<NAME>, with the project's warning flags.
+# One static library per module, nidplan_<NAME>, with the project's warning flags, installed
+# and exported as nidplan::<NAME> (nidplanTargets, see NidplanPackage.cmake).
+include(GNUInstallDirs)
+
 function(nidplan_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
   if(NIDPLAN_WERROR)
@@ -11,9 +14,14 @@ function(nidplan_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPENDS;PRIVATE_DEPENDS" ${ARGN})
   add_library(nidplan_${name} STATIC ${M_SOURCES})
   add_library(nidplan::${name} ALIAS nidplan_${name})
-  target_include_directories(nidplan_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(nidplan_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(nidplan_${name} PUBLIC ${M_DEPENDS} PRIVATE ${M_PRIVATE_DEPENDS})
+  set_target_properties(nidplan_${name} PROPERTIES EXPORT_NAME ${name})
   nidplan_warnings(nidplan_${name})
+  install(TARGETS nidplan_${name} EXPORT nidplanTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
 # nidplan_test(NAME SOURCES ... DEPENDS ...): one GoogleTest executable, registered with CTest.

@@ -1,4 +1,4 @@
-foreach(module dependencies util relational planning learning ippc motion sim tuning agent cli)
+foreach(module dependencies util relational planning learning ippc motion sim tuning agent cli install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -22,92 +22,94 @@ constexpr std::size_t kMaxConditions = 16;
 
 // ---- ground formulas in negation normal form ---------------------------------------------
 
-struct GF {
-  enum class K { True, False, Lit, And, Or };
-  K k = K::True;
+struct GroundFormula {
+  enum class Kind { True, False, Literal, And, Or };
+  Kind kind = Kind::True;
   std::uint64_t atom = 0;
   bool positive = true;
-  std::vector<GF> kids;
+  std::vector<GroundFormula> children;
 
-  static GF constant(bool v) {
-    GF g;
-    g.k = v ? K::True : K::False;
+  static GroundFormula constant(bool v) {
+    GroundFormula g;
+    g.kind = v ? Kind::True : Kind::False;
     return g;
   }
-  static GF literal(std::uint64_t a, bool pos) {
-    GF g;
-    g.k = K::Lit;
+  static GroundFormula literal(std::uint64_t a, bool pos) {
+    GroundFormula g;
+    g.kind = Kind::Literal;
     g.atom = a;
     g.positive = pos;
     return g;
   }
 };
 
-GF junction(GF::K k, std::vector<GF> kids) {
-  const bool is_and = k == GF::K::And;
-  std::vector<GF> keep;
-  for (GF& c : kids) {
-    if (c.k == (is_and ? GF::K::True : GF::K::False))
+GroundFormula junction(GroundFormula::Kind kind, std::vector<GroundFormula> children) {
+  const bool is_and = kind == GroundFormula::Kind::And;
+  std::vector<GroundFormula> keep;
+  for (GroundFormula& c : children) {
+    if (c.kind == (is_and ? GroundFormula::Kind::True : GroundFormula::Kind::False))
       continue;  // neutral
-    if (c.k == (is_and ? GF::K::False : GF::K::True))
+    if (c.kind == (is_and ? GroundFormula::Kind::False : GroundFormula::Kind::True))
       return c;  // absorbing
-    if (c.k == k) {
-      for (GF& g : c.kids)
+    if (c.kind == kind) {
+      for (GroundFormula& g : c.children)
         keep.push_back(std::move(g));
     } else {
       keep.push_back(std::move(c));
     }
   }
   if (keep.empty())
-    return GF::constant(is_and);
+    return GroundFormula::constant(is_and);
   if (keep.size() == 1)
     return std::move(keep.front());
-  GF g;
-  g.k = k;
-  g.kids = std::move(keep);
+  GroundFormula g;
+  g.kind = kind;
+  g.children = std::move(keep);
   return g;
 }
 
-GF negate(const GF& f) {
-  switch (f.k) {
-    case GF::K::True:
-      return GF::constant(false);
-    case GF::K::False:
-      return GF::constant(true);
-    case GF::K::Lit:
-      return GF::literal(f.atom, !f.positive);
+GroundFormula negate(const GroundFormula& f) {
+  switch (f.kind) {
+    case GroundFormula::Kind::True:
+      return GroundFormula::constant(false);
+    case GroundFormula::Kind::False:
+      return GroundFormula::constant(true);
+    case GroundFormula::Kind::Literal:
+      return GroundFormula::literal(f.atom, !f.positive);
     default: {
-      std::vector<GF> kids;
-      for (const GF& c : f.kids)
-        kids.push_back(negate(c));
-      return junction(f.k == GF::K::And ? GF::K::Or : GF::K::And, std::move(kids));
+      std::vector<GroundFormula> children;
+      for (const GroundFormula& c : f.children)
+        children.push_back(negate(c));
+      return junction(
+          f.kind == GroundFormula::Kind::And ? GroundFormula::Kind::Or : GroundFormula::Kind::And,
+          std::move(children));
     }
   }
 }
 
-GF assume(const GF& f, std::uint64_t atom, bool value) {
-  switch (f.k) {
-    case GF::K::Lit:
+GroundFormula assume(const GroundFormula& f, std::uint64_t atom, bool value) {
+  switch (f.kind) {
+    case GroundFormula::Kind::Literal:
       if (f.atom == atom)
-        return GF::constant(f.positive == value);
+        return GroundFormula::constant(f.positive == value);
       return f;
-    case GF::K::And:
-    case GF::K::Or: {
-      std::vector<GF> kids;
-      for (const GF& c : f.kids)
-        kids.push_back(assume(c, atom, value));
-      return junction(f.k, std::move(kids));
+    case GroundFormula::Kind::And:
+    case GroundFormula::Kind::Or: {
+      std::vector<GroundFormula> children;
+      for (const GroundFormula& c : f.children)
+        children.push_back(assume(c, atom, value));
+      return junction(f.kind, std::move(children));
     }
     default:
       return f;
   }
 }
 
-const GF* firstLiteral(const GF& f) {
-  if (f.k == GF::K::Lit)
+const GroundFormula* firstLiteral(const GroundFormula& f) {
+  if (f.kind == GroundFormula::Kind::Literal)
     return &f;
-  for (const GF& c : f.kids)
-    if (const GF* l = firstLiteral(c))
+  for (const GroundFormula& c : f.children)
+    if (const GroundFormula* l = firstLiteral(c))
       return l;
   return nullptr;
 }
@@ -128,22 +130,22 @@ struct SplitBudget {
 
 // Expands into `out` until it holds max_terms + 1 terms (the caller says what that means); the
 // splits are counted across calls with the same budget (all cells of one ground action).
-void disjointDnf(const GF& f, Conjunction& prefix, std::vector<Conjunction>& out,
+void disjointDnf(const GroundFormula& f, Conjunction& prefix, std::vector<Conjunction>& out,
                  SplitBudget& budget, const util::SourceLocation& where) {
-  if (f.k == GF::K::False || out.size() > budget.max_terms)
+  if (f.kind == GroundFormula::Kind::False || out.size() > budget.max_terms)
     return;
   if (++budget.splits > kMaxSplits)
     throw InputError(where, "this formula needs more than " + std::to_string(kMaxSplits) +
                                 " case splits to write as disjoint contexts");
-  if (f.k == GF::K::True) {
+  if (f.kind == GroundFormula::Kind::True) {
     out.push_back(prefix);
     return;
   }
-  const GF* lit = firstLiteral(f);
+  const GroundFormula* lit = firstLiteral(f);
   const std::uint64_t x = lit->atom;
   for (bool v : {true, false}) {
-    const GF g = assume(f, x, v);
-    if (g.k == GF::K::False)
+    const GroundFormula g = assume(f, x, v);
+    if (g.kind == GroundFormula::Kind::False)
       continue;
     prefix.push_back({x, v});
     disjointDnf(g, prefix, out, budget, where);
@@ -154,7 +156,7 @@ void disjointDnf(const GF& f, Conjunction& prefix, std::vector<Conjunction>& out
 // Whether `f` holds in every state, decided by its disjoint expansion when that is small: the
 // terms are disjoint, and a term of k literals holds in 2^-k of the assignments, so they cover
 // all exactly when those shares sum to 1. Counted in units of 2^-depth, in integers, exactly.
-bool coversEveryState(const GF& f, const util::SourceLocation& where) {
+bool coversEveryState(const GroundFormula& f, const util::SourceLocation& where) {
   std::vector<Conjunction> terms;
   Conjunction prefix;
   SplitBudget budget{4096};
@@ -176,51 +178,51 @@ bool coversEveryState(const GF& f, const util::SourceLocation& where) {
   return covered == std::uint64_t{1} << depth;
 }
 
-std::string key(const GF& f) {
-  switch (f.k) {
-    case GF::K::True:
+std::string key(const GroundFormula& f) {
+  switch (f.kind) {
+    case GroundFormula::Kind::True:
       return "T";
-    case GF::K::False:
+    case GroundFormula::Kind::False:
       return "F";
-    case GF::K::Lit:
+    case GroundFormula::Kind::Literal:
       return (f.positive ? "+" : "-") + std::to_string(f.atom);
     default: {
-      std::string s = f.k == GF::K::And ? "&(" : "|(";
-      for (const GF& c : f.kids)
+      std::string s = f.kind == GroundFormula::Kind::And ? "&(" : "|(";
+      for (const GroundFormula& c : f.children)
         s += key(c) + ",";
       return s + ")";
     }
   }
 }
 
-bool relaxedSat(const GF& f, const std::unordered_set<std::uint64_t>& reached) {
-  switch (f.k) {
-    case GF::K::True:
+bool relaxedSat(const GroundFormula& f, const std::unordered_set<std::uint64_t>& reached) {
+  switch (f.kind) {
+    case GroundFormula::Kind::True:
       return true;
-    case GF::K::False:
+    case GroundFormula::Kind::False:
       return false;
-    case GF::K::Lit:
+    case GroundFormula::Kind::Literal:
       return !f.positive || reached.count(f.atom) > 0;  // a fluent can always become false
-    case GF::K::And:
-      return std::all_of(f.kids.begin(), f.kids.end(),
-                         [&](const GF& c) { return relaxedSat(c, reached); });
-    case GF::K::Or:
-      return std::any_of(f.kids.begin(), f.kids.end(),
-                         [&](const GF& c) { return relaxedSat(c, reached); });
+    case GroundFormula::Kind::And:
+      return std::all_of(f.children.begin(), f.children.end(),
+                         [&](const GroundFormula& c) { return relaxedSat(c, reached); });
+    case GroundFormula::Kind::Or:
+      return std::any_of(f.children.begin(), f.children.end(),
+                         [&](const GroundFormula& c) { return relaxedSat(c, reached); });
   }
   return false;
 }
 
 // ---- ground effects ------------------------------------------------------------------------
 
-struct GE {
-  enum class K { And, Add, Del, When, Prob, Reward };
-  K k = K::And;
+struct GroundEffect {
+  enum class Kind { And, Add, Delete, When, Probabilistic, Reward };
+  Kind kind = Kind::And;
   std::uint64_t atom = 0;
-  std::vector<GE> kids;
-  std::vector<double> probs;
-  GF cond;
-  int condition = -1;  // index into the action's distinct conditions
+  std::vector<GroundEffect> children;
+  std::vector<double> probabilities;
+  GroundFormula guard;  // When: the condition
+  int condition = -1;   // When: its index into the action's distinct conditions
   double amount = 0.0;
 };
 
@@ -247,30 +249,30 @@ void merge(std::vector<Branch>& bs) {
 }
 
 /// The distribution over change sets of `e` when the conditions have the truth values `sigma`.
-std::vector<Branch> flatten(const GE& e, const std::vector<bool>& sigma) {
-  switch (e.k) {
-    case GE::K::Add:
-    case GE::K::Del: {
+std::vector<Branch> flatten(const GroundEffect& e, const std::vector<bool>& sigma) {
+  switch (e.kind) {
+    case GroundEffect::Kind::Add:
+    case GroundEffect::Kind::Delete: {
       Branch b;
-      b.changes[e.atom] = e.k == GE::K::Add;
+      b.changes[e.atom] = e.kind == GroundEffect::Kind::Add;
       return {b};
     }
-    case GE::K::Reward: {
+    case GroundEffect::Kind::Reward: {
       Branch b;
       b.reward = e.amount;
       return {b};
     }
-    case GE::K::When:
+    case GroundEffect::Kind::When:
       if (!sigma[e.condition])
         return {Branch{}};
-      return flatten(e.kids.front(), sigma);
-    case GE::K::Prob: {
+      return flatten(e.children.front(), sigma);
+    case GroundEffect::Kind::Probabilistic: {
       std::vector<Branch> out;
       double rest = 1.0;
-      for (std::size_t i = 0; i < e.kids.size(); ++i) {
-        rest -= e.probs[i];
-        for (Branch b : flatten(e.kids[i], sigma)) {
-          b.p *= e.probs[i];
+      for (std::size_t i = 0; i < e.children.size(); ++i) {
+        rest -= e.probabilities[i];
+        for (Branch b : flatten(e.children[i], sigma)) {
+          b.p *= e.probabilities[i];
           out.push_back(std::move(b));
         }
       }
@@ -282,9 +284,9 @@ std::vector<Branch> flatten(const GE& e, const std::vector<bool>& sigma) {
       merge(out);
       return out;
     }
-    case GE::K::And: {
+    case GroundEffect::Kind::And: {
       std::vector<Branch> acc = {Branch{}};
-      for (const GE& c : e.kids) {
+      for (const GroundEffect& c : e.children) {
         const std::vector<Branch> d = flatten(c, sigma);
         std::vector<Branch> next;
         for (const Branch& a : acc)
@@ -311,13 +313,13 @@ std::vector<Branch> flatten(const GE& e, const std::vector<bool>& sigma) {
   return {Branch{}};
 }
 
-void collectAdds(const GE& e, const std::unordered_set<std::uint64_t>& reached,
+void collectAdds(const GroundEffect& e, const std::unordered_set<std::uint64_t>& reached,
                  std::vector<std::uint64_t>& adds) {
-  if (e.k == GE::K::Add)
+  if (e.kind == GroundEffect::Kind::Add)
     adds.push_back(e.atom);
-  if (e.k == GE::K::When && !relaxedSat(e.cond, reached))
+  if (e.kind == GroundEffect::Kind::When && !relaxedSat(e.guard, reached))
     return;
-  for (const GE& c : e.kids)
+  for (const GroundEffect& c : e.children)
     collectAdds(c, reached, adds);
 }
 
@@ -327,10 +329,21 @@ class Converter {
  public:
   Converter(const ppddl::Domain& d, const ppddl::Problem& p) : d_(d), p_(p) {}
 
+  /// The steps in order: each reads what the ones before it made.
   ConvertedProblem run();
 
  private:
   using Binding = std::map<std::string, ObjectIndex>;
+
+  /// A ground action before relaxed reachability: its precondition (static atoms compiled
+  /// away), its effect and the distinct conditions of its conditional effects.
+  struct ActionInstance {
+    std::size_t action;  // index into the domain's actions
+    std::vector<ObjectIndex> args;
+    GroundFormula precondition;
+    GroundEffect effect;
+    std::vector<GroundFormula> conditions;
+  };
 
   bool isA(const std::string& type, const std::string& wanted) const {
     std::string t = type;
@@ -362,11 +375,29 @@ class Converter {
     return t.variable ? b.at(t.name) : objects_.find(t.name).value();
   }
 
-  GF ground(const Formula& f, Binding& b) const;
-  GE ground(const Effect& e, Binding& b, std::vector<GF>& conditions,
-            std::vector<std::string>& keys) const;
+  GroundFormula ground(const Formula& f, Binding& b) const;
+  GroundEffect ground(const Effect& e, Binding& b, std::vector<GroundFormula>& conditions,
+                      std::vector<std::string>& keys) const;
   void forEachBinding(const std::vector<ppddl::TypedName>& vars, Binding& b, std::size_t i,
                       const std::function<void()>& f) const;
+
+  // the steps of run()
+  void collectObjects();
+  void findStaticPredicates();
+  void collectInitialFacts();
+  std::vector<ActionInstance> groundActions() const;
+  void markReachable(const std::vector<ActionInstance>& actions);
+  void makeSymbols(ConvertedProblem& out);
+  void nameObjects(ConvertedProblem& out) const;
+  void writeRules(const std::vector<ActionInstance>& actions, ConvertedProblem& out) const;
+  void writeRulesOf(const ActionInstance& a, RuleSet& rules) const;
+  Rule ruleFor(const ActionInstance& a, const Literal& action, const Conjunction& context,
+               const std::vector<Branch>& distribution) const;
+  void writeStartState(Domain& dom) const;
+  void writeGoal(Domain& dom) const;
+
+  /// `atom` (its symbol a predicate index) as a literal of the output's symbols.
+  Literal literalOf(std::uint64_t atom, bool value) const;
 
   const ppddl::Domain& d_;
   const ppddl::Problem& p_;
@@ -376,6 +407,11 @@ class Converter {
   std::map<std::string, SymbolId> pred_index_;  // predicate -> index (its symbol id in atoms here)
   std::vector<char> static_;                    // per predicate index
   std::unordered_set<std::uint64_t> static_facts_;
+  std::unordered_set<std::uint64_t> init_;     // the start state's facts that actions change
+  std::unordered_set<std::uint64_t> reached_;  // atoms the relaxed problem reaches
+  std::vector<char> live_;                     // per ground action: relaxed-reachable
+  std::vector<SymbolId> action_symbol_;        // per PPDDL action
+  std::vector<SymbolId> pred_symbol_;          // per predicate index; 0xFFFF when static
 };
 
 void Converter::forEachBinding(const std::vector<ppddl::TypedName>& vars, Binding& b, std::size_t i,
@@ -391,70 +427,76 @@ void Converter::forEachBinding(const std::vector<ppddl::TypedName>& vars, Bindin
   b.erase(vars[i].name);
 }
 
-GF Converter::ground(const Formula& f, Binding& b) const {
+GroundFormula Converter::ground(const Formula& f, Binding& b) const {
   switch (f.kind) {
     case Formula::Kind::True:
-      return GF::constant(true);
+      return GroundFormula::constant(true);
     case Formula::Kind::Atom: {
       const std::uint64_t a = atomOf(f.predicate, f.args, b);
       if (static_[pred_index_.at(f.predicate)])
-        return GF::constant(static_facts_.count(a) > 0);
-      return GF::literal(a, true);
+        return GroundFormula::constant(static_facts_.count(a) > 0);
+      return GroundFormula::literal(a, true);
     }
     case Formula::Kind::Equal:
-      return GF::constant(termObject(f.args[0], b) == termObject(f.args[1], b));
+      return GroundFormula::constant(termObject(f.args[0], b) == termObject(f.args[1], b));
     case Formula::Kind::Not:
       return negate(ground(f.children[0], b));
     case Formula::Kind::And:
     case Formula::Kind::Or: {
-      std::vector<GF> kids;
+      std::vector<GroundFormula> children;
       for (const Formula& c : f.children)
-        kids.push_back(ground(c, b));
-      return junction(f.kind == Formula::Kind::And ? GF::K::And : GF::K::Or, std::move(kids));
+        children.push_back(ground(c, b));
+      return junction(
+          f.kind == Formula::Kind::And ? GroundFormula::Kind::And : GroundFormula::Kind::Or,
+          std::move(children));
     }
     case Formula::Kind::Imply:
-      return junction(GF::K::Or, {negate(ground(f.children[0], b)), ground(f.children[1], b)});
+      return junction(GroundFormula::Kind::Or,
+                      {negate(ground(f.children[0], b)), ground(f.children[1], b)});
     case Formula::Kind::Forall:
     case Formula::Kind::Exists: {
-      std::vector<GF> kids;
+      std::vector<GroundFormula> children;
       Binding inner = b;
       forEachBinding(f.variables, inner, 0,
-                     [&]() { kids.push_back(ground(f.children[0], inner)); });
-      return junction(f.kind == Formula::Kind::Forall ? GF::K::And : GF::K::Or, std::move(kids));
+                     [&]() { children.push_back(ground(f.children[0], inner)); });
+      return junction(
+          f.kind == Formula::Kind::Forall ? GroundFormula::Kind::And : GroundFormula::Kind::Or,
+          std::move(children));
     }
   }
-  return GF::constant(true);
+  return GroundFormula::constant(true);
 }
 
-GE Converter::ground(const Effect& e, Binding& b, std::vector<GF>& conditions,
-                     std::vector<std::string>& keys) const {
-  GE g;
+GroundEffect Converter::ground(const Effect& e, Binding& b, std::vector<GroundFormula>& conditions,
+                               std::vector<std::string>& keys) const {
+  GroundEffect g;
   switch (e.kind) {
     case Effect::Kind::And:
       for (const Effect& c : e.children)
-        g.kids.push_back(ground(c, b, conditions, keys));
+        g.children.push_back(ground(c, b, conditions, keys));
       break;
     case Effect::Kind::Add:
     case Effect::Kind::Delete:
-      g.k = e.kind == Effect::Kind::Add ? GE::K::Add : GE::K::Del;
+      g.kind = e.kind == Effect::Kind::Add ? GroundEffect::Kind::Add : GroundEffect::Kind::Delete;
       g.atom = atomOf(e.predicate, e.args, b);
       break;
     case Effect::Kind::Forall: {
       Binding inner = b;
-      forEachBinding(e.variables, inner, 0,
-                     [&]() { g.kids.push_back(ground(e.children[0], inner, conditions, keys)); });
+      forEachBinding(e.variables, inner, 0, [&]() {
+        g.children.push_back(ground(e.children[0], inner, conditions, keys));
+      });
       break;
     }
     case Effect::Kind::When: {
-      GF c = ground(e.condition[0], b);
-      if (c.k == GF::K::False)
+      GroundFormula c = ground(e.condition[0], b);
+      if (c.kind == GroundFormula::Kind::False)
         break;  // never: an empty and
-      GE body = ground(e.children[0], b, conditions, keys);
-      if (c.k == GF::K::True)
+      GroundEffect body = ground(e.children[0], b, conditions, keys);
+      if (c.kind == GroundFormula::Kind::True)
         return body;
       const std::string k = key(c);
       auto it = std::find(keys.begin(), keys.end(), k);
-      g.k = GE::K::When;
+      g.kind = GroundEffect::Kind::When;
       if (it == keys.end()) {
         if (conditions.size() >= kMaxConditions)
           throw InputError(
@@ -467,18 +509,18 @@ GE Converter::ground(const Effect& e, Binding& b, std::vector<GF>& conditions,
       } else {
         g.condition = static_cast<int>(it - keys.begin());
       }
-      g.cond = std::move(c);
-      g.kids.push_back(std::move(body));
+      g.guard = std::move(c);
+      g.children.push_back(std::move(body));
       break;
     }
     case Effect::Kind::Probabilistic:
-      g.k = GE::K::Prob;
-      g.probs = e.probabilities;
+      g.kind = GroundEffect::Kind::Probabilistic;
+      g.probabilities = e.probabilities;
       for (const Effect& c : e.children)
-        g.kids.push_back(ground(c, b, conditions, keys));
+        g.children.push_back(ground(c, b, conditions, keys));
       break;
     case Effect::Kind::Reward:
-      g.k = GE::K::Reward;
+      g.kind = GroundEffect::Kind::Reward;
       g.amount = e.amount;
       break;
   }
@@ -488,8 +530,23 @@ GE Converter::ground(const Effect& e, Binding& b, std::vector<GF>& conditions,
 ConvertedProblem Converter::run() {
   ConvertedProblem out;
   out.name = p_.name;
-  Domain& dom = out.domain;
+  collectObjects();
+  findStaticPredicates();
+  collectInitialFacts();
+  out.static_facts = static_facts_.size();
+  const std::vector<ActionInstance> actions = groundActions();
+  markReachable(actions);
+  makeSymbols(out);
+  nameObjects(out);
+  writeRules(actions, out);
+  writeStartState(out.domain);
+  writeGoal(out.domain);
+  return out;
+}
 
+// The type hierarchy, and the domain's constants then the problem's objects (a problem object
+// that repeats a constant is the constant).
+void Converter::collectObjects() {
   for (const auto& t : d_.types)
     parent_[t.name] = t.type;
   for (const auto& c : d_.constants) {
@@ -504,8 +561,10 @@ ConvertedProblem Converter::run() {
   }
   if (objects_.size() >= static_cast<std::size_t>(kMaxObjects - 1))
     throw InputError(p_.where, "too many objects");
+}
 
-  // predicates: static when no action changes them
+// Predicates are static when no action adds or deletes them: they are compiled away.
+void Converter::findStaticPredicates() {
   static_.assign(d_.predicates.size(), 1);
   for (std::size_t i = 0; i < d_.predicates.size(); ++i) {
     if (d_.predicates[i].parameters.size() > static_cast<std::size_t>(kMaxArity))
@@ -522,8 +581,10 @@ ConvertedProblem Converter::run() {
   };
   for (const auto& a : d_.actions)
     mark(a.effect);
+}
 
-  std::unordered_set<std::uint64_t> init;
+// The initial facts, split into the static ones and the start state's.
+void Converter::collectInitialFacts() {
   for (const auto& f : p_.init) {
     std::vector<ppddl::Term> args;
     for (const auto& a : f.args)
@@ -532,19 +593,14 @@ ConvertedProblem Converter::run() {
     if (static_[pred_index_.at(f.predicate)])
       static_facts_.insert(atom);
     else
-      init.insert(atom);
+      init_.insert(atom);
   }
-  out.static_facts = static_facts_.size();
+}
 
-  // ground actions, pruned by static preconditions, then by relaxed reachability
-  struct Candidate {
-    std::size_t action;
-    std::vector<ObjectIndex> args;
-    GF pre;
-    GE effect;
-    std::vector<GF> conditions;
-  };
-  std::vector<Candidate> cands;
+// Every binding of every action's parameters whose precondition is not false on the static
+// facts, its effect ground.
+std::vector<Converter::ActionInstance> Converter::groundActions() const {
+  std::vector<ActionInstance> out;
   for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
     const ppddl::Action& a = d_.actions[ai];
     if (a.parameters.size() > static_cast<std::size_t>(kMaxArity))
@@ -552,35 +608,44 @@ ConvertedProblem Converter::run() {
                                     " parameters are not supported");
     Binding b;
     forEachBinding(a.parameters, b, 0, [&]() {
-      GF pre = ground(a.precondition, b);
-      if (pre.k == GF::K::False)
+      GroundFormula pre = ground(a.precondition, b);
+      if (pre.kind == GroundFormula::Kind::False)
         return;
-      Candidate c;
-      c.action = ai;
+      ActionInstance g;
+      g.action = ai;
       for (const auto& prm : a.parameters)
-        c.args.push_back(b.at(prm.name));
-      c.pre = std::move(pre);
+        g.args.push_back(b.at(prm.name));
+      g.precondition = std::move(pre);
       std::vector<std::string> keys;
-      c.effect = ground(a.effect, b, c.conditions, keys);
-      cands.push_back(std::move(c));
+      g.effect = ground(a.effect, b, g.conditions, keys);
+      out.push_back(std::move(g));
     });
   }
-  std::unordered_set<std::uint64_t> reached = init;
-  std::vector<char> live(cands.size(), 0);
+  return out;
+}
+
+// Relaxed reachability from the start state (delete effects ignored): which ground actions
+// can ever apply, and which atoms can ever hold.
+void Converter::markReachable(const std::vector<ActionInstance>& actions) {
+  reached_ = init_;
+  live_.assign(actions.size(), 0);
   for (bool changed = true; changed;) {
     changed = false;
-    for (std::size_t i = 0; i < cands.size(); ++i) {
-      if (live[i] || !relaxedSat(cands[i].pre, reached))
+    for (std::size_t i = 0; i < actions.size(); ++i) {
+      if (live_[i] || !relaxedSat(actions[i].precondition, reached_))
         continue;
-      live[i] = 1;
+      live_[i] = 1;
       changed = true;
       std::vector<std::uint64_t> adds;
-      collectAdds(cands[i].effect, reached, adds);
-      reached.insert(adds.begin(), adds.end());
+      collectAdds(actions[i].effect, reached_, adds);
+      reached_.insert(adds.begin(), adds.end());
     }
   }
+}
 
-  // symbols: one action symbol per PPDDL action, one binary primitive per changing predicate
+// One action symbol per PPDDL action, one binary primitive per changing predicate, named
+// apart from each other and from the default action.
+void Converter::makeSymbols(ConvertedProblem& out) {
   std::set<std::string> used = {kDefaultActionName};
   auto unique = [&](const std::string& ppddl_name) {
     std::string n = nidName(ppddl_name);
@@ -600,17 +665,20 @@ ConvertedProblem Converter::run() {
     s.kind = kind;
     s.where = where;
     out.symbol_names.push_back(ppddl_name);
-    return dom.symbols.add(s);
+    return out.domain.symbols.add(s);
   };
-  std::vector<SymbolId> action_symbol;
   for (const ppddl::Action& a : d_.actions)
-    action_symbol.push_back(addSymbol(a.name, a.parameters.size(), SymbolKind::Action, a.where));
-  std::vector<SymbolId> pred_symbol(d_.predicates.size(), 0xFFFF);
+    action_symbol_.push_back(addSymbol(a.name, a.parameters.size(), SymbolKind::Action, a.where));
+  pred_symbol_.assign(d_.predicates.size(), 0xFFFF);
   for (std::size_t i = 0; i < d_.predicates.size(); ++i)
     if (!static_[i])
-      pred_symbol[i] = addSymbol(d_.predicates[i].name, d_.predicates[i].parameters.size(),
-                                 SymbolKind::Primitive, d_.predicates[i].where);
-  dom.symbols.finalize();
+      pred_symbol_[i] = addSymbol(d_.predicates[i].name, d_.predicates[i].parameters.size(),
+                                  SymbolKind::Primitive, d_.predicates[i].where);
+  out.domain.symbols.finalize();
+}
+
+// The objects under libPRADA names, in the same order, named apart.
+void Converter::nameObjects(ConvertedProblem& out) const {
   std::set<std::string> object_names;
   for (std::size_t i = 0; i < objects_.size(); ++i) {
     std::string n = nidName(objects_.name(static_cast<ObjectIndex>(i)));
@@ -622,108 +690,123 @@ ConvertedProblem Converter::run() {
     for (int k = 2; object_names.count(m); ++k)
       m = n + "_" + std::to_string(k);
     object_names.insert(m);
-    dom.objects.intern(m);
+    out.domain.objects.intern(m);
     out.object_names.push_back(objects_.name(static_cast<ObjectIndex>(i)));
   }
-  auto toNid = [&](std::uint64_t atom) {
-    // the atoms here use predicate indices as symbols; rename to the output's symbol
-    const SymbolId pi = atomSymbol(atom);
-    const int arity = static_cast<int>(d_.predicates[pi].parameters.size());
-    Literal l;
-    l.symbol = pred_symbol[pi];
-    l.arity = static_cast<std::uint8_t>(arity);
-    for (int k = 0; k < arity; ++k)
-      l.args[k] = Term::object(atomArg(atom, k));
-    return l;
-  };
+}
 
-  // rules: the default rule, then per live ground action one rule per disjoint context
-  dom.rules.ensureDefaultRule();
-  for (std::size_t i = 0; i < cands.size(); ++i) {
-    if (!live[i])
+Literal Converter::literalOf(std::uint64_t atom, bool value) const {
+  const SymbolId pi = atomSymbol(atom);
+  const int arity = static_cast<int>(d_.predicates[pi].parameters.size());
+  Literal l;
+  l.symbol = pred_symbol_[pi];
+  l.arity = static_cast<std::uint8_t>(arity);
+  for (int k = 0; k < arity; ++k)
+    l.args[k] = Term::object(atomArg(atom, k));
+  l.relation = value ? Relation::True : Relation::False;
+  return l;
+}
+
+// The default rule, then the rules of each reachable ground action.
+void Converter::writeRules(const std::vector<ActionInstance>& actions,
+                           ConvertedProblem& out) const {
+  out.domain.rules.ensureDefaultRule();
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    if (!live_[i])
       continue;
     ++out.ground_actions;
-    const Candidate& c = cands[i];
-    Literal action;
-    action.symbol = action_symbol[c.action];
-    action.arity = static_cast<std::uint8_t>(c.args.size());
-    for (std::size_t k = 0; k < c.args.size(); ++k)
-      action.args[k] = Term::object(c.args[k]);
-    const std::size_t k = c.conditions.size();
-    SplitBudget budget{kMaxContexts};  // for all of this action's cells together
-    std::size_t contexts = 0;
-    for (std::uint64_t mask = 0; mask < (1ULL << k); ++mask) {
-      std::vector<bool> sigma(k);
-      std::vector<GF> parts = {c.pre};
-      for (std::size_t j = 0; j < k; ++j) {
-        sigma[j] = (mask >> j) & 1;
-        parts.push_back(sigma[j] ? c.conditions[j] : negate(c.conditions[j]));
-      }
-      const GF cell = junction(GF::K::And, std::move(parts));
-      std::vector<Conjunction> terms;
-      Conjunction prefix;
-      budget.max_terms = kMaxContexts - contexts;
-      disjointDnf(cell, prefix, terms, budget, d_.actions[c.action].where);
-      contexts += terms.size();
-      if (contexts > kMaxContexts)
-        throw InputError(d_.actions[c.action].where,
-                         "this action splits into more than " + std::to_string(kMaxContexts) +
-                             " disjoint contexts: too many to write as rules");
-      if (terms.empty())
+    writeRulesOf(actions[i], out.domain.rules);
+  }
+  out.domain.rules.reindex();
+}
+
+// A ground action's rules: for each truth assignment to its k distinct conditions (a cell),
+// the precondition and the cell split into disjoint contexts, each one rule whose outcomes
+// are the effect's distribution under that assignment.
+void Converter::writeRulesOf(const ActionInstance& a, RuleSet& rules) const {
+  Literal action;
+  action.symbol = action_symbol_[a.action];
+  action.arity = static_cast<std::uint8_t>(a.args.size());
+  for (std::size_t k = 0; k < a.args.size(); ++k)
+    action.args[k] = Term::object(a.args[k]);
+  const util::SourceLocation& where = d_.actions[a.action].where;
+  const std::size_t k = a.conditions.size();
+  SplitBudget budget{kMaxContexts};  // for all of this action's cells together
+  std::size_t contexts = 0;
+  for (std::uint64_t mask = 0; mask < (1ULL << k); ++mask) {
+    std::vector<bool> sigma(k);
+    std::vector<GroundFormula> parts = {a.precondition};
+    for (std::size_t j = 0; j < k; ++j) {
+      sigma[j] = (mask >> j) & 1;
+      parts.push_back(sigma[j] ? a.conditions[j] : negate(a.conditions[j]));
+    }
+    const GroundFormula cell = junction(GroundFormula::Kind::And, std::move(parts));
+    std::vector<Conjunction> terms;
+    Conjunction prefix;
+    budget.max_terms = kMaxContexts - contexts;
+    disjointDnf(cell, prefix, terms, budget, where);
+    contexts += terms.size();
+    if (contexts > kMaxContexts)
+      throw InputError(where, "this action splits into more than " + std::to_string(kMaxContexts) +
+                                  " disjoint contexts: too many to write as rules");
+    if (terms.empty())
+      continue;
+    const std::vector<Branch> distribution = flatten(a.effect, sigma);
+    for (const Conjunction& t : terms) {
+      // a context that needs an unreachable atom never holds
+      if (std::any_of(t.begin(), t.end(),
+                      [&](const auto& l) { return l.second && !reached_.count(l.first); }))
         continue;
-      const std::vector<Branch> dist = flatten(c.effect, sigma);
-      for (const Conjunction& t : terms) {
-        // a context that needs an unreachable atom never holds
-        if (std::any_of(t.begin(), t.end(),
-                        [&](const auto& l) { return l.second && !reached.count(l.first); }))
-          continue;
-        Rule r;
-        r.action = action;
-        r.variable_names = standardVariableNames();
-        r.where = d_.actions[c.action].where;
-        for (const auto& [atom, v] : t) {
-          Literal l = toNid(atom);
-          l.relation = v ? Relation::True : Relation::False;
-          r.context.push_back(l);
-        }
-        std::vector<Branch> outcomes;
-        for (Branch b : dist) {
-          // changes the context already makes true are no changes
-          for (auto it = b.changes.begin(); it != b.changes.end();) {
-            const auto known = std::find(t.begin(), t.end(), std::make_pair(it->first, it->second));
-            it = known != t.end() ? b.changes.erase(it) : std::next(it);
-          }
-          outcomes.push_back(std::move(b));
-        }
-        merge(outcomes);
-        for (const Branch& b : outcomes) {
-          Outcome o;
-          o.probability = b.p;
-          if (b.reward != 0.0)
-            o.reward = b.reward;
-          for (const auto& [atom, v] : b.changes) {
-            Literal l = toNid(atom);
-            l.relation = v ? Relation::True : Relation::False;
-            o.changes.push_back(l);
-          }
-          r.outcomes.push_back(std::move(o));
-        }
-        r.noise_probability = 0.0;
-        dom.rules.rules.push_back(std::move(r));
-      }
+      rules.rules.push_back(ruleFor(a, action, t, distribution));
     }
   }
-  dom.rules.reindex();
+}
 
-  // start state and goal
-  dom.state = State(dom.objects.size());
-  for (std::uint64_t a : init) {
-    const Literal l = toNid(a);
-    dom.state.set(groundAtom(l, Substitution()), true);
+// The rule of one context: its outcomes are the distribution's change sets less the changes
+// the context already makes true, merged where that makes them equal.
+Rule Converter::ruleFor(const ActionInstance& a, const Literal& action, const Conjunction& context,
+                        const std::vector<Branch>& distribution) const {
+  Rule r;
+  r.action = action;
+  r.variable_names = standardVariableNames();
+  r.where = d_.actions[a.action].where;
+  for (const auto& [atom, v] : context)
+    r.context.push_back(literalOf(atom, v));
+  std::vector<Branch> outcomes;
+  for (Branch b : distribution) {
+    for (auto it = b.changes.begin(); it != b.changes.end();) {
+      const auto known =
+          std::find(context.begin(), context.end(), std::make_pair(it->first, it->second));
+      it = known != context.end() ? b.changes.erase(it) : std::next(it);
+    }
+    outcomes.push_back(std::move(b));
   }
+  merge(outcomes);
+  for (const Branch& b : outcomes) {
+    Outcome o;
+    o.probability = b.p;
+    if (b.reward != 0.0)
+      o.reward = b.reward;
+    for (const auto& [atom, v] : b.changes)
+      o.changes.push_back(literalOf(atom, v));
+    r.outcomes.push_back(std::move(o));
+  }
+  r.noise_probability = 0.0;
+  return r;
+}
+
+void Converter::writeStartState(Domain& dom) const {
+  dom.state = State(dom.objects.size());
+  for (std::uint64_t a : init_)
+    dom.state.set(groundAtom(literalOf(a, true), Substitution()), true);
   dom.state.derive(dom.symbols);
+}
+
+// The goal must be one conjunction of literals over changing predicates: anything else is
+// refused with the reason.
+void Converter::writeGoal(Domain& dom) const {
   Binding none;
-  const GF goal = ground(p_.goal, none);
+  const GroundFormula goal = ground(p_.goal, none);
   std::vector<Conjunction> terms;
   Conjunction prefix;
   SplitBudget budget{1};  // a second term already makes it a disjunction
@@ -742,13 +825,9 @@ ConvertedProblem Converter::run() {
                      "the goal holds in every state (it names only facts no action changes): "
                      "there is nothing to plan");
   dom.goal.kind = Goal::Kind::LiteralList;
-  for (const auto& [atom, v] : terms.front()) {
-    Literal l = toNid(atom);
-    l.relation = v ? Relation::True : Relation::False;
-    dom.goal.literals.push_back(l);
-  }
+  for (const auto& [atom, v] : terms.front())
+    dom.goal.literals.push_back(literalOf(atom, v));
   dom.goal.reward = p_.goal_reward.value_or(1.0);
-  return out;
 }
 
 }  // namespace
