@@ -39,8 +39,7 @@ endforeach()
 file(GLOB_RECURSE private_headers RELATIVE ${SOURCE_DIR}/src ${SOURCE_DIR}/src/*.h)
 foreach(h ${private_headers})
   get_filename_component(name ${h} NAME)
-  file(GLOB_RECURSE installed ${prefix}/include/${name} ${prefix}/include/*/${name}
-       ${prefix}/include/*/*/${name})
+  file(GLOB_RECURSE installed ${prefix}/include/${name})
   if(installed)
     message(FATAL_ERROR "the private header src/${h} was installed: ${installed}")
   endif()
@@ -63,6 +62,34 @@ foreach(example plan_domain tune_primitive)
   endif()
   run("building ${example}" ignored ${CMAKE_COMMAND} --build ${WORK_DIR}/${example} -j2)
 endforeach()
+
+# every module as a component, each target linked by one program (so that every dependency
+# the export names, LINK_ONLY ones included, must resolve); an unknown component refused
+set(modules util relational planning learning ippc motion sim tuning agent)
+set(all_dir ${WORK_DIR}/all_modules)
+file(WRITE ${all_dir}/main.cpp "#include \"nidplan/agent/integrated_loop.h\"\nint main() { return 0; }\n")
+file(WRITE ${all_dir}/CMakeLists.txt "cmake_minimum_required(VERSION 3.16)
+project(all_modules LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(nidplan REQUIRED COMPONENTS ${modules})
+add_executable(all_modules main.cpp)
+foreach(m ${modules})
+  target_link_libraries(all_modules PRIVATE nidplan::\${m})
+endforeach()
+")
+run("configuring all_modules" ignored ${CMAKE_COMMAND} -S ${all_dir} -B ${all_dir}/build
+    ${configure_args})
+run("building all_modules" ignored ${CMAKE_COMMAND} --build ${all_dir}/build)
+file(WRITE ${WORK_DIR}/no_such_module/CMakeLists.txt "cmake_minimum_required(VERSION 3.16)
+project(no_such_module LANGUAGES CXX)
+find_package(nidplan REQUIRED COMPONENTS no_such_module)
+")
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${WORK_DIR}/no_such_module
+                        -B ${WORK_DIR}/no_such_module/build ${configure_args}
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "no nidplan module no_such_module")
+  message(FATAL_ERROR "find_package(nidplan COMPONENTS no_such_module) did not fail:\n${err}")
+endif()
 
 # plan_domain: PRADA on the desktop problem with four objects, with its default samples and
 # with a parameter set, each against the installed nidplan program's trials of the same
