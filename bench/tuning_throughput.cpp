@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App app{"Tuning speed: where an evaluation's time goes, evaluations per second",
                "tuning_throughput"};
-  app.add_option("--repeats", o.repeats, "evaluations timed per row")
+  app.add_option("--repeats", o.repeats, "evaluations per scenario timed in each row")
       ->capture_default_str()
       ->check(cli::kPositive);
   cli::addThreadsOption(&app, &o.threads, "threads of the all-cores rate (0: all cores)");
