@@ -1,5 +1,6 @@
 # Benchmarks and side-by-side comparisons. They are built with the project and run by hand
-# (see README, "Benchmarks"); tests never time anything.
+# (see README, "Benchmarks"); tests never time anything, they only check each program's command
+# line (check_options.cmake).
 
 # The nidplan program's checks of command-line numbers, for the same wording of a bad value.
 add_library(nidplan_bench_options STATIC ${PROJECT_SOURCE_DIR}/tools/nidplan/option_checks.cpp)
@@ -7,31 +8,45 @@ target_include_directories(nidplan_bench_options PUBLIC ${PROJECT_SOURCE_DIR}/to
 target_link_libraries(nidplan_bench_options PUBLIC CLI11::CLI11)
 nidplan_warnings(nidplan_bench_options)
 
-# nidplan_bench(NAME LIBRARY...): bench/NAME.cpp, linked to the libraries and CLI11 (its
-# options: bench_options.h), knowing the source tree (NIDPLAN_SOURCE_DIR, where it reads its
-# inputs and writes bench/results).
+# nidplan_bench(NAME LIBRARY... [GOOGLE_BENCHMARK] [BAD_VALUE "--option|value"]): bench/NAME.cpp,
+# linked to the libraries and CLI11 (its options: bench_options.h), knowing the source tree
+# (NIDPLAN_SOURCE_DIR, where it reads its inputs and writes bench/results); BAD_VALUE is a
+# command line (words split at |) that the program must refuse; GOOGLE_BENCHMARK: its flags are
+# google-benchmark's (benchmark_main.h), it writes no files.
 function(nidplan_bench name)
+  cmake_parse_arguments(B "GOOGLE_BENCHMARK" "BAD_VALUE" "" ${ARGN})
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ${ARGN} nidplan_bench_options)
+  target_link_libraries(${name} PRIVATE ${B_UNPARSED_ARGUMENTS} nidplan_bench_options)
   target_compile_definitions(${name} PRIVATE NIDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   nidplan_warnings(${name})
+  if(NIDPLAN_BUILD_TESTS)
+    # --help, an unknown option and a refused value, without running the benchmark
+    set(out)
+    if(NOT B_GOOGLE_BENCHMARK)
+      set(out -DOUT=${CMAKE_CURRENT_BINARY_DIR}/options-${name})
+    endif()
+    add_test(NAME bench.${name}.options
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${name}> "-DBAD_VALUE=${B_BAD_VALUE}"
+                     ${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_options.cmake)
+  endif()
 endfunction()
 
-nidplan_bench(planner_decision_time nidplan::planning)
-nidplan_bench(ippc_benchmark nidplan::planning)
+nidplan_bench(planner_decision_time nidplan::planning BAD_VALUE "--repeats|0")
+nidplan_bench(ippc_benchmark nidplan::planning BAD_VALUE "--budget|soon")
 if(TARGET nidplan_motion)
-  nidplan_bench(motion_planners nidplan::motion)
-  nidplan_bench(fcl_distance nidplan::motion)
-  nidplan_bench(trajectory_solver nidplan::motion benchmark::benchmark)
+  nidplan_bench(motion_planners nidplan::motion BAD_VALUE "--aico|no_such_setting=1")
+  nidplan_bench(fcl_distance nidplan::motion BAD_VALUE "extra")
+  nidplan_bench(trajectory_solver nidplan::motion benchmark::benchmark GOOGLE_BENCHMARK
+                BAD_VALUE "--benchmark_no_such_flag=1")
 endif()
 if(TARGET nidplan_sim)
-  nidplan_bench(physics_steps nidplan::sim benchmark::benchmark)
+  nidplan_bench(physics_steps nidplan::sim benchmark::benchmark GOOGLE_BENCHMARK)
   # Bullet itself beside nidplan's world: the limit of README's Physics section
-  nidplan_bench(bullet_cylinder_on_box nidplan::sim nidplan_bullet)
+  nidplan_bench(bullet_cylinder_on_box nidplan::sim nidplan_bullet BAD_VALUE "extra")
 endif()
 if(TARGET nidplan_tuning AND TARGET nidplan_sim)
-  nidplan_bench(tuning_throughput nidplan::tuning)
+  nidplan_bench(tuning_throughput nidplan::tuning BAD_VALUE "--threads|-1")
 endif()
 if(TARGET nidplan_agent)
-  nidplan_bench(integrated_loop nidplan::agent)
+  nidplan_bench(integrated_loop nidplan::agent BAD_VALUE "--noise|0,x")
 endif()
