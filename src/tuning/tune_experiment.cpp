@@ -1,6 +1,7 @@
 #include "nidplan/tuning/tune_experiment.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,10 +11,13 @@
 #include "nidplan/motion/primitive_writer.h"
 #include "nidplan/sim/physics_world.h"
 #include "nidplan/tuning/primitive_tuning.h"
+#include "nidplan/tuning/scenario_noise.h"
 #include "nidplan/tuning/trial_inputs_key.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/random.h"
 #include "nidplan/util/svg_plot.h"
+#include "nidplan/util/thread_pool.h"
 
 namespace nidplan::tuning {
 
@@ -49,6 +53,17 @@ std::string changedAicoSettings(const motion::AicoOptions& aico) {
     out += (out.empty() ? ", AICO " : " ") + now[i].name + "=" + value;
   }
   return out;
+}
+
+// ", noise 0.02 m x 4 samples": the perturbed scenes the candidates were measured on.
+std::string noiseText(const TuneExperimentSettings& s) {
+  if (s.noise <= 0.0 && s.samples == 1)
+    return "";
+  char text[96];
+  std::snprintf(text, sizeof text,
+                ", noise %g m x %d samples (the table by scenario: exact scenes)", s.noise,
+                s.samples);
+  return text;
 }
 
 std::string contestantName(OptimizerKind kind, int lambda) {
@@ -101,12 +116,24 @@ std::string scenarioTable(const std::vector<ScenarioOutcome>& tuned,
 // The scenario runs of tune(), counted by how they ended, for each optimizer's call.
 class CountedEvaluation {
  public:
-  CountedEvaluation(const TrialContext& context, const motion::MotionPrimitive& base)
-      : context_(context), base_(base) {}
+  /// With noise, run j is scenario j / samples perturbed: the seed given is split into the
+  /// scene's and the trial's; without, run k is scenario k as it is.
+  CountedEvaluation(const TrialContext& context, const motion::MotionPrimitive& base, double noise,
+                    int samples)
+      : context_(context), base_(base), noise_(noise), samples_(samples) {}
+
+  /// One run of `primitive`: the evaluation's runs and the expert's alike.
+  sim::TrialResult run(const motion::MotionPrimitive& primitive, std::size_t j,
+                       std::uint64_t seed) const {
+    if (noise_ <= 0.0 && samples_ == 1)
+      return runScenario(context_, primitive, j, 0.0, 0, seed);
+    return runScenario(context_, primitive, j / static_cast<std::size_t>(samples_), noise_,
+                       util::Rng::derive(seed, 0), util::Rng::derive(seed, 1));
+  }
 
   ScenarioEvaluation evaluation() {
-    return [this](const Eigen::VectorXd& y, std::size_t k, std::uint64_t seed) {
-      const sim::TrialResult t = runScenario(context_, withPrecisions(base_, y), k, 0.0, 0, seed);
+    return [this](const Eigen::VectorXd& y, std::size_t j, std::uint64_t seed) {
+      const sim::TrialResult t = run(withPrecisions(base_, y), j, seed);
       {
         std::lock_guard<std::mutex> lock(mutex_);
         ++ends_[endKind(t)];
@@ -124,9 +151,23 @@ class CountedEvaluation {
  private:
   const TrialContext& context_;
   const motion::MotionPrimitive& base_;
+  const double noise_;
+  const int samples_;
   std::mutex mutex_;
   RunCounts ends_;
 };
+
+// The expert's measures under noise: every run of the evaluation's (samples per scenario),
+// seeded apart from the search's.
+Measures noisyExpert(const CountedEvaluation& runs, const motion::MotionPrimitive& expert,
+                     std::size_t count, std::uint64_t seed, std::size_t threads) {
+  std::vector<Measures> all(count);
+  util::ThreadPool pool(threads);
+  pool.parallelFor(count, [&](std::size_t j) {
+    all[j] = measuresOf(runs.run(expert, j, util::Rng::derive(seed ^ 0xE8E87, j)));
+  });
+  return mean(all);
+}
 
 // One optimizer's finished run.
 struct OptimizerRun {
@@ -249,6 +290,11 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
   // file the writer cannot edit (a block-style map, say) is refused now, not after the run.
   (void)motion::tunedPrimitiveText(base, fs::path(result.tuned_file).parent_path().string());
 
+  if (s.samples < 1 || s.noise < 0.0)
+    throw util::InputError("--samples must be at least 1 and --noise at least 0");
+  const bool noisy = s.noise > 0.0 || s.samples > 1;
+  if (noisy)  // a level the sampler cannot arrange is found before any trial
+    checkNoiseLevel(context, s.noise, s.samples, s.seed);
   TuningSettings ts = primitiveSettings(base, context);
   ts.lambda = s.lambda;
   ts.evaluations = s.evaluations;
@@ -256,8 +302,18 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
   ts.seed = s.seed;
   ts.capping = s.capping;
   ts.threads = s.threads;
+  ts.scenarios = context.scenes.size() * static_cast<std::size_t>(s.samples);
+  ts.reevaluate = s.reevaluate || noisy;
   ts.evaluation_key = trialInputsKey({s.planner, s.primitive_file, s.scenarios, s.domain, {}},
                                      s.trial, base, context);
+  if (noisy) {
+    // the shortest text that reads back as the same number: exact, and as the user wrote it
+    char noise[32];
+    const auto end = std::to_chars(noise, noise + sizeof noise, s.noise).ptr;
+    ts.evaluation_key += ";noise " + std::string(noise, end) + ";samples " +
+                         std::to_string(s.samples) + ";perturbation " +
+                         std::to_string(kPerturbationVersion);
+  }
   tell.started(
       {base.action(), tunables.size(), context.scenes.size(), ts.grasp, out, result.tuned_file});
 
@@ -272,14 +328,16 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
   // The folder is made with the first checkpoint (tune() makes it): a run refused, failed or
   // killed before that leaves none behind, and nothing that a resume would refuse.
 
+  CountedEvaluation counted(context, base, s.noise, s.samples);
   result.expert_scenarios = scenarioOutcomes(context, base, s.seed, s.threads);
   std::vector<Measures> expert_runs;
   for (const ScenarioOutcome& o : result.expert_scenarios)
     expert_runs.push_back(o.measures);
-  const Measures expert_measures = mean(expert_runs);  // as meanMeasures gives it
+  // on the exact scenes as meanMeasures gives it; with noise, on perturbed ones as candidates are
+  const Measures expert_measures =
+      noisy ? noisyExpert(counted, base, ts.scenarios, s.seed, s.threads) : mean(expert_runs);
   const Contestant expert{"expert", gamma(expert_measures, ts.thresholds, ts.grasp),
                           expert_measures};
-  CountedEvaluation counted(context, base);
   const ScenarioEvaluation evaluate = counted.evaluation();
   std::vector<OptimizerRun> runs;
   Eigen::VectorXd best_y = currentY(base);
@@ -324,7 +382,7 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
           " restarts, " +
           (!s.trial.physics ? std::string("success from the trajectory alone")
                             : "physics version " + std::to_string(sim::kPhysicsVersion)) +
-          changedAicoSettings(s.trial.aico) + "\n\n" + result.table + result.means +
+          changedAicoSettings(s.trial.aico) + noiseText(s) + "\n\n" + result.table + result.means +
           scenarioTable(result.tuned_scenarios, result.expert_scenarios, ts.grasp));
   util::writeFilesAtomically(written);
   return result;

@@ -71,6 +71,8 @@ json settingsJson(const TuningSettings& s, const SearchBox& box) {
   // default trial settings still resumes.
   if (!s.evaluation_key.empty())
     j["evaluation"] = s.evaluation_key;
+  if (s.reevaluate)  // absent when off, as for checkpoints written before it existed
+    j["reevaluate"] = true;
   return j;
 }
 
@@ -100,6 +102,9 @@ struct Search {
   const std::vector<Eigen::VectorXd>& ask() { return cma ? cma->ask() : mc->ask(); }
   void tell(const std::vector<double>& f) { cma ? cma->tell(f) : mc->tell(f); }
   std::string save() const { return cma ? cma->save() : mc->save(); }
+  /// What the next candidates must beat: CMA's parent, MC's best so far.
+  const Eigen::VectorXd& incumbent() const { return cma ? cma->parent() : mc->best(); }
+  void rescore(double f) { cma ? cma->rescoreParent(f) : mc->rescoreBest(f); }
 };
 
 }  // namespace
@@ -230,14 +235,21 @@ class CandidateRuns {
   };
 
   /// Candidates `ys` of restart `restart`, numbered first, first + 1, ... in it.
+  /// With TuningSettings::reevaluate, the seeds are the generation's (numbered by `first`),
+  /// the same for every candidate. `counted`: the candidates are evaluations of the budget (not
+  /// an incumbent measured again).
   Scores score(const std::vector<Eigen::VectorXd>& ys, std::size_t restart, std::size_t first,
-               double cap) {
+               double cap, bool counted = true) {
     Batch b(ys, s_.scenarios);
     const std::uint64_t stream = util::Rng::derive(s_.seed, restart);
-    b.run = [&, stream](std::size_t c, std::size_t sc) {
-      return evaluate_(box_.project(ys[c]), sc,
-                       util::Rng::derive(stream, (first + c) * s_.scenarios + sc));
+    const std::uint64_t common = util::Rng::derive(s_.seed ^ 0xC0CA, restart);
+    b.run = [&, stream, common](std::size_t c, std::size_t sc) {
+      const std::uint64_t seed = s_.reevaluate
+                                     ? util::Rng::derive(common, first * s_.scenarios + sc)
+                                     : util::Rng::derive(stream, (first + c) * s_.scenarios + sc);
+      return evaluate_(box_.project(ys[c]), sc, seed);
     };
+    b.counted = counted;
     b.order = failingFirst();
     if (std::isfinite(cap))
       runCapped(b, cap);
@@ -262,6 +274,7 @@ class CandidateRuns {
     std::vector<std::size_t> done;   // runs made per candidate
     std::vector<char> capped;
     std::vector<double> gammas;  // the bound, for a capped candidate
+    bool counted = true;
   };
 
   // The scenarios that failed most often so far come first: they raise the bound fastest.
@@ -325,7 +338,7 @@ class CandidateRuns {
   Scores finish(Batch& b) {
     const std::size_t k = s_.scenarios, count = b.ys.size();
     Scores out{std::move(b.gammas), std::vector<Measures>(count)};
-    counts_.evaluations += count;
+    (b.counted ? counts_.evaluations : counts_.reevaluations) += count;
     for (std::size_t c = 0; c < count; ++c) {
       counts_.scenario_runs += b.done[c];
       for (std::size_t i = 0; i < b.done[c]; ++i)
@@ -419,6 +432,8 @@ class TuningRun {
     // optimiser sees them as no better than its parent
     if (ys.size() > s_.evaluations - evals_)
       ys.resize(s_.evaluations - evals_);
+    if (s_.reevaluate && current_.y.size() > 0)
+      measureIncumbentAgain();
     // current.gamma is the parent's fitness (CMA: the best offspring replaces the parent when
     // not worse, and current when better, so their values stay equal) or the best so far (MC)
     const bool cap = s_.capping && current_.y.size() > 0;
@@ -434,6 +449,16 @@ class TuningRun {
       progress_(
           {restart_, evals_, s_.evaluations * s_.restarts, current_.gamma, current_.measures.s});
     writeCheckpoint(true);
+  }
+
+  // The incumbent on this generation's scenes (common random numbers), before its offspring:
+  // its gamma there is what they must beat, and the best of the restart as now measured.
+  void measureIncumbentAgain() {
+    const Eigen::VectorXd incumbent = search_.incumbent();
+    const CandidateRuns::Scores again =
+        runs_.score({incumbent}, restart_, evals_, INFINITY, /*counted=*/false);
+    search_.rescore(again.gammas[0]);
+    current_ = {penalty_box_.project(incumbent), again.gammas[0], again.means[0]};
   }
 
   void finishRestart() {

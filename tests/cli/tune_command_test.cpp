@@ -541,3 +541,47 @@ TEST(TuneCommand, TheSummaryGivesEachScenarioAndTheRunCountsHowTrialsEnded) {
   EXPECT_EQ(std::to_string(total), r.err.substr(number + 1, runs_at - number - 1)) << r.err;
   std::filesystem::remove_all(out);
 }
+
+// Robust tuning: candidates measured on perturbed copies of the scenarios, the same log on any
+// number of threads, and a checkpoint of another noise level not resumed.
+TEST(TuneCommand, NoiseAndSamplesTuneOnPerturbedScenesAlikeOnAnyThreadCount) {
+  const std::string base =
+      ::testing::TempDir() + "nidplan-tune-noise-" + std::to_string(::getpid());
+  const std::string args = "tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+                           "scenarios/home_1.yaml " + kPrimitives +
+                           "scenarios/home_2.yaml --evaluations 11 --restarts 1 --lambda 5 "
+                           "--noise 0.02 --samples 2";
+  std::filesystem::remove_all(base);
+  const auto one = nidplan::testing::runNidplan(args + " --threads 1 --out " + base + "/1");
+  ASSERT_TRUE(one.code == 0 || one.code == 1) << one.err;
+  const auto two = nidplan::testing::runNidplan(args + " --threads 2 --out " + base + "/2");
+  ASSERT_EQ(two.code, one.code) << two.err;
+  EXPECT_EQ(nidplan::testing::readText(base + "/1/log-cma.csv"),
+            nidplan::testing::readText(base + "/2/log-cma.csv"));
+  const std::string summary = nidplan::testing::readText(base + "/1/summary.md");
+  EXPECT_NE(summary.find("noise 0.02 m x 2 samples"), std::string::npos) << summary;
+  // 2 scenarios x 2 samples per candidate, and the parent measured again each generation
+  EXPECT_NE(one.err.find("11 of the run's 11 evaluations"), std::string::npos) << one.err;
+  // the exact-scene run is another run
+  const auto exact = nidplan::testing::runNidplan(
+      "tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives + "scenarios/home_1.yaml " +
+      kPrimitives + "scenarios/home_2.yaml --evaluations 11 --restarts 1 --lambda 5 --out " + base +
+      "/3");
+  ASSERT_TRUE(exact.code == 0 || exact.code == 1) << exact.err;
+  EXPECT_NE(nidplan::testing::readText(base + "/3/log-cma.csv"),
+            nidplan::testing::readText(base + "/1/log-cma.csv"));
+  const auto other = nidplan::testing::runNidplan(
+      "tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives + "scenarios/home_1.yaml " +
+      kPrimitives + "scenarios/home_2.yaml --evaluations 11 --restarts 1 --lambda 5 " +
+      "--noise 0.03 --samples 2 --resume --out " + base + "/1");
+  EXPECT_EQ(other.code, 2);
+  EXPECT_NE(other.err.find("'noise 0.02' in the checkpoint, 'noise 0.03' now"), std::string::npos)
+      << other.err;
+  const auto zero = nidplan::testing::runNidplan(
+      "tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+      "scenarios/home_1.yaml --noise 0.02 --samples 0 --out " + base + "/4");
+  EXPECT_EQ(zero.code, 2) << zero.err;
+  EXPECT_NE(zero.err.find("--samples"), std::string::npos) << zero.err;
+  EXPECT_FALSE(std::filesystem::exists(base + "/4"));
+  std::filesystem::remove_all(base);
+}

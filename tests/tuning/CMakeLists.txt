@@ -16,3 +16,4 @@ if(TARGET nidplan_motion)
   nidplan_test(test_tuning_noise_evaluation SOURCES noise_evaluation_test.cpp
     DEPENDS nidplan::tuning)
 endif()
+nidplan_test(test_tuning_noisy_fitness SOURCES noisy_fitness_test.cpp DEPENDS nidplan::tuning)

@@ -36,6 +36,9 @@ struct TuneOptions {
   bool force = false;  // overwrite an earlier run's files in --out
   bool in_place = false;
   bool no_capping = false;
+  double noise = 0.0;
+  int samples = 1;
+  bool reevaluate = false;
   MotionSettings motion;  // --aico, --ompl
 };
 
@@ -143,6 +146,9 @@ int run(const TuneOptions& o) {
   s.seed = o.seed;
   s.threads = o.threads;
   s.capping = !o.no_capping;
+  s.noise = o.noise;
+  s.samples = o.samples;
+  s.reevaluate = o.reevaluate;
   s.planner = o.planner;
   s.trial = o.motion.trialSettings(o.planner, o.motion_only);
   s.out = o.out;
@@ -196,6 +202,15 @@ Subcommand addTuneCommand(CLI::App& app) {
       "--no-capping", o->no_capping,
       "run every candidate on every scenario (the same search and result, more runs; "
       "capping skips a candidate's last scenarios once it cannot beat the parent or best)");
+  addNoiseLevelOption(sub, &o->noise,
+                      "tune on perturbed copies of the scenarios (uniform noise on the objects' x "
+                      "and y), the same for every candidate of a generation");
+  sub->add_option("--samples", o->samples, "perturbed copies of each scenario a candidate runs on")
+      ->capture_default_str()
+      ->check(kPositive);
+  sub->add_flag("--reevaluate", o->reevaluate,
+                "measure the incumbent again on each generation's scenes (always with --noise or "
+                "--samples; for a randomised planner on exact scenes)");
   sub->add_flag("--in-place", o->in_place,
                 "write the tuned precisions into PRIMITIVE itself (atomically), not "
                 "OUT/PRIMITIVE.tuned.yaml");

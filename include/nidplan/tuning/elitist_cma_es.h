@@ -40,6 +40,9 @@ class ElitistCmaEs {
   /// Their fitness values, in the order ask() gave them.
   void tell(const std::vector<double>& fitness);
 
+  /// The parent's fitness measured again (noisy objectives: on the scenes its offspring are about
+  /// to be measured on), so that a lucky first measurement does not keep it for ever.
+  void rescoreParent(double fitness) { f_ = fitness; }
   const Eigen::VectorXd& parent() const { return x_; }
   double parentFitness() const { return f_; }
   double sigma() const { return sigma_; }

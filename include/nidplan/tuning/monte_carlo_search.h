@@ -16,6 +16,8 @@ class MonteCarloSearch {
   const std::vector<Eigen::VectorXd>& ask();
   void tell(const std::vector<double>& fitness);
 
+  /// The best's fitness measured again (noisy objectives), what the next candidates must beat.
+  void rescoreBest(double fitness) { best_f_ = fitness; }
   const Eigen::VectorXd& best() const { return best_; }
   double bestFitness() const { return best_f_; }
   const Eigen::VectorXd& lower() const { return lower_; }

@@ -33,6 +33,14 @@ struct TuneExperimentSettings {
   std::uint64_t seed = 1;
   std::size_t threads = 0;  // 0: all cores; the results are the same for any number
   bool capping = true;
+  /// Robust tuning: each candidate measured on `samples` copies of each scenario, perturbed by
+  /// U(-noise, noise) on the objects' x and y (the sampler of evaluate), the same scenes for
+  /// every candidate of a generation; the incumbent measured again on them (reevaluate).
+  double noise = 0.0;
+  int samples = 1;
+  /// Measure the incumbent again each generation (TuningSettings::reevaluate) even on exact
+  /// scenes: for a randomised planner (aico+ompl). On whenever noise or samples are given.
+  bool reevaluate = false;
   std::string planner = "aico";  // the motion planner's name, as its trials' key records it
   sim::TrialSettings trial;      // how one scenario run is made (planner, physics, settings)
   std::string out;               // output folder; "" for tune-PRIMITIVE
