@@ -29,6 +29,14 @@ bool sameLevel(double a, double b) {
   return std::fabs(a - b) < 1e-9;
 }
 
+// "0.67 [0.35, 0.88]": a rate with its Wilson 95% interval.
+std::string rateText(const SuccessCount& c) {
+  const auto [low, high] = c.wilson95();
+  char text[48];
+  std::snprintf(text, sizeof text, "%.2f [%.2f, %.2f]", c.rate(), low, high);
+  return text;
+}
+
 detail::CheckpointFile checkpointFile(const std::string& out) {
   return {out + "/checkpoint-evaluate.json", "evaluate",
           "an evaluation stopped before its first level leaves none"};
@@ -111,28 +119,35 @@ std::vector<RuleAtNoise> rulesAtLevels(const NoiseEvaluationSettings& s,
     for (double at : s.rules_at)
       if (sameLevel(at, l.noise)) {
         const double re = l.expert.rate(), rt = l.tuned.rate();
-        out.push_back({l.noise, re, rt, rule(re), rule(rt)});
+        out.push_back({l.noise, re, rt, rule(re), rule(rt), l.expert, l.tuned});
       }
   return out;
 }
 
 std::vector<std::pair<std::string, std::string>> outputFiles(const NoiseEvaluationSettings& s,
                                                              const NoiseEvaluationResult& r) {
-  std::string csv = "noise,runs,expert_success,tuned_success\n";
+  // each rate with its Wilson 95% interval
+  std::string csv =
+      "noise,runs,expert_success,tuned_success,expert_low,expert_high,tuned_low,tuned_high\n";
   util::PlotSeries se{"expert", {}, {}, true},
       st{s.tuned_file.empty() ? "tuned (= expert)" : "tuned", {}, {}, false};
   for (const NoiseLevelResult& l : r.levels) {
-    char line[128];
-    std::snprintf(line, sizeof line, "%g,%zu,%.6g,%.6g\n", l.noise, l.expert.runs, l.expert.rate(),
-                  l.tuned.rate());
+    const auto [el, eh] = l.expert.wilson95();
+    const auto [tl, th] = l.tuned.wilson95();
+    char line[192];
+    std::snprintf(line, sizeof line, "%g,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", l.noise,
+                  l.expert.runs, l.expert.rate(), l.tuned.rate(), el, eh, tl, th);
     csv += line;
-    se.x.push_back(l.noise);
-    se.y.push_back(l.expert.rate());
-    st.x.push_back(l.noise);
-    st.y.push_back(l.tuned.rate());
+    for (auto [series, count] : {std::pair{&se, &l.expert}, std::pair{&st, &l.tuned}}) {
+      const auto [low, high] = count->wilson95();
+      series->x.push_back(l.noise);
+      series->y.push_back(count->rate());
+      series->low.push_back(low);
+      series->high.push_back(high);
+    }
   }
   util::PlotOptions po;
-  po.title = r.action + ": success rate under noise";
+  po.title = r.action + ": success rate under noise (bands: Wilson 95%)";
   po.x_label = "noise delta [m]";
   po.y_label = "success rate";
   std::vector<std::pair<std::string, std::string>> files = {
@@ -143,15 +158,16 @@ std::vector<std::pair<std::string, std::string>> outputFiles(const NoiseEvaluati
     if (!rule.expert_rule.empty()) {
       char level[32];
       std::snprintf(level, sizeof level, "%g", rule.noise);
-      rows += std::string("| ") + level + " | `" + rule.expert_rule + "` | `" + rule.tuned_rule +
-              "` |\n";
+      rows += std::string("| ") + level + " | " + rateText(rule.expert) + " | `" +
+              rule.expert_rule + "` | " + rateText(rule.tuned) + " | `" + rule.tuned_rule + "` |\n";
     }
   if (!rows.empty())
     files.emplace_back(
         r.out + "/rules.md",
         "# " + r.action + ": the rule at the measured success rates\n\n" +
-            "| noise | with the expert's precisions | with the tuned precisions |\n" +
-            "|---|---|---|\n" + rows);
+            "| noise | expert s [95%] | with the expert's precisions | tuned s [95%] | with the "
+            "tuned precisions |\n" +
+            "|---|---|---|---|---|\n" + rows);
   return files;
 }
 

@@ -1,6 +1,7 @@
 #include "nidplan/tuning/primitive_trials.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "nidplan/tuning/scenario_noise.h"
@@ -86,6 +87,15 @@ Thresholds thresholdsOf(const motion::MotionPrimitive& primitive, const motion::
 bool hasGraspTest(const motion::MotionPrimitive& primitive, const TrialContext& context) {
   return context.settings.physics &&
          !sim::graspedObject(primitive, primitive.defaultBindings(context.scenes.front())).empty();
+}
+
+std::pair<double, double> SuccessCount::wilson95() const {
+  if (runs == 0)
+    return {0.0, 1.0};
+  const double z = 1.959963984540054, n = static_cast<double>(runs), p = rate();
+  const double centre = (p + z * z / (2 * n)) / (1 + z * z / n);
+  const double half = z / (1 + z * z / n) * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
 std::string endKind(const sim::TrialResult& trial) {

@@ -76,12 +76,14 @@ struct Axis {
 Axis makeAxis(const std::vector<PlotSeries>& series, bool use_x, bool log) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const PlotSeries& s : series)
-    for (double v : use_x ? s.x : s.y) {
-      if (!std::isfinite(v) || (log && v <= 0))
-        continue;
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
+    for (const std::vector<double>* values :
+         {use_x ? &s.x : &s.y, use_x ? &s.x : &s.low, use_x ? &s.x : &s.high})
+      for (double v : *values) {
+        if (!std::isfinite(v) || (log && v <= 0))
+          continue;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
   if (!std::isfinite(lo))
     lo = log ? 1 : 0, hi = log ? 10 : 1;
   if (hi <= lo) {
@@ -134,6 +136,21 @@ std::string renderLinePlot(const std::vector<PlotSeries>& series, const PlotOpti
   for (std::size_t i = 0; i < series.size(); ++i) {
     const PlotSeries& ps = series[i];
     const std::string color = kColors[i % (sizeof kColors / sizeof *kColors)];
+    if (ps.low.size() == ps.x.size() && ps.high.size() == ps.x.size() && !ps.x.empty()) {
+      // the band: along the upper edge, back along the lower one
+      std::string band;
+      auto corner = [&](std::size_t k, double y) {
+        if (std::isfinite(ps.x[k]) && std::isfinite(y) && !(o.log_x && ps.x[k] <= 0) &&
+            !(o.log_y && y <= 0))
+          band += num(ax.map(ps.x[k], left, right)) + "," + num(ay.map(y, bottom, top)) + " ";
+      };
+      for (std::size_t k = 0; k < ps.x.size(); ++k)
+        corner(k, ps.high[k]);
+      for (std::size_t k = ps.x.size(); k-- > 0;)
+        corner(k, ps.low[k]);
+      s += "<polygon fill=\"" + color + "\" fill-opacity=\"0.15\" stroke=\"none\" points=\"" +
+           band + "\"/>\n";
+    }
     std::string points, marks;
     for (std::size_t k = 0; k < std::min(ps.x.size(), ps.y.size()); ++k) {
       const double x = ps.x[k], y = ps.y[k];

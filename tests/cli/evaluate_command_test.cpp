@@ -28,7 +28,8 @@ TEST(EvaluateCommand, OneRowPerNoiseLevel) {
   while (std::getline(in, line))
     rows.push_back(line);
   ASSERT_EQ(rows.size(), 4u);  // header, 0, 0.05, 0.1
-  EXPECT_EQ(rows[0], "noise,runs,expert_success,tuned_success");
+  EXPECT_EQ(rows[0],
+            "noise,runs,expert_success,tuned_success,expert_low,expert_high,tuned_low,tuned_high");
   EXPECT_EQ(rows[1].rfind("0,2,", 0), 0u) << rows[1];
   EXPECT_EQ(rows[3].rfind("0.1,2,", 0), 0u) << rows[3];
   std::ifstream svg(out + "/success_by_noise.svg");
@@ -72,11 +73,21 @@ TEST(EvaluateCommand, RulesAtTheAskedLevelsCarryTheMeasuredRates) {
     if (line.rfind("0.1,", 0) == 0)
       at_01 = line;
   ASSERT_FALSE(at_01.empty());
-  const double expert = std::stod(at_01.substr(at_01.find(',', 4) + 1));
-  char cell[96];
+  // noise, runs, expert, tuned, then each one's Wilson interval
+  std::vector<double> fields;
+  std::istringstream row(at_01);
+  for (std::string field; std::getline(row, field, ',');)
+    fields.push_back(std::stod(field));
+  ASSERT_EQ(fields.size(), 8u) << at_01;
+  const double expert = fields[2];
+  EXPECT_LE(fields[4], expert);
+  EXPECT_GE(fields[5], expert);
+  EXPECT_LT(fields[4], fields[5]);  // two runs: a wide interval, not a point
+  char cell[160];
   std::snprintf(cell, sizeof cell,
-                "| 0.1 | `homing(): robot(X) -home(X) -> %.2f home(X); %.2f <noise>` |", expert,
-                1 - expert);
+                "| 0.1 | %.2f [%.2f, %.2f] | `homing(): robot(X) -home(X) -> %.2f home(X); %.2f "
+                "<noise>` |",
+                expert, fields[4], fields[5], expert, 1 - expert);
   const std::string md = nidplan::testing::readText(out + "/rules.md");
   EXPECT_NE(md.find(cell), std::string::npos) << md << "\n" << cell;
   EXPECT_EQ(md.find("| 0 |"), std::string::npos) << md;  // only the asked level

@@ -32,3 +32,21 @@ TEST(SvgPlot, LogAxesDropNonPositivePoints) {
   EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);
   EXPECT_NE(svg.find(">100<"), std::string::npos);  // a decade tick
 }
+
+TEST(SvgPlot, ABandRunsAlongItsUpperEdgeAndBackAlongItsLower) {
+  PlotOptions o;
+  PlotSeries s{"rate", {0, 10}, {50, 50}, false};
+  s.low = {0, 25};
+  s.high = {100, 75};
+  const std::string svg = renderLinePlot({s}, o);
+  // as above: x 0 -> 78, 10 -> 530; y 0 -> 384 and 105 at the top (40)
+  auto y = [](double v) { return 384.0 + (v / 105.0) * (40.0 - 384.0); };
+  char want[128];
+  EXPECT_NE(svg.find("<polygon fill=\"#"), std::string::npos) << svg;
+  std::snprintf(want, sizeof want, "points=\"78.0,%.1f 530.0,%.1f 530.0,%.1f 78.0,%.1f \"", y(100),
+                y(75), y(25), y(0));
+  EXPECT_NE(svg.find(want), std::string::npos) << svg;
+  // a band of the wrong length is not drawn
+  s.low = {0};
+  EXPECT_EQ(renderLinePlot({s}, o).find("<polygon"), std::string::npos);
+}

@@ -48,6 +48,7 @@ struct RuleAtNoise {
   double noise = 0.0;
   double expert_rate = 0.0, tuned_rate = 0.0;
   std::string expert_rule, tuned_rule;  // on one line; empty if the domain has no rules
+  SuccessCount expert, tuned;           // what the rates are of (their intervals)
 };
 
 struct NoiseEvaluationResult {

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nidplan/motion/motion_primitive.h"
@@ -71,6 +72,10 @@ std::vector<ScenarioOutcome> scenarioOutcomes(const TrialContext& context,
 struct SuccessCount {
   std::size_t runs = 0, successes = 0;
   double rate() const { return runs ? static_cast<double>(successes) / runs : 0.0; }
+  /// The Wilson score interval of the rate at 95% (Wilson, JASA 22, 1927; z = 1.959964): unlike
+  /// the normal approximation it stays inside [0, 1] and is not empty at 0 or all successes.
+  /// [0, 1] with no runs.
+  std::pair<double, double> wilson95() const;
 };
 
 /// `samples` trials on every scenario at noise level `noise`, on `threads` threads (0: all

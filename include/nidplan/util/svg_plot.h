@@ -10,6 +10,9 @@ struct PlotSeries {
   std::string name;
   std::vector<double> x, y;
   bool dashed = false;
+  /// A band around the line (e.g. a confidence interval): drawn shaded where both have a value
+  /// per point of x; empty for none.
+  std::vector<double> low = {}, high = {};
 };
 
 struct PlotOptions {
@@ -18,7 +21,8 @@ struct PlotOptions {
   int width = 720, height = 440;
 };
 
-/// A complete SVG document: axes with ticks, one polyline (with markers) per series, a legend.
+/// A complete SVG document: axes with ticks, one polyline (with markers and its band, if any) per
+/// series, a legend.
 /// Points that cannot be drawn (non-finite, or <= 0 on a log axis) are left out.
 std::string renderLinePlot(const std::vector<PlotSeries>& series, const PlotOptions& options);
 
