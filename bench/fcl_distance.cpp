@@ -1,5 +1,5 @@
-// What a motion plan's distance queries cost, and why the 20 ms grasp plan is out of
-// reach with FCL and the reference note's AICO. Two parts, in one run:
+// What a motion plan's distance queries cost, and why a 20 ms grasp plan is out of
+// reach with FCL and the reference layer's AICO. Two parts, in one run:
 //
 // 1. FCL's distance between the shapes our robot and scenes are made of, for poses within a
 //    proximity margin (0 to 4 cm apart, as the queries of a plan are): the finger-sized link
@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
   queryTable("link cylinder - box 10 x 6 x 20 cm", fcl::Boxd(0.1, 0.06, 0.2), md);
 
   md +=
-      "\nAICO on the grasp scenarios (expert precisions, the defaults of the reference note); "
+      "\nAICO on the grasp scenarios (expert precisions, AICO's default settings); "
       "the queries' cost at " +
       fmt("%.2f", per_query) +
       " us each (libccd, 1e-7, cylinder - cylinder above):\n\n"

@@ -52,7 +52,7 @@ motion::MotionPrimitive randomCandidate(const motion::MotionPrimitive& base, uti
   return tuning::withPrecisions(base, y);
 }
 
-// The motion layers: the reference note's AICO on FCL's distances, and the fast one.
+// The motion layers: the reference (AICO's sweeps on FCL's distances), and the fast one.
 motion::AicoOptions fastLayer() {
   motion::AicoOptions a;
   a.gauss_newton = 1;

@@ -1,7 +1,7 @@
 # Grasping a standing cylinder from the side (thesis 5.1): the grasp point to the cylinder's
 # centre, the hand's y axis along the cylinder (fingers close across it), the palm's axis level,
 # the fingers open, away from obstacles and joint limits. Expert precisions from the values of
-# Toussaint's group (reference note aico.md); the tunable ones are alpha.
+# Toussaint's group for pick-and-place; the tunable ones are alpha.
 # The grasp point is 2 cm beyond grasp_center along the palm axis: there the fingers, closing in
 # parallel, press on the cylinder with the middle of their distal links (nearer the palm their
 # proximal ends wedge it out of the hand). The hand first stops 8 cm back along its approach

@@ -1,5 +1,5 @@
-# Homing (thesis 5.3): back to the home posture, mid precision 1e-1 and end precision 1e1 as in
-# the reference note, away from obstacles and limits.
+# Homing (thesis 5.3): back to the home posture, mid precision 1e-1 and end precision 1e1 as
+# Toussaint's group sets them, away from obstacles and limits.
 action: homing  # the robot_table action this primitive executes
 arguments: []
 outcome: "home(R)"  # its desired outcome, as in domains/robot_table/rules.dat

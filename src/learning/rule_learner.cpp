@@ -382,7 +382,7 @@ class Learner {
     });
   }
 
-  // ExplainExamples: a rule for one experience no rule covers (reference note, section 4).
+  // ExplainExamples (Pasula et al., JAIR 2007): a rule for one experience no rule covers.
   std::vector<Rule> explain(std::size_t i) const {
     const Experience& e = ex_[i];
     Rule r;

@@ -97,8 +97,8 @@ struct Sweeper {
     b.row(t) = mean.transpose();
   }
 
-  // Relocation (reference note aico.md): move the linearisation point to the belief, clipped,
-  // and recompute the task message and the belief, while they differ.
+  // Relocation (docs/motion.md, "Kinematic AICO"): move the linearisation point to the belief,
+  // clipped, and recompute the task message and the belief, while they differ.
   void relocate(int t, int max_relocations) {
     for (int k = 0; k < max_relocations; ++k) {
       Eigen::VectorXd d = (b.row(t) - q_hat.row(t)).transpose();
@@ -136,8 +136,8 @@ struct Sweeper {
     }
   }
 
-  // Relinearises every step at `trajectory` and returns its cost (reference note aico.md:
-  // after a sweep, recompute all task messages and the cost), evaluating each task once.
+  // Relinearises every step at `trajectory` and returns its cost (as after each sweep: every
+  // task message and the cost recomputed), evaluating each task once.
   double linearisedAt(const Eigen::MatrixXd& trajectory) {
     q_hat = trajectory;
     double cost = 0.0;

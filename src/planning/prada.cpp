@@ -35,7 +35,7 @@ std::string noSensibleActionReason(std::size_t horizon, double threshold, std::s
 
 PradaPlanner::PradaPlanner(const PlanningTask& task, bool adaptive)
     : Planner(task), adaptive_(adaptive) {
-  // libPRADA's demo settings (reference/nid-rules-and-prada.md, section 1)
+  // libPRADA's demo settings (docs/planners.md, "The planners")
   params_ = util::ParameterSet(name());
   params_.declare("horizon", "length of the sampled action sequences", &horizon_, 1, 1000);
   params_.declare("samples", "number of sampled action sequences per decision", &samples_, 1, 1e8);

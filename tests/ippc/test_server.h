@@ -1,6 +1,6 @@
 #pragma once
-// A small IPPC server for the tests, following mdpsim's protocol as
-// reference/ppddl-and-ippc.md describes it: it simulates the converted problem with the rule
+// A small IPPC server for the tests, following mdpsim's protocol (the IPPC's server, as
+// docs/planners.md describes the client's side): it simulates the converted problem with the rule
 // simulator, sends states without static facts, enforces the turn limit, answers disabled and
 // unknown actions with the error that ends the round, and ends rounds and the session with
 // its own counts. It listens on 127.0.0.1 only, on an ephemeral port, and every wait is

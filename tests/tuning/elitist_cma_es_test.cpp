@@ -1,5 +1,6 @@
-// The elitist CMA-ES against the evaluation budgets of reference/cmaes.md (medians over seeded
-// runs of a faithful implementation), its constants, exact save/restore, and the box handling.
+// The elitist CMA-ES against evaluation budgets of a faithful implementation (medians over 51
+// seeded runs; docs/tuning.md, "The library"), its constants, exact save/restore, and the box
+// handling.
 
 #include "nidplan/tuning/elitist_cma_es.h"
 

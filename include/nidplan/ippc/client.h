@@ -1,5 +1,5 @@
 #pragma once
-// An IPPC client session (mdpsim's protocol, reference/ppddl-and-ippc.md): request a session
+// An IPPC client session (mdpsim's XML protocol, docs/planners.md): request a session
 // for a problem, then round after round let the planner choose the actions for the states the
 // server sends, until the server ends the round; then read the session's summary.
 

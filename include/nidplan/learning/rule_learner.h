@@ -1,11 +1,11 @@
 #pragma once
-// Learning NID rules from experience (Pasula, Zettlemoyer & Kaelbling, JAIR 29, 2007), as the
-// reference note (nid-rules-and-prada.md, section 4) records libPRADA's learner: a greedy search
+// Learning NID rules from experience (Pasula, Zettlemoyer & Kaelbling, JAIR 29, 2007), as
+// libPRADA's learner does it (docs/loop.md, "nidplan learn"): a greedy search
 // over rule sets from the default rule alone, by search operators picked at random by weight,
 // accepting the best proposal when it raises the score
 //   sum_i log L_i - alpha * sum over rules (#context literals + #outcome literals),
 // with each rule's outcomes fit to the experiences it covers (their changes abstracted into the
-// rule's variables, distinct ones merged, probabilities their frequencies, the note's p_min = 0
+// rule's variables, distinct ones merged, probabilities their frequencies, the p_min = 0
 // fit, not libPRADA's penalised optimisation; outcomes whose removal to noise raises the score
 // removed greedily) and the default rule's noise refit. An outcome explains an experience when
 // applying it to the state gives the next state.

@@ -1,6 +1,6 @@
 #pragma once
-// Kinematic AICO (Toussaint 2009, "Robot trajectory optimization using approximate
-// inference"), as in the reference note aico.md: forward and backward sweeps of Gaussian
+// Kinematic AICO (Toussaint, "Robot trajectory optimization using approximate inference",
+// ICML 2009), as Toussaint's group runs it: forward and backward sweeps of Gaussian
 // messages, task messages relinearised at the belief (relocation), adaptive damping, a
 // tolerance and an iteration limit.
 
@@ -22,7 +22,7 @@ struct AicoOptions {
   double max_step = 0.5;            // clip of one relocation step, per joint
   double terminal_precision = 1.0;  // V_T^-1 at t = T
   double start_precision = 1e10;    // S_0^-1: q_0 is fixed
-  // How the messages are solved: 0, the reference note's sweeps with relocation; 1, the whole
+  // How the messages are solved: 0, the paper's sweeps with relocation; 1, the whole
   // linearised trajectory at once per iteration (aico_gauss_newton.h), without relocation.
   int gauss_newton = 0;
   // The geometry of the proximity task maps: 0, the exact shapes (FCL's GJK); > 0, the links

@@ -1,6 +1,6 @@
 #pragma once
-// The Gaussian messages of kinematic AICO (Toussaint 2009; thesis eqs 2.7-2.13; reference note
-// aico.md), in canonical form, and the exact solve of a problem whose task messages are held
+// The Gaussian messages of kinematic AICO (Toussaint, ICML 2009; thesis eqs 2.7-2.13;
+// docs/motion.md), in canonical form, and the exact solve of a problem whose task messages are held
 // fixed: one forward and one backward pass give the MAP trajectory of that linearisation.
 
 #include <Eigen/Cholesky>
@@ -54,13 +54,13 @@ struct AicoBreakdown : std::runtime_error {
 };
 
 /// The forward and backward messages and the belief, in canonical form: a Gaussian message is
-/// kept as its precision P = S^-1 and P s (reference note aico.md: "all Gaussians in canonical
-/// form"). Holds the step metric W and scratch space, so a sweep allocates nothing.
+/// kept as its precision P = S^-1 and P s (canonical form: multiplying messages adds them).
+/// Holds the step metric W and scratch space, so a sweep allocates nothing.
 class MessagePasser {
  public:
   explicit MessagePasser(const Eigen::MatrixXd& step_metric);
 
-  /// One step of the forward (or, mirrored, backward) message (reference note aico.md):
+  /// One step of the forward (or, mirrored, backward) message (Toussaint, ICML 2009):
   /// Sbar = (S_prev^-1 + R_prev)^-1, s = Sbar (S_prev^-1 s_prev + r_prev), S = W^-1 + Sbar.
   /// With A = P_prev + R_prev, Woodbury's identity gives P = (W^-1 + A^-1)^-1 =
   /// W - W (A + W)^-1 W and P s = W (A + W)^-1 (h_prev + r_prev): one Cholesky factor of A + W

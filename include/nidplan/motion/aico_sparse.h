@@ -1,7 +1,7 @@
 #pragma once
 // The same linearised problem as AICO's messages, as one sparse block-tridiagonal system over
-// q_1 .. q_T (size T n), factorised by CHOLMOD's supernodal Cholesky (through Eigen). The
-// reference note aico.md: for fixed linearisations both give the same MAP trajectory; rai's
+// q_1 .. q_T (size T n), factorised by CHOLMOD's supernodal Cholesky (through Eigen). For
+// fixed linearisations both give the same MAP trajectory (tests/motion/aico_test.cpp); rai's
 // KOMO solves systems of this kind.
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// Joint limit task map (target 0), as in the reference note aico.md: with m = margin (hi - lo),
+// Joint limit task map (target 0), as in Toussaint's group's code: with m = margin (hi - lo),
 // y = sum over joints of max(0, (lo + m - q) / m) + max(0, (q - hi + m) / m); J = -1/m or +1/m
 // where a term is active. Continuous joints have no limits and add nothing.
 

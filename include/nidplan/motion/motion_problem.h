@@ -1,7 +1,7 @@
 #pragma once
 // A trajectory optimisation problem: q_0 .. q_T from a fixed q_0, a step metric W, and tasks,
 // each a task map with a target y*_t and a precision rho_t per time step (thesis eqs 4.2-4.5:
-// the targets make Phi, the precisions alpha). Cost (reference note aico.md):
+// the targets make Phi, the precisions alpha). Cost (Toussaint, ICML 2009):
 //   sum_t (q_t - q_{t-1})^T W (q_t - q_{t-1}) + sum_t sum_i rho_{i,t} |phi_i(q_t) - y*_{i,t}|^2.
 
 #include <Eigen/Core>
@@ -36,7 +36,7 @@ struct MotionProblem {
   double cost(KinematicWorld& world, const Eigen::MatrixXd& trajectory) const;
 };
 
-/// Precision schedules (reference note aico.md) and target schedules; all of length T + 1.
+/// Precision schedules (docs/formats.md, "Primitive YAML") and target schedules; all T + 1 long.
 namespace schedule {
 /// `mid` for 0 < t < T, `end` at t = T, 0 at t = 0 (q_0 is fixed).
 Eigen::VectorXd midEnd(int horizon, double mid, double end);

@@ -3,7 +3,7 @@
 // weighting each action by the probability that a rule which changes something uniquely
 // covers it; propagate the marginals by the factored frontier; keep the sequence of highest
 // discounted reward, sum_t gamma^t P(goal at t). A-PRADA then drops actions from the best
-// plan while the value rises (reference/nid-rules-and-prada.md, section 3).
+// plan while the value rises, up to three rounds.
 
 #include <memory>
 

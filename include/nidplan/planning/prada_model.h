@@ -2,7 +2,7 @@
 // PRADA's grounded dynamic Bayesian network (Lang & Toussaint, JAIR 2010, section 4): one
 // random variable per ground atom, the ground rules of every ground action, and approximate
 // inference by the factored frontier: marginals are propagated slice by slice for a sequence
-// of actions (reference/nid-rules-and-prada.md, section 3).
+// of actions (the factored frontier: Murphy & Weiss, UAI 2001).
 
 #include <vector>
 

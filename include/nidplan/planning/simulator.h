@@ -1,6 +1,6 @@
 #pragma once
 // The rule-based world simulator: samples a successor state from the rule that covers an action
-// (reference/nid-rules-and-prada.md, section 2), or lists the exact successor distribution.
+// (NID rules' semantics, docs/planners.md), or lists the exact successor distribution.
 
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Which rule covers a ground action in a state: the unique-covering-rule semantics of NID rules
-// (reference/nid-rules-and-prada.md, section 2). Matchers are compiled once per rule set.
+// (Lang & Toussaint, JAIR 2010; docs/planners.md). Matchers are compiled once per rule set.
 
 #include <string>
 #include <unordered_map>

@@ -1,6 +1,6 @@
 #pragma once
 // Computing derived symbols (conjunction, transitive closure, count, sum, avg, max) from the
-// atoms of a state (reference/nid-rules-and-prada.md, section 1: symbols file).
+// atoms of a state (their definitions: docs/formats.md, "Symbols").
 
 #include <utility>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // Symbols: the predicates, functions and actions of a relational domain, primitive or derived
-// (libPRADA's symbol kinds; reference/nid-rules-and-prada.md, section 1).
+// (libPRADA's symbol kinds; docs/formats.md, "Symbols").
 
 #include <cstdint>
 #include <optional>

@@ -3,7 +3,7 @@
 // Evolutionary Computation 15(1), 2007, section 3), the optimiser of the thesis (4.4, with
 // lambda = 40). One parent; lambda offspring from N(x, sigma^2 C); the success rule adapts sigma;
 // the best offspring replaces the parent when it is not worse, and then updates C through the
-// evolution path (reference/cmaes.md). Minimises. Ask/tell, so the lambda evaluations of a
+// evolution path p_c. Minimises. Ask/tell, so the lambda evaluations of a
 // generation can run in parallel, and the whole state can be saved and restored exactly.
 
 #include <Eigen/Dense>
