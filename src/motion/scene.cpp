@@ -100,7 +100,8 @@ Scene Scene::fromFile(const std::string& path) {
 
 namespace {
 
-// A scene that cannot be: objects inside each other or inside the robot at its start. A
+// A scene that cannot be: objects inside each other or inside the robot at its start, or
+// floating above what they stand on. A
 // cylinder sunk into the table would otherwise be planned for, and the user would learn it only
 // from the physics. Touching is fine (objects stand on the table); deeper than this is not.
 constexpr double kOverlapTolerance = 0.002;  // m
@@ -119,6 +120,29 @@ void checkPhysical(const Scene& scene, const std::vector<YAML::Node>& nodes, con
                              "': objects may touch, not overlap (tolerance 2 mm)");
       }
     }
+  // Objects rest on what is beneath them (a scene with a support has a "down"; without one, as
+  // the planar arm's walls in its plane, there is nothing to rest on). Held objects are the
+  // hand's, supports are fixed; a floating object would drop at the first physics step.
+  const bool supported =
+      std::any_of(scene.objects.begin(), scene.objects.end(),
+                  [](const SceneObject& o) { return o.role == ObjectRole::Support; });
+  for (std::size_t k = 0; supported && k < scene.objects.size(); ++k) {
+    const SceneObject& o = scene.objects[k];
+    if (o.role != ObjectRole::Target && o.role != ObjectRole::Obstacle)
+      continue;
+    const Resting rest = restingOn(scene, k);
+    if (rest.below < 0)
+      r.fail(nodes[k], "object '" + o.name +
+                           "' has nothing beneath it to rest on: free objects stand on a "
+                           "support or another object (tolerance 2 mm)");
+    if (rest.gap > kOverlapTolerance) {
+      char m[64];
+      std::snprintf(m, sizeof m, "%.3f m", rest.gap);
+      r.fail(nodes[k], "object '" + o.name + "' floats " + m + " above '" +
+                           scene.objects[rest.below].name +
+                           "': free objects rest on what is beneath them (tolerance 2 mm)");
+    }
+  }
   const auto [o, depth] = deepestRobotOverlap(scene);
   if (o >= 0 && depth > kOverlapTolerance) {
     char m[64];

@@ -2,6 +2,7 @@
 
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
 
@@ -27,6 +28,33 @@ double objectOverlap(const SceneObject& a, const SceneObject& b) {
   if (fcl::collide(&oa, &ob, request, result) == 0 || result.numContacts() == 0)
     return 0.0;
   return std::max(0.0, result.getContact(0).penetration_depth);
+}
+
+Resting restingOn(const Scene& scene, std::size_t object) {
+  const SceneObject& o = scene.objects.at(object);
+  fcl::CollisionObjectd oo(fclGeometry(o.shape), o.pose());
+  oo.computeAABB();
+  const fcl::AABBd& box = oo.getAABB();
+  Resting out;
+  for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+    const SceneObject& b = scene.objects[k];
+    if (k == object || b.role == ObjectRole::Held ||
+        b.pose().translation().z() >= o.pose().translation().z())
+      continue;
+    fcl::CollisionObjectd ob(fclGeometry(b.shape), b.pose());
+    ob.computeAABB();
+    const fcl::AABBd& under = ob.getAABB();
+    if (under.max_.x() < box.min_.x() || under.min_.x() > box.max_.x() ||
+        under.max_.y() < box.min_.y() || under.min_.y() > box.max_.y())
+      continue;  // beside it, not beneath
+    fcl::DistanceRequestd request;
+    request.gjk_solver_type = fcl::GST_LIBCCD;
+    fcl::DistanceResultd result;
+    const double gap = std::max(0.0, fcl::distance(&oo, &ob, request, result));
+    if (out.below < 0 || gap < out.gap)
+      out = {static_cast<int>(k), gap};
+  }
+  return out;
 }
 
 namespace {

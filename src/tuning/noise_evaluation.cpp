@@ -55,7 +55,11 @@ std::vector<NoiseLevelResult> resumedLevels(const detail::CheckpointFile& file,
   json cp;
   try {
     cp = file.read();
-    if (cp["version"].get<int>() != 1 || !cp.contains("levels") || !cp["levels"].is_array())
+    if (cp["version"].get<int>() == 1)  // its levels lack the physics-unstable counts
+      throw file.error(
+          "a checkpoint of an earlier nidplan (version 1, without the counts of physics-unstable "
+          "runs): run the evaluation again without --resume");
+    if (cp["version"].get<int>() != 2 || !cp.contains("levels") || !cp["levels"].is_array())
       throw file.error("not a checkpoint of nidplan evaluate");
     const std::string was = cp.value("key", std::string());
     if (was != key) {
@@ -72,17 +76,20 @@ std::vector<NoiseLevelResult> resumedLevels(const detail::CheckpointFile& file,
     auto damaged = [&](const std::string& why) { throw file.error(at + " " + why); };
     if (done.size() >= levels.size())
       damaged("is beyond the " + std::to_string(levels.size()) + " levels of --noise " + range);
-    if (!level.is_array() || level.size() != 4 ||
+    if (!level.is_array() || level.size() != 6 ||
         !std::all_of(level.begin(), level.end(),
                      [](const json& v) { return v.is_number_unsigned(); }))
-      damaged("is not [runs, successes] x 2 in counts");
-    const SuccessCount e{level[0].get<std::size_t>(), level[1].get<std::size_t>()},
-        t{level[2].get<std::size_t>(), level[3].get<std::size_t>()};
+      damaged("is not [runs, successes, physics unstable] x 2 in counts");
+    const SuccessCount e{level[0].get<std::size_t>(), level[1].get<std::size_t>(),
+                         level[2].get<std::size_t>()},
+        t{level[3].get<std::size_t>(), level[4].get<std::size_t>(), level[5].get<std::size_t>()};
     if (e.runs != runs_per_level || t.runs != runs_per_level)
       damaged("holds " + std::to_string(e.runs) + " and " + std::to_string(t.runs) +
               " runs, not the " + std::to_string(runs_per_level) + " of its scenarios x samples");
     if (e.successes > runs_per_level || t.successes > runs_per_level)
       damaged("holds more successes than runs");
+    if (e.unstable > runs_per_level || t.unstable > runs_per_level)
+      damaged("holds more physics-unstable runs than runs");
     done.push_back({levels[done.size()], e, t});
   }
   return done;
@@ -92,8 +99,9 @@ void writeCheckpoint(const detail::CheckpointFile& file, const std::string& key,
                      const std::vector<NoiseLevelResult>& done) {
   json levels = json::array();
   for (const NoiseLevelResult& l : done)
-    levels.push_back({l.expert.runs, l.expert.successes, l.tuned.runs, l.tuned.successes});
-  file.write(json{{"version", 1}, {"key", key}, {"levels", levels}});
+    levels.push_back({l.expert.runs, l.expert.successes, l.expert.unstable, l.tuned.runs,
+                      l.tuned.successes, l.tuned.unstable});
+  file.write(json{{"version", 2}, {"key", key}, {"levels", levels}});
 }
 
 // Thesis tables 5.4 and 5.5: the action's rule with the rates measured at each rules_at level.

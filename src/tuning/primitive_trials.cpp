@@ -125,16 +125,19 @@ SuccessCount measureSuccess(const TrialContext& context, const motion::MotionPri
   if (samples < 1)
     throw util::InputError("at least one sample per scenario is needed");
   const std::size_t per = static_cast<std::size_t>(samples), n = context.scenes.size() * per;
-  std::vector<char> ok(n, 0);
+  std::vector<char> ok(n, 0), unstable(n, 0);
   util::ThreadPool pool(threads);
   pool.parallelFor(n, [&](std::size_t j) {
-    ok[j] = runScenario(context, primitive, j / per, noise, util::Rng::derive(seed, j),
-                        util::Rng::derive(seed + 1, j))
-                .success;
+    const sim::TrialResult t =
+        runScenario(context, primitive, j / per, noise, util::Rng::derive(seed, j),
+                    util::Rng::derive(seed + 1, j));
+    ok[j] = t.success;
+    unstable[j] = t.unstable();
   });
   SuccessCount c;
   c.runs = n;
   c.successes = static_cast<std::size_t>(std::count(ok.begin(), ok.end(), 1));
+  c.unstable = static_cast<std::size_t>(std::count(unstable.begin(), unstable.end(), 1));
   return c;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "nidplan/motion/kinematics.h"
+#include "nidplan/motion/scene_contacts.h"
 #include "nidplan/util/error.h"
 
 namespace nidplan::motion {
@@ -77,8 +78,34 @@ INSTANTIATE_TEST_SUITE_P(
                       BadScene{"bad_sunk_cylinder.yaml", 7,
                                "object 'cyl1' is 0.045 m deep in 'table': objects may touch, not "
                                "overlap"},
+                      BadScene{"bad_floating_cylinder.yaml", 9,
+                               "object 'cyl1' floats 0.035 m above 'table': free objects rest on "
+                               "what is beneath them (tolerance 2 mm)"},
+                      BadScene{"bad_beside_table.yaml", 7,
+                               "object 'cyl1' has nothing beneath it to rest on"},
                       BadScene{"bad_object_in_robot.yaml", 5,
                                "object 'ball' overlaps the robot at its start by"}));
+
+// Resting is on what is beneath, not on the table alone: a cylinder on a box on the table reads,
+// each resting on the nearest object beneath it; the box raised 2.5 mm floats 2.5 mm.
+TEST(Scene, AnObjectRestsOnWhatIsBeneathIt) {
+  Scene s = Scene::fromFile(kScenes + "stacked_on_box.yaml");
+  const auto index = [&](const std::string& name) {
+    for (std::size_t k = 0; k < s.objects.size(); ++k)
+      if (s.objects[k].name == name)
+        return k;
+    return s.objects.size();
+  };
+  const Resting cyl = restingOn(s, index("cyl1")), box = restingOn(s, index("box1"));
+  ASSERT_GE(cyl.below, 0);
+  EXPECT_EQ(s.objects[cyl.below].name, "box1");
+  EXPECT_LT(cyl.gap, 1e-4);
+  ASSERT_GE(box.below, 0);
+  EXPECT_EQ(s.objects[box.below].name, "table");
+  s.objects[index("box1")].shape.origin.translation().z() += 0.0025;
+  EXPECT_NEAR(restingOn(s, index("box1")).gap, 0.0025, 1e-4);
+  EXPECT_EQ(restingOn(s, index("table")).below, -1);  // nothing is beneath the table
+}
 
 TEST(Scene, AHeldObjectSitsInItsLinkAtTheStart) {
   const Scene s = Scene::fromFile(kScenes + "held_scene.yaml");

@@ -7,6 +7,7 @@
 #include "nidplan/sim/finger_closing.h"
 #include "nidplan/util/error.h"
 #include "sim/scene_builders.h"
+#include "support/drop_scene.h"
 
 namespace nidplan::sim {
 namespace {
@@ -39,7 +40,7 @@ ObservationSettings homeAt(const motion::Scene& scene) {
 
 TEST(ObservedState, DroppedObjectsSettleAndStandOnTheTable) {
   const relational::Domain domain = robotTable();
-  const motion::Scene scene = motion::Scene::fromFile(NIDPLAN_TEST_DATA "/sim/drop_scene.yaml");
+  const motion::Scene scene = nidplan::testing::dropScene();
   PhysicsWorld world(scene);
   // falling, 5 cm above the table: on(a table) does not hold yet
   const ObservedState before = observeState(world, domain, homeAt(scene));

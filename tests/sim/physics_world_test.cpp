@@ -8,13 +8,12 @@
 #include "nidplan/motion/kinematics.h"
 #include "nidplan/motion/scene.h"
 #include "nidplan/util/error.h"
+#include "support/drop_scene.h"
 
 namespace nidplan::sim {
 namespace {
 
-motion::Scene dropScene() {
-  return motion::Scene::fromFile(NIDPLAN_TEST_DATA "/sim/drop_scene.yaml");
-}
+using nidplan::testing::dropScene;
 
 TEST(PhysicsWorld, BuildsOneBodyPerShapedLinkAndObject) {
   const motion::Scene scene = dropScene();

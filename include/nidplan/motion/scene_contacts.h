@@ -17,6 +17,16 @@ bool objectsTouch(const SceneObject& a, const SceneObject& b);
 /// they are apart or only touch (a cylinder standing on the table).
 double objectOverlap(const SceneObject& a, const SceneObject& b);
 
+/// What a free object stands on: `below`, the index of the nearest object beneath it (one whose
+/// centre is lower and whose horizontal extent overlaps this one's; a held object is none), and
+/// `gap`, the least distance to such an object (0 when they touch). {-1, 0}: nothing is beneath
+/// it.
+struct Resting {
+  int below = -1;
+  double gap = 0.0;
+};
+Resting restingOn(const Scene& scene, std::size_t object);
+
 /// The deepest overlap of a target or obstacle object with a link of the robot at the
 /// scene's start: the object's index and the depth; {-1, 0} if none overlaps.
 std::pair<int, double> deepestRobotOverlap(const Scene& scene);

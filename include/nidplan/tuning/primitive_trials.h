@@ -70,6 +70,7 @@ std::vector<ScenarioOutcome> scenarioOutcomes(const TrialContext& context,
 
 struct SuccessCount {
   std::size_t runs = 0, successes = 0;
+  std::size_t unstable = 0;  // runs whose physics blew up (sim::TrialResult::unstable)
   double rate() const { return runs ? static_cast<double>(successes) / runs : 0.0; }
 };
 

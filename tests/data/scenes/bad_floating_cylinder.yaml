@@ -1,0 +1,9 @@
+# A cylinder 3.5 cm above the table (its bottom at 0.335, the table's top at 0.3); the box
+# beside it stands on the table.
+robot:
+  file: ../../../primitives/robots/lwr_sdh.urdf
+  start: {a2: 0.3, a4: 1.6, a6: -0.6}
+table: {size: [0.6, 0.9, 0.05], position: [0.75, 0, 0.275]}
+objects:
+  - {name: box1, shape: box, size: [0.1, 0.1, 0.06], position: [0.65, -0.25, 0.33], role: target}
+  - {name: cyl1, shape: cylinder, size: [0.03, 0.15], position: [0.65, 0, 0.41], role: target}
