@@ -45,6 +45,26 @@ void identifyOutcome(
         step.desired_outcome = static_cast<int>(*k);
 }
 
+// For a domain object the world lacks (renamed?): the world's objects that the domain's start
+// state does not name, as "; the world has 'cc', not in the domain's state".
+std::string worldOnlyObjects(const relational::Domain& domain, const motion::Scene& world) {
+  std::vector<bool> named(domain.objects.size(), false);
+  for (const relational::GroundAtom a : domain.state.facts())
+    for (int k = 0; k < domain.symbols[relational::atomSymbol(a)].arity; ++k)
+      if (relational::atomArg(a, k) < named.size())
+        named[relational::atomArg(a, k)] = true;
+  std::string list;
+  std::size_t n = 0;
+  for (const motion::SceneObject& o : world.objects) {
+    const auto i = domain.objects.find(o.name);
+    if (!i || !named[*i]) {
+      list += (list.empty() ? "'" : ", '") + o.name + "'";
+      ++n;
+    }
+  }
+  return n == 0 ? std::string() : "; the world has " + list + ", not in the domain's state";
+}
+
 }  // namespace
 
 void checkLoopInputs(const relational::Domain& domain, const ActionPrimitives& primitives,
@@ -58,7 +78,8 @@ void checkLoopInputs(const relational::Domain& domain, const ActionPrimitives& p
     const std::string& name = domain.objects.name(static_cast<relational::ObjectIndex>(i));
     if (name != robot && !world.hasObject(name))
       throw util::InputError(util::SourceLocation{world.file, 0, 0},
-                             "the domain's object '" + name + "' is not in the world");
+                             "the domain's object '" + name + "' is not in the world" +
+                                 worldOnlyObjects(domain, world));
   }
   const std::vector<std::string> missing = primitives.withoutPrimitive(domain);
   if (!missing.empty()) {

@@ -1,5 +1,7 @@
 #include "nidplan/agent/rule_export.h"
 
+#include <optional>
+
 #include "nidplan/agent/primitive_folder.h"
 #include "nidplan/relational/io/prada_files.h"
 #include "nidplan/tuning/primitive_trials.h"
@@ -24,7 +26,65 @@ std::vector<std::string> inputFiles(const RuleExportSettings& s,
   return inputs;
 }
 
+// What a scene offers a primitive's arguments: its targets, and whether the hand holds one.
+struct SceneArguments {
+  std::size_t targets = 0;
+  bool holds = false;
+};
+
+SceneArguments argumentsOf(const motion::Scene& scene) {
+  SceneArguments a;
+  for (const motion::SceneObject& o : scene.objects) {
+    a.targets += o.role == motion::ObjectRole::Target;
+    a.holds = a.holds || o.role == motion::ObjectRole::Held;
+  }
+  return a;
+}
+
+// Each primitive's scenario files: its own, or those of the user's that are for it. A user's
+// scenario no primitive is for is refused: it would be measured for nothing, in silence.
+std::vector<std::vector<std::string>> scenariosOfPrimitives(
+    const RuleExportSettings& s, const std::vector<FolderPrimitive>& primitives) {
+  std::vector<std::vector<std::string>> out;
+  if (s.scenarios.empty()) {
+    for (const FolderPrimitive& fp : primitives)
+      out.push_back(fp.primitive.scenarioFiles());
+    return out;
+  }
+  out.resize(primitives.size());
+  for (const std::string& file : tuning::expandScenarioPaths(s.scenarios)) {
+    const motion::Scene scene = motion::Scene::fromFile(file);
+    bool used = false;
+    for (std::size_t i = 0; i < primitives.size(); ++i)
+      if (scenarioIsFor(primitives[i].primitive, scene)) {
+        out[i].push_back(file);
+        used = true;
+      }
+    if (!used) {
+      std::string actions;
+      for (const FolderPrimitive& fp : primitives)
+        actions += (actions.empty() ? "" : ", ") + fp.primitive.action() + " (" +
+                   std::to_string(fp.primitive.arguments().size() -
+                                  (fp.primitive.heldArgument().empty() ? 0 : 1)) +
+                   (fp.primitive.heldArgument().empty() ? " targets, nothing in the hand)"
+                                                        : " targets and an object in the hand)");
+      const SceneArguments a = argumentsOf(scene);
+      throw util::InputError(util::SourceLocation{file, 0, 0},
+                             "no primitive of " + s.primitives + " is for this scenario: it has " +
+                                 std::to_string(a.targets) + " targets and " +
+                                 (a.holds ? "an object" : "nothing") + " in the hand; " + actions);
+    }
+  }
+  return out;
+}
+
 }  // namespace
+
+bool scenarioIsFor(const motion::MotionPrimitive& primitive, const motion::Scene& scene) {
+  const SceneArguments a = argumentsOf(scene);
+  const bool held = !primitive.heldArgument().empty();
+  return a.holds == held && a.targets + (held ? 1 : 0) == primitive.arguments().size();
+}
 
 std::vector<MeasuredRate> exportRules(const RuleExportSettings& s,
                                       const std::function<void(const MeasuredRate&)>& measured) {
@@ -39,14 +99,21 @@ std::vector<MeasuredRate> exportRules(const RuleExportSettings& s,
   const std::vector<FolderPrimitive> primitives =
       loadPrimitiveFolder(s.primitives, s.tuned, symbols);
   util::checkNotAnInput(s.target, inputFiles(s, primitives));
+  if (primitives.empty())
+    throw util::InputError(s.primitives + ": no primitive executes an action of " + symbols_file);
   // every primitive's scenarios loaded, and drawn under the noise, before the first trial
-  std::vector<tuning::TrialContext> contexts;
-  for (const FolderPrimitive& fp : primitives) {
+  const std::vector<std::vector<std::string>> scenarios = scenariosOfPrimitives(s, primitives);
+  std::vector<std::optional<tuning::TrialContext>> contexts;
+  for (std::size_t i = 0; i < primitives.size(); ++i) {
+    const FolderPrimitive& fp = primitives[i];
     const motion::MotionPrimitive& p = fp.primitive;
+    contexts.emplace_back();
+    if (scenarios[i].empty())
+      continue;  // none of the user's scenarios is for it
     // the action's rule is the one in the domain folder, whatever domain the primitive names
-    contexts.push_back(tuning::TrialContext::load(p, p.scenarioFiles(), s.domain, s.trial));
-    util::checkNotAnInput(s.target, tuning::sceneFiles(p.scenarioFiles(), contexts.back()));
-    tuning::checkNoiseLevel(contexts.back(), s.noise, samples,
+    contexts.back() = tuning::TrialContext::load(p, scenarios[i], s.domain, s.trial);
+    util::checkNotAnInput(s.target, tuning::sceneFiles(scenarios[i], *contexts.back()));
+    tuning::checkNoiseLevel(*contexts.back(), s.noise, samples,
                             util::Rng::derive(s.seed, fp.file_index));
   }
   std::vector<MeasuredRate> out;
@@ -54,15 +121,19 @@ std::vector<MeasuredRate> exportRules(const RuleExportSettings& s,
   for (std::size_t i = 0; i < primitives.size(); ++i) {
     const FolderPrimitive& fp = primitives[i];
     const motion::MotionPrimitive& p = fp.primitive;
+    if (!contexts[i]) {
+      out.push_back({p.action(), p.outcome(), 0, 0, 0.0});
+      if (measured)
+        measured(out.back());
+      continue;
+    }
     const tuning::SuccessCount c = tuning::measureSuccess(
-        contexts[i], p, s.noise, samples, util::Rng::derive(s.seed, fp.file_index), s.threads);
+        *contexts[i], p, s.noise, samples, util::Rng::derive(s.seed, fp.file_index), s.threads);
     rates.push_back({p.action(), p.outcome(), c.rate()});
-    out.push_back({p.action(), p.outcome(), c.runs, c.rate()});
+    out.push_back({p.action(), p.outcome(), c.runs, c.unstable, c.rate()});
     if (measured)
       measured(out.back());
   }
-  if (rates.empty())
-    throw util::InputError(s.primitives + ": no primitive executes an action of " + symbols_file);
   tuning::applySuccessRates(rules, symbols, rates);
   util::writeFileAtomically(s.target, relational::io::writeRules(rules, symbols, objects));
   return out;

@@ -159,7 +159,8 @@ TEST(EvaluateCommand, ResumedRunEndsAsTheUninterruptedOne) {
   // counts that no run of these settings writes (2 scenarios x 2 samples = 4 runs a level):
   // refused before any trial, the results of the finished run left as they were
   cp["key"] = key;
-  for (const char* level : {"[4, 5, 4, 4]", "[4, -1, 4, 4]", "[3, 1, 4, 4]", "[4, 1.5, 4, 4]"}) {
+  for (const char* level : {"[4, 5, 0, 4, 4, 0]", "[4, -1, 0, 4, 4, 0]", "[3, 1, 0, 4, 4, 0]",
+                            "[4, 1.5, 0, 4, 4, 0]", "[4, 1, 0, 4, 4, 5]", "[4, 1, 4, 4]"}) {
     SCOPED_TRACE(level);
     cp["levels"] = nlohmann::json::array({nlohmann::json::parse(level)});
     std::ofstream(checkpoint) << cp.dump();
@@ -169,6 +170,14 @@ TEST(EvaluateCommand, ResumedRunEndsAsTheUninterruptedOne) {
         << r.err;
     EXPECT_EQ(nidplan::testing::readText(out + "/success_by_noise.csv"), csv);
   }
+  // a checkpoint of an earlier nidplan, whose levels have no physics-unstable counts
+  cp["version"] = 1;
+  cp["levels"] = nlohmann::json::array({nlohmann::json::parse("[4, 1, 4, 4]")});
+  std::ofstream(checkpoint) << cp.dump();
+  const auto earlier = nidplan::testing::runNidplan(args + " --resume");
+  EXPECT_EQ(earlier.code, 2);
+  EXPECT_NE(earlier.err.find("a checkpoint of an earlier nidplan (version 1"), std::string::npos)
+      << earlier.err;
   std::ofstream(checkpoint) << "[1]";
   const auto damaged = nidplan::testing::runNidplan(args + " --resume");
   EXPECT_EQ(damaged.code, 2);
@@ -250,5 +259,34 @@ TEST(EvaluateCommand, TunedTakesActionEqualsFileAsExportRulesAndRunDo) {
   EXPECT_EQ(wrong.code, 2);
   EXPECT_NE(wrong.err.find("executes homing, not graspCylinder"), std::string::npos) << wrong.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/c"));
+  std::filesystem::remove_all(dir);
+}
+
+// Physics blow-ups are counted apart: in grasp_2 the fingers throw cyl2 (an unstable
+// simulation), grasp_1 runs quietly; expert and tuned (the same precisions here) each run both.
+TEST(EvaluateCommand, CountsPhysicsUnstableRunsApart) {
+  const std::string dir =
+      ::testing::TempDir() + "nidplan-evaluate-unstable-" + std::to_string(::getpid());
+  const auto r = nidplan::testing::runNidplan(
+      "evaluate " + kPrimitives + "grasp_cylinder.yaml --scenarios " + kPrimitives +
+      "scenarios/grasp_1.yaml " + kPrimitives +
+      "scenarios/grasp_2.yaml --noise 0:0:1 --motion-planner aico --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("   noise   runs   expert    tuned  unstable\n"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("   0.000      2    0.000    0.000       1/1\n"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\n2 of 4 runs physics unstable (an object blew up in the simulation; "
+                       "counted as failures)\n"),
+            std::string::npos)
+      << r.out;
+  // the checkpoint keeps the counts, so a resumed evaluation reports them too
+  const auto resumed = nidplan::testing::runNidplan(
+      "evaluate " + kPrimitives + "grasp_cylinder.yaml --scenarios " + kPrimitives +
+      "scenarios/grasp_1.yaml " + kPrimitives +
+      "scenarios/grasp_2.yaml --noise 0:0:1 --motion-planner aico --resume --out " + dir);
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("0 of 1 noise levels to run in this call"), std::string::npos);
+  EXPECT_NE(resumed.out.find("\n2 of 4 runs physics unstable"), std::string::npos) << resumed.out;
   std::filesystem::remove_all(dir);
 }

@@ -133,3 +133,46 @@ TEST(ExportRulesCommand, BadPrimitivesFolderTunedActionSamplesAndTargetAreRefuse
   EXPECT_EQ(nidplan::testing::readText(kSource + "/domains/robot_table/rules.dat"), rules);
   std::filesystem::remove_all(dir);
 }
+
+// A user's own scenarios: each primitive measured on those whose targets and held object bind
+// its arguments (two grasp scenarios: the grasp alone, on 2 runs instead of its own 6; placing
+// and homing keep their rules), the physics blow-up in grasp_2 counted apart; a scenario no
+// primitive is for (the loop's world: two targets, nothing in the hand) is refused at its file.
+TEST(ExportRulesCommand, MeasuresTheGivenScenarios) {
+  const std::string dir =
+      ::testing::TempDir() + "nidplan-export-scenarios-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string call = "export-rules " + kSource + "/domains/robot_table --primitives " +
+                           kSource + "/primitives --planner aico --scenarios " + kSource +
+                           "/primitives/scenarios/grasp_1.yaml " + kSource +
+                           "/primitives/scenarios/grasp_2.yaml";
+  const auto r = nidplan::testing::runNidplan(call + " -o " + dir + "/rules.dat");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(
+      r.out.find(
+          "\ngraspCylinder    inhand(X) -on(X Y) -home(R)                 2  0.000         1\n"),
+      std::string::npos)
+      << r.out;
+  for (const char* kept : {"placeCylinder", "homing"}) {
+    const std::size_t at = r.out.find(std::string("\n") + kept + " ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    EXPECT_NE(r.out.substr(at, r.out.find('\n', at + 1) - at)
+                  .find("(no --scenarios scenario is for it: its rule is kept)"),
+              std::string::npos)
+        << r.out;
+  }
+  EXPECT_NE(r.out.find("\n1 of 2 runs physics unstable"), std::string::npos) << r.out;
+  const std::string rules = nidplan::testing::readText(dir + "/rules.dat");
+  EXPECT_EQ(rules.find("0.5 inhand(X)"), std::string::npos) << rules;           // measured: s = 0
+  EXPECT_NE(rules.find("0.5 on(X Y) -inhand(X)"), std::string::npos) << rules;  // kept
+  const auto unbound = nidplan::testing::runNidplan(
+      call + " " + kSource + "/primitives/worlds/robot_table.yaml -o " + dir + "/other.dat");
+  EXPECT_EQ(unbound.code, 2);
+  EXPECT_NE(unbound.err.find("/primitives/worlds/robot_table.yaml: no primitive of " + kSource +
+                             "/primitives is for this scenario: it has 2 targets and nothing in "
+                             "the hand; "),
+            std::string::npos)
+      << unbound.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/other.dat"));
+  std::filesystem::remove_all(dir);
+}

@@ -267,8 +267,8 @@ TEST(MotionCommand, ExecuteReportsContactsTheGraspTestAndTheObservedState) {
   ASSERT_EQ(r.code, shipped("grasp_1").executed ? 0 : 1) << r.out << r.err;
   EXPECT_NE(r.out.find("executed in Bullet: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("grasp test on cyl1: g = "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("observed start: [table cyl1 cyl2 robot]"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("on(cyl1 table)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\nobserved start: on(cyl1 table) on(cyl2 table) "), std::string::npos)
+      << r.out;
   EXPECT_EQ(r.code == 0, r.out.find("action succeeded") != std::string::npos) << r.out;
   // homing, with the primitive's own domain: observed to reach home, exit code 0
   const auto h = nidplan::testing::runNidplan("motion " + kPrimitives + "homing.yaml " +
@@ -283,4 +283,22 @@ TEST(MotionCommand, ExecuteReportsContactsTheGraspTestAndTheObservedState) {
       nidplan::testing::runNidplan("motion " + kPrimitives + "grasp_cylinder.yaml " + kPrimitives +
                                    "scenarios/grasp_1.yaml --execute --json");
   EXPECT_EQ(j.code, 2);
+}
+
+// A start the action's rule does not cover (the cylinder stands on a box, the rule grasps from
+// the table) is said in one line, the observed start state on its own line above it.
+TEST(MotionCommand, AStartNoRuleCoversIsReportedWithTheObservedStartOnItsOwnLine) {
+  const auto r = nidplan::testing::runNidplan(
+      "motion " + kPrimitives + "grasp_cylinder.yaml " + std::string(NIDPLAN_TEST_DATA) +
+      "/scenes/stacked_on_box.yaml --planner aico --execute");
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("\nobserved start: on(cyl1 box1) on(box1 table) cylinder(cyl1) "
+                       "table(table) home(robot) robot(robot)\nobserved end:   "),
+            std::string::npos)
+      << r.out;
+  const std::size_t failed = r.out.find("\naction failed:\n");
+  ASSERT_NE(failed, std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(") covers graspCylinder(cyl1) in the observed start state\n", failed),
+            std::string::npos)
+      << r.out;
 }

@@ -91,6 +91,35 @@ TEST(RunCommand, OutOfStepsIsNotSolved) {
   EXPECT_NE(r.out.find("out of steps after 1 actions"), std::string::npos) << r.out;
 }
 
+// The objects are the world's: a goal about d, which the world has and the domain's state file
+// lacks, is accepted (here it holds at the start: on(d table)), and the observed start, on its
+// own line, names d; a renamed object's message names the world's object the domain lacks.
+TEST(RunCommand, TakesTheObjectsFromTheWorld) {
+  const std::string worlds = kSource + "/tests/data/worlds/";
+  const auto r =
+      nidplan::testing::runNidplan("run " + kSource + "/domains/robot_table --world " + worlds +
+                                   "robot_table_with_d.yaml --primitives " + kSource +
+                                   "/primitives --reward " + worlds + "reward_d_on_table.dat");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const std::size_t start = r.out.find("\nobserved start: ");
+  ASSERT_NE(start, std::string::npos) << r.out;
+  const std::string line = r.out.substr(start + 1, r.out.find('\n', start + 1) - start - 1);
+  EXPECT_NE(line.find("on(d table)"), std::string::npos) << line;
+  EXPECT_NE(line.find("cylinder(d)"), std::string::npos) << line;
+  EXPECT_NE(r.out.find("(the state file's start differs by: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("goal reached after 0 actions"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("not in the domain, physics only"), std::string::npos) << r.out;
+  const auto renamed = nidplan::testing::runNidplan(
+      "run " + kSource + "/domains/robot_table --world " + worlds +
+      "robot_table_renamed_c.yaml --primitives " + kSource + "/primitives");
+  EXPECT_EQ(renamed.code, 2);
+  EXPECT_EQ(renamed.out, "");
+  EXPECT_NE(renamed.err.find("robot_table_renamed_c.yaml: the domain's object 'c' is not in the "
+                             "world; the world has 'cc', not in the domain's state\n"),
+            std::string::npos)
+      << renamed.err;
+}
+
 TEST(RunCommand, BadInputIsAnInputError) {
   auto r = nidplan::testing::runNidplan("run " + kSource + "/domains/robot_table --world " +
                                         kSource + "/tests/data/worlds/robot_table_without_c.yaml" +

@@ -56,15 +56,23 @@ int run(const EvaluateOptions& o) {
         std::fprintf(stderr, "nidplan evaluate: %zu of %zu noise levels to run in this call\n",
                      to_run, total);
       });
-  std::printf("%8s %6s %8s %8s\n", "noise", "runs", "expert", "tuned");
+  // physics-unstable runs (expert/tuned) apart: a blow-up of the simulation, not of the motion
+  std::printf("%8s %6s %8s %8s %9s\n", "noise", "runs", "expert", "tuned", "unstable");
+  std::size_t runs = 0, unstable = 0;
   for (const tuning::NoiseLevelResult& l : r.levels) {
     const double re = l.expert.rate(), rt = l.tuned.rate();
-    std::printf("%8.3f %6zu %8.3f %8.3f\n", l.noise, l.expert.runs, re, rt);
+    const std::string u =
+        std::to_string(l.expert.unstable) + "/" + std::to_string(l.tuned.unstable);
+    std::printf("%8.3f %6zu %8.3f %8.3f %9s\n", l.noise, l.expert.runs, re, rt, u.c_str());
+    runs += l.expert.runs + l.tuned.runs;
+    unstable += l.expert.unstable + l.tuned.unstable;
     for (const tuning::RuleAtNoise& rule : r.rules)
       if (rule.noise == l.noise)
         std::printf("  rule at noise %g: %s: %s  -> expert %.2f / tuned %.2f, noise %.2f / %.2f\n",
                     l.noise, r.action.c_str(), r.outcome.c_str(), re, rt, 1 - re, 1 - rt);
   }
+  std::printf("%zu of %zu runs physics unstable%s\n", unstable, runs,
+              unstable ? " (an object blew up in the simulation; counted as failures)" : "");
   std::printf("wrote %s/success_by_noise.{csv,svg}%s (%s)\n", r.out.c_str(),
               r.rules_file ? " and rules.md" : "",
               o.motion_only ? "success from the trajectory's measures alone" : "physics trials");

@@ -22,6 +22,7 @@ struct ExportOptions {
   double noise = 0.0;
   int samples = 0;                 // runs per scenario; 0: 1 without noise, 10 with
   std::vector<std::string> tuned;  // ACTION=PRECISIONS_FILE
+  std::vector<std::string> scenarios;
   std::string planner = "aico";
   std::uint64_t seed = 1;
   std::size_t threads = 0;
@@ -38,6 +39,7 @@ int run(const ExportOptions& o) {
   s.domain = o.domain;
   s.primitives = o.primitives;
   s.tuned = agent::parseTunedOptions(o.tuned);
+  s.scenarios = o.scenarios;
   s.noise = o.noise;
   s.samples = o.samples;
   s.trial = o.motion.trialSettings(o.planner, o.motion_only);
@@ -45,12 +47,24 @@ int run(const ExportOptions& o) {
   s.threads = o.threads;
   s.target = o.in_place ? o.domain + "/rules.dat" : o.out;
   bool header = false;
-  agent::exportRules(s, [&header](const agent::MeasuredRate& r) {
+  std::size_t runs = 0, unstable = 0;
+  agent::exportRules(s, [&](const agent::MeasuredRate& r) {
     if (!header)
-      std::printf("%-16s %-36s %8s %6s\n", "action", "desired outcome", "runs", "s");
+      std::printf("%-16s %-36s %8s %6s %9s\n", "action", "desired outcome", "runs", "s",
+                  "unstable");
     header = true;
-    std::printf("%-16s %-36s %8zu %6.3f\n", r.action.c_str(), r.outcome.c_str(), r.runs, r.rate);
+    if (r.runs == 0) {
+      std::printf("%-16s %-36s %8s   (no --scenarios scenario is for it: its rule is kept)\n",
+                  r.action.c_str(), r.outcome.c_str(), "-");
+      return;
+    }
+    std::printf("%-16s %-36s %8zu %6.3f %9zu\n", r.action.c_str(), r.outcome.c_str(), r.runs,
+                r.rate, r.unstable);
+    runs += r.runs;
+    unstable += r.unstable;
   });
+  std::printf("%zu of %zu runs physics unstable%s\n", unstable, runs,
+              unstable ? " (an object blew up in the simulation; counted as failures)" : "");
   std::printf("wrote %s (noise %g; %s)\n", s.target.c_str(), o.noise,
               o.motion_only ? "success from the trajectory's measures alone" : "physics trials");
   return kSolved;
@@ -67,6 +81,10 @@ Subcommand addExportRulesCommand(CLI::App& app) {
   addNoiseLevelOption(sub, &o->noise, "uniform noise on the objects' x and y in each run");
   sub->add_option("--samples", o->samples, "runs per scenario (default 1, or 10 with noise)")
       ->check(kNonNegative);
+  sub->add_option("--scenarios", o->scenarios,
+                  "measure on these scenario files (or folders of them) instead of each "
+                  "primitive's own: each primitive on those whose targets and held object bind its "
+                  "arguments");
   sub->add_option("--tuned", o->tuned,
                   "use tuned precisions for an action: ACTION=PRECISIONS_FILE");
   sub->add_option("--planner,--motion-planner", o->planner, "aico, ompl or aico+ompl")

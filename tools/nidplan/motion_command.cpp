@@ -53,12 +53,14 @@ void printTrial(const sim::TrialResult& t) {
     if (t.grasp)
       std::printf("grasp test on %s: g = %d steps%s\n", t.grasp_object.c_str(), t.grasp->g,
                   t.grasp->held ? " (held to the end)" : "");
-    std::printf(
-        "observed start: %s",
-        relational::io::writeState(t.observed_start, t.domain.symbols, t.domain.objects).c_str());
-    std::printf(
-        "observed end:   %s",
-        relational::io::writeState(t.observed_end, t.domain.symbols, t.domain.objects).c_str());
+    // each state on its own line, which a failure below ("... in the observed start state")
+    // refers to
+    std::printf("observed start: %s\n", relational::io::writeStateLiterals(
+                                            t.observed_start, t.domain.symbols, t.domain.objects)
+                                            .c_str());
+    std::printf("observed end:   %s\n", relational::io::writeStateLiterals(
+                                            t.observed_end, t.domain.symbols, t.domain.objects)
+                                            .c_str());
   }
   std::printf("action %s\n", t.success ? "succeeded" : "failed:");
   for (const std::string& f : t.failures)

@@ -61,6 +61,7 @@ LoadedProblem loadProblem(const ProblemInput& in) {
     files.state = in.state;
   if (!in.reward.empty())
     files.reward = in.reward;
+  files.more_objects = in.more_objects;
   out.domain = relational::io::loadDomain(files);
   out.name = in.paths[0];
   out.files = {files.symbols, files.rules, files.state, files.reward};

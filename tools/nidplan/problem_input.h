@@ -13,6 +13,9 @@ namespace nidplan::cli {
 struct ProblemInput {
   std::vector<std::string> paths;             // DOMAIN_DIR, or domain.pddl [problem.pddl]
   std::string symbols, rules, state, reward;  // overrides for a libPRADA folder
+  // objects besides the files' own, which the rules and goal may name (run: the world's); a
+  // libPRADA folder's only (a PPDDL problem lists its objects)
+  std::vector<std::string> more_objects;
 
   /// Registers PROBLEM and the overrides on a subcommand (plan, run).
   void addTo(CLI::App* sub);

@@ -148,7 +148,12 @@ void printStepHeader() {
 }
 
 int run(const RunOptions& o) {
-  const LoadedProblem loaded = loadProblem(o.input);
+  // the objects are the world's: a goal may name one the domain's state file lacks
+  const motion::Scene world = motion::Scene::fromFile(o.world);
+  ProblemInput input = o.input;
+  for (const motion::SceneObject& object : world.objects)
+    input.more_objects.push_back(object.name);
+  const LoadedProblem loaded = loadProblem(input);
   const relational::Domain& domain = loaded.domain;
   const planning::PlanningTask task(domain);
   auto planner = o.planner.make(task);
@@ -159,7 +164,6 @@ int run(const RunOptions& o) {
   settings.seed = o.seed;
   if (o.time_limit > 0)
     settings.budget.seconds = o.time_limit;
-  const motion::Scene world = motion::Scene::fromFile(o.world);
   const std::map<std::string, std::string> tuned = agent::parseTunedOptions(o.tuned);
   std::vector<agent::FolderPrimitive> folder =
       agent::loadPrimitiveFolder(o.primitives, tuned, domain.symbols);

@@ -11,7 +11,7 @@ namespace nidplan::relational::io {
 DomainFiles DomainFiles::inFolder(const std::string& dir) {
   const std::string d = dir.empty() || dir.back() == '/' ? dir : dir + "/";
   return {d + "symbols.dat", d + "rules.dat", d + "state.dat", d + "reward.dat",
-          d + kObjectNamesFile};
+          d + kObjectNamesFile, {}};
 }
 
 bool hasObjectNames(const DomainFiles& files) {
@@ -26,6 +26,10 @@ Domain loadDomain(const DomainFiles& files) {
   d.symbols = readSymbols(util::readFile(files.symbols), files.symbols);
   d.state = readState(util::readFile(files.state), files.state, d.symbols, d.objects);
   d.state_where.file = files.state;
+  for (const std::string& name : files.more_objects)
+    if (!d.objects.find(name))
+      d.objects.intern(name);
+  d.state.setObjectCount(d.objects.size());
   d.rules =
       readRules(util::readFile(files.rules), files.rules, d.symbols, d.objects, NewObjects::Reject);
   d.rules.ensureDefaultRule();
