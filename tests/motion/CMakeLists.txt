@@ -20,3 +20,5 @@ nidplan_test(test_motion_sphere_proximity SOURCES sphere_proximity_test.cpp
              DEPENDS nidplan::motion)
 nidplan_test(test_motion_block_tridiagonal SOURCES block_tridiagonal_test.cpp
              DEPENDS nidplan::motion)
+nidplan_test(test_motion_format_examples SOURCES format_examples_test.cpp
+             DEPENDS nidplan::motion nidplan::relational)

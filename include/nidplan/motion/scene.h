@@ -55,7 +55,9 @@ struct Scene {
 
   /// Reads a scenario and its robot. util::IoError if a file cannot be read; util::InputError
   /// with FILE:LINE:COL for a bad entry (unknown shape or role, wrong sizes, unknown joint,
-  /// start outside the joint limits, duplicate names).
+  /// start outside the joint limits, duplicate names) and for a scene that cannot be: objects
+  /// overlapping each other or the robot at its start, or (with a support) a free object not
+  /// resting on what is beneath it, each by more than 2 mm.
   static Scene fromFile(const std::string& path);
 
   bool hasObject(const std::string& name) const;
