@@ -61,8 +61,7 @@ LoadedProblem loadProblem(const ProblemInput& in) {
     files.state = in.state;
   if (!in.reward.empty())
     files.reward = in.reward;
-  files.more_objects = in.more_objects;
-  out.domain = relational::io::loadDomain(files);
+  out.domain = relational::io::loadDomain(files, in.more_objects);
   out.name = in.paths[0];
   out.files = {files.symbols, files.rules, files.state, files.reward};
   if (relational::io::hasObjectNames(files))

@@ -11,7 +11,7 @@ namespace nidplan::relational::io {
 DomainFiles DomainFiles::inFolder(const std::string& dir) {
   const std::string d = dir.empty() || dir.back() == '/' ? dir : dir + "/";
   return {d + "symbols.dat", d + "rules.dat", d + "state.dat", d + "reward.dat",
-          d + kObjectNamesFile, {}};
+          d + kObjectNamesFile};
 }
 
 bool hasObjectNames(const DomainFiles& files) {
@@ -19,14 +19,14 @@ bool hasObjectNames(const DomainFiles& files) {
   return !files.objects.empty() && ::stat(files.objects.c_str(), &st) == 0;
 }
 
-Domain loadDomain(const DomainFiles& files) {
+Domain loadDomain(const DomainFiles& files, const std::vector<std::string>& more_objects) {
   Domain d;
   if (hasObjectNames(files))
     readObjectNames(util::readFile(files.objects), files.objects, d.objects);
   d.symbols = readSymbols(util::readFile(files.symbols), files.symbols);
   d.state = readState(util::readFile(files.state), files.state, d.symbols, d.objects);
   d.state_where.file = files.state;
-  for (const std::string& name : files.more_objects)
+  for (const std::string& name : more_objects)
     if (!d.objects.find(name))
       d.objects.intern(name);
   d.state.setObjectCount(d.objects.size());
