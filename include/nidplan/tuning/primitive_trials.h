@@ -71,6 +71,7 @@ std::vector<ScenarioOutcome> scenarioOutcomes(const TrialContext& context,
 
 struct SuccessCount {
   std::size_t runs = 0, successes = 0;
+  std::size_t unstable = 0;  // runs whose physics blew up (sim::TrialResult::unstable)
   double rate() const { return runs ? static_cast<double>(successes) / runs : 0.0; }
   /// The Wilson score interval of the rate at 95% (Wilson, JASA 22, 1927; z = 1.959964): unlike
   /// the normal approximation it stays inside [0, 1] and is not empty at 0 or all successes.

@@ -2,6 +2,7 @@
 // Loading a problem from libPRADA's four files.
 
 #include <string>
+#include <vector>
 
 #include "nidplan/relational/domain.h"
 
@@ -21,9 +22,12 @@ struct DomainFiles {
 };
 
 /// Reads the objects' names (if there are any), symbols, state (which defines the objects when
-/// there are no names), rules and reward, in that order. Rules and goal may only name objects
-/// the state has, or the names file. Throws util::InputError / util::IoError.
-Domain loadDomain(const DomainFiles& files);
+/// there are no names), then adds `more_objects` (`run`: the world's; those the files lack, in
+/// order, after the state's), and reads rules and reward: a goal may name an object the state
+/// file does not. Rules and goal
+/// may only name objects the state has, the names file, or more_objects. Throws util::InputError /
+/// util::IoError.
+Domain loadDomain(const DomainFiles& files, const std::vector<std::string>& more_objects = {});
 
 /// Whether `files` has an objects file that exists (what loadDomain reads).
 bool hasObjectNames(const DomainFiles& files);
