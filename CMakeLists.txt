@@ -22,7 +22,7 @@ include(NidplanDependencies)
 include(NidplanModule)
 
 # Modules, lowest first (docs/architecture.md): each may use only those before it.
-foreach(module util relational planning learning ippc motion sim tuning agent)
+foreach(module util relational planning learning ippc motion sim tuning agent view)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})
   endif()

@@ -7,6 +7,8 @@ NIDPLAN_PACKAGES=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libjs-three                # three.js, inlined into the viewer pages (docs/viewer.md)
+  chromium zlib1g-dev        # the viewer's browser tests: headless Chromium, its PNGs read
 )
 
 nidplan_install_deps() {

@@ -30,7 +30,7 @@ void checkInput(const PhysicsWorld& world, const Eigen::MatrixXd& trajectory,
   if (!std::isfinite(s.duration) || s.duration < 0.0 || !std::isfinite(s.move_tolerance) ||
       s.move_tolerance < 0.0 || !std::isfinite(s.tilt_threshold) || s.tilt_threshold < 0.0 ||
       !std::isfinite(s.contact_distance) || s.settle_steps < 0 || s.release_steps < 1 ||
-      !(s.unstable_speed > 0.0))
+      s.record_every < 0 || !(s.unstable_speed > 0.0))
     throw util::InputError("bad execution settings");
   const double steps = s.duration / world.settings().time_step;
   if (steps + s.settle_steps + s.release_steps + static_cast<double>(trajectory.rows()) > kMaxSteps)
@@ -111,12 +111,35 @@ ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& tr
     last.push_back(o.start.translation());
   const double dt = world.settings().time_step;
   std::map<std::pair<int, int>, ContactRecord> records;
+  std::map<int, int> dynamic_index;  // world object -> index into result.objects
+  for (std::size_t k = 0; k < dynamic.size(); ++k)
+    dynamic_index[dynamic[k]] = static_cast<int>(k);
+  const bool recording = settings.record_every > 0;
+  std::map<std::pair<int, int>, FrameContact> pending;  // contacts since the last frame
+  auto record = [&](int step, int row) {
+    ExecutionFrame f;
+    f.step = step;
+    f.row = row;
+    f.configuration = world.configuration();
+    for (int o : dynamic)
+      f.objects.push_back(world.objectPose(o));
+    for (const auto& [pair, c] : pending)
+      f.contacts.push_back(c);
+    pending.clear();
+    result.frames.push_back(std::move(f));
+  };
   auto observe = [&](int step) {
     std::map<std::pair<int, int>, std::pair<double, double>> now;  // depth, impulse
     for (const LinkObjectContact& c : world.linkObjectContacts(settings.contact_distance)) {
       auto& v = now[{c.link, c.object}];
       v.first = std::max(v.first, c.depth);
       v.second = std::max(v.second, c.impulse);
+      const auto d = dynamic_index.find(c.object);
+      if (!recording || d == dynamic_index.end())
+        continue;
+      FrameContact& p = pending[{c.link, d->second}];
+      if (p.link < 0 || c.depth > p.depth)
+        p = {c.link, d->second, c.depth, c.point};
     }
     for (const auto& [pair, v] : now) {
       ContactRecord& r = records[pair];
@@ -145,19 +168,31 @@ ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& tr
 
   world.resetConfiguration(trajectory.row(0).transpose());
   int step = 0;
+  if (recording)
+    record(0, 0);
+  int next_row = 1;  // the row whose frame comes next
   for (int k = 1; k <= motion_steps; ++k) {
     const double u = static_cast<double>(k) * segments / motion_steps;
     world.setConfiguration(interpolateTrajectory(trajectory, u));
     world.step();
     observe(++step);
+    // at most one row a step: there are at least as many steps as segments
+    if (recording && next_row <= segments && u >= next_row)
+      record(step, next_row++);
   }
+  const int motion_end = step;
+  auto observeAndRecord = [&] {
+    observe(++step);
+    if (recording && (step - motion_end) % settings.record_every == 0)
+      record(step, -1);
+  };
   std::vector<int> held;
   for (int o : dynamic)
     if (world.isHeld(o))
       held.push_back(o);
   if (!held.empty() && settings.release_held) {
     // open the hand, still holding, then let go
-    movePosture(world, settings.release_posture, settings.release_steps, [&] { observe(++step); });
+    movePosture(world, settings.release_posture, settings.release_steps, observeAndRecord);
     // from now on a released object's displacement and tilt count from where it was let go
     for (int o : held)
       world.release(o);
@@ -169,8 +204,10 @@ ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& tr
   }
   for (int k = 0; k < settings.settle_steps; ++k) {
     world.step();
-    observe(++step);
+    observeAndRecord();
   }
+  if (recording && result.frames.back().step != step)
+    record(step, -1);
 
   result.steps = step;
   result.final_configuration = world.configuration();

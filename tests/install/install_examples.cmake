@@ -65,7 +65,7 @@ endforeach()
 
 # every module as a component, each target linked by one program (so that every dependency
 # the export names, LINK_ONLY ones included, must resolve); an unknown component refused
-set(modules util relational planning learning ippc motion sim tuning agent)
+set(modules util relational planning learning ippc motion sim tuning agent view)
 set(all_dir ${WORK_DIR}/all_modules)
 file(WRITE ${all_dir}/main.cpp "#include \"nidplan/agent/integrated_loop.h\"\nint main() { return 0; }\n")
 file(WRITE ${all_dir}/CMakeLists.txt "cmake_minimum_required(VERSION 3.16)

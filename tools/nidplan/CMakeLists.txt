@@ -5,5 +5,5 @@ add_executable(nidplan
   run_command.cpp learn_command.cpp
   misspelt_option.cpp help_markdown.cpp)
 target_link_libraries(nidplan PRIVATE
-  nidplan::planning nidplan::ippc nidplan::motion nidplan::sim nidplan::tuning nidplan::agent nidplan::learning CLI11::CLI11 nlohmann_json::nlohmann_json)
+  nidplan::planning nidplan::ippc nidplan::motion nidplan::sim nidplan::tuning nidplan::agent nidplan::view nidplan::learning CLI11::CLI11 nlohmann_json::nlohmann_json)
 nidplan_warnings(nidplan)

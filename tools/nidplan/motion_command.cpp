@@ -18,11 +18,16 @@
 #include "nidplan/sim/primitive_trial.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
+#include "nidplan/view/trajectory_page.h"
 #include "option_checks.h"
 
 namespace nidplan::cli {
 
 namespace {
+
+// --html with --execute: a frame every 5 physics steps (50 ms) after the trajectory's rows, so
+// a falling object is seen fall
+constexpr int kPageFrameSteps = 5;
 
 struct MotionOptions {
   std::string primitive, scenario;
@@ -32,6 +37,7 @@ struct MotionOptions {
   double time_limit = 2.0;
   std::vector<std::string> binds;
   std::string out;
+  std::string html;  // the trajectory page
   bool json = false;
   bool execute = false;
   std::string domain;     // for the observed state
@@ -126,6 +132,10 @@ int run(const MotionOptions& o) {
     util::checkWritable(base + ".csv");
     util::checkWritable(base + ".json");
   }
+  if (!o.html.empty()) {
+    util::checkWritable(o.html);
+    util::checkNotAnInput(o.html, {o.primitive, o.scenario});
+  }
   motion::OmplOptions ompl;
   ompl.seed = o.seed;
   try {  // the same range as --ompl time_limit=: beyond it OMPL's timer overflows
@@ -143,15 +153,29 @@ int run(const MotionOptions& o) {
     settings.planner = o.planner;
     settings.ompl = ompl;
     settings.aico = aico;
+    if (!o.html.empty())
+      settings.execution.record_every = kPageFrameSteps;
     trial = sim::runTrial(primitive, scene, bindings, domain, settings, o.seed);
   }
   const motion::MotionPlan plan = trial ? trial->plan : planner->plan(primitive, scene, bindings);
   const std::string json = motion::measuresJson(plan);
+  std::vector<std::pair<std::string, std::string>> files;
   if (!o.out.empty()) {
-    util::writeFilesAtomically(
-        {{base + ".csv", motion::trajectoryCsv(*scene.robot, plan.trajectory)},
-         {base + ".json", json + "\n"}});
+    files.push_back({base + ".csv", motion::trajectoryCsv(*scene.robot, plan.trajectory)});
+    files.push_back({base + ".json", json + "\n"});
   }
+  if (!o.html.empty()) {
+    view::TrajectoryPageInput page;
+    page.title = "nidplan motion " + primitive.action() + " in " + o.scenario +
+                 (trial ? " (executed in Bullet)" : "");
+    page.scene = &scene;
+    page.primitive = &primitive;
+    page.bindings = bindings;
+    page.plan = &plan;
+    page.trial = trial ? &*trial : nullptr;
+    files.push_back({o.html, view::trajectoryPage(page)});
+  }
+  util::writeFilesAtomically(files);  // all or none
   if (o.json) {
     std::cout << json << "\n";
   } else {
@@ -185,6 +209,8 @@ int run(const MotionOptions& o) {
     }
     if (!o.out.empty())
       std::printf("wrote the trajectory and the measures beside %s\n", o.out.c_str());
+    if (!o.html.empty())
+      std::printf("wrote the trajectory page %s\n", o.html.c_str());
   }
   if (trial) {
     printTrial(*trial);
@@ -219,6 +245,9 @@ Subcommand addMotionCommand(CLI::App& app) {
       ->check(kPositive);
   sub->add_option("-o,--out", o->out,
                   "write FILE.csv (trajectory, a row per time step) and FILE.json (measures)");
+  sub->add_option("--html", o->html,
+                  "write FILE: a page that shows the motion in 3D (with --execute: the physics "
+                  "execution), self-contained, for any browser (docs/viewer.md)");
   sub->add_flag("--json", o->json, "print the measures as JSON");
   sub->add_flag(
       "--execute", o->execute,

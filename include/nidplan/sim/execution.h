@@ -37,6 +37,10 @@ struct ExecutionSettings {
   // false: held objects stay in the hand (an action that carries an object but does not put
   // it down, such as homing with a cylinder in the hand)
   bool release_held = true;
+  // Frames for a viewer (ExecutionResult::frames): 0 records none; k > 0 records the start, the
+  // step at which the robot reaches each trajectory row, every k-th step of the release and the
+  // settling, and the last step.
+  int record_every = 0;
 };
 
 /// Everything that happened between one link and one object.
@@ -63,11 +67,29 @@ struct ObjectOutcome {
   bool unstable = false;          // max_speed > unstable_speed: a blow-up of the simulation
 };
 
+/// A link touching an object at some step between two recorded frames: the deepest point.
+struct FrameContact {
+  int link = -1;    // index into the robot's links
+  int object = -1;  // index into ExecutionResult::objects
+  double depth = 0.0;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // world, on the object
+};
+
+/// The world at one recorded physics step (ExecutionSettings::record_every).
+struct ExecutionFrame {
+  int step = 0;                   // physics steps taken (0: the start)
+  int row = -1;                   // the trajectory row the robot has reached; -1 after the motion
+  Eigen::VectorXd configuration;  // the robot's
+  std::vector<Eigen::Isometry3d> objects;  // ExecutionResult::objects' poses, in that order
+  std::vector<FrameContact> contacts;      // since the frame before, one per link and object
+};
+
 struct ExecutionResult {
   int steps = 0;                        // physics steps taken, settling included
   std::vector<ContactRecord> contacts;  // sorted by link, then object
   std::vector<ObjectOutcome> objects;   // the dynamic objects, in world order
   Eigen::VectorXd final_configuration;
+  std::vector<ExecutionFrame> frames;  // empty unless ExecutionSettings::record_every > 0
 
   bool anyMoved() const;
   bool anyKnockedOver() const;

@@ -1,0 +1,30 @@
+# cmake -DOUTPUT=FILE.cpp -DNAMES="kA;kB" -DkA=PATH -DkB=PATH -P NidplanEmbedText.cmake
+# Writes FILE.cpp defining `const char kA[]` (and so on) in nidplan::view::assets, each holding
+# the whole text of its file as a raw string literal: how the viewer pages carry three.js and
+# their template without reading any file at run time.
+set(delimiter "nidplan_embed")
+set(text "// Generated from the files named below by cmake/NidplanEmbedText.cmake: do not edit.\n")
+string(APPEND text "namespace nidplan::view::assets {\n")
+foreach(name IN LISTS NAMES)
+  set(path "${${name}}")
+  if(NOT EXISTS "${path}")
+    message(FATAL_ERROR "NidplanEmbedText: ${name}: no file ${path}")
+  endif()
+  file(READ "${path}" content)
+  string(FIND "${content}" ")${delimiter}\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "NidplanEmbedText: ${path} holds the raw string's delimiter")
+  endif()
+  get_filename_component(file_name "${path}" NAME)
+  string(APPEND text "// ${file_name}\nextern const char ${name}[];\n")
+  string(APPEND text "const char ${name}[] = R\"${delimiter}(${content})${delimiter}\";\n")
+endforeach()
+string(APPEND text "}  // namespace nidplan::view::assets\n")
+# unchanged text, unchanged file: nothing recompiles
+if(EXISTS "${OUTPUT}")
+  file(READ "${OUTPUT}" old)
+  if(old STREQUAL text)
+    return()
+  endif()
+endif()
+file(WRITE "${OUTPUT}" "${text}")

@@ -1,0 +1,298 @@
+// A page written by `nidplan motion --execute --html`, opened in a real browser (headless
+// Chromium drawing WebGL with SwiftShader): the page's self-check (#test) says what three.js
+// has after posing, and that must be what nidplan computed: the links where motion's forward
+// kinematics puts them for that row of the trajectory CSV, the knocked-over object where
+// Bullet left it, and a drawing that is not blank. The screenshot goes to the build folder
+// (tools/viewer-screenshots copies it into docs/).
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "nidplan/motion/kinematics.h"
+#include "nidplan/motion/scene.h"
+#include "nidplan/sim/execution.h"
+#include "nidplan/sim/physics_world.h"
+#include "support/run_nidplan.h"
+#include "support/temp_folder.h"
+#include "view/png_image.h"
+
+namespace nidplan::view {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+// A grasp whose fingers sweep the cylinders over (the hand-tuned precisions in grasp_4, three
+// cylinders close together): the page must show them fall.
+const std::string kPrimitive = "primitives/grasp_cylinder.yaml";
+const std::string kScenario = "primitives/scenarios/grasp_4.yaml";
+const std::string kTuned = "primitives/grasp_cylinder.tuned-by-hand.yaml";
+constexpr int kFrame = 50;  // the frame (trajectory row) whose poses are compared
+const char* const kWindow = "1280,800";
+
+bool haveChromium() {
+  return fs::exists(NIDPLAN_CHROMIUM);
+}
+
+// A shell command's stdout, stderr and exit code.
+nidplan::testing::CommandResult runCommand(const std::string& command) {
+  static int calls = 0;
+  const std::string err_file = ::testing::TempDir() + "viewer-stderr-" +
+                               std::to_string(::getpid()) + "-" + std::to_string(++calls);
+  nidplan::testing::CommandResult r;
+  FILE* p = ::popen((command + " 2>" + err_file).c_str(), "r");
+  if (p == nullptr)
+    return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
+    r.out.append(buf, n);
+  const int status = ::pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = nidplan::testing::readText(err_file);
+  std::remove(err_file.c_str());
+  return r;
+}
+
+// Headless Chromium on `url`, killed after two minutes at most; its own profile folder, as
+// tests run at once.
+std::string chromium(const std::string& dir, const std::string& what, const std::string& url) {
+  return std::string("timeout -k 10 120 ") + NIDPLAN_CHROMIUM +
+         " --headless=new --no-sandbox --use-gl=swiftshader --enable-unsafe-swiftshader"
+         " --disable-dev-shm-usage --no-first-run --user-data-dir=" +
+         dir + "/profile-" + what + " --window-size=" + kWindow + " --virtual-time-budget=20000 " +
+         what + " '" + url + "'";
+}
+
+std::string unescapeHtml(std::string s) {
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&amp;", "&"}}) {
+    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + 1))
+      s.replace(at, from.size(), to);
+  }
+  return s;
+}
+
+Eigen::MatrixXd readCsv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // t,JOINT...
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream s(line);
+    std::string cell;
+    std::getline(s, cell, ',');  // t
+    std::vector<double> row;
+    while (std::getline(s, cell, ','))
+      row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  Eigen::MatrixXd q(rows.size(), rows.empty() ? 0 : rows[0].size());
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (std::size_t c = 0; c < rows[r].size(); ++c)
+      q(r, c) = rows[r][c];
+  return q;
+}
+
+// A column-major 4x4 matrix of three.js as a pose.
+Eigen::Isometry3d poseOf(const json& m) {
+  Eigen::Matrix4d a;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      a(r, c) = m.at(4 * c + r).get<double>();
+  Eigen::Isometry3d p;
+  p.matrix() = a;
+  return p;
+}
+
+double poseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
+}
+
+// One run of everything, as CTest runs each test in a process of its own: a motion, two
+// browser launches (the DOM, the screenshot), then the checks below on what they gave.
+struct BrowserRun {
+  std::string dir_;
+  nidplan::testing::CommandResult motion_, dom_, shot_;
+  json report_;
+
+  BrowserRun() {
+    dir_ = nidplan::testing::freshTempFolder("viewer-browser");
+    fs::create_directories(dir_);
+    // from the source folder, so the page names the files as a user there would
+    motion_ =
+        runCommand("cd " + std::string(NIDPLAN_SOURCE_DIR) + " && " + NIDPLAN_BINARY + " motion " +
+                   kPrimitive + " " + kScenario + " --tuned graspCylinder=" + kTuned +
+                   " --execute --html " + dir_ + "/page.html -o " + dir_ + "/trajectory");
+    if (!fs::exists(dir_ + "/page.html"))
+      return;
+    const std::string page = "file://" + dir_ + "/page.html";
+    dom_ = runCommand(chromium(dir_, "--dump-dom", page + "#test&frame=" + std::to_string(kFrame)));
+    const std::string open = "<pre id=\"report\" hidden=\"\">";
+    const std::size_t from = dom_.out.find(open);
+    const std::size_t to = dom_.out.find("</pre>", from);
+    if (from == std::string::npos || to == std::string::npos || to <= from + open.size())
+      return;
+    report_ =
+        json::parse(unescapeHtml(dom_.out.substr(from + open.size(), to - from - open.size())));
+    // the picture: the last frame, the knocked-over cylinders lying where they fell
+    const int last = report_.at("frames").get<int>() - 1;
+    shot_ = runCommand("cd " + dir_ + " && " +
+                       chromium(dir_, "--screenshot=" + dir_ + "/shot.png",
+                                page + "#frame=" + std::to_string(last)));
+    if (fs::exists(dir_ + "/shot.png")) {
+      fs::create_directories(NIDPLAN_SCREENSHOT_DIR);
+      fs::copy_file(dir_ + "/shot.png", std::string(NIDPLAN_SCREENSHOT_DIR) + "/motion.png",
+                    fs::copy_options::overwrite_existing);
+    }
+  }
+
+  static motion::Scene scene() {
+    return motion::Scene::fromFile(std::string(NIDPLAN_SOURCE_DIR) + "/" + kScenario);
+  }
+  // the objects the run knocked over, as the motion command reports them
+  std::vector<std::string> knockedOver() const {
+    static const std::regex line(R"(\n  knocked over (\w+):)");
+    std::vector<std::string> names;
+    for (auto m = std::sregex_iterator(motion_.out.begin(), motion_.out.end(), line);
+         m != std::sregex_iterator(); ++m)
+      names.push_back((*m)[1].str());
+    return names;
+  }
+
+  void readyWithOneMeshPerShapeAndObject() const;
+  void linksAndShapesAtAFrameAreTheForwardKinematicsOfThatCsvRow() const;
+  void knockedOverObjectEndsWhereBulletLeftIt() const;
+  void screenshotShowsTheSceneNotTheBackground() const;
+};
+
+void BrowserRun::readyWithOneMeshPerShapeAndObject() const {
+  EXPECT_TRUE(report_.at("ready").get<bool>());
+  EXPECT_TRUE(report_.at("webgl").get<bool>()) << report_.at("error");
+  EXPECT_EQ(report_.at("three").get<std::string>(), "111");
+  const motion::Scene s = scene();
+  std::size_t shapes = 0;
+  for (const motion::Link& l : s.robot->links())
+    shapes += l.shapes.size();
+  EXPECT_EQ(report_.at("robot_meshes").get<std::size_t>(), shapes);
+  EXPECT_EQ(report_.at("object_meshes").get<std::size_t>(), s.objects.size());
+  std::set<std::string> names;
+  for (const auto& [name, m] : report_.at("objects_final").items())
+    names.insert(name);
+  for (const motion::SceneObject& o : s.objects)
+    EXPECT_TRUE(names.count(o.name)) << o.name;
+  EXPECT_EQ(report_.at("frame").get<int>(), kFrame);
+  EXPECT_GT(report_.at("contact_dots").get<int>(), 0);  // the sweep through the obstacle
+}
+
+void BrowserRun::linksAndShapesAtAFrameAreTheForwardKinematicsOfThatCsvRow() const {
+  const motion::Scene s = scene();
+  const Eigen::MatrixXd q = readCsv(dir_ + "/trajectory.csv");
+  ASSERT_EQ(q.cols(), s.robot->dof());
+  ASSERT_GT(q.rows(), kFrame);
+  motion::Kinematics kin(*s.robot, s.robot_base);
+  kin.update(q.row(kFrame).transpose());
+  const json& links = report_.at("links");
+  ASSERT_TRUE(links.contains("grasp_center"));  // the hand
+  for (const auto& [name, m] : links.items())
+    EXPECT_LT(poseError(poseOf(m), kin.linkPose(s.robot->linkIndex(name))), 1e-6) << name;
+  // and each shape at its origin in its link, in the URDF's order
+  const json& meshes = report_.at("meshes");
+  std::size_t k = 0;
+  for (int l = 0; l < s.robot->linkCount(); ++l)
+    for (const motion::CollisionShape& shape : s.robot->link(l).shapes) {
+      ASSERT_LT(k, meshes.size());
+      EXPECT_EQ(meshes[k].at("link").get<std::string>(), s.robot->link(l).name);
+      EXPECT_LT(poseError(poseOf(meshes[k].at("matrix")), kin.linkPose(l) * shape.origin), 1e-6)
+          << s.robot->link(l).name;
+      ++k;
+    }
+  // a different row puts the hand elsewhere: the comparison is of this frame
+  motion::Kinematics other(*s.robot, s.robot_base);
+  other.update(q.row(q.rows() - 1).transpose());
+  const int hand = s.robot->linkIndex("grasp_center");
+  EXPECT_GT(poseError(poseOf(links.at("grasp_center")), other.linkPose(hand)), 1e-3);
+}
+
+void BrowserRun::knockedOverObjectEndsWhereBulletLeftIt() const {
+  const std::vector<std::string> names = knockedOver();
+  ASSERT_FALSE(names.empty()) << "the run knocked nothing over:\n" << motion_.out;
+  // the trajectory of the CSV executed again, in a fresh world: the same physics
+  const motion::Scene s = scene();
+  sim::PhysicsWorld world(s);
+  const sim::ExecutionResult r = sim::executeTrajectory(world, readCsv(dir_ + "/trajectory.csv"));
+  for (const std::string& name : names) {
+    const sim::ObjectOutcome& o = r.object(name);
+    EXPECT_TRUE(o.knocked_over) << name;
+    const Eigen::Isometry3d shown = poseOf(report_.at("objects_final").at(name));
+    EXPECT_LT(poseError(shown, o.final), 1e-6) << name;
+    EXPECT_GT(poseError(shown, o.start), 0.01) << name;  // it fell: not the start pose kept
+  }
+}
+
+void BrowserRun::screenshotShowsTheSceneNotTheBackground() const {
+  ASSERT_TRUE(fs::exists(dir_ + "/shot.png")) << shot_.out << shot_.err;
+  const nidplan::testing::PngImage img = nidplan::testing::readPng(dir_ + "/shot.png");
+  ASSERT_EQ(img.width, 1280);
+  ASSERT_EQ(img.height, 800);
+  // the canvas alone: the side panel's text would not be blank even without WebGL
+  const json& c = report_.at("canvas");
+  const int x0 = c[0].get<int>(), y0 = c[1].get<int>();
+  const int w = std::min(c[2].get<int>(), img.width - x0),
+            h = std::min(c[3].get<int>(), img.height - y0);
+  ASSERT_GT(w, 100);
+  ASSERT_GT(h, 100);
+  const std::uint32_t background = 0xeef1f4;
+  long differing = 0;
+  std::set<std::uint32_t> colours;
+  for (int y = y0; y < y0 + h; ++y)
+    for (int x = x0; x < x0 + w; ++x) {
+      const std::uint32_t p = img.pixel(x, y);
+      colours.insert(p);
+      int d = 0;
+      for (int sh : {0, 8, 16})
+        d += std::abs(static_cast<int>((p >> sh) & 0xff) -
+                      static_cast<int>((background >> sh) & 0xff));
+      if (d > 24)
+        ++differing;
+    }
+  EXPECT_GT(differing, static_cast<long>(w) * h / 50) << "the canvas is (nearly) all background";
+  EXPECT_GT(colours.size(), 50u);  // shading, not a flat fill
+  EXPECT_GT(report_.at("drawn_pixels").get<long>(), 0);
+}
+
+TEST(Browser, MotionPageShowsWhatNidplanComputed) {
+  if (!haveChromium())
+    GTEST_SKIP() << "no Chromium at " << NIDPLAN_CHROMIUM
+                 << " (tools/deps.sh installs Debian's chromium): the page is not opened";
+  const BrowserRun run;
+  ASSERT_TRUE(fs::exists(run.dir_ + "/page.html")) << run.motion_.out << run.motion_.err;
+  ASSERT_TRUE(run.report_.is_object()) << "no self-check in the page's DOM:\n"
+                                       << run.dom_.out.substr(0, 2000) << run.dom_.err;
+  {
+    SCOPED_TRACE("ready, with a mesh per shape and object");
+    run.readyWithOneMeshPerShapeAndObject();
+  }
+  {
+    SCOPED_TRACE("the links at frame k: the forward kinematics of row k");
+    run.linksAndShapesAtAFrameAreTheForwardKinematicsOfThatCsvRow();
+  }
+  {
+    SCOPED_TRACE("the knocked-over object: where Bullet left it");
+    run.knockedOverObjectEndsWhereBulletLeftIt();
+  }
+  {
+    SCOPED_TRACE("the screenshot: not blank");
+    run.screenshotShowsTheSceneNotTheBackground();
+  }
+}
+
+}  // namespace
+}  // namespace nidplan::view
