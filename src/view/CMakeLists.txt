@@ -26,7 +26,8 @@ add_custom_command(OUTPUT ${assets}
 set_source_files_properties(${assets} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 
 nidplan_module(view
-  SOURCES trajectory_page.cpp page_template.cpp ${assets}
-  DEPENDS nidplan::motion nidplan::sim
+  SOURCES page_data.cpp trajectory_page.cpp loop_page.cpp trajectory_csv.cpp page_template.cpp
+    ${assets}
+  DEPENDS nidplan::motion nidplan::sim nidplan::agent
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
 target_include_directories(nidplan_view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -18,7 +18,7 @@ using nidplan::testing::runNidplan;
 
 const std::string kSubcommands[] = {"plan",   "convert", "planners",     "ippc-client",
                                     "motion", "tune",    "export-rules", "evaluate",
-                                    "run",    "learn",   "help"};
+                                    "run",    "learn",   "view",         "help"};
 
 // The part of the Markdown from "## NAME" to the next "## ".
 std::string section(const std::string& md, const std::string& name) {

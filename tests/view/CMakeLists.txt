@@ -8,6 +8,10 @@ nidplan_test(test_view_trajectory_page SOURCES trajectory_page_test.cpp
 target_compile_definitions(test_view_trajectory_page PRIVATE NIDPLAN_BINARY="$<TARGET_FILE:nidplan>")
 add_dependencies(test_view_trajectory_page nidplan)
 
+nidplan_test(test_view_command SOURCES view_command_test.cpp DEPENDS nidplan::view)
+target_compile_definitions(test_view_command PRIVATE NIDPLAN_BINARY="$<TARGET_FILE:nidplan>")
+add_dependencies(test_view_command nidplan)
+
 nidplan_test(test_view_browser SOURCES browser_test.cpp
   DEPENDS nidplan::view nidplan::sim ZLIB::ZLIB nlohmann_json::nlohmann_json)
 target_compile_definitions(test_view_browser PRIVATE

@@ -116,6 +116,35 @@ double poseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
 }
 
+// The share of the canvas's pixels (the report's [x, y, width, height]) that are not the
+// page's background, and how many colours it has: the canvas alone, as the side panel's text
+// would not be blank even without WebGL.
+double canvasPixelsOffBackground(const nidplan::testing::PngImage& img, const json& canvas,
+                                 std::size_t* colour_count = nullptr) {
+  const int x0 = canvas[0].get<int>(), y0 = canvas[1].get<int>();
+  const int w = std::min(canvas[2].get<int>(), img.width - x0),
+            h = std::min(canvas[3].get<int>(), img.height - y0);
+  if (w < 100 || h < 100)
+    return 0.0;
+  const std::uint32_t background = 0xeef1f4;
+  long differing = 0;
+  std::set<std::uint32_t> colours;
+  for (int y = y0; y < y0 + h; ++y)
+    for (int x = x0; x < x0 + w; ++x) {
+      const std::uint32_t p = img.pixel(x, y);
+      colours.insert(p);
+      int d = 0;
+      for (int sh : {0, 8, 16})
+        d += std::abs(static_cast<int>((p >> sh) & 0xff) -
+                      static_cast<int>((background >> sh) & 0xff));
+      if (d > 24)
+        ++differing;
+    }
+  if (colour_count != nullptr)
+    *colour_count = colours.size();
+  return static_cast<double>(differing) / (static_cast<double>(w) * h);
+}
+
 // One run of everything, as CTest runs each test in a process of its own: a motion, two
 // browser launches (the DOM, the screenshot), then the checks below on what they gave.
 struct BrowserRun {
@@ -242,29 +271,10 @@ void BrowserRun::screenshotShowsTheSceneNotTheBackground() const {
   const nidplan::testing::PngImage img = nidplan::testing::readPng(dir_ + "/shot.png");
   ASSERT_EQ(img.width, 1280);
   ASSERT_EQ(img.height, 800);
-  // the canvas alone: the side panel's text would not be blank even without WebGL
-  const json& c = report_.at("canvas");
-  const int x0 = c[0].get<int>(), y0 = c[1].get<int>();
-  const int w = std::min(c[2].get<int>(), img.width - x0),
-            h = std::min(c[3].get<int>(), img.height - y0);
-  ASSERT_GT(w, 100);
-  ASSERT_GT(h, 100);
-  const std::uint32_t background = 0xeef1f4;
-  long differing = 0;
-  std::set<std::uint32_t> colours;
-  for (int y = y0; y < y0 + h; ++y)
-    for (int x = x0; x < x0 + w; ++x) {
-      const std::uint32_t p = img.pixel(x, y);
-      colours.insert(p);
-      int d = 0;
-      for (int sh : {0, 8, 16})
-        d += std::abs(static_cast<int>((p >> sh) & 0xff) -
-                      static_cast<int>((background >> sh) & 0xff));
-      if (d > 24)
-        ++differing;
-    }
-  EXPECT_GT(differing, static_cast<long>(w) * h / 50) << "the canvas is (nearly) all background";
-  EXPECT_GT(colours.size(), 50u);  // shading, not a flat fill
+  std::size_t colours = 0;
+  EXPECT_GT(canvasPixelsOffBackground(img, report_.at("canvas"), &colours), 0.02)
+      << "the canvas is (nearly) all background";
+  EXPECT_GT(colours, 50u);  // shading, not a flat fill
   EXPECT_GT(report_.at("drawn_pixels").get<long>(), 0);
 }
 
@@ -292,6 +302,79 @@ TEST(Browser, MotionPageShowsWhatNidplanComputed) {
     SCOPED_TRACE("the screenshot: not blank");
     run.screenshotShowsTheSceneNotTheBackground();
   }
+}
+
+// The page of `nidplan run --html`: a on b in the robot_table world (grasp, then place), opened
+// once for the DOM and once for a screenshot late in the placing.
+TEST(Browser, RunPageShowsTheActionsOneAfterAnotherWithTheirCaptions) {
+  if (!haveChromium())
+    GTEST_SKIP() << "no Chromium at " << NIDPLAN_CHROMIUM
+                 << " (tools/deps.sh installs Debian's chromium): the page is not opened";
+  const std::string dir = nidplan::testing::freshTempFolder("viewer-browser-run");
+  fs::create_directories(dir);
+  const auto run = runCommand(
+      "cd " + std::string(NIDPLAN_SOURCE_DIR) + " && " + NIDPLAN_BINARY +
+      " run domains/robot_table --world primitives/worlds/robot_table.yaml --primitives "
+      "primitives --tuned graspCylinder=" +
+      kTuned + " --reward domains/robot_table/reward-stack.dat --html " + dir + "/run.html");
+  ASSERT_EQ(run.code, 0) << run.out << run.err;
+  // the steps as the command prints them: "   1. graspCylinder(a)  ...  outcome 1 (desired)"
+  static const std::regex step_line(R"(\n +(\d+)\. (\S+\([^)]*\)) .*)");
+  std::vector<std::string> actions;
+  for (auto m = std::sregex_iterator(run.out.begin(), run.out.end(), step_line);
+       m != std::sregex_iterator(); ++m)
+    actions.push_back((*m)[2].str());
+  ASSERT_EQ(actions.size(), 2u) << run.out;
+
+  const std::string page_text = nidplan::testing::readText(dir + "/run.html");
+  const std::string open = "<script type=\"application/json\" id=\"nidplan-data\">";
+  const std::size_t from = page_text.find(open);
+  ASSERT_NE(from, std::string::npos);
+  const json data = json::parse(
+      page_text.substr(from + open.size(), page_text.find("</script>", from) - from - open.size()));
+  const json& place = data.at("actions").at(1);
+  const int frame = place.at("first_frame").get<int>() + 3 * place.at("frames").get<int>() / 4;
+
+  const std::string page = "file://" + dir + "/run.html#test&frame=" + std::to_string(frame);
+  const auto dom = runCommand(chromium(dir, "--dump-dom", page));
+  const std::string pre = "<pre id=\"report\" hidden=\"\">";
+  const std::size_t at = dom.out.find(pre);
+  ASSERT_NE(at, std::string::npos) << dom.out.substr(0, 2000) << dom.err;
+  const json report = json::parse(
+      unescapeHtml(dom.out.substr(at + pre.size(), dom.out.find("</pre>", at) - at - pre.size())));
+  EXPECT_TRUE(report.at("ready").get<bool>());
+  EXPECT_TRUE(report.at("webgl").get<bool>()) << report.at("error");
+  EXPECT_EQ(report.at("frames").get<std::size_t>(), data.at("frames").size());
+  // one caption per action, in order, with the change the command printed for it
+  const json& captions = report.at("actions");
+  ASSERT_EQ(captions.size(), actions.size());
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    const std::string caption = captions[i].get<std::string>();
+    EXPECT_EQ(caption.find(actions[i]), 0u) << caption;
+    const std::string change = data.at("actions")[i].at("change").get<std::string>();
+    EXPECT_NE(caption.find(change), std::string::npos) << caption;
+    EXPECT_NE(run.out.find(change), std::string::npos) << change;
+    EXPECT_NE(caption.find("outcome 1 (desired)"), std::string::npos) << caption;
+  }
+  // the frame shown belongs to the placing, and says so
+  EXPECT_NE(report.at("hud").get<std::string>().find("2. " + actions[1]), std::string::npos)
+      << report.at("hud");
+  // at the end a stands on b, as the physics left them: on(a b) observed
+  const Eigen::Isometry3d a = poseOf(report.at("objects_final").at("a"));
+  const Eigen::Isometry3d b = poseOf(report.at("objects_final").at("b"));
+  EXPECT_LT((a.translation() - b.translation()).head<2>().norm(), 0.03);
+  EXPECT_NEAR(a.translation().z() - b.translation().z(), 0.03 + 0.075, 0.02);  // half b, half a
+
+  const auto shot =
+      runCommand("cd " + dir + " && " +
+                 chromium(dir, "--screenshot=" + dir + "/shot.png",
+                          "file://" + dir + "/run.html#frame=" + std::to_string(frame)));
+  ASSERT_TRUE(fs::exists(dir + "/shot.png")) << shot.out << shot.err;
+  const nidplan::testing::PngImage img = nidplan::testing::readPng(dir + "/shot.png");
+  EXPECT_GT(canvasPixelsOffBackground(img, report.at("canvas")), 0.02);
+  fs::create_directories(NIDPLAN_SCREENSHOT_DIR);
+  fs::copy_file(dir + "/shot.png", std::string(NIDPLAN_SCREENSHOT_DIR) + "/run.png",
+                fs::copy_options::overwrite_existing);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include "nidplan/motion/kinematics.h"
 #include "nidplan/util/error.h"
+#include "nidplan/view/loop_page.h"
 #include "support/run_nidplan.h"
 #include "support/temp_folder.h"
 
@@ -167,6 +168,52 @@ TEST(TrajectoryPage, ATrajectoryOfAnotherRobotIsRefused) {
     EXPECT_NE(std::string(e.what()).find("3 columns"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("grasp_1.yaml"), std::string::npos) << e.what();
   }
+}
+
+// The loop's page: the actions' frames one after another, each frame naming its action, the
+// times running on across actions.
+TEST(LoopPage, TheActionsFramesFollowEachOtherEachNamingItsAction) {
+  const BigRun big;
+  agent::LoopTrial trial;
+  trial.world = big.scene;
+  const relational::Domain domain;
+  for (int a = 0; a < 3; ++a) {
+    agent::LoopStep step;
+    step.action_text = "act" + std::to_string(a) + "()";
+    step.observed_change = "change" + std::to_string(a);
+    step.observed_outcome = step.desired_outcome = 0;
+    step.executed = a != 1;  // the second found no trajectory: no frames
+    if (step.executed) {
+      step.execution = big.trial.execution;
+      step.execution.frames.resize(static_cast<std::size_t>(10 + a));
+    }
+    trial.result.steps.push_back(step);
+  }
+  LoopPageInput in;
+  in.title = "loop";
+  in.trial = &trial;
+  in.domain = &domain;
+  const json data = pageData(loopPage(in));
+  const json& actions = data.at("actions");
+  ASSERT_EQ(actions.size(), 3u);
+  EXPECT_EQ(actions[0].at("caption"), "1. act0()");
+  EXPECT_EQ(actions[2].at("change"), "change2");
+  EXPECT_EQ(actions[2].at("outcome"), "outcome 1 (desired)");
+  EXPECT_EQ(actions[0].at("frames").get<int>(), 10);
+  EXPECT_EQ(actions[1].at("frames").get<int>(), 0);
+  EXPECT_EQ(actions[2].at("first_frame").get<int>(), 10);
+  EXPECT_EQ(actions[2].at("frames").get<int>(), 12);
+  const json& frames = data.at("frames");
+  ASSERT_EQ(frames.size(), 22u);
+  double t = -1.0;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    EXPECT_EQ(frames[k].at("action").get<int>(), k < 10 ? 0 : 2) << k;
+    EXPECT_GT(frames[k].at("t").get<double>(), t) << k;
+    t = frames[k].at("t").get<double>();
+  }
+  // the grasp centre's path is drawn: the robot has the link
+  EXPECT_EQ(data.at("robot").at("hand"), "grasp_center");
+  EXPECT_EQ(frames[0].at("hand").size(), 3u);
 }
 
 // motion --html without --execute: a frame per row, the held object carried by its link

@@ -22,5 +22,6 @@ Subcommand addEvaluateCommand(CLI::App& app);
 Subcommand addIppcClientCommand(CLI::App& app);
 Subcommand addRunCommand(CLI::App& app);
 Subcommand addLearnCommand(CLI::App& app);
+Subcommand addViewCommand(CLI::App& app);
 
 }  // namespace nidplan::cli

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
       addPlanCommand(app),        addConvertCommand(app),  addPlannersCommand(app),
       addIppcClientCommand(app),  addMotionCommand(app),   addTuneCommand(app),
       addExportRulesCommand(app), addEvaluateCommand(app), addRunCommand(app),
-      addLearnCommand(app),       addHelpCommand(app)};
+      addLearnCommand(app),       addViewCommand(app),     addHelpCommand(app)};
   if (const auto misspelt = misspeltOption(app, argc, argv)) {
     std::cerr << "nidplan: " << *misspelt << "\n";
     std::cerr << "Run with --help for more information.\n";

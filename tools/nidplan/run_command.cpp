@@ -18,6 +18,7 @@
 #include "nidplan/relational/io/prada_files.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
+#include "nidplan/view/loop_page.h"
 #include "option_checks.h"
 #include "planner_options.h"
 #include "problem_input.h"
@@ -41,7 +42,11 @@ struct RunOptions {
   std::uint64_t seed = 1;
   bool json = false;
   std::string experience;  // write the observed (state, action, next state) triples here
+  std::string html;        // the first trial's page
 };
+
+// --html: a frame every 5 physics steps (50 ms) after each trajectory's rows
+constexpr int kPageFrameSteps = 5;
 
 std::string stateText(const relational::State& s, const relational::Domain& d) {
   return relational::io::writeStateLiterals(s, d.symbols, d.objects);
@@ -155,6 +160,8 @@ int run(const RunOptions& o) {
 
   agent::LoopSettings settings;
   settings.trial = o.motion.trialSettings(o.motion_planner, false);
+  if (!o.html.empty())
+    settings.trial.execution.record_every = kPageFrameSteps;
   settings.max_steps = o.max_steps;
   settings.seed = o.seed;
   if (o.time_limit > 0)
@@ -172,10 +179,11 @@ int run(const RunOptions& o) {
     primitives.push_back(std::move(p.primitive));
   const agent::ActionPrimitives actions(std::move(primitives), domain);
   agent::checkLoopInputs(domain, actions, world, settings);  // before anything is printed
-  if (!o.experience.empty()) {
-    util::checkWritable(o.experience);
-    util::checkNotAnInput(o.experience, inputs);
-  }
+  for (const std::string& out : {o.experience, o.html})
+    if (!out.empty()) {
+      util::checkWritable(out);
+      util::checkNotAnInput(out, inputs);
+    }
 
   if (!o.json) {
     std::printf("nidplan run %s: world %s, planner %s, motion %s, seed %llu\n",
@@ -252,6 +260,16 @@ int run(const RunOptions& o) {
     util::writeFileAtomically(o.experience, relational::io::writeExperiences(
                                                 experiences, domain.symbols, domain.objects));
   }
+  if (!o.html.empty()) {
+    view::LoopPageInput page;
+    page.title = "nidplan run " + o.input.describe() + " in " + o.world +
+                 (trials.size() > 1 ? " (trial 1)" : "");
+    page.trial = &trials.front();
+    page.domain = &domain;
+    util::writeFileAtomically(o.html, view::loopPage(page));
+    if (!o.json)
+      std::printf("wrote the page of the loop %s\n", o.html.c_str());
+  }
   if (o.json) {
     std::cout << toJson(trials, summary, domain, *planner, o).dump(2) << "\n";
   } else if (!detailed) {
@@ -298,6 +316,9 @@ Subcommand addRunCommand(CLI::App& app) {
   sub->add_option("--experience", o->experience,
                   "write the observed (state, action, next state) triples to FILE, for rule "
                   "learning");
+  sub->add_option("--html", o->html,
+                  "write FILE: a page that shows the first trial's actions in 3D, one after "
+                  "another, each with its observed change and rule outcome (docs/viewer.md)");
   return {sub, [o] { return run(*o); }};
 }
 

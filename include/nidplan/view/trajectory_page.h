@@ -31,6 +31,10 @@ struct TrajectoryPageInput {
   const sim::TrialResult* trial = nullptr;
   double time_step = 0.01;  // s of a physics step, for the frames' times
   double duration = 4.0;    // s the trajectory takes when there are no physics frames
+  /// false: the plan's measures are not known (a trajectory read from a file), none are shown.
+  bool measured = true;
+  /// The verdict's text, when it is neither the trial's nor eq. 4.20's (`nidplan view`).
+  std::string verdict;
 };
 
 /// The page's data: JSON in the schema of docs/viewer.md. util::InputError for a trajectory
