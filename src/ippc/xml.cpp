@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "nidplan/util/markup.h"
+
 namespace nidplan::ippc::xml {
 
 namespace {
@@ -353,30 +355,7 @@ bool Element::operator==(const Element& o) const {
 }
 
 std::string escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+  return util::escapeMarkup(text);
 }
 
 std::string write(const Element& e) {

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "nidplan/util/markup.h"
+
 namespace nidplan::util {
 
 namespace {
@@ -13,18 +15,7 @@ const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                          "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
 std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
+  return escapeMarkup(s);
 }
 
 std::string num(double v) {

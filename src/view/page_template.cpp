@@ -5,34 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "nidplan/util/markup.h"
 #include "nidplan/view/trajectory_page.h"
 #include "view_assets.h"
 
 namespace nidplan::view {
 namespace {
-
-std::string escapeHtml(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 // Inside a <script> element only "</" could end it: in JSON "<\/" is the same text.
 std::string escapeScriptEnd(const std::string& s) {
@@ -50,7 +28,7 @@ std::string escapeScriptEnd(const std::string& s) {
 
 std::string pageAround(const std::string& title, const std::string& data_json) {
   const std::vector<std::pair<std::string, std::string>> fills = {
-      {"@TITLE@", escapeHtml(title)},
+      {"@TITLE@", util::escapeMarkup(title)},
       {"/*@THREE_JS@*/", assets::kThreeJs},
       {"/*@ORBIT_CONTROLS_JS@*/", assets::kOrbitControlsJs},
       {"@PAGE_DATA@", escapeScriptEnd(data_json)},

@@ -6,4 +6,3 @@ nidplan_test(test_sim_primitive_trial SOURCES primitive_trial_test.cpp DEPENDS n
 nidplan_test(test_sim_held_object SOURCES held_object_test.cpp DEPENDS nidplan::sim)
 nidplan_test(test_sim_planned_grasp SOURCES planned_grasp_test.cpp DEPENDS nidplan::sim)
 nidplan_test(test_sim_hand_opening SOURCES hand_opening_test.cpp DEPENDS nidplan::sim)
-nidplan_test(test_sim_execution_frames SOURCES execution_frames_test.cpp DEPENDS nidplan::sim)

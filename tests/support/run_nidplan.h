@@ -18,12 +18,13 @@ struct CommandResult {
   std::string out, err;
 };
 
-inline CommandResult runNidplan(const std::string& args) {
+/// Runs a shell command, capturing stdout, stderr and the exit code.
+inline CommandResult runCommand(const std::string& command) {
   // one file per process and call: CTest runs tests in parallel
   static int calls = 0;
   const std::string err_file = ::testing::TempDir() + "nidplan-stderr-" +
                                std::to_string(::getpid()) + "-" + std::to_string(++calls) + ".txt";
-  const std::string cmd = std::string(NIDPLAN_BINARY) + " " + args + " 2>" + err_file;
+  const std::string cmd = command + " 2>" + err_file;
   CommandResult r;
   FILE* p = ::popen(cmd.c_str(), "r");
   if (p == nullptr)
@@ -40,6 +41,10 @@ inline CommandResult runNidplan(const std::string& args) {
   r.err = ss.str();
   std::remove(err_file.c_str());
   return r;
+}
+
+inline CommandResult runNidplan(const std::string& args) {
+  return runCommand(std::string(NIDPLAN_BINARY) + " " + args);
 }
 
 /// The whole text of a file ("" if it cannot be read).

@@ -28,6 +28,7 @@ namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
+using nidplan::testing::runCommand;
 
 // A grasp whose fingers sweep the cylinders over (the hand-tuned precisions in grasp_4, three
 // cylinders close together): the page must show them fall.
@@ -39,26 +40,6 @@ const char* const kWindow = "1280,800";
 
 bool haveChromium() {
   return fs::exists(NIDPLAN_CHROMIUM);
-}
-
-// A shell command's stdout, stderr and exit code.
-nidplan::testing::CommandResult runCommand(const std::string& command) {
-  static int calls = 0;
-  const std::string err_file = ::testing::TempDir() + "viewer-stderr-" +
-                               std::to_string(::getpid()) + "-" + std::to_string(++calls);
-  nidplan::testing::CommandResult r;
-  FILE* p = ::popen((command + " 2>" + err_file).c_str(), "r");
-  if (p == nullptr)
-    return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
-    r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = nidplan::testing::readText(err_file);
-  std::remove(err_file.c_str());
-  return r;
 }
 
 // Headless Chromium on `url`, killed after two minutes at most; its own profile folder, as
