@@ -114,6 +114,7 @@ TEST(TrajectoryPage, HundredStepsFourteenJointsSixObjectsStayWellUnderTwoMegabyt
   ASSERT_EQ(data.at("frames").size(), 121u);
   ASSERT_EQ(data.at("frames")[0].at("objects").size(), 6u * 7u);
   EXPECT_LT(page.size(), 1500000u) << page.size() << " bytes";
+  RecordProperty("page_bytes", std::to_string(page.size()));
   // the poses are those given, to 1e-7
   const json& f = data.at("frames")[120];
   EXPECT_LT(poseError(poseOf(f.at("objects"), 7 * 5), run.trial.execution.frames[120].objects[5]),
