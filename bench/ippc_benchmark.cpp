@@ -6,9 +6,10 @@
 //   build/bench/ippc_benchmark [--rounds 30] [--turns 100] [--budget SECONDS] [--decision SECONDS]
 //                              [--only SUBSTRING] [--out DIR]
 //
-// Planners: prada (libPRADA's defaults), uct with horizon 12 (its default 4 sees no goal in most
-// of these problems), replan (FF-Replan), random. Writes a Markdown table to stdout and
-// DIR/ippc.csv (default bench/results).
+// Planners, each at its defaults: prada and uct (which deepen their horizons up to the turns
+// left), replan (FF-Replan), hindsight (FF-Hindsight), random. Writes a Markdown table to stdout
+// (cells: success rate / mean total reward / seconds for the rounds / mean seconds a decision)
+// and DIR/ippc.csv (default bench/results).
 
 #include <algorithm>
 #include <cstdio>
@@ -63,6 +64,21 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(cli::kPositive);
   app.add_option("--only", only, "the problems whose path contains SUBSTRING");
+  std::string planners;
+  app.add_option("--planners", planners,
+                 "comma-separated subset of prada,uct,replan,hindsight,random (default: all)")
+      ->check([](const std::string& v) {
+        std::size_t from = 0;
+        while (from <= v.size()) {
+          const std::size_t to = std::min(v.find(',', from), v.size());
+          const std::string name = v.substr(from, to - from);
+          if (name != "prada" && name != "uct" && name != "replan" && name != "hindsight" &&
+              name != "random")
+            return "unknown planner '" + name + "'";
+          from = to + 1;
+        }
+        return std::string();
+      });
   app.add_option("--out", out, "folder of ippc.csv")->capture_default_str();
   if (const auto exit_code = bench::parseOptions(app, argc, argv))
     return *exit_code;
@@ -77,13 +93,22 @@ int main(int argc, char** argv) {
         e.path().string().find(only) != std::string::npos)
       problems.push_back(e.path().string());
   std::sort(problems.begin(), problems.end());
-  const std::vector<Contestant> contestants = {{"prada", "prada", {}},
-                                               {"uct (h 12)", "uct", {"horizon=12"}},
-                                               {"replan", "replan", {}},
-                                               {"random", "random", {}}};
+  std::vector<Contestant> contestants = {{"prada", "prada", {}},
+                                         {"uct", "uct", {}},
+                                         {"replan", "replan", {}},
+                                         {"hindsight", "hindsight", {}},
+                                         {"random", "random", {}}};
+  if (!planners.empty()) {
+    std::vector<Contestant> chosen;
+    for (const Contestant& c : contestants)
+      if (("," + planners + ",").find("," + c.label + ",") != std::string::npos)
+        chosen.push_back(c);
+    contestants = chosen;
+  }
 
   std::string csv =
-      "problem,planner,rounds,successes,success_rate,mean_reward,mean_turns,seconds\n";
+      "problem,planner,rounds,successes,success_rate,mean_reward,mean_turns,seconds,"
+      "seconds_per_decision\n";
   std::printf("| problem |");
   for (const auto& c : contestants)
     std::printf(" %s |", c.label.c_str());
@@ -111,7 +136,8 @@ int main(int argc, char** argv) {
         ts.discount = 1.0;  // the competition's metric: total reward
         util::Stopwatch clock;
         std::size_t done = 0, successes = 0;
-        double reward = 0.0, steps = 0.0;
+        double reward = 0.0, steps = 0.0, decision_seconds = 0.0;
+        std::size_t decisions = 0;
         for (std::size_t r = 0; r < rounds; ++r) {
           if (clock.seconds() > budget)
             break;  // out of time: the rest are failures
@@ -122,17 +148,23 @@ int main(int argc, char** argv) {
           successes += tr.summary.successes;
           reward += tr.trials[0].reward;
           steps += static_cast<double>(tr.trials[0].steps.size());
+          for (const auto& st : tr.trials[0].steps)
+            decision_seconds += st.decision_seconds;
+          decisions += tr.trials[0].steps.size();
         }
         const double secs = clock.seconds();
         const double rate = static_cast<double>(successes) / static_cast<double>(rounds);
-        char cell[96];
-        std::snprintf(cell, sizeof cell, " %.0f%% / %.1f%s |", 100.0 * rate,
-                      reward / static_cast<double>(rounds), done < rounds ? " (t)" : "");
+        const double per_decision =
+            decisions ? decision_seconds / static_cast<double>(decisions) : 0.0;
+        char cell[128];
+        std::snprintf(cell, sizeof cell, " %.0f%% / %.1f / %.1f s / %.3f s%s |", 100.0 * rate,
+                      reward / static_cast<double>(rounds), secs, per_decision,
+                      done < rounds ? " (t)" : "");
         row += cell;
         char line[256];
-        std::snprintf(line, sizeof line, "%s,%s,%zu,%zu,%.4f,%.4f,%.2f,%.2f\n", name.c_str(),
+        std::snprintf(line, sizeof line, "%s,%s,%zu,%zu,%.4f,%.4f,%.2f,%.2f,%.5f\n", name.c_str(),
                       c.label.c_str(), done, successes, rate, reward / static_cast<double>(rounds),
-                      done ? steps / static_cast<double>(done) : 0.0, secs);
+                      done ? steps / static_cast<double>(done) : 0.0, secs, per_decision);
         csv += line;
         std::fprintf(stderr, "%s %s: %zu/%zu in %.1f s\n", name.c_str(), c.label.c_str(), successes,
                      rounds, secs);

@@ -52,6 +52,13 @@ PradaPlanner::PradaPlanner(const PlanningTask& task, bool adaptive)
   params_.declare("noop_weight",
                   "sampling weight of 'do nothing' after the first step (0: never sampled)",
                   &noop_weight_, 0, 1e6);
+  params_.declare("deepen",
+                  "1: when no sequence passes the threshold, double the horizon up to "
+                  "max_horizon, then lower the threshold to half the best raise; 0: give up",
+                  &deepen_);
+  params_.declare("max_horizon",
+                  "deepest horizon when deepening (0: the steps left in the trial, --max-steps)",
+                  &max_horizon_, 0, 1000);
   if (adaptive_)
     params_.declare("rounds", "A-PRADA: PRADA runs until a plan's first action is covered",
                     &rounds_, 1, 100);
@@ -73,8 +80,61 @@ const PradaModel& PradaPlanner::model(const State& state) {
 Decision PradaPlanner::decide(const State& state, const Budget& budget) {
   if (task_->isGoal(state))
     return Decision{DecisionStatus::GoalReached, {}, {}, 0, 0, "the goal holds"};
+  const util::Stopwatch clock;
+  const std::size_t first = static_cast<std::size_t>(horizon_);
+  const std::size_t limit = deepen_ ? std::max(first, depthLimit(budget, max_horizon_)) : first;
+  auto left = [&]() {
+    Budget b = budget;
+    b.seconds = budget.seconds - clock.seconds();
+    return b;
+  };
+  struct Restore {
+    std::size_t& depth;
+    ~Restore() { depth = 0; }
+  } restore{depth_};
+  // the sequences of the horizon that raised P(goal) the most, for the lowered threshold
+  Raising kept;
+  std::size_t kept_depth = first, samples = 0;
+  Decision d;
+  for (depth_ = first;; depth_ = std::min(limit, 2 * depth_)) {
+    Raising raising;
+    d = attempt(state, left(), raising);
+    samples += d.samples;
+    if (d.status != DecisionStatus::NoSensibleAction || !deepen_)
+      return d;
+    if (raising.best > kept.best) {
+      kept = std::move(raising);
+      kept_depth = depth_;
+    }
+    if (depth_ >= limit || clock.seconds() > budget.seconds)
+      break;
+  }
+  d.samples = samples;
+  if (kept.best > 0.0) {
+    // the threshold lowered to half the best raise: the best value among the sequences above
+    const Sequence* best = nullptr;
+    for (const Sequence& seq : kept.sequences)
+      if (seq.raise > 0.5 * kept.best && (!best || seq.value > best->value))
+        best = &seq;
+    Decision lowered;
+    lowered.status = DecisionStatus::Chosen;
+    lowered.value = best->value;
+    lowered.samples = samples;
+    for (std::size_t a : best->actions)
+      lowered.plan.push_back(task_->actions()[a]);
+    lowered.action = lowered.plan.front();
+    depth_ = kept_depth;  // A-PRADA's drops value the plan at the horizon it was sampled at
+    return adaptive_ ? prune(state, lowered, clock, budget.seconds) : lowered;
+  }
+  d.reason = explainNoPlan(state, budget.steps_left > 0 ? budget.steps_left : limit,
+                           "no sampled sequence of up to " + std::to_string(limit) +
+                               " steps raised P(goal) (" + std::to_string(samples) + " samples)");
+  return d;
+}
+
+Decision PradaPlanner::attempt(const State& state, const Budget& budget, Raising& raising) {
   if (!adaptive_)
-    return prada(state, budget);
+    return prada(state, budget, raising);
   // The time budget is the whole decision's: the rounds and their drops share it.
   const util::Stopwatch clock;
   Decision last;
@@ -84,7 +144,8 @@ Decision PradaPlanner::decide(const State& state, const Budget& budget) {
       return last;
     Budget left = budget;
     left.seconds = budget.seconds - clock.seconds();
-    Decision d = prada(state, left);
+    raising = Raising{};  // the last round's
+    Decision d = prada(state, left, raising);
     if (d.status != DecisionStatus::Chosen)
       return d;
     last = d;
@@ -96,9 +157,9 @@ Decision PradaPlanner::decide(const State& state, const Budget& budget) {
   return last;
 }
 
-Decision PradaPlanner::prada(const State& state, const Budget& budget) {
+Decision PradaPlanner::prada(const State& state, const Budget& budget, Raising& raising) {
   const PradaModel& m = model(state);
-  const std::size_t horizon = static_cast<std::size_t>(horizon_);
+  const std::size_t horizon = depth_ > 0 ? depth_ : static_cast<std::size_t>(horizon_);
   const std::size_t samples = sampleBudget(budget);
   const double gamma = discount_;
   const double threshold = reward_threshold_;
@@ -181,11 +242,15 @@ Decision PradaPlanner::prada(const State& state, const Budget& budget) {
     if (!seq.actions.empty()) {
       best_raise = std::max(best_raise, best_r - r0);
       best_gain = std::max(best_gain, reward_gain);
+      seq.raise = std::max(best_r - r0, reward_gain);
+      if (seq.raise > 0.0 && deepen_)
+        raising.sequences.push_back(seq);
     }
     if (seq.sensible && seq.value > best.value)
       best = std::move(seq);
   }
   d.samples = used;
+  raising.best = std::max(best_raise, best_gain);
   if (!best.sensible) {
     d.status = DecisionStatus::NoSensibleAction;
     d.reason = noSensibleActionReason(horizon, threshold, used, best_raise, best_gain);
@@ -213,8 +278,8 @@ std::vector<std::size_t> PradaPlanner::indices(const std::vector<GroundAction>& 
 
 double PradaPlanner::sequenceValue(const State& state, const std::vector<std::size_t>& actions) {
   const PradaModel& m = model(state);
-  const std::size_t horizon =
-      std::max<std::size_t>(static_cast<std::size_t>(horizon_), actions.size());
+  const std::size_t horizon = std::max<std::size_t>(
+      depth_ > 0 ? depth_ : static_cast<std::size_t>(horizon_), actions.size());
   const double gamma = discount_;
   Marginals mt = m.initial(state);
   PradaModel::Slice slice;

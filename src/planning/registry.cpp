@@ -1,5 +1,6 @@
 #include "nidplan/planning/registry.h"
 
+#include "nidplan/planning/hindsight.h"
 #include "nidplan/planning/prada.h"
 #include "nidplan/planning/random_planner.h"
 #include "nidplan/planning/replan.h"
@@ -25,6 +26,10 @@ const std::vector<PlannerEntry>& plannerRegistry() {
        "FF-Replan (Yoon et al. 2007): greedy best-first search with h_FF in the all-outcomes "
        "determinization, replanning when an outcome leaves the plan",
        [](const PlanningTask& t) { return std::make_unique<ReplanPlanner>(t); }},
+      {"hindsight",
+       "FF-Hindsight (Yoon et al. 2008): sampled futures, each solved by greedy best-first "
+       "search with h_FF; the action the most futures reach the goal after",
+       [](const PlanningTask& t) { return std::make_unique<HindsightPlanner>(t); }},
       {"random", "baseline: a uniformly random applicable action",
        [](const PlanningTask& t) { return std::make_unique<RandomPlanner>(t); }},
   };

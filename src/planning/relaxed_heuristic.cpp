@@ -1,5 +1,6 @@
 #include "nidplan/planning/relaxed_heuristic.h"
 
+#include <algorithm>
 #include <functional>
 #include <queue>
 
@@ -52,7 +53,7 @@ RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& refere
       goal_.push_back(atomId(groundAtom(l, none)));
 }
 
-void RelaxedHeuristic::propagate(const State& s) {
+void RelaxedHeuristic::propagate(const State& s, bool max) {
   const std::size_t n = ids_.size();
   cost_.assign(n, kInfinity);
   supporter_.assign(n, -1);
@@ -87,7 +88,7 @@ void RelaxedHeuristic::propagate(const State& s) {
     if (c > cost_[a])
       continue;  // stale
     for (std::uint32_t i : ops_needing_[a]) {
-      sum_[i] += c;
+      sum_[i] = max ? std::max(sum_[i], c) : sum_[i] + c;
       if (--remaining_[i] == 0)
         fire(i);
     }
@@ -99,6 +100,14 @@ double RelaxedHeuristic::hAdd(const State& s) {
   double h = 0.0;
   for (std::uint32_t g : goal_)
     h += cost_[g];
+  return h;
+}
+
+double RelaxedHeuristic::hMax(const State& s) {
+  propagate(s, true);
+  double h = 0.0;
+  for (std::uint32_t g : goal_)
+    h = std::max(h, cost_[g]);
   return h;
 }
 

@@ -31,7 +31,9 @@ TrialResults runTrials(const PlanningTask& task, Planner& planner, const State& 
         break;
       }
       util::Stopwatch clock;
-      const Decision d = planner.decide(s, settings.budget);
+      Budget budget = settings.budget;
+      budget.steps_left = settings.max_steps - trial.steps.size();
+      const Decision d = planner.decide(s, budget);
       const double seconds = clock.seconds();
       ++decisions;
       decision_time += seconds;

@@ -1,5 +1,6 @@
 #include "nidplan/planning/uct.h"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -15,6 +16,13 @@ UctPlanner::UctPlanner(const PlanningTask& task) : Planner(task), sim_(task) {
   params_.declare("discount", "discount factor gamma", &discount_, 0, 1);
   params_.declare("noise_scaling", "factor on the value of a noise successor", &noise_scaling_, 0,
                   1);
+  params_.declare("deepen",
+                  "1: when no episode reaches the goal, double the horizon up to max_horizon; "
+                  "0: give up",
+                  &deepen_);
+  params_.declare("max_horizon",
+                  "deepest horizon when deepening (0: the steps left in the trial, --max-steps)",
+                  &max_horizon_, 0, 1000);
 }
 
 namespace {
@@ -30,10 +38,34 @@ struct Node {
 }  // namespace
 
 Decision UctPlanner::decide(const State& state, const Budget& budget) {
-  Decision d;
   if (task_->isGoal(state))
     return Decision{DecisionStatus::GoalReached, {}, {}, 0, 0, "the goal holds"};
-  const int horizon = horizon_;
+  const util::Stopwatch clock;
+  const std::size_t first = static_cast<std::size_t>(horizon_);
+  const std::size_t limit = deepen_ ? std::max(first, depthLimit(budget, max_horizon_)) : first;
+  std::size_t samples = 0;
+  for (std::size_t depth = first;; depth = std::min(limit, 2 * depth)) {
+    Budget left = budget;
+    left.seconds = budget.seconds - clock.seconds();
+    bool reward_seen = false;
+    Decision d = search(state, left, static_cast<int>(depth), reward_seen);
+    samples += d.samples;
+    d.samples = samples;
+    if (d.status != DecisionStatus::NoSensibleAction || !deepen_)
+      return d;
+    if (depth >= limit || clock.seconds() > budget.seconds) {
+      d.reason =
+          explainNoPlan(state, budget.steps_left > 0 ? budget.steps_left : limit,
+                        "no episode of up to " + std::to_string(depth) +
+                            " steps reached the goal (" + std::to_string(samples) + " episodes)");
+      return d;
+    }
+  }
+}
+
+Decision UctPlanner::search(const State& state, const Budget& budget, int horizon,
+                            bool& reward_seen) {
+  Decision d;
   const std::size_t episodes = sampleBudget(budget);
   const double c = c_, gamma = discount_, noise_scaling = noise_scaling_;
   util::Stopwatch clock;
@@ -69,7 +101,7 @@ Decision UctPlanner::decide(const State& state, const Budget& budget) {
   std::vector<Step> path;
   std::size_t used = 0;
   const double goal_reward = task_->domain().goal.reward;
-  bool reward_seen = false;  // some episode reached the goal or earned a positive reward
+  reward_seen = false;  // some episode reached the goal or earned a positive reward
   for (; used < episodes; ++used) {
     if (used > 0 && clock.seconds() > budget.seconds)
       break;

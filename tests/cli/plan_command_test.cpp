@@ -71,11 +71,13 @@ TEST(PlanCommand, JsonAndTextNumberOutcomesAlike) {
   EXPECT_NE(std::find(from_json.begin(), from_json.end(), "1"), from_json.end());
 }
 
-// When PRADA gives up it says what it saw and what would help; the threshold it suggests does
-// let it choose.
+// When PRADA gives up (deepening off) it says what it saw and what would help; the threshold it
+// suggests does let it choose, and so do the deepening defaults, which lower it themselves.
 TEST(PlanCommand, PradaGivingUpSaysWhatWouldHelp) {
   const std::string call = "plan " + kDomains + "robot_table --trials 1 --max-steps 3";
-  const CommandResult stuck = run(call + " --set reward_threshold=0.9");
+  const CommandResult deepening = run(call + " --set reward_threshold=0.9");
+  EXPECT_NE(deepening.out.find("    1. "), std::string::npos) << deepening.out;
+  const CommandResult stuck = run(call + " --set reward_threshold=0.9 --set deepen=0");
   EXPECT_EQ(stuck.code, 1);
   EXPECT_NE(stuck.out.find("no-sensible-action: no sampled sequence of 4 steps raises P(goal) or "
                            "the reward by more than the reward_threshold 0.9 (500 samples; the "
@@ -124,8 +126,10 @@ TEST(PlanCommand, MissingFolderAndBadOptionsAreInputErrors) {
   EXPECT_NE(r.err.find("cannot read /nonexistent/domain/symbols.dat"), std::string::npos) << r.err;
   r = run("plan " + kDomains + "desktop/p4 --planner astar");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("unknown planner 'astar' (known: prada, aprada, uct, sst, replan, random)"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find(
+          "unknown planner 'astar' (known: prada, aprada, uct, sst, replan, hindsight, random)"),
+      std::string::npos)
       << r.err;
   r = run("plan " + kDomains + "desktop/p4 --discount 2");
   EXPECT_EQ(r.code, 2);

@@ -3,3 +3,5 @@ nidplan_test(test_planning_planners SOURCES planners_test.cpp DEPENDS nidplan::p
 nidplan_test(test_planning_simulator SOURCES simulator_test.cpp DEPENDS nidplan::planning)
 nidplan_test(test_planning_replan SOURCES replan_test.cpp DEPENDS nidplan::planning)
 nidplan_test(test_planning_task SOURCES task_test.cpp DEPENDS nidplan::planning)
+nidplan_test(test_planning_deepening SOURCES deepening_test.cpp DEPENDS nidplan::planning)
+nidplan_test(test_planning_hindsight SOURCES hindsight_test.cpp DEPENDS nidplan::planning)

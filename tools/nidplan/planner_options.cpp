@@ -13,9 +13,9 @@ void PlannerOptions::addTo(CLI::App* sub) {
       ->capture_default_str();
   sub->add_option("--horizon", horizon, "planning horizon (default: the planner's)")
       ->check(kPositive);
-  sub->add_option(
-         "--samples", samples,
-         "PRADA: sampled sequences; UCT: episodes; SST: branching factor; replan: expansions")
+  sub->add_option("--samples", samples,
+                  "PRADA: sampled sequences; UCT: episodes; SST: branching factor; replan: "
+                  "expansions; hindsight: futures")
       ->check(kPositive);
   sub->add_option("--discount", discount, "discount factor in [0, 1]")->check(kUnitInterval);
   sub->add_option("--set", sets, "any planner parameter, NAME=VALUE (see `nidplan planners`)");

@@ -18,6 +18,9 @@ namespace nidplan::planning {
 struct Budget {
   std::size_t samples = 0;
   double seconds = std::numeric_limits<double>::infinity();
+  /// The steps the caller still allows (a trial's --max-steps less the steps taken); 0: not
+  /// known. Planners that deepen their horizon go no deeper than this.
+  std::size_t steps_left = 0;
 };
 
 enum class DecisionStatus {
@@ -57,6 +60,15 @@ class Planner {
  protected:
   /// The sample budget: the call's, else the "samples" parameter.
   std::size_t sampleBudget(const Budget& b) const;
+  /// How deep a deepening planner may look: the budget's steps left, else `max_horizon`
+  /// (a parameter; 0 there means the steps left, or kDefaultDepth when those are not known).
+  static std::size_t depthLimit(const Budget& b, int max_horizon);
+  static constexpr std::size_t kDefaultDepth = 50;  // nidplan plan's --max-steps default
+  /// Why no plan was found after looking `depth` steps deep: "unreachable: ..." when the
+  /// all-outcomes determinization proves that no plan of at most `steps` reaches the goal,
+  /// else "not found: " + `searched`.
+  std::string explainNoPlan(const State& state, std::size_t steps,
+                            const std::string& searched) const;
 
   const PlanningTask* task_;
   util::ParameterSet params_;  // a derived planner declares its own, named after it

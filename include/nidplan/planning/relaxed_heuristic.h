@@ -23,13 +23,16 @@ class RelaxedHeuristic {
 
   double hAdd(const State& s);
   double hFF(const State& s);
+  /// h_max: the costliest goal atom's relaxed cost, a lower bound on the length of any plan in
+  /// the determinization (kInfinity: the goal is unreachable whatever the outcomes).
+  double hMax(const State& s);
   std::size_t operatorCount() const { return ops_.size(); }
 
  private:
   struct Op {
     std::vector<std::uint32_t> pre, add;
   };
-  void propagate(const State& s);
+  void propagate(const State& s, bool max = false);
   std::uint32_t atomId(relational::GroundAtom a);
 
   std::unordered_map<relational::GroundAtom, std::uint32_t> ids_;

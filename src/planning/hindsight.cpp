@@ -1,0 +1,263 @@
+#include "nidplan/planning/hindsight.h"
+
+#include <algorithm>
+#include <map>
+#include <queue>
+#include <unordered_map>
+
+#include "nidplan/planning/simulator.h"
+#include "nidplan/util/stopwatch.h"
+
+namespace nidplan::planning {
+
+using namespace relational;
+
+HindsightPlanner::HindsightPlanner(const PlanningTask& task) : Planner(task) {
+  params_ = util::ParameterSet(name());
+  params_.declare("samples", "sampled futures per decision", &samples_, 1, 1e6);
+  params_.declare("expansions", "node expansions allowed in one future's search", &expansions_, 1,
+                  1e9);
+  params_.declare("heuristic", "0: h_add, 1: h_FF", &heuristic_choice_, 0, 1);
+  params_.declare("max_horizon",
+                  "longest plan in a future (0: the steps left in the trial, --max-steps)",
+                  &max_horizon_, 0, 100000);
+  params_.declare("avoid_dead_ends",
+                  "1: a future's plan uses no action one of whose outcomes is a dead end (the "
+                  "goal unreachable in the delete relaxation) unless there is no other plan",
+                  &avoid_dead_ends_);
+  params_.declare("candidates",
+                  "most actions evaluated in every future, those the most futures' plans start "
+                  "with first",
+                  &candidates_, 1, 1e6);
+}
+
+namespace {
+
+constexpr std::uint8_t kArrivals = 3;  // times one state may enter a future's search
+
+// The outcome a future gives action `a` in `s` at step `t`: a uniform number from the hash of
+// all four picks one by the rule's probabilities, the noise outcome included. The step is in
+// it so that an action that failed can succeed when tried again later, as in the world.
+int futureOutcome(std::uint64_t future, const State& s, std::size_t a, std::size_t t,
+                  const Rule& rule) {
+  const std::uint64_t h = util::Rng::derive(util::Rng::derive(future ^ s.hash(), t), a);
+  const double u = static_cast<double>(h >> 11) * 0x1.0p-53 * rule.probabilityTotal();
+  double sum = 0.0;
+  for (std::size_t k = 0; k < rule.outcomes.size(); ++k) {
+    sum += rule.outcomes[k].probability;
+    if (u < sum)
+      return static_cast<int>(k);
+  }
+  return -1;  // noise
+}
+
+}  // namespace
+
+bool HindsightPlanner::deadEnd(const State& s) {
+  if (task_->isGoal(s))
+    return false;
+  auto it = dead_ends_.find(s);
+  if (it != dead_ends_.end())
+    return it->second;
+  if (dead_ends_.size() > 1000000)
+    dead_ends_.clear();  // a bound on the memory; the entries are cheap to recompute
+  const bool dead = heuristic_->hAdd(s) == RelaxedHeuristic::kInfinity;
+  dead_ends_.emplace(s, dead);
+  return dead;
+}
+
+bool HindsightPlanner::risky(const State& s, const Covering& c) {
+  const Rule& rule = task_->domain().rules.rules[c.rule];
+  const RuleSimulator sim(*task_);
+  for (std::size_t k = 0; k < rule.outcomes.size(); ++k)
+    if (rule.outcomes[k].probability > 0.0 && deadEnd(sim.apply(s, c, static_cast<int>(k)).next))
+      return true;
+  return false;
+}
+
+HindsightPlanner::FuturePlan HindsightPlanner::solve(std::uint64_t future, const State& start,
+                                                     std::size_t depth, std::size_t offset) {
+  if (avoid_dead_ends_) {
+    FuturePlan p = search(future, start, depth, offset, true);
+    if (p.found)
+      return p;
+  }
+  return search(future, start, depth, offset, false);
+}
+
+HindsightPlanner::FuturePlan HindsightPlanner::search(std::uint64_t future, const State& start,
+                                                      std::size_t depth, std::size_t offset,
+                                                      bool safe) {
+  FuturePlan out;
+  if (task_->isGoal(start)) {
+    out.found = true;
+    return out;
+  }
+  if (!heuristic_)
+    heuristic_ = std::make_unique<RelaxedHeuristic>(*task_, start);
+  const bool ff = heuristic_choice_ != 0;
+  auto h = [&](const State& s) { return ff ? heuristic_->hFF(s) : heuristic_->hAdd(s); };
+  const RuleSimulator sim(*task_);
+  struct Node {
+    State state;
+    std::int64_t parent;
+    std::size_t action, depth;
+  };
+  std::vector<Node> nodes;
+  std::unordered_map<State, std::uint8_t, StateHash> seen;  // arrivals
+  using Entry = std::pair<double, std::size_t>;             // ties by age, for determinism
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  const double h0 = h(start);
+  if (h0 == RelaxedHeuristic::kInfinity || h0 > static_cast<double>(depth))
+    return out;  // h_FF may overestimate, but a plan it rules out this way is rarely there
+  nodes.push_back({start, -1, 0, 0});
+  seen.emplace(start, 1);
+  open.push({h0, 0});
+  std::int64_t goal = -1;
+  std::size_t expanded = 0;
+  const auto limit = static_cast<std::size_t>(expansions_);
+  while (!open.empty() && goal < 0 && expanded < limit) {
+    const std::size_t id = open.top().second;
+    open.pop();
+    // deferred evaluation, as in replan: a node waits with its parent's h
+    const double hs = id == 0 ? h0 : h(nodes[id].state);
+    if (hs == RelaxedHeuristic::kInfinity || nodes[id].depth + 1 > depth)
+      continue;
+    ++expanded;
+    const State s = nodes[id].state;  // copy: nodes may grow
+    const std::size_t next_depth = nodes[id].depth + 1;
+    for (const PlanningTask::Applicable& ap : task_->applicable(s)) {
+      const Rule& rule = task_->domain().rules.rules[ap.covering.rule];
+      if (safe && risky(s, ap.covering))
+        continue;
+      const int k = futureOutcome(future, s, ap.action, offset + nodes[id].depth, rule);
+      Transition t = sim.apply(s, ap.covering, k);
+      // a state may be reached again later, where its actions have other outcomes (a retry),
+      // but only a few times, so that the search stays within a few times the state space
+      std::uint8_t& arrivals = seen[t.next];
+      if (arrivals >= kArrivals)
+        continue;
+      ++arrivals;
+      const bool is_goal = task_->isGoal(t.next);
+      nodes.push_back({std::move(t.next), static_cast<std::int64_t>(id), ap.action, next_depth});
+      if (is_goal) {
+        goal = static_cast<std::int64_t>(nodes.size() - 1);
+        break;
+      }
+      open.push({hs, nodes.size() - 1});
+    }
+  }
+  if (goal < 0)
+    return out;
+  out.found = true;
+  for (std::int64_t n = goal; nodes[n].parent >= 0; n = nodes[n].parent)
+    out.actions.push_back(nodes[n].action);
+  std::reverse(out.actions.begin(), out.actions.end());
+  return out;
+}
+
+Decision HindsightPlanner::decide(const State& state, const Budget& budget) {
+  if (task_->isGoal(state))
+    return Decision{DecisionStatus::GoalReached, {}, {}, 0, 0, "the goal holds"};
+  Decision d;
+  const std::vector<PlanningTask::Applicable> applicable = task_->applicable(state);
+  if (applicable.empty()) {
+    d.status = DecisionStatus::NoApplicableAction;
+    d.reason = "no action is covered by a rule that changes something";
+    return d;
+  }
+  const util::Stopwatch clock;
+  const std::size_t depth = depthLimit(budget, max_horizon_);
+  const std::size_t futures = sampleBudget(budget);
+  std::vector<std::uint64_t> seeds(futures);
+  for (auto& f : seeds)
+    f = rng_.next();
+
+  // the futures' own plans from here name the candidates
+  std::vector<FuturePlan> plans;
+  std::map<std::size_t, std::size_t> starts;  // action -> futures whose plan starts with it
+  for (std::size_t f = 0; f < futures; ++f) {
+    if (f > 0 && clock.seconds() > budget.seconds)
+      break;
+    plans.push_back(solve(seeds[f], state, depth));
+    if (plans.back().found && !plans.back().actions.empty())
+      ++starts[plans.back().actions.front()];
+  }
+  d.samples = plans.size();
+  if (starts.empty()) {
+    d.status = DecisionStatus::NoSensibleAction;
+    d.reason = explainNoPlan(state, depth,
+                             "no plan of up to " + std::to_string(depth) + " steps in " +
+                                 std::to_string(plans.size()) + " sampled futures");
+    return d;
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> ranked;  // (futures, action)
+  for (const auto& [a, n] : starts)
+    ranked.push_back({n, a});
+  std::sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) {
+    return x.first != y.first ? x.first > y.first : x.second < y.second;
+  });
+  if (ranked.size() > static_cast<std::size_t>(candidates_))
+    ranked.resize(static_cast<std::size_t>(candidates_));
+
+  // each candidate in each future: the goal reached after it, and in how many steps
+  struct Score {
+    std::size_t action = 0, tried = 0, reached = 0, steps = 0;
+    double rate() const { return tried ? static_cast<double>(reached) / tried : 0.0; }
+    double length() const { return reached ? static_cast<double>(steps) / reached : 1e300; }
+  };
+  std::vector<Score> scores;
+  const RuleSimulator sim(*task_);
+  bool out_of_time = false;
+  for (const auto& [n, a] : ranked) {
+    Score sc;
+    sc.action = a;
+    const Covering* covering = nullptr;
+    for (const auto& ap : applicable)
+      if (ap.action == a)
+        covering = &ap.covering;
+    const Rule& rule = task_->domain().rules.rules[covering->rule];
+    for (std::size_t f = 0; f < plans.size(); ++f) {
+      if (ranked.size() == 1)
+        break;  // one candidate: nothing to compare
+      if (!scores.empty() && clock.seconds() > budget.seconds) {
+        out_of_time = true;
+        break;
+      }
+      ++sc.tried;
+      if (plans[f].found && plans[f].actions.front() == a) {
+        ++sc.reached;
+        sc.steps += plans[f].actions.size();
+        continue;
+      }
+      const int k = futureOutcome(seeds[f], state, a, 0, rule);
+      const State next = sim.apply(state, *covering, k).next;
+      const FuturePlan p =
+          depth > 1 || task_->isGoal(next) ? solve(seeds[f], next, depth - 1, 1) : FuturePlan{};
+      if (p.found) {
+        ++sc.reached;
+        sc.steps += 1 + p.actions.size();
+      }
+    }
+    scores.push_back(sc);
+    if (out_of_time)
+      break;
+  }
+  const Score* best = &scores.front();
+  for (const Score& sc : scores)
+    if (sc.tried > 0 &&
+        (sc.rate() > best->rate() || (sc.rate() == best->rate() && sc.length() < best->length())))
+      best = &sc;
+  d.status = DecisionStatus::Chosen;
+  d.action = task_->actions()[best->action];
+  d.value = ranked.size() == 1 ? 1.0 : best->rate();
+  for (const FuturePlan& p : plans)
+    if (p.found && !p.actions.empty() && p.actions.front() == best->action) {
+      for (std::size_t a : p.actions)
+        d.plan.push_back(task_->actions()[a]);
+      break;
+    }
+  return d;
+}
+
+}  // namespace nidplan::planning
