@@ -34,6 +34,7 @@ HindsightPlanner::HindsightPlanner(const PlanningTask& task) : Planner(task) {
 namespace {
 
 constexpr std::uint8_t kArrivals = 3;  // times one state may enter a future's search
+constexpr int kRepairs = 16;           // searches again after forbidding a risky step
 
 // The outcome a future gives action `a` in `s` at step `t`: a uniform number from the hash of
 // all four picks one by the rule's probabilities, the noise outcome included. The step is in
@@ -77,17 +78,39 @@ bool HindsightPlanner::risky(const State& s, const Covering& c) {
 
 HindsightPlanner::FuturePlan HindsightPlanner::solve(std::uint64_t future, const State& start,
                                                      std::size_t depth, std::size_t offset) {
-  if (avoid_dead_ends_) {
-    FuturePlan p = search(future, start, depth, offset, true);
-    if (p.found)
-      return p;
+  const FuturePlan first = search(future, start, depth, offset, nullptr);
+  if (!avoid_dead_ends_ || !first.found)
+    return first;
+  // Repair: a step of the plan that risks a dead end is forbidden there, and the future solved
+  // again. Checking the plan's steps only (not every successor in the search) keeps domains
+  // without dead ends at the price of one plain search.
+  const RuleSimulator sim(*task_);
+  Forbidden forbidden;
+  FuturePlan plan = first;
+  for (int repair = 0; repair < kRepairs && plan.found; ++repair) {
+    State s = start;
+    bool clean = true;
+    for (std::size_t i = 0; i < plan.actions.size() && clean; ++i) {
+      const std::size_t a = plan.actions[i];
+      const Covering c = task_->coverage().cover(s, task_->actions()[a]);
+      if (risky(s, c)) {
+        forbidden[s].push_back(a);
+        clean = false;
+        break;
+      }
+      const Rule& rule = task_->domain().rules.rules[c.rule];
+      s = sim.apply(s, c, futureOutcome(future, s, a, offset + i, rule)).next;
+    }
+    if (clean)
+      return plan;
+    plan = search(future, start, depth, offset, &forbidden);
   }
-  return search(future, start, depth, offset, false);
+  return first;  // no plan without a risky step was found: the risky one
 }
 
 HindsightPlanner::FuturePlan HindsightPlanner::search(std::uint64_t future, const State& start,
                                                       std::size_t depth, std::size_t offset,
-                                                      bool safe) {
+                                                      const Forbidden* forbidden) {
   FuturePlan out;
   if (task_->isGoal(start)) {
     out.found = true;
@@ -128,8 +151,12 @@ HindsightPlanner::FuturePlan HindsightPlanner::search(std::uint64_t future, cons
     const std::size_t next_depth = nodes[id].depth + 1;
     for (const PlanningTask::Applicable& ap : task_->applicable(s)) {
       const Rule& rule = task_->domain().rules.rules[ap.covering.rule];
-      if (safe && risky(s, ap.covering))
-        continue;
+      if (forbidden) {
+        auto it = forbidden->find(s);
+        if (it != forbidden->end() &&
+            std::find(it->second.begin(), it->second.end(), ap.action) != it->second.end())
+          continue;
+      }
       const int k = futureOutcome(future, s, ap.action, offset + nodes[id].depth, rule);
       Transition t = sim.apply(s, ap.covering, k);
       // a state may be reached again later, where its actions have other outcomes (a retry),

@@ -13,7 +13,7 @@
 // search knows its outcomes in advance, which makes hindsight optimistic where many routes
 // exist (each future finds the one its outcomes spare); so, by default, the plans inside a
 // future avoid actions with an outcome that is a dead end even in the delete relaxation, unless
-// no other plan is found.
+// no other plan is found (a plan's risky step is forbidden and the future solved again).
 
 #include <memory>
 #include <unordered_map>
@@ -40,8 +40,10 @@ class HindsightPlanner : public Planner {
                    std::size_t offset = 0);
 
  private:
+  // actions a future's search may not take in a state
+  using Forbidden = std::unordered_map<State, std::vector<std::size_t>, relational::StateHash>;
   FuturePlan search(std::uint64_t future, const State& state, std::size_t depth, std::size_t offset,
-                    bool safe);
+                    const Forbidden* forbidden);
   // the goal unreachable from `s` in the delete relaxation
   bool deadEnd(const State& s);
   // some outcome of the covering rule leads to a dead end
