@@ -10,6 +10,7 @@
 #include "nidplan/motion/motion_primitive.h"
 #include "nidplan/tuning/noise_evaluation.h"
 #include "option_checks.h"
+#include "unstable_runs.h"
 
 namespace nidplan::cli {
 
@@ -71,8 +72,7 @@ int run(const EvaluateOptions& o) {
         std::printf("  rule at noise %g: %s: %s  -> expert %.2f / tuned %.2f, noise %.2f / %.2f\n",
                     l.noise, r.action.c_str(), r.outcome.c_str(), re, rt, 1 - re, 1 - rt);
   }
-  std::printf("%zu of %zu runs physics unstable%s\n", unstable, runs,
-              unstable ? " (an object blew up in the simulation; counted as failures)" : "");
+  printUnstableRuns(unstable, runs, !o.motion_only);
   std::printf("wrote %s/success_by_noise.{csv,svg}%s (%s)\n", r.out.c_str(),
               r.rules_file ? " and rules.md" : "",
               o.motion_only ? "success from the trajectory's measures alone" : "physics trials");

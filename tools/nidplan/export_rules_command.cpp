@@ -11,6 +11,7 @@
 #include "nidplan/agent/rule_export.h"
 #include "nidplan/util/error.h"
 #include "option_checks.h"
+#include "unstable_runs.h"
 
 namespace nidplan::cli {
 
@@ -63,8 +64,7 @@ int run(const ExportOptions& o) {
     runs += r.runs;
     unstable += r.unstable;
   });
-  std::printf("%zu of %zu runs physics unstable%s\n", unstable, runs,
-              unstable ? " (an object blew up in the simulation; counted as failures)" : "");
+  printUnstableRuns(unstable, runs, !o.motion_only);
   std::printf("wrote %s (noise %g; %s)\n", s.target.c_str(), o.noise,
               o.motion_only ? "success from the trajectory's measures alone" : "physics trials");
   return kSolved;
