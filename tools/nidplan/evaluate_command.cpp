@@ -16,41 +16,23 @@ namespace nidplan::cli {
 
 namespace {
 
+// The evaluation's own settings bound straight to their options; what the command resolves
+// before the call (the --tuned form, the trial settings) beside them.
 struct EvaluateOptions {
-  std::string primitive;
-  std::vector<std::string> scenarios;
-  std::string noise = "0:0.2:0.05";
-  int samples = 1;
-  std::string tuned;
-  std::string planner = "aico";
-  std::string domain;
+  tuning::NoiseEvaluationSettings s;
+  std::string tuned;  // ACTION=PRECISIONS_FILE, or the file alone
   bool motion_only = false;
-  std::uint64_t seed = 1;
-  std::size_t threads = 0;
-  std::vector<double> rules_at;
-  std::string out;
-  bool resume = false;
   MotionSettings motion;  // --aico, --ompl
 };
 
 int run(const EvaluateOptions& o) {
-  tuning::NoiseEvaluationSettings s;
-  s.primitive_file = o.primitive;
+  tuning::NoiseEvaluationSettings s = o.s;
   const TunedOption tuned = parseTunedOption(o.tuned);
   if (!tuned.action.empty())
-    checkTunedAction(tuned, motion::MotionPrimitive::fromFile(o.primitive).action(), o.primitive);
+    checkTunedAction(tuned, motion::MotionPrimitive::fromFile(s.primitive_file).action(),
+                     s.primitive_file);
   s.tuned_file = tuned.file;
-  s.scenarios = o.scenarios;
-  s.domain = o.domain;
-  s.planner = o.planner;
-  s.trial = o.motion.trialSettings(o.planner, o.motion_only);
-  s.noise = o.noise;
-  s.samples = o.samples;
-  s.seed = o.seed;
-  s.threads = o.threads;
-  s.rules_at = o.rules_at;
-  s.out = o.out;
-  s.resume = o.resume;
+  s.trial = o.motion.trialSettings(s.planner, o.motion_only);
   // what this call runs, so that a resume is told from an evaluation started over
   const tuning::NoiseEvaluationResult r =
       tuning::evaluateUnderNoise(s, [](std::size_t to_run, std::size_t total) {
@@ -85,28 +67,28 @@ Subcommand addEvaluateCommand(CLI::App& app) {
   auto o = std::make_shared<EvaluateOptions>();
   CLI::App* sub =
       app.add_subcommand("evaluate", "Success rate of a primitive under noise on its scenarios");
-  sub->add_option("PRIMITIVE", o->primitive, "primitive file (YAML)")->required();
-  sub->add_option("--scenarios", o->scenarios, "scenario files, or folders of them")->required();
-  addNoiseRangeOption(sub, &o->noise);
-  sub->add_option("--samples", o->samples, "perturbed runs per scenario and level")
+  sub->add_option("PRIMITIVE", o->s.primitive_file, "primitive file (YAML)")->required();
+  sub->add_option("--scenarios", o->s.scenarios, "scenario files, or folders of them")->required();
+  addNoiseRangeOption(sub, &o->s.noise);
+  sub->add_option("--samples", o->s.samples, "perturbed runs per scenario and level")
       ->capture_default_str();
   sub->add_option("--tuned", o->tuned,
                   "tuned precisions to compare with the expert's: ACTION=PRECISIONS_FILE (or the "
                   "file alone), e.g. from nidplan tune");
-  sub->add_option("--planner,--motion-planner", o->planner, "aico, ompl or aico+ompl")
+  sub->add_option("--planner,--motion-planner", o->s.planner, "aico, ompl or aico+ompl")
       ->capture_default_str();
   o->motion.addTo(sub);
-  sub->add_option("--domain", o->domain,
+  sub->add_option("--domain", o->s.domain,
                   "domain folder of the action's rule (default: the primitive's domain:)");
   sub->add_flag("--motion-only", o->motion_only,
                 "success from the trajectory's measures alone: no physics, no grasp test");
-  addSeedOption(sub, &o->seed, "random seed");
-  addThreadsOption(sub, &o->threads,
+  addSeedOption(sub, &o->s.seed, "random seed");
+  addThreadsOption(sub, &o->s.threads,
                    "threads (0: all cores); the results are the same for any number");
-  sub->add_option("--rules-at", o->rules_at,
+  sub->add_option("--rules-at", o->s.rules_at,
                   "print the rule's probabilities at these noise levels");
-  sub->add_option("--out", o->out, "output folder (default evaluate-PRIMITIVE)");
-  sub->add_flag("--resume", o->resume,
+  sub->add_option("--out", o->s.out, "output folder (default evaluate-PRIMITIVE)");
+  sub->add_flag("--resume", o->s.resume,
                 "continue from the checkpoint in --out; ends as an uninterrupted run would");
   return {sub, [o]() { return run(*o); }};
 }

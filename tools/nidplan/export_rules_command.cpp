@@ -17,16 +17,12 @@ namespace nidplan::cli {
 
 namespace {
 
+// The export's own settings bound straight to their options; what the command resolves before
+// the call (the --tuned pairs, the trial settings, the target) beside them.
 struct ExportOptions {
-  std::string domain;
-  std::string primitives;
-  double noise = 0.0;
-  int samples = 0;                 // runs per scenario; 0: 1 without noise, 10 with
+  agent::RuleExportSettings s;
   std::vector<std::string> tuned;  // ACTION=PRECISIONS_FILE
-  std::vector<std::string> scenarios;
   std::string planner = "aico";
-  std::uint64_t seed = 1;
-  std::size_t threads = 0;
   bool motion_only = false;
   std::string out;
   bool in_place = false;
@@ -36,17 +32,10 @@ struct ExportOptions {
 int run(const ExportOptions& o) {
   if (o.in_place == !o.out.empty())
     throw util::InputError("give either -o FILE or --in-place");
-  agent::RuleExportSettings s;
-  s.domain = o.domain;
-  s.primitives = o.primitives;
+  agent::RuleExportSettings s = o.s;
   s.tuned = agent::parseTunedOptions(o.tuned);
-  s.scenarios = o.scenarios;
-  s.noise = o.noise;
-  s.samples = o.samples;
   s.trial = o.motion.trialSettings(o.planner, o.motion_only);
-  s.seed = o.seed;
-  s.threads = o.threads;
-  s.target = o.in_place ? o.domain + "/rules.dat" : o.out;
+  s.target = o.in_place ? s.domain + "/rules.dat" : o.out;
   bool header = false;
   std::size_t runs = 0, unstable = 0;
   agent::exportRules(s, [&](const agent::MeasuredRate& r) {
@@ -65,7 +54,7 @@ int run(const ExportOptions& o) {
     unstable += r.unstable;
   });
   printUnstableRuns(unstable, runs, !o.motion_only);
-  std::printf("wrote %s (noise %g; %s)\n", s.target.c_str(), o.noise,
+  std::printf("wrote %s (noise %g; %s)\n", s.target.c_str(), s.noise,
               o.motion_only ? "success from the trajectory's measures alone" : "physics trials");
   return kSolved;
 }
@@ -76,12 +65,12 @@ Subcommand addExportRulesCommand(CLI::App& app) {
   auto o = std::make_shared<ExportOptions>();
   CLI::App* sub = app.add_subcommand(
       "export-rules", "Measure primitives' success rates and write them into the rules");
-  sub->add_option("DOMAIN_DIR", o->domain, "folder with symbols.dat and rules.dat")->required();
-  sub->add_option("--primitives", o->primitives, "folder of primitive files")->required();
-  addNoiseLevelOption(sub, &o->noise, "uniform noise on the objects' x and y in each run");
-  sub->add_option("--samples", o->samples, "runs per scenario (default 1, or 10 with noise)")
+  sub->add_option("DOMAIN_DIR", o->s.domain, "folder with symbols.dat and rules.dat")->required();
+  sub->add_option("--primitives", o->s.primitives, "folder of primitive files")->required();
+  addNoiseLevelOption(sub, &o->s.noise, "uniform noise on the objects' x and y in each run");
+  sub->add_option("--samples", o->s.samples, "runs per scenario (default 1, or 10 with noise)")
       ->check(kNonNegative);
-  sub->add_option("--scenarios", o->scenarios,
+  sub->add_option("--scenarios", o->s.scenarios,
                   "measure on these scenario files (or folders of them) instead of each "
                   "primitive's own: each primitive on those whose targets and held object bind its "
                   "arguments");
@@ -90,8 +79,8 @@ Subcommand addExportRulesCommand(CLI::App& app) {
   sub->add_option("--planner,--motion-planner", o->planner, "aico, ompl or aico+ompl")
       ->capture_default_str();
   o->motion.addTo(sub);
-  addSeedOption(sub, &o->seed, "random seed (noise and the OMPL fallback)");
-  addThreadsOption(sub, &o->threads,
+  addSeedOption(sub, &o->s.seed, "random seed (noise and the OMPL fallback)");
+  addThreadsOption(sub, &o->s.threads,
                    "threads (0: all cores); the results are the same for any number");
   sub->add_flag("--motion-only", o->motion_only,
                 "success from the trajectory's measures alone: no physics, no grasp test");
