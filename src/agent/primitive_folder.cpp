@@ -54,8 +54,9 @@ std::vector<FolderPrimitive> loadPrimitiveFolder(const std::string& folder,
   for (std::size_t i = 0; i < files.size(); ++i)
     all.push_back({i, motion::MotionPrimitive::fromFile(files[i])});
   for (const auto& [action, file] : tuned) {
+    const std::string& wanted = action;  // C++17 lambdas cannot capture a structured binding
     const bool found = std::any_of(all.begin(), all.end(), [&](const FolderPrimitive& p) {
-      return p.primitive.action() == action;
+      return p.primitive.action() == wanted;
     });
     if (!found)
       throw util::InputError("--tuned " + action + "=" + file + ": no primitive in " + folder +
