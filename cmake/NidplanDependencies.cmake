@@ -5,6 +5,12 @@
 macro(nidplan_find_dependency)
   find_package(${ARGN} REQUIRED)
 endmacro()
+# MPI (Open MPI from Debian): trials spread over the ranks of an mpirun (docs/cluster.md); on
+# by default when found, and without it the program runs in one process as always.
+# The C interface is used from C++ (the project enables no C), without MPI's C++ bindings.
+set(MPI_CXX_SKIP_MPICXX ON CACHE BOOL "MPI's C interface only")
+find_package(MPI QUIET COMPONENTS CXX)
+option(NIDPLAN_MPI "Spread trials over the processes of mpirun (Open MPI)" ${MPI_CXX_FOUND})
 include(NidplanLibraryDependencies)
 
 # the tools' own: not needed by a program that links the installed libraries

@@ -11,6 +11,10 @@ nidplan_find_dependency(urdfdom)                          # urdfdom::urdfdom_mod
 nidplan_find_dependency(yaml-cpp)                         # yaml-cpp
 nidplan_find_dependency(nlohmann_json 3)                  # nlohmann_json::nlohmann_json
 nidplan_find_dependency(Threads)
+if(NIDPLAN_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)
+  nidplan_find_dependency(MPI COMPONENTS CXX)  # MPI::MPI_CXX, linked by util (trial executor)
+endif()
 
 # The helper targets are IMPORTED: the exported module targets then name them as they are, and
 # each consumer makes its own from what it finds here.

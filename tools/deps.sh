@@ -9,6 +9,7 @@ NIDPLAN_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libjs-three                # three.js, inlined into the viewer pages (docs/viewer.md)
   chromium zlib1g-dev        # the viewer's browser tests: headless Chromium, its PNGs read
+  libopenmpi-dev openmpi-bin # mpirun: trials spread over processes and machines (docs/cluster.md)
 )
 
 nidplan_install_deps() {

@@ -1,5 +1,6 @@
 #include "nidplan/agent/rule_export.h"
 
+#include <memory>
 #include <optional>
 
 #include "nidplan/agent/primitive_folder.h"
@@ -116,6 +117,18 @@ std::vector<MeasuredRate> exportRules(const RuleExportSettings& s,
     tuning::checkNoiseLevel(*contexts.back(), s.noise, samples,
                             util::Rng::derive(s.seed, fp.file_index));
   }
+  // under mpirun the worker ranks serve the trials here and return when rank 0 is done
+  tuning::SuccessTrials trials;
+  std::vector<std::size_t> index(primitives.size(), 0);
+  for (std::size_t i = 0; i < primitives.size(); ++i)
+    if (contexts[i]) {
+      index[i] = trials.size();
+      trials.add(*contexts[i], primitives[i].primitive);
+    }
+  const std::unique_ptr<util::TrialExecutor> executor = util::makeTrialExecutor(
+      s.threads, [&trials](const std::string& trial) { return trials.serve(trial); });
+  if (!executor)
+    return {};
   std::vector<MeasuredRate> out;
   std::vector<tuning::SuccessRate> rates;
   for (std::size_t i = 0; i < primitives.size(); ++i) {
@@ -127,8 +140,8 @@ std::vector<MeasuredRate> exportRules(const RuleExportSettings& s,
         measured(out.back());
       continue;
     }
-    const tuning::SuccessCount c = tuning::measureSuccess(
-        *contexts[i], p, s.noise, samples, util::Rng::derive(s.seed, fp.file_index), s.threads);
+    const tuning::SuccessCount c = trials.measure(*executor, index[i], s.noise, samples,
+                                                  util::Rng::derive(s.seed, fp.file_index));
     rates.push_back({p.action(), p.outcome(), c.rate()});
     out.push_back({p.action(), p.outcome(), c.runs, c.unstable, c.rate()});
     if (measured)

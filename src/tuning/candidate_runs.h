@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <numeric>
 #include <vector>
@@ -16,7 +17,7 @@
 #include "nidplan/tuning/gamma.h"
 #include "nidplan/tuning/tuning_run.h"
 #include "nidplan/util/random.h"
-#include "nidplan/util/thread_pool.h"
+#include "nidplan/util/trial_executor.h"
 
 namespace nidplan::tuning::detail {
 
@@ -35,7 +36,8 @@ class CandidateRuns {
       : evaluate_(evaluate),
         s_(s),
         box_(box),
-        pool_(s.threads),
+        own_(s.executor ? nullptr : util::makeLocalExecutor(s.threads)),
+        pool_(s.executor ? *s.executor : *own_),
         counts_(counts),
         failures_(s.scenarios, 0) {}
 
@@ -187,7 +189,8 @@ class CandidateRuns {
   const ScenarioEvaluation& evaluate_;
   const TuningSettings& s_;
   const Box& box_;
-  util::ThreadPool pool_;
+  std::unique_ptr<util::TrialExecutor> own_;  // without TuningSettings::executor
+  util::TrialExecutor& pool_;
   TuningResult& counts_;               // evaluations and scenario runs of this call
   std::vector<std::size_t> failures_;  // per scenario, over this call's runs
 };

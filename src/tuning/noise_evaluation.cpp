@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 #include <utility>
 
@@ -212,6 +213,14 @@ NoiseEvaluationResult evaluateUnderNoise(
   if (!s.tuned_file.empty())
     motion::applyPrecisionsFile(tuned, s.tuned_file);
   const TrialContext context = TrialContext::load(expert, s.scenarios, s.domain, s.trial);
+  // under mpirun the worker ranks serve the trials here and return when rank 0 is done
+  SuccessTrials trials;
+  trials.add(context, expert);
+  trials.add(context, tuned);
+  const std::unique_ptr<util::TrialExecutor> executor = util::makeTrialExecutor(
+      s.threads, [&trials](const std::string& trial) { return trials.serve(trial); });
+  if (!executor)
+    return {};
   if (s.samples < 1)
     throw util::InputError("--samples must be at least 1");
   const std::vector<double> levels = noiseLevels(s.noise);
@@ -240,9 +249,8 @@ NoiseEvaluationResult evaluateUnderNoise(
   // both precisions at every level, the same perturbed scenes for both (same seeds)
   for (std::size_t l = r.levels.size(); l < levels.size(); ++l) {
     const std::uint64_t seed = util::Rng::derive(s.seed, l);
-    r.levels.push_back({levels[l],
-                        measureSuccess(context, expert, levels[l], s.samples, seed, s.threads),
-                        measureSuccess(context, tuned, levels[l], s.samples, seed, s.threads)});
+    r.levels.push_back({levels[l], trials.measure(*executor, 0, levels[l], s.samples, seed),
+                        trials.measure(*executor, 1, levels[l], s.samples, seed)});
     writeCheckpoint(checkpoint, key, r.levels);
   }
   r.rules = rulesAtLevels(s, r, context.domain);

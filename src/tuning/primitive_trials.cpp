@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
+#include <stdexcept>
 
 #include "nidplan/tuning/scenario_noise.h"
+#include "nidplan/util/bytes.h"
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
 #include "nidplan/util/thread_pool.h"
@@ -132,17 +135,43 @@ sim::TrialResult runScenario(const TrialContext& context, const motion::MotionPr
 
 SuccessCount measureSuccess(const TrialContext& context, const motion::MotionPrimitive& primitive,
                             double noise, int samples, std::uint64_t seed, std::size_t threads) {
+  SuccessTrials trials;
+  trials.add(context, primitive);
+  const std::unique_ptr<util::TrialExecutor> pool = util::makeLocalExecutor(
+      threads, [&trials](const std::string& trial) { return trials.serve(trial); });
+  // this process's threads, whatever the launcher: the trials are not sent anywhere
+  return trials.measure(*pool, 0, noise, samples, seed);
+}
+
+std::string SuccessTrials::serve(const std::string& trial) const {
+  util::ByteReader r(trial);
+  const Entry& e = entries_.at(static_cast<std::size_t>(r.get<std::uint64_t>()));
+  const double noise = r.get<double>();
+  const auto per = static_cast<std::size_t>(r.get<std::uint64_t>());
+  const auto j = static_cast<std::size_t>(r.get<std::uint64_t>());
+  const auto seed = r.get<std::uint64_t>();
+  const sim::TrialResult t =
+      runScenario(*e.context, *e.primitive, j / per, noise, util::Rng::derive(seed, j),
+                  util::Rng::derive(seed + 1, j));
+  return {static_cast<char>(t.success), static_cast<char>(t.unstable())};
+}
+
+SuccessCount SuccessTrials::measure(util::TrialExecutor& executor, std::size_t index, double noise,
+                                    int samples, std::uint64_t seed) const {
   if (samples < 1)
     throw util::InputError("at least one sample per scenario is needed");
-  const std::size_t per = static_cast<std::size_t>(samples), n = context.scenes.size() * per;
+  const std::size_t per = static_cast<std::size_t>(samples),
+                    n = entries_.at(index).context->scenes.size() * per;
   std::vector<char> ok(n, 0), unstable(n, 0);
-  util::ThreadPool pool(threads);
-  pool.parallelFor(n, [&](std::size_t j) {
-    const sim::TrialResult t =
-        runScenario(context, primitive, j / per, noise, util::Rng::derive(seed, j),
-                    util::Rng::derive(seed + 1, j));
-    ok[j] = t.success;
-    unstable[j] = t.unstable();
+  executor.parallelFor(n, [&](std::size_t j) {
+    util::ByteWriter w;
+    w.put(static_cast<std::uint64_t>(index)).put(noise).put(static_cast<std::uint64_t>(per));
+    w.put(static_cast<std::uint64_t>(j)).put(seed);
+    const std::string result = executor.run(w.bytes());
+    if (result.size() != 2)
+      throw std::runtime_error("a success trial's result is not two bytes");
+    ok[j] = result[0];
+    unstable[j] = result[1];
   });
   SuccessCount c;
   c.runs = n;

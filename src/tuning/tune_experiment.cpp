@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <mutex>
+#include <memory>
 #include <utility>
 
 #include "nidplan/motion/primitive_writer.h"
@@ -17,7 +17,8 @@
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
 #include "nidplan/util/svg_plot.h"
-#include "nidplan/util/thread_pool.h"
+#include "nidplan/util/trial_executor.h"
+#include "tune_trials.h"
 
 namespace nidplan::tuning {
 
@@ -127,62 +128,6 @@ std::string scenarioTable(const std::vector<ScenarioOutcome>& tuned,
   return out;
 }
 
-// The scenario runs of tune(), counted by how they ended, for each optimizer's call.
-class CountedEvaluation {
- public:
-  /// With noise, run j is scenario j / samples perturbed: the seed given is split into the
-  /// scene's and the trial's; without, run k is scenario k as it is.
-  CountedEvaluation(const TrialContext& context, const motion::MotionPrimitive& base, double noise,
-                    int samples)
-      : context_(context), base_(base), noise_(noise), samples_(samples) {}
-
-  /// One run of `primitive`: the evaluation's runs and the expert's alike.
-  sim::TrialResult run(const motion::MotionPrimitive& primitive, std::size_t j,
-                       std::uint64_t seed) const {
-    if (noise_ <= 0.0 && samples_ == 1)
-      return runScenario(context_, primitive, j, 0.0, 0, seed);
-    return runScenario(context_, primitive, j / static_cast<std::size_t>(samples_), noise_,
-                       util::Rng::derive(seed, 0), util::Rng::derive(seed, 1));
-  }
-
-  ScenarioEvaluation evaluation() {
-    return [this](const Eigen::VectorXd& y, std::size_t j, std::uint64_t seed) {
-      const sim::TrialResult t = run(withPrecisions(base_, y), j, seed);
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        ++ends_[endKind(t)];
-      }
-      return measuresOf(t);
-    };
-  }
-
-  /// The counts so far, which start again from none.
-  RunCounts take() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return std::exchange(ends_, {});
-  }
-
- private:
-  const TrialContext& context_;
-  const motion::MotionPrimitive& base_;
-  const double noise_;
-  const int samples_;
-  std::mutex mutex_;
-  RunCounts ends_;
-};
-
-// The expert's measures under noise: every run of the evaluation's (samples per scenario),
-// seeded apart from the search's.
-Measures noisyExpert(const CountedEvaluation& runs, const motion::MotionPrimitive& expert,
-                     std::size_t count, std::uint64_t seed, std::size_t threads) {
-  std::vector<Measures> all(count);
-  util::ThreadPool pool(threads);
-  pool.parallelFor(count, [&](std::size_t j) {
-    all[j] = measuresOf(runs.run(expert, j, util::Rng::derive(seed ^ 0xE8E87, j)));
-  });
-  return mean(all);
-}
-
 // One optimizer's finished run.
 struct OptimizerRun {
   OptimizerKind kind;
@@ -287,6 +232,13 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
   TuneObserver& tell = observer ? *observer : silent;
   const motion::MotionPrimitive base = motion::MotionPrimitive::fromFile(s.primitive_file);
   const TrialContext context = TrialContext::load(base, s.scenarios, s.domain, s.trial);
+  // Every trial goes through the executor, so that under mpirun the worker ranks run them; a
+  // worker rank serves rank 0's trials here and returns when rank 0 is done, without output.
+  detail::TuneTrials trials(context, base, s.noise, s.samples);
+  const std::unique_ptr<util::TrialExecutor> executor = util::makeTrialExecutor(
+      s.threads, [&trials](const std::string& trial) { return trials.serve(trial); });
+  if (!executor)
+    return {};
   const util::ParameterSet tunables = base.tunables();
   if (tunables.empty())
     throw util::InputError(s.primitive_file + ": the primitive declares no tunable precision");
@@ -318,6 +270,7 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
   ts.seed = s.seed;
   ts.capping = s.capping;
   ts.threads = s.threads;
+  ts.executor = executor.get();
   ts.scenarios = context.scenes.size() * static_cast<std::size_t>(s.samples);
   ts.noise_handling =
       s.noise_handling.value_or(noisy ? kDefaultNoiseHandling : NoiseHandling::None);
@@ -353,17 +306,16 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
   // The folder is made with the first checkpoint (tune() makes it): a run refused, failed or
   // killed before that leaves none behind, and nothing that a resume would refuse.
 
-  CountedEvaluation counted(context, base, s.noise, s.samples);
-  result.expert_scenarios = scenarioOutcomes(context, base, s.seed, s.threads);
+  result.expert_scenarios = trials.outcomes(*executor, nullptr, s.seed);
   std::vector<Measures> expert_runs;
   for (const ScenarioOutcome& o : result.expert_scenarios)
     expert_runs.push_back(o.measures);
   // on the exact scenes as meanMeasures gives it; with noise, on perturbed ones as candidates are
   const Measures expert_measures =
-      noisy ? noisyExpert(counted, base, ts.scenarios, s.seed, s.threads) : mean(expert_runs);
+      noisy ? trials.noisyExpert(*executor, ts.scenarios, s.seed) : mean(expert_runs);
   const Contestant expert{"expert", gamma(expert_measures, ts.thresholds, ts.grasp),
                           expert_measures};
-  const ScenarioEvaluation evaluate = counted.evaluation();
+  const ScenarioEvaluation evaluate = trials.evaluation(*executor);
   std::vector<OptimizerRun> runs;
   Eigen::VectorXd best_y = currentY(base);
   double best_gamma = expert.gamma;
@@ -374,7 +326,7 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
     tell.optimizerStarted(kind);
     TuningResult r = tune(evaluate, box, ts, resumes(s, kind, out),
                           [&](const TuningProgress& p) { tell.progress(kind, p); });
-    tell.optimizerDone(kind, r, counted.take());
+    tell.optimizerDone(kind, r, trials.take());
     // each optimizer's log as soon as it is done: with both, CMA's while MC runs
     util::writeFileAtomically(out + "/log-" + optimizerName(kind) + ".csv", logCsv(r));
     const BestCandidate& best = r.best();
@@ -390,7 +342,7 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
 
   // the tuned primitive: the best candidate over the optimizers (the expert if none is better)
   const motion::MotionPrimitive tuned = withPrecisions(base, best_y);
-  result.tuned_scenarios = scenarioOutcomes(context, tuned, s.seed, s.threads);
+  result.tuned_scenarios = trials.outcomes(*executor, &best_y, s.seed);
   result.action = base.action();
   result.grasp = ts.grasp;
   result.precisions = tunedPrecisions(tunables, best_y);

@@ -16,4 +16,13 @@ if(TARGET nidplan_motion)
   nidplan_cli_test(test_cli_learn learn_command_test.cpp)
   nidplan_cli_test(test_cli_seed_option seed_option_test.cpp)
   nidplan_cli_test(test_cli_misspelt_option misspelt_option_test.cpp)
+  # mpirun -np 2 and 3 on this machine (docs/cluster.md); skips without MPI or mpirun
+  nidplan_cli_test(test_cli_mpi mpi_test.cpp)
+  if(NIDPLAN_MPI AND MPIEXEC_EXECUTABLE)
+    set(NIDPLAN_MPIRUN_PATH ${MPIEXEC_EXECUTABLE})
+  else()
+    set(NIDPLAN_MPIRUN_PATH /usr/bin/mpirun)
+  endif()
+  target_compile_definitions(test_cli_mpi PRIVATE
+    NIDPLAN_MPIRUN="${NIDPLAN_MPIRUN_PATH}" NIDPLAN_MPI_BUILD=$<BOOL:${NIDPLAN_MPI}>)
 endif()

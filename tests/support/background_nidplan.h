@@ -16,7 +16,8 @@ namespace nidplan::testing {
 
 class BackgroundNidplan {
  public:
-  explicit BackgroundNidplan(const std::string& args) {
+  /// `launcher`: what the command line starts with before the program (e.g. "mpirun -np 3 ").
+  explicit BackgroundNidplan(const std::string& args, const std::string& launcher = "") {
     int fds[2];
     if (::pipe(fds) != 0)
       return;
@@ -26,7 +27,7 @@ class BackgroundNidplan {
       const int null = ::open("/dev/null", O_WRONLY);
       ::dup2(null, STDOUT_FILENO);
       ::close(fds[0]);
-      const std::string cmd = std::string("exec ") + NIDPLAN_BINARY + " " + args;
+      const std::string cmd = "exec " + launcher + NIDPLAN_BINARY + " " + args;
       ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
       ::_exit(127);
     }
@@ -65,6 +66,23 @@ class BackgroundNidplan {
       ::usleep(1000);
     }
   }
+
+  /// Waits for the program to end (reading stderr meanwhile): its exit code, or 128 + the
+  /// signal that ended it; -1 if it is not running.
+  int waitForExit() {
+    if (pid_ <= 0)
+      return -1;
+    ::fcntl(err_fd_, F_SETFL, ::fcntl(err_fd_, F_GETFL) & ~O_NONBLOCK);
+    while (readSome(true)) {
+    }
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+
+  /// The process id (of the launcher, with one); -1 once it has ended.
+  pid_t pid() const { return pid_; }
 
   /// SIGKILL; true if it was still running then.
   bool kill() {

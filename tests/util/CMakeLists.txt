@@ -3,6 +3,7 @@ nidplan_test(test_util_atomic_file SOURCES atomic_file_test.cpp DEPENDS nidplan:
 nidplan_test(test_util_line_lexer SOURCES line_lexer_test.cpp DEPENDS nidplan::util)
 nidplan_test(test_util_svg_plot SOURCES svg_plot_test.cpp DEPENDS nidplan::util)
 nidplan_test(test_util_thread_pool SOURCES thread_pool_test.cpp DEPENDS nidplan::util)
+nidplan_test(test_util_trial_executor SOURCES trial_executor_test.cpp DEPENDS nidplan::util)
 nidplan_test(test_util_key_difference SOURCES key_difference_test.cpp DEPENDS nidplan::util)
 nidplan_test(test_util_parameters SOURCES parameters_test.cpp DEPENDS nidplan::util)
 nidplan_test(test_util_nearest_name SOURCES nearest_name_test.cpp DEPENDS nidplan::util)

@@ -9,6 +9,7 @@
 #include "motion_settings.h"
 #include "nidplan/motion/motion_primitive.h"
 #include "nidplan/tuning/noise_evaluation.h"
+#include "nidplan/util/trial_executor.h"
 #include "option_checks.h"
 #include "unstable_runs.h"
 
@@ -39,6 +40,8 @@ int run(const EvaluateOptions& o) {
         std::fprintf(stderr, "nidplan evaluate: %zu of %zu noise levels to run in this call\n",
                      to_run, total);
       });
+  if (util::isClusterWorker())
+    return kSolved;  // it ran rank 0's trials; rank 0 prints and writes (docs/cluster.md)
   // physics-unstable runs (expert/tuned) apart: a blow-up of the simulation, not of the motion
   std::printf("%8s %6s %8s %8s %9s\n", "noise", "runs", "expert", "tuned", "unstable");
   std::size_t runs = 0, unstable = 0;

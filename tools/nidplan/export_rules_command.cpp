@@ -10,6 +10,7 @@
 #include "nidplan/agent/primitive_folder.h"
 #include "nidplan/agent/rule_export.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/trial_executor.h"
 #include "option_checks.h"
 #include "unstable_runs.h"
 
@@ -53,6 +54,8 @@ int run(const ExportOptions& o) {
     runs += r.runs;
     unstable += r.unstable;
   });
+  if (util::isClusterWorker())
+    return kSolved;  // it ran rank 0's trials; rank 0 prints and writes (docs/cluster.md)
   printUnstableRuns(unstable, runs, !o.motion_only);
   std::printf("wrote %s (noise %g; %s)\n", s.target.c_str(), s.noise,
               o.motion_only ? "success from the trajectory's measures alone" : "physics trials");

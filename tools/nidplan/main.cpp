@@ -12,6 +12,7 @@
 #include "misspelt_option.h"
 #include "nidplan/sim/physics_world.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/trial_executor.h"
 
 int main(int argc, char** argv) {
   using namespace nidplan::cli;
@@ -45,8 +46,20 @@ int main(int argc, char** argv) {
   }
   try {
     for (const Subcommand& c : commands)
-      if (c.app->parsed())
+      if (c.app->parsed()) {
+        // under mpirun the worker ranks serve the trials of tune, evaluate and export-rules;
+        // another command would run once per rank and write its files from each
+        const std::string name = c.app->get_name();
+        if (nidplan::util::clusterSize() > 1 && name != "tune" && name != "evaluate" &&
+            name != "export-rules") {
+          if (!nidplan::util::isClusterWorker())
+            std::cerr << "nidplan: " << c.app->get_name()
+                      << " runs in one process: run it without mpirun (tune, evaluate and "
+                         "export-rules spread their trials over mpirun's ranks, docs/cluster.md)\n";
+          return kInputError;
+        }
         return c.run();
+      }
     return kInputError;
   } catch (const nidplan::util::InputError& e) {
     std::cerr << e.what() << "\n";

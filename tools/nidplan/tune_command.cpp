@@ -16,6 +16,7 @@
 #include "motion_settings.h"
 #include "nidplan/tuning/tune_experiment.h"
 #include "nidplan/util/stopwatch.h"
+#include "nidplan/util/trial_executor.h"
 #include "nidplan/view/tune_report.h"
 #include "option_checks.h"
 
@@ -186,6 +187,8 @@ int run(const TuneOptions& o) {
                                }});
   ProgressLines lines(o, o.motion_only);
   const tuning::TuneExperimentResult r = tuning::runTuneExperiment(s, &lines);
+  if (util::isClusterWorker())
+    return kSolved;  // it ran rank 0's trials; rank 0 prints and writes (docs/cluster.md)
   std::printf("%s%s", r.table.c_str(), r.means.c_str());
   std::printf("wrote %s, and %s/{precisions.yaml,summary.md,gamma.svg,success.svg,log-*.csv%s}\n",
               r.tuned_file.c_str(), r.out.c_str(), o.no_report ? "" : ",report.html");

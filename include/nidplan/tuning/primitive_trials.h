@@ -15,6 +15,7 @@
 #include "nidplan/relational/domain.h"
 #include "nidplan/sim/primitive_trial.h"
 #include "nidplan/tuning/measures.h"
+#include "nidplan/util/trial_executor.h"
 
 namespace nidplan::tuning {
 
@@ -83,6 +84,31 @@ struct SuccessCount {
 /// cores); run j (scenario j / samples) is seeded from (seed, j).
 SuccessCount measureSuccess(const TrialContext& context, const motion::MotionPrimitive& primitive,
                             double noise, int samples, std::uint64_t seed, std::size_t threads);
+
+/// measureSuccess's runs as trials of a util::TrialExecutor (bytes that name the primitive by
+/// its index here), so that under mpirun they run on every rank: each rank adds the same
+/// primitives in the same order (from the same command line) and serves with serve().
+class SuccessTrials {
+ public:
+  /// Primitive `primitive` on the scenarios of `context`, as the next index; both must outlive
+  /// this.
+  void add(const TrialContext& context, const motion::MotionPrimitive& primitive) {
+    entries_.push_back({&context, &primitive});
+  }
+  std::size_t size() const { return entries_.size(); }
+  /// One run's bytes run here: success and unstable, one byte each.
+  std::string serve(const std::string& trial) const;
+  /// measureSuccess(context, primitive, noise, samples, seed) of the `index`-th, on `executor`.
+  SuccessCount measure(util::TrialExecutor& executor, std::size_t index, double noise, int samples,
+                       std::uint64_t seed) const;
+
+ private:
+  struct Entry {
+    const TrialContext* context;
+    const motion::MotionPrimitive* primitive;
+  };
+  std::vector<Entry> entries_;
+};
 
 /// Draws the scene of each scenario's first run of measureSuccess(..., noise, samples, seed),
 /// no trial: the sampler's util::InputError (no arrangement at this noise) before the trials

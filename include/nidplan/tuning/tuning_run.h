@@ -16,6 +16,7 @@
 #include "nidplan/tuning/gamma.h"
 #include "nidplan/tuning/measures.h"
 #include "nidplan/tuning/noise_handling.h"
+#include "nidplan/util/trial_executor.h"
 
 namespace nidplan::tuning {
 
@@ -32,6 +33,10 @@ struct TuningSettings {
   std::size_t restarts = 10;
   std::uint64_t seed = 1;
   std::size_t threads = 0;  // 0: all cores
+  /// Runs the scenario runs' loops (its threads, and the ranks of mpirun whose trials the
+  /// evaluation sends it: util::TrialExecutor::run); null: a thread pool of `threads`. The
+  /// same search and log either way.
+  util::TrialExecutor* executor = nullptr;
   std::size_t scenarios = 1;
   Thresholds thresholds;
   bool grasp = false;

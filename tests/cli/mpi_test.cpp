@@ -1,0 +1,216 @@
+// The commands under mpirun (docs/cluster.md). `tune`: the same files, byte for byte, for one
+// process without mpirun and for 2 and 3 ranks with 1 and 2 threads each; a worker rank or the
+// whole job killed mid-run leaves the last checkpoint, from which --resume on another number of
+// ranks (or without mpirun) ends with the uninterrupted run's files. `evaluate` and
+// `export-rules`: the one process's files on 3 ranks; any other command is refused. Skipped,
+// saying why, in a build without MPI or on a machine without mpirun.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "support/background_nidplan.h"
+#include "support/run_nidplan.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kPrimitives = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
+const std::string kTune = "tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+                          "scenarios/home_1.yaml " + kPrimitives +
+                          "scenarios/home_4.yaml --evaluations 16 --restarts 2 --lambda 5";
+
+std::string mpirun(int ranks) {
+  return std::string(NIDPLAN_MPIRUN) + " --allow-run-as-root --oversubscribe -np " +
+         std::to_string(ranks) + " ";
+}
+
+std::string folder(const std::string& name) {
+  const std::string dir =
+      ::testing::TempDir() + "nidplan-mpi-" + std::to_string(::getpid()) + "-" + name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+// Every file in `dir`, by name, with its contents.
+std::map<std::string, std::string> folderFiles(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    out[e.path().filename().string()] = nidplan::testing::readText(e.path().string());
+  return out;
+}
+
+// The rank `rank` of the job that `launcher` (mpirun's pid) started: a child whose environment
+// says so; -1 if there is none (yet).
+pid_t rankOf(pid_t launcher, int rank) {
+  const std::string wanted = "OMPI_COMM_WORLD_RANK=" + std::to_string(rank);
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    std::ifstream stat(e.path() / "stat");
+    std::string line;
+    std::getline(stat, line);
+    const auto close = line.rfind(')');
+    if (close == std::string::npos)
+      continue;
+    std::istringstream rest(line.substr(close + 2));
+    char state = 0;
+    pid_t parent = 0;
+    rest >> state >> parent;
+    if (parent != launcher)
+      continue;
+    std::ifstream environ(e.path() / "environ");
+    std::string variable;
+    while (std::getline(environ, variable, '\0'))
+      if (variable == wanted)
+        return static_cast<pid_t>(std::stoi(name));
+  }
+  return -1;
+}
+
+// Skips without MPI or mpirun.
+class Mpi : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!NIDPLAN_MPI_BUILD)
+      GTEST_SKIP() << "this build has no MPI (NIDPLAN_MPI off): tools/deps.sh installs "
+                      "libopenmpi-dev and openmpi-bin";
+    if (!fs::exists(NIDPLAN_MPIRUN))
+      GTEST_SKIP() << "no mpirun at " << NIDPLAN_MPIRUN << " (Debian's openmpi-bin)";
+  }
+};
+
+class MpiTune : public Mpi {
+ protected:
+  static void SetUpTestSuite() {
+    if (!NIDPLAN_MPI_BUILD || !fs::exists(NIDPLAN_MPIRUN))
+      return;
+    reference_dir_ = new std::string(folder("reference"));
+    const auto r = nidplan::testing::runNidplan(kTune + " --threads 1 --out " + *reference_dir_);
+    ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+    reference_ = new std::map<std::string, std::string>(folderFiles(*reference_dir_));
+  }
+  static void TearDownTestSuite() {
+    if (reference_dir_)
+      fs::remove_all(*reference_dir_);
+    delete reference_dir_;
+    delete reference_;
+    reference_dir_ = nullptr;
+    reference_ = nullptr;
+  }
+  void SetUp() override {
+    Mpi::SetUp();
+    if (!IsSkipped()) {
+      ASSERT_NE(reference_, nullptr);
+    }
+  }
+
+  // Kills rank `rank` (0: what a scheduler's kill of the job does to the search) once the
+  // first checkpoint is there, and checks that the job ends, not finished, with it in place.
+  void killMidRun(const std::string& out, int ranks, int rank) {
+    nidplan::testing::BackgroundNidplan job(kTune + " --threads 1 --out " + out, mpirun(ranks));
+    ASSERT_TRUE(job.waitForFile(out + "/checkpoint-cma.json")) << job.err();
+    pid_t victim = -1;
+    while (victim < 0 && job.pid() > 0)
+      victim = rankOf(job.pid(), rank);
+    ASSERT_GT(victim, 0) << "rank " << rank << " not found";
+    ASSERT_EQ(::kill(victim, SIGKILL), 0);
+    // Open MPI aborts the whole job when a rank dies: rank 0 does not wait for it for ever
+    EXPECT_NE(job.waitForExit(), 0) << job.err();
+    EXPECT_FALSE(fs::exists(out + "/summary.md")) << "the run ended before the kill";
+    const std::string checkpoint = nidplan::testing::readText(out + "/checkpoint-cma.json");
+    EXPECT_NE(checkpoint.find("\"search\""), std::string::npos) << checkpoint;
+  }
+
+  static std::string* reference_dir_;
+  static std::map<std::string, std::string>* reference_;
+};
+
+std::string* MpiTune::reference_dir_ = nullptr;
+std::map<std::string, std::string>* MpiTune::reference_ = nullptr;
+
+TEST_F(MpiTune, TwoAndThreeRanksWithOneAndTwoThreadsWriteTheOneProcessFiles) {
+  EXPECT_GE(reference_->size(), 8u);  // log, checkpoint, summary, tuned file, ...
+  for (int ranks : {2, 3})
+    for (int threads : {1, 2}) {
+      const std::string out = folder(std::to_string(ranks) + "x" + std::to_string(threads));
+      const auto r =
+          nidplan::testing::runCommand(mpirun(ranks) + NIDPLAN_BINARY + " " + kTune +
+                                       " --threads " + std::to_string(threads) + " --out " + out);
+      ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+      // the workers print nothing: one table, one progress header
+      EXPECT_EQ(r.err.find("nidplan tune"), r.err.rfind("nidplan tune")) << r.err;
+      const auto files = folderFiles(out);
+      ASSERT_EQ(files.size(), reference_->size()) << out;
+      for (const auto& [name, text] : *reference_)
+        EXPECT_EQ(files.at(name), text)
+            << name << " differs on " << ranks << " ranks x " << threads << " threads";
+      fs::remove_all(out);
+    }
+}
+
+TEST_F(MpiTune, AWorkerKilledMidRunThenResumedOnTwoRanksEndsAsTheUninterruptedRun) {
+  const std::string out = folder("worker-killed");
+  killMidRun(out, 3, 1);
+  const auto r = nidplan::testing::runCommand(mpirun(2) + NIDPLAN_BINARY + " " + kTune +
+                                              " --threads 2 --resume --out " + out);
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  EXPECT_EQ(folderFiles(out), *reference_);
+  fs::remove_all(out);
+}
+
+TEST_F(MpiTune, AJobKilledMidRunThenResumedWithoutMpirunEndsAsTheUninterruptedRun) {
+  const std::string out = folder("job-killed");
+  killMidRun(out, 2, 0);
+  const auto r = nidplan::testing::runNidplan(kTune + " --threads 2 --resume --out " + out);
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  EXPECT_EQ(folderFiles(out), *reference_);
+  fs::remove_all(out);
+}
+
+TEST_F(Mpi, EvaluateAndExportRulesOnThreeRanksWriteTheOneProcessFiles) {
+  const std::string one = folder("evaluate-1"), three = folder("evaluate-3");
+  const std::string evaluate = "evaluate " + kPrimitives + "homing.yaml --scenarios " +
+                               kPrimitives + "scenarios/home_1.yaml " + kPrimitives +
+                               "scenarios/home_2.yaml --noise 0:0.1:0.05 --samples 2 --threads 2";
+  auto r = nidplan::testing::runNidplan(evaluate + " --out " + one);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto m =
+      nidplan::testing::runCommand(mpirun(3) + NIDPLAN_BINARY + " " + evaluate + " --out " + three);
+  ASSERT_EQ(m.code, 0) << m.err;
+  // the table, printed once; the last line names the output folder
+  EXPECT_EQ(m.out.substr(0, m.out.rfind("wrote ")), r.out.substr(0, r.out.rfind("wrote ")));
+  EXPECT_EQ(folderFiles(three), folderFiles(one));
+
+  const std::string rules = "export-rules " + std::string(NIDPLAN_SOURCE_DIR) +
+                            "/domains/robot_table --primitives " + kPrimitives + " --threads 1 -o ";
+  r = nidplan::testing::runNidplan(rules + one + "/rules.dat");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto e =
+      nidplan::testing::runCommand(mpirun(3) + NIDPLAN_BINARY + " " + rules + three + "/rules.dat");
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_EQ(nidplan::testing::readText(three + "/rules.dat"),
+            nidplan::testing::readText(one + "/rules.dat"));
+  fs::remove_all(one);
+  fs::remove_all(three);
+}
+
+TEST_F(Mpi, ACommandThatRunsInOneProcessIsRefusedUnderMpirun) {
+  const auto r = nidplan::testing::runCommand(mpirun(2) + NIDPLAN_BINARY + " plan " +
+                                              NIDPLAN_SOURCE_DIR + "/domains/robot_table");
+  EXPECT_NE(r.code, 0);
+  const std::string said = "plan runs in one process: run it without mpirun";
+  const auto at = r.err.find(said);
+  EXPECT_NE(at, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind(said), at) << "said by rank 0 alone: " << r.err;
+}
+
+}  // namespace
