@@ -13,6 +13,9 @@ option(NIDPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NIDPLAN_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(NIDPLAN_WERROR "Treat warnings as errors" OFF)
 option(NIDPLAN_FUZZ "Build the libFuzzer targets of fuzz/ (clang; instruments everything)" OFF)
+# The sanitizers the whole build is compiled with (tools/test --sanitize, --tsan): e.g.
+# "address,undefined" or "thread"; empty: none.
+set(NIDPLAN_SANITIZE "" CACHE STRING "Sanitizers for the whole build (address,undefined; thread)")
 # The IPPC competition problems, which nidplan does not ship: the tests that need them skip,
 # and bench/ippc_benchmark stops, when they are missing. Relative to the repository root; the
 # environment variable of the same name overrides it when the tests run (docs/planners.md).
@@ -22,6 +25,12 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(NidplanDependencies)
 include(NidplanModule)
 
+if(NIDPLAN_SANITIZE)
+  # a report stops the test that made it, so that CTest counts it as a failure
+  add_compile_options(-fsanitize=${NIDPLAN_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${NIDPLAN_SANITIZE})
+endif()
 if(NIDPLAN_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "NIDPLAN_FUZZ needs clang (libFuzzer): configure with CXX=clang++")

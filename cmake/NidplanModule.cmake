@@ -26,7 +26,7 @@ endfunction()
 
 # nidplan_test(NAME SOURCES ... DEPENDS ...): one GoogleTest executable, registered with CTest.
 function(nidplan_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPENDS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -35,6 +35,11 @@ function(nidplan_test name)
     NIDPLAN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
   nidplan_warnings(${name})
   # test names start with the executable's, so `ctest -R test_motion` selects a module
+  # LABELS: `ctest -L fault` runs the fault tests alone
+  set(properties)
+  if(T_LABELS)
+    set(properties PROPERTIES LABELS "${T_LABELS}")
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       TEST_PREFIX "${name}.")
+                       TEST_PREFIX "${name}." ${properties})
 endfunction()

@@ -1,16 +1,20 @@
 #include "nidplan/agent/rule_export.h"
 
+#include <cstdio>
+#include <filesystem>
 #include <optional>
 
 #include "nidplan/agent/primitive_folder.h"
 #include "nidplan/relational/io/prada_files.h"
 #include "nidplan/tuning/primitive_trials.h"
+#include "nidplan/tuning/rate_checkpoint.h"
 #include "nidplan/tuning/scenario_noise.h"
 #include "nidplan/tuning/success_rate_export.h"
 #include "nidplan/tuning/trial_inputs_key.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
+#include "nidplan/util/stop_request.h"
 
 namespace nidplan::agent {
 
@@ -78,7 +82,37 @@ std::vector<std::vector<std::string>> scenariosOfPrimitives(
   return out;
 }
 
+// What the measurements depend on: each primitive's trials' inputs (none for a primitive that
+// no scenario is for), the noise, the samples and the seed.
+std::string exportKey(const RuleExportSettings& s, const std::vector<FolderPrimitive>& primitives,
+                      const std::vector<std::vector<std::string>>& scenarios,
+                      const std::vector<std::optional<tuning::TrialContext>>& contexts,
+                      int samples) {
+  std::string key;
+  for (std::size_t i = 0; i < primitives.size(); ++i) {
+    const motion::MotionPrimitive& p = primitives[i].primitive;
+    if (!contexts[i]) {
+      key += "primitive " + p.action() + " unmeasured;";
+      continue;
+    }
+    std::vector<std::string> extra;
+    if (const auto tuned = s.tuned.find(p.action()); tuned != s.tuned.end())
+      extra.push_back(tuned->second);
+    key += tuning::trialInputsKey({s.trial.planner, p.file(), scenarios[i], s.domain, extra},
+                                  s.trial, p, *contexts[i]) +
+           ";";
+  }
+  char rest[160];
+  std::snprintf(rest, sizeof rest, "noise %.17g;samples %d;seed %llu;perturbation %d", s.noise,
+                samples, static_cast<unsigned long long>(s.seed), tuning::kPerturbationVersion);
+  return key + rest;
+}
+
 }  // namespace
+
+std::string exportCheckpoint(const std::string& target) {
+  return target + ".checkpoint.json";
+}
 
 bool scenarioIsFor(const motion::MotionPrimitive& primitive, const motion::Scene& scene) {
   const SceneArguments a = argumentsOf(scene);
@@ -116,26 +150,43 @@ std::vector<MeasuredRate> exportRules(const RuleExportSettings& s,
     tuning::checkNoiseLevel(*contexts.back(), s.noise, samples,
                             util::Rng::derive(s.seed, fp.file_index));
   }
+  const std::string checkpoint = exportCheckpoint(s.target);
+  util::checkWritable(checkpoint);
+  const std::string key = exportKey(s, primitives, scenarios, contexts, samples);
+  std::vector<tuning::SuccessCount> counts;
+  if (s.resume)
+    counts = tuning::resumedRates(checkpoint, "export-rules", key, primitives.size());
   std::vector<MeasuredRate> out;
   std::vector<tuning::SuccessRate> rates;
   for (std::size_t i = 0; i < primitives.size(); ++i) {
     const FolderPrimitive& fp = primitives[i];
     const motion::MotionPrimitive& p = fp.primitive;
-    if (!contexts[i]) {
-      out.push_back({p.action(), p.outcome(), 0, 0, 0.0});
-      if (measured)
-        measured(out.back());
-      continue;
+    const std::size_t runs =
+        contexts[i] ? contexts[i]->scenes.size() * static_cast<std::size_t>(samples) : 0;
+    if (i < counts.size() && counts[i].runs != runs)
+      throw util::InputError(util::SourceLocation{checkpoint, 0, 0},
+                             "damaged checkpoint: " + std::to_string(counts[i].runs) + " runs of " +
+                                 p.action() + ", not its " + std::to_string(runs));
+    if (i >= counts.size()) {
+      counts.push_back(
+          contexts[i] ? tuning::measureSuccess(*contexts[i], p, s.noise, samples,
+                                               util::Rng::derive(s.seed, fp.file_index), s.threads)
+                      : tuning::SuccessCount{});
+      tuning::writeRateCheckpoint(checkpoint, "export-rules", key, counts);
+      util::stopIfAsked(checkpoint + " holds the rates of " + std::to_string(counts.size()) +
+                        " of " + std::to_string(primitives.size()) +
+                        " primitives: the same command with --resume continues it");
     }
-    const tuning::SuccessCount c = tuning::measureSuccess(
-        *contexts[i], p, s.noise, samples, util::Rng::derive(s.seed, fp.file_index), s.threads);
-    rates.push_back({p.action(), p.outcome(), c.rate()});
+    const tuning::SuccessCount& c = counts[i];
+    if (contexts[i])
+      rates.push_back({p.action(), p.outcome(), c.rate()});
     out.push_back({p.action(), p.outcome(), c.runs, c.unstable, c.rate()});
     if (measured)
       measured(out.back());
   }
   tuning::applySuccessRates(rules, symbols, rates);
   util::writeFileAtomically(s.target, relational::io::writeRules(rules, symbols, objects));
+  std::filesystem::remove(checkpoint);  // the rules hold what it did
   return out;
 }
 

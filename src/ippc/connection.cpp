@@ -50,6 +50,10 @@ std::string seconds(double s) {
 bool waitFor(int fd, short events, Clock::time_point deadline, const std::string& endpoint,
              const char* doing) {
   while (true) {
+    // poll() with no time left still reports data that is there: a server that keeps sending
+    // (a huge message) would never time out
+    if (Clock::now() >= deadline)
+      return false;
     pollfd p{};
     p.fd = fd;
     p.events = events;

@@ -14,6 +14,7 @@
 
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
+#include "unclosed_element.h"
 
 namespace nidplan::motion {
 namespace {
@@ -220,7 +221,19 @@ void checkXml(const UrdfText& u) {
   }
   if (doc.ErrorId() == TiXmlBase::TIXML_ERROR_DOCUMENT_EMPTY)  // tinyxml gives no place
     u.fail(last_line, "unreadable XML: the file holds no element (a URDF is one <robot> element)");
-  throw util::InputError(util::SourceLocation{u.file, std::max(1, doc.ErrorRow()), doc.ErrorCol()},
+  // past the end, tinyxml counts a line that is not there
+  const int row = std::clamp(doc.ErrorRow(), 1, last_line + 1);
+  if (const auto open = detail::firstUnclosedElement(u.text);
+      open && (doc.ErrorId() == TiXmlBase::TIXML_ERROR_READING_END_TAG ||
+               (open->found.empty() ? doc.ErrorRow() > last_line : open->found_line == row))) {
+    if (open->found.empty())
+      u.fail(open->found_line, "unreadable XML: the file ends inside <" + open->name +
+                                   ">, which opens at line " + std::to_string(open->line));
+    u.fail(open->found_line, "unreadable XML: </" + open->found + "> before the end of <" +
+                                 open->name + ">, which opens at line " +
+                                 std::to_string(open->line));
+  }
+  throw util::InputError(util::SourceLocation{u.file, std::min(row, last_line), doc.ErrorCol()},
                          std::string("unreadable XML: ") + doc.ErrorDesc());
 }
 

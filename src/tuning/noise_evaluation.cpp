@@ -16,6 +16,7 @@
 #include "nidplan/util/error.h"
 #include "nidplan/util/key_difference.h"
 #include "nidplan/util/random.h"
+#include "nidplan/util/stop_request.h"
 #include "nidplan/util/svg_plot.h"
 
 namespace nidplan::tuning {
@@ -52,55 +53,6 @@ std::string evaluationKey(const NoiseEvaluationSettings& s, const motion::Motion
                         expert, context) +
          ";noise " + s.noise + ";samples " + std::to_string(s.samples) + ";seed " +
          std::to_string(s.seed) + ";perturbation " + std::to_string(kPerturbationVersion);
-}
-
-// The levels a checkpoint of an evaluation with this key holds, each checked: every level ran
-// exactly runs_per_level times (the key fixed the scenarios and samples).
-std::vector<NoiseLevelResult> resumedLevels(const detail::CheckpointFile& file,
-                                            const std::string& key,
-                                            const std::vector<double>& levels,
-                                            std::size_t runs_per_level, const std::string& range) {
-  json cp;
-  try {
-    cp = file.read();
-    if (cp["version"].get<int>() == 1)  // its levels lack the physics-unstable counts
-      throw file.error(
-          "a checkpoint of an earlier nidplan (version 1, without the counts of physics-unstable "
-          "runs): run the evaluation again without --resume");
-    if (cp["version"].get<int>() != 2 || !cp.contains("levels") || !cp["levels"].is_array())
-      throw file.error("not a checkpoint of nidplan evaluate");
-    const std::string was = cp.value("key", std::string());
-    if (was != key) {
-      const std::string what = util::keyDifference(was, key);
-      throw file.error("the checkpoint belongs to an evaluation with other settings" +
-                       (what.empty() ? std::string() : ": " + what) + plannerHint(what));
-    }
-  } catch (const json::exception& e) {
-    throw file.error(std::string("not a checkpoint: ") + e.what());
-  }
-  std::vector<NoiseLevelResult> done;
-  for (const auto& level : cp.at("levels")) {
-    const std::string at = "damaged checkpoint: level " + std::to_string(done.size() + 1);
-    auto damaged = [&](const std::string& why) { throw file.error(at + " " + why); };
-    if (done.size() >= levels.size())
-      damaged("is beyond the " + std::to_string(levels.size()) + " levels of --noise " + range);
-    if (!level.is_array() || level.size() != 6 ||
-        !std::all_of(level.begin(), level.end(),
-                     [](const json& v) { return v.is_number_unsigned(); }))
-      damaged("is not [runs, successes, physics unstable] x 2 in counts");
-    const SuccessCount e{level[0].get<std::size_t>(), level[1].get<std::size_t>(),
-                         level[2].get<std::size_t>()},
-        t{level[3].get<std::size_t>(), level[4].get<std::size_t>(), level[5].get<std::size_t>()};
-    if (e.runs != runs_per_level || t.runs != runs_per_level)
-      damaged("holds " + std::to_string(e.runs) + " and " + std::to_string(t.runs) +
-              " runs, not the " + std::to_string(runs_per_level) + " of its scenarios x samples");
-    if (e.successes > runs_per_level || t.successes > runs_per_level)
-      damaged("holds more successes than runs");
-    if (e.unstable > runs_per_level || t.unstable > runs_per_level)
-      damaged("holds more physics-unstable runs than runs");
-    done.push_back({levels[done.size()], e, t});
-  }
-  return done;
 }
 
 void writeCheckpoint(const detail::CheckpointFile& file, const std::string& key,
@@ -204,6 +156,54 @@ std::vector<double> noiseLevels(const std::string& spec) {
   return out;
 }
 
+std::vector<NoiseLevelResult> resumedNoiseLevels(const std::string& out, const std::string& key,
+                                                 const std::vector<double>& levels,
+                                                 std::size_t runs_per_level,
+                                                 const std::string& range) {
+  const detail::CheckpointFile file = checkpointFile(out);
+  json cp;
+  try {
+    cp = file.read();
+    if (cp["version"].get<int>() == 1)  // its levels lack the physics-unstable counts
+      throw file.error(
+          "a checkpoint of an earlier nidplan (version 1, without the counts of physics-unstable "
+          "runs): run the evaluation again without --resume");
+    if (cp["version"].get<int>() != 2 || !cp.contains("levels") || !cp["levels"].is_array())
+      throw file.error("not a checkpoint of nidplan evaluate");
+    const std::string was = cp.value("key", std::string());
+    if (was != key) {
+      const std::string what = util::keyDifference(was, key);
+      throw file.error("the checkpoint belongs to an evaluation with other settings" +
+                       (what.empty() ? std::string() : ": " + what) + plannerHint(what));
+    }
+  } catch (const json::exception& e) {
+    throw file.error(std::string("not a checkpoint: ") + e.what());
+  }
+  std::vector<NoiseLevelResult> done;
+  for (const auto& level : cp.at("levels")) {
+    const std::string at = "damaged checkpoint: level " + std::to_string(done.size() + 1);
+    auto damaged = [&](const std::string& why) { throw file.error(at + " " + why); };
+    if (done.size() >= levels.size())
+      damaged("is beyond the " + std::to_string(levels.size()) + " levels of --noise " + range);
+    if (!level.is_array() || level.size() != 6 ||
+        !std::all_of(level.begin(), level.end(),
+                     [](const json& v) { return v.is_number_unsigned(); }))
+      damaged("is not [runs, successes, physics unstable] x 2 in counts");
+    const SuccessCount e{level[0].get<std::size_t>(), level[1].get<std::size_t>(),
+                         level[2].get<std::size_t>()},
+        t{level[3].get<std::size_t>(), level[4].get<std::size_t>(), level[5].get<std::size_t>()};
+    if (e.runs != runs_per_level || t.runs != runs_per_level)
+      damaged("holds " + std::to_string(e.runs) + " and " + std::to_string(t.runs) +
+              " runs, not the " + std::to_string(runs_per_level) + " of its scenarios x samples");
+    if (e.successes > runs_per_level || t.successes > runs_per_level)
+      damaged("holds more successes than runs");
+    if (e.unstable > runs_per_level || t.unstable > runs_per_level)
+      damaged("holds more physics-unstable runs than runs");
+    done.push_back({levels[done.size()], e, t});
+  }
+  return done;
+}
+
 NoiseEvaluationResult evaluateUnderNoise(
     const NoiseEvaluationSettings& s,
     const std::function<void(std::size_t to_run, std::size_t total)>& started) {
@@ -230,8 +230,8 @@ NoiseEvaluationResult evaluateUnderNoise(
 
   const std::string key = evaluationKey(s, expert, context);
   if (s.resume)
-    r.levels = resumedLevels(checkpoint, key, levels,
-                             context.scenes.size() * static_cast<std::size_t>(s.samples), s.noise);
+    r.levels = resumedNoiseLevels(
+        r.out, key, levels, context.scenes.size() * static_cast<std::size_t>(s.samples), s.noise);
   if (started)
     started(levels.size() - r.levels.size(), levels.size());
   // a level the sampler cannot arrange is found before the trials of any
@@ -244,6 +244,9 @@ NoiseEvaluationResult evaluateUnderNoise(
                         measureSuccess(context, expert, levels[l], s.samples, seed, s.threads),
                         measureSuccess(context, tuned, levels[l], s.samples, seed, s.threads)});
     writeCheckpoint(checkpoint, key, r.levels);
+    util::stopIfAsked(checkpoint.path() + " holds " + std::to_string(r.levels.size()) + " of " +
+                      std::to_string(levels.size()) +
+                      " levels: the same command with --resume continues it");
   }
   r.rules = rulesAtLevels(s, r, context.domain);
   const auto files = outputFiles(s, r);

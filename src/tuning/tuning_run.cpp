@@ -21,6 +21,7 @@
 #include "nidplan/util/error.h"
 #include "nidplan/util/key_difference.h"
 #include "nidplan/util/random.h"
+#include "nidplan/util/stop_request.h"
 #include "nidplan/util/thread_pool.h"
 
 namespace nidplan::tuning {
@@ -552,6 +553,8 @@ class TuningRun {
         cp["uncertainty"] = {{"s", uncertain_.s}, {"level", uncertain_.level}};
     }
     checkpointFile(s_).write(cp);
+    util::stopIfAsked(s_.checkpoint + " holds the run so far: the same command with --resume " +
+                      "continues it");
   }
 
   const SearchBox& box_;

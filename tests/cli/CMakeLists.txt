@@ -1,6 +1,8 @@
-# nidplan_cli_test(NAME SOURCE): a test that runs the nidplan program (NIDPLAN_BINARY).
+# nidplan_cli_test(NAME SOURCE [LABELS ...]): a test that runs the nidplan program
+# (NIDPLAN_BINARY).
 function(nidplan_cli_test name source)
-  nidplan_test(${name} SOURCES ${source} DEPENDS nlohmann_json::nlohmann_json)
+  cmake_parse_arguments(C "" "" "LABELS" ${ARGN})
+  nidplan_test(${name} SOURCES ${source} DEPENDS nlohmann_json::nlohmann_json LABELS ${C_LABELS})
   target_compile_definitions(${name} PRIVATE NIDPLAN_BINARY="$<TARGET_FILE:nidplan>")
   add_dependencies(${name} nidplan)
 endfunction()
@@ -9,11 +11,15 @@ nidplan_cli_test(test_cli_plan plan_command_test.cpp)
 nidplan_cli_test(test_cli_reference cli_reference_test.cpp)
 if(TARGET nidplan_motion)
   nidplan_cli_test(test_cli_motion motion_command_test.cpp)
-  nidplan_cli_test(test_cli_tune tune_command_test.cpp)
+  nidplan_cli_test(test_cli_tune tune_command_test.cpp LABELS threads)
   nidplan_cli_test(test_cli_export_rules export_rules_command_test.cpp)
-  nidplan_cli_test(test_cli_evaluate evaluate_command_test.cpp)
+  nidplan_cli_test(test_cli_evaluate evaluate_command_test.cpp LABELS threads)
   nidplan_cli_test(test_cli_run run_command_test.cpp)
   nidplan_cli_test(test_cli_learn learn_command_test.cpp)
   nidplan_cli_test(test_cli_seed_option seed_option_test.cpp)
   nidplan_cli_test(test_cli_misspelt_option misspelt_option_test.cpp)
+  # fault tests: runs killed, stopped by a signal, out of disk space
+  nidplan_cli_test(test_cli_kill_resume kill_resume_test.cpp LABELS fault)
+  nidplan_cli_test(test_cli_stop_signal stop_signal_test.cpp LABELS fault)
+  nidplan_cli_test(test_cli_full_disk full_disk_test.cpp LABELS fault)
 endif()

@@ -82,7 +82,7 @@ TEST(CliReference, TheExitCodesAreThoseOfExitCodesH) {
                          std::string(e.meaning).substr(0, 20)),
               std::string::npos)
         << e.code;
-  EXPECT_EQ(codes.find("| 4 |"), std::string::npos);
+  EXPECT_EQ(codes.find("| 5 |"), std::string::npos);  // 4, interrupted, is the last
 }
 
 TEST(CliReference, PlainHelpListsEverySubcommand) {

@@ -6,4 +6,8 @@ if(TARGET nidplan)
     DEPENDS nidplan::ippc nlohmann_json::nlohmann_json)
   target_compile_definitions(test_ippc_client_command PRIVATE NIDPLAN_BINARY="$<TARGET_FILE:nidplan>")
   add_dependencies(test_ippc_client_command nidplan)
+  # fault test: servers that stall, close mid-message, send malformed or huge XML
+  nidplan_test(test_ippc_faulty_server SOURCES faulty_server_test.cpp LABELS fault)
+  target_compile_definitions(test_ippc_faulty_server PRIVATE NIDPLAN_BINARY="$<TARGET_FILE:nidplan>")
+  add_dependencies(test_ippc_faulty_server nidplan)
 endif()

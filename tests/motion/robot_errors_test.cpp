@@ -51,7 +51,17 @@ INSTANTIATE_TEST_SUITE_P(
                       BrokenRobot{"loop_with_a_branch.urdf", 17,
                                   "3 links cannot be reached from the root link 'base' (joint "
                                   "'j2' closes a kinematic loop)"},
-                      BrokenRobot{"unreadable.urdf", 12, "XML"},
+                      BrokenRobot{"unreadable.urdf", 12,
+                                  "unreadable XML: </robot> before the end of <link>, which "
+                                  "opens at line 11"},
+                      BrokenRobot{"wrong_close_tag.urdf", 6,
+                                  "unreadable XML: </geometry> before the end of <visual>, which "
+                                  "opens at line 4"},
+                      // tinyxml stops past the last line
+                      BrokenRobot{"ends_inside_an_element.urdf", 7,
+                                  "unreadable XML: the file ends inside <link>, which opens at "
+                                  "line 4"},
+                      BrokenRobot{"unterminated_quote.urdf", 4, "unreadable XML"},
                       // tinyxml gives no place for a file without elements
                       BrokenRobot{"empty.urdf", 1, "the file holds no element"},
                       BrokenRobot{"only_a_comment.urdf", 3, "the file holds no element"},

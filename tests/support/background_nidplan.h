@@ -52,18 +52,25 @@ class BackgroundNidplan {
   /// Waits until `file` exists (true) or the program has exited (false, unless the file
   /// appeared as it did). Reads stderr meanwhile, so that the program never blocks on it.
   bool waitForFile(const std::string& file) {
-    ::fcntl(err_fd_, F_SETFL, ::fcntl(err_fd_, F_GETFL) | O_NONBLOCK);
+    const int flags = ::fcntl(err_fd_, F_GETFL);
+    ::fcntl(err_fd_, F_SETFL, flags | O_NONBLOCK);
+    bool found = false;
     for (;;) {
-      if (std::filesystem::exists(file))
-        return true;
+      if (std::filesystem::exists(file)) {
+        found = true;
+        break;
+      }
       int status = 0;
       if (pid_ <= 0 || ::waitpid(pid_, &status, WNOHANG) == pid_) {
         pid_ = -1;
-        return std::filesystem::exists(file);
+        found = std::filesystem::exists(file);
+        break;
       }
       readSome(false);
       ::usleep(1000);
     }
+    ::fcntl(err_fd_, F_SETFL, flags);  // waitForText() and stop() read until there is more
+    return found;
   }
 
   /// SIGKILL; true if it was still running then.
@@ -76,6 +83,29 @@ class BackgroundNidplan {
     pid_ = -1;
     return running && WIFSIGNALED(status);
   }
+
+  /// Sends `signal` (SIGTERM, SIGINT) and waits until the program ends, reading its stderr:
+  /// its exit code, or -1 if it did not exit by itself (the signal ended it, or it had ended).
+  int stop(int signal) {
+    if (pid_ <= 0 || ::kill(pid_, signal) != 0)
+      return -1;
+    while (readSome(true)) {
+    }
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  /// Whether it has ended by itself (it is reaped then, and kill() returns false).
+  bool ended() {
+    int status = 0;
+    if (pid_ > 0 && ::waitpid(pid_, &status, WNOHANG) == pid_)
+      pid_ = -1;
+    return pid_ <= 0;
+  }
+
+  pid_t pid() const { return pid_; }
 
   /// What it wrote to stderr so far.
   const std::string& err() const { return err_; }

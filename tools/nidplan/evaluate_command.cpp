@@ -9,6 +9,7 @@
 #include "motion_settings.h"
 #include "nidplan/motion/motion_primitive.h"
 #include "nidplan/tuning/noise_evaluation.h"
+#include "nidplan/util/stop_request.h"
 #include "option_checks.h"
 #include "unstable_runs.h"
 
@@ -33,6 +34,7 @@ int run(const EvaluateOptions& o) {
                      s.primitive_file);
   s.tuned_file = tuned.file;
   s.trial = o.motion.trialSettings(s.planner, o.motion_only);
+  util::installStopHandlers();  // SIGINT, SIGTERM: stop at the next checkpoint
   // what this call runs, so that a resume is told from an evaluation started over
   const tuning::NoiseEvaluationResult r =
       tuning::evaluateUnderNoise(s, [](std::size_t to_run, std::size_t total) {

@@ -9,6 +9,7 @@ enum ExitCode : int {
   kNotSolved = 1,      // it ran, but the goal was missed in at least one trial
   kInputError = 2,     // a malformed or inconsistent input file, or a bad option
   kInternalError = 3,  // a bug: please report it with the command line
+  kInterrupted = 4,    // stopped by SIGINT or SIGTERM at a checkpoint, to be resumed
 };
 
 struct ExitCodeDoc {
@@ -29,8 +30,13 @@ inline constexpr ExitCodeDoc kExitCodeDocs[] = {
      "a missing file, a bad option, a server that cannot be reached or breaks the protocol; "
      "nothing was written"},
     {kInternalError, "internal error: a bug; please report it with the command line"},
+    {kInterrupted,
+     "interrupted: `tune`, `evaluate` or `export-rules` stopped by SIGINT or SIGTERM at its next "
+     "checkpoint, "
+     "which stderr names (the same command with `--resume` continues it; a second signal ends "
+     "the program at once); nothing else was written"},
 };
-static_assert(sizeof kExitCodeDocs / sizeof kExitCodeDocs[0] == kInternalError + 1,
+static_assert(sizeof kExitCodeDocs / sizeof kExitCodeDocs[0] == kInterrupted + 1,
               "every exit code has its line in kExitCodeDocs");
 
 }  // namespace nidplan::cli

@@ -10,6 +10,7 @@
 #include "nidplan/agent/primitive_folder.h"
 #include "nidplan/agent/rule_export.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/stop_request.h"
 #include "option_checks.h"
 #include "unstable_runs.h"
 
@@ -38,6 +39,7 @@ int run(const ExportOptions& o) {
   s.target = o.in_place ? s.domain + "/rules.dat" : o.out;
   bool header = false;
   std::size_t runs = 0, unstable = 0;
+  util::installStopHandlers();  // SIGINT, SIGTERM: stop at the next checkpoint
   agent::exportRules(s, [&](const agent::MeasuredRate& r) {
     if (!header)
       std::printf("%-16s %-36s %8s %6s %9s\n", "action", "desired outcome", "runs", "s",
@@ -86,6 +88,9 @@ Subcommand addExportRulesCommand(CLI::App& app) {
                 "success from the trajectory's measures alone: no physics, no grasp test");
   sub->add_option("-o,--out", o->out, "write the rules here");
   sub->add_flag("--in-place", o->in_place, "replace DOMAIN_DIR/rules.dat (atomically)");
+  sub->add_flag("--resume", o->s.resume,
+                "continue an interrupted export from TARGET.checkpoint.json (written after each "
+                "primitive, removed with the rules written)");
   return {sub, [o]() { return run(*o); }};
 }
 

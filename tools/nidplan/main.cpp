@@ -12,6 +12,7 @@
 #include "misspelt_option.h"
 #include "nidplan/sim/physics_world.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/stop_request.h"
 
 int main(int argc, char** argv) {
   using namespace nidplan::cli;
@@ -48,6 +49,9 @@ int main(int argc, char** argv) {
       if (c.app->parsed())
         return c.run();
     return kInputError;
+  } catch (const nidplan::util::Interrupted& e) {
+    std::cerr << "nidplan: " << e.what() << "\n";
+    return kInterrupted;
   } catch (const nidplan::util::InputError& e) {
     std::cerr << e.what() << "\n";
     return kInputError;

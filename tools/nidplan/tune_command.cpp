@@ -15,6 +15,7 @@
 #include "exit_codes.h"
 #include "motion_settings.h"
 #include "nidplan/tuning/tune_experiment.h"
+#include "nidplan/util/stop_request.h"
 #include "nidplan/util/stopwatch.h"
 #include "nidplan/view/tune_report.h"
 #include "option_checks.h"
@@ -185,6 +186,7 @@ int run(const TuneOptions& o) {
                                  return view::tuneReportPage(s, r);
                                }});
   ProgressLines lines(o, o.motion_only);
+  util::installStopHandlers();  // SIGINT, SIGTERM: stop at the next checkpoint
   const tuning::TuneExperimentResult r = tuning::runTuneExperiment(s, &lines);
   std::printf("%s%s", r.table.c_str(), r.means.c_str());
   std::printf("wrote %s, and %s/{precisions.yaml,summary.md,gamma.svg,success.svg,log-*.csv%s}\n",

@@ -28,7 +28,12 @@ struct RuleExportSettings {
   std::uint64_t seed = 1;
   std::size_t threads = 0;  // 0: all cores; the results are the same for any number
   std::string target;       // the rules file to write (the domain's own rules.dat: in place)
+  bool resume = false;      // continue from exportCheckpoint(target)
 };
+
+/// The checkpoint an export writes after each primitive's measurement: TARGET.checkpoint.json,
+/// removed once the rules are written.
+std::string exportCheckpoint(const std::string& target);
 
 struct MeasuredRate {
   std::string action, outcome;  // the primitive's action and its desired outcome
@@ -49,6 +54,10 @@ bool scenarioIsFor(const motion::MotionPrimitive& primitive, const motion::Scene
 /// util::InputError for bad inputs, a noise level the sampler cannot arrange, no primitive for
 /// the domain, or one of settings.scenarios that no primitive is for (at its file); util::IoError
 /// for a target that cannot be written or is one of the inputs (other than the domain's rules.dat).
+/// With `resume`, the rates the checkpoint holds are taken as measured (util::InputError for a
+/// checkpoint that is missing, damaged or of other settings); SIGINT and SIGTERM, when
+/// util::installStopHandlers() made them ask for a stop, end it with util::Interrupted after the
+/// next checkpoint.
 std::vector<MeasuredRate> exportRules(
     const RuleExportSettings& settings,
     const std::function<void(const MeasuredRate&)>& measured = {});

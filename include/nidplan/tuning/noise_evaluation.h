@@ -59,6 +59,15 @@ struct NoiseEvaluationResult {
   bool rules_file = false;  // rules.md was written
 };
 
+/// The levels that the checkpoint of an evaluation into folder `out` holds, each checked: its
+/// key must be `key` (what the runs depend on), and every level one of `levels` (the --noise
+/// `range`) run exactly runs_per_level times for each precision. util::InputError at the
+/// checkpoint if it is missing, is not one, is of other settings or is damaged.
+std::vector<NoiseLevelResult> resumedNoiseLevels(const std::string& out, const std::string& key,
+                                                 const std::vector<double>& levels,
+                                                 std::size_t runs_per_level,
+                                                 const std::string& range);
+
 /// Runs (or resumes) the evaluation; `started(to_run, total)` is told how many levels this call
 /// runs before the first. util::InputError, before any trial, for bad settings, a level the
 /// sampler cannot arrange, or a checkpoint that is missing, damaged or of other settings.

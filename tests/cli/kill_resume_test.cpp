@@ -1,0 +1,147 @@
+// Fault test: a long run killed with SIGKILL (which no program can catch) at ten random moments
+// in a row, each time started again with --resume once its checkpoint exists, ends with the
+// same files, byte for byte, as the run that was never interrupted.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <random>
+#include <string>
+
+#include "support/background_nidplan.h"
+#include "support/run_nidplan.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kPrimitives = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
+
+// Every file in `dir`, by name, with its contents; the temporaries a killed atomic write leaves
+// (NAME.tmp.XXXXXX) apart, since they are no output.
+std::map<std::string, std::string> outputFiles(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  if (!fs::exists(dir))
+    return out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp.") == std::string::npos)
+      out[e.path().filename().string()] = nidplan::testing::readText(e.path().string());
+  return out;
+}
+
+// The names on which two folders' files differ.
+std::string differences(const std::map<std::string, std::string>& a,
+                        const std::map<std::string, std::string>& b) {
+  std::string names;
+  for (const auto& [name, text] : a)
+    if (!b.count(name) || b.at(name) != text)
+      names += " " + name;
+  for (const auto& [name, text] : b)
+    if (!a.count(name))
+      names += " " + name;
+  return names;
+}
+
+// Waits until the run has checkpointed since it started (the checkpoint's text is not `before`)
+// or has ended.
+void waitForProgress(nidplan::testing::BackgroundNidplan& run, const std::string& checkpoint,
+                     const std::string& before) {
+  while (!run.ended() && nidplan::testing::readText(checkpoint) == before)
+    ::usleep(1000);
+}
+
+// Runs `command(out)` whole, then again ten times, each killed at a moment drawn from `seed`
+// after its first new checkpoint (so that every start makes progress, and a kill lands anywhere
+// in the steps after it: a trial, a checkpoint's write, the outputs' writes), started with
+// --resume once `checkpoint`, in out, exists; expects the same files in out. The whole run's
+// wall-clock time only spreads the kill moments (each below a tenth of it after the progress).
+void expectKilledRunsEndAsTheWholeOne(const std::function<std::string(const std::string&)>& command,
+                                      const std::string& out, const std::string& checkpoint,
+                                      unsigned seed, int min_kills) {
+  fs::remove_all(out);
+  fs::create_directories(out);
+  const auto started = std::chrono::steady_clock::now();
+  const auto whole = nidplan::testing::runNidplan(command(out));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  ASSERT_TRUE(whole.code == 0 || whole.code == 1) << whole.err;
+  const auto expected = outputFiles(out);
+  ASSERT_FALSE(expected.empty()) << out;
+  fs::remove_all(out);
+  fs::create_directories(out);
+
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> moment(0.0, seconds / 10);
+  const std::string path = out + "/" + checkpoint;
+  int killed = 0, resumed = 0;
+  for (int k = 0; k < 10; ++k) {
+    const bool resume = fs::exists(path);
+    resumed += resume;
+    const std::string before = nidplan::testing::readText(path);
+    nidplan::testing::BackgroundNidplan run(command(out) + (resume ? " --resume" : ""));
+    waitForProgress(run, path, before);
+    ::usleep(static_cast<useconds_t>(moment(rng) * 1e6));
+    killed += run.kill();
+  }
+  const auto last =
+      nidplan::testing::runNidplan(command(out) + (fs::exists(path) ? " --resume" : ""));
+  EXPECT_EQ(last.code, whole.code) << last.err;
+  EXPECT_GE(killed, min_kills) << "kills that landed while the run ran";
+  EXPECT_GE(resumed, min_kills - 1) << "starts that resumed a checkpoint";
+  const auto got = outputFiles(out);
+  EXPECT_TRUE(got == expected) << "files that differ:" << differences(expected, got);
+  fs::remove_all(out);
+}
+
+// tune and evaluate into the folder.
+std::function<std::string(const std::string&)> into(const std::string& args) {
+  return [args](const std::string& out) { return args + " --out " + out; };
+}
+
+std::string folder(const std::string& name) {
+  return ::testing::TempDir() + "nidplan-kill-" + name + "-" + std::to_string(::getpid());
+}
+
+}  // namespace
+
+TEST(KillResume, TuneEndsAsTheUninterruptedRun) {
+  expectKilledRunsEndAsTheWholeOne(
+      into("tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+           "scenarios/home_1.yaml " + kPrimitives +
+           "scenarios/home_2.yaml --evaluations 41 --restarts 2 --lambda 5 --planner aico "
+           "--threads 1"),
+      folder("tune"), "checkpoint-cma.json", 29, 8);
+}
+
+TEST(KillResume, TuneWithUhCmaEsEndsAsTheUninterruptedRun) {
+  expectKilledRunsEndAsTheWholeOne(
+      into("tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+           "scenarios/home_1.yaml --samples 2 --noise-handling uh-cma-es --evaluations 26 "
+           "--restarts 2 --lambda 5 --planner aico --threads 1"),
+      folder("tune-uh"), "checkpoint-cma.json", 31, 5);
+}
+
+TEST(KillResume, EvaluateEndsAsTheUninterruptedRun) {
+  expectKilledRunsEndAsTheWholeOne(
+      into("evaluate " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+           "scenarios/home_1.yaml " + kPrimitives +
+           "scenarios/home_2.yaml --noise 0:0.2:0.02 --planner aico --threads 1"),
+      folder("evaluate"), "checkpoint-evaluate.json", 37, 8);
+}
+
+// The checkpoint goes with the rules written: the folder then holds the rules alone. Three
+// primitives, so three checkpoints: at least two of the kills land mid-run.
+TEST(KillResume, ExportRulesEndsAsTheUninterruptedRun) {
+  const std::string source = NIDPLAN_SOURCE_DIR;
+  expectKilledRunsEndAsTheWholeOne(
+      [source](const std::string& out) {
+        return "export-rules " + source + "/domains/robot_table --primitives " + source +
+               "/primitives --planner aico --threads 1 --scenarios " + kPrimitives +
+               "scenarios/home_1.yaml " + kPrimitives + "scenarios/home_2.yaml " + kPrimitives +
+               "scenarios/grasp_1.yaml --noise 0.02 --samples 2 -o " + out + "/rules.dat";
+      },
+      folder("export"), "rules.dat.checkpoint.json", 41, 2);
+}
