@@ -30,6 +30,11 @@ if(NIDPLAN_SANITIZE)
   add_compile_options(-fsanitize=${NIDPLAN_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=${NIDPLAN_SANITIZE})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # the instrumentation misleads GCC 12's flow analysis: false "may be used uninitialized"
+    # inside libstdc++'s <regex>, which -Werror would make fatal
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 if(NIDPLAN_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
