@@ -1,6 +1,6 @@
 set(NIDPLAN_UTIL_SOURCES error.cpp random.cpp atomic_file.cpp line_lexer.cpp svg_plot.cpp
   thread_pool.cpp trial_executor.cpp key_difference.cpp nearest_name.cpp parameters.cpp
-  markup.cpp)
+  markup.cpp stop_request.cpp)
 if(NIDPLAN_MPI)
   list(APPEND NIDPLAN_UTIL_SOURCES mpi_executor.cpp)
 endif()

@@ -12,6 +12,7 @@
 #include "misspelt_option.h"
 #include "nidplan/sim/physics_world.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/stop_request.h"
 #include "nidplan/util/trial_executor.h"
 
 int main(int argc, char** argv) {
@@ -61,6 +62,9 @@ int main(int argc, char** argv) {
         return c.run();
       }
     return kInputError;
+  } catch (const nidplan::util::Interrupted& e) {
+    std::cerr << "nidplan: " << e.what() << "\n";
+    return kInterrupted;
   } catch (const nidplan::util::InputError& e) {
     std::cerr << e.what() << "\n";
     return kInputError;

@@ -15,6 +15,7 @@
 #include "exit_codes.h"
 #include "motion_settings.h"
 #include "nidplan/tuning/tune_experiment.h"
+#include "nidplan/util/stop_request.h"
 #include "nidplan/util/stopwatch.h"
 #include "nidplan/util/trial_executor.h"
 #include "nidplan/view/tune_report.h"
@@ -186,6 +187,7 @@ int run(const TuneOptions& o) {
                                  return view::tuneReportPage(s, r);
                                }});
   ProgressLines lines(o, o.motion_only);
+  util::installStopHandlers();  // SIGINT, SIGTERM: stop at the next checkpoint
   const tuning::TuneExperimentResult r = tuning::runTuneExperiment(s, &lines);
   if (util::isClusterWorker())
     return kSolved;  // it ran rank 0's trials; rank 0 prints and writes (docs/cluster.md)
