@@ -10,7 +10,10 @@
 //
 //   build/bench/motion_planners [--repeats K] [--out DIR] [--only PREFIX]
 //                               [--aico NAME=VALUE]... [--ompl NAME=VALUE]... [--planners aico]
-//                               [--layers reference|fast|both]
+//                               [--layers reference|fast|both] [--robot lwr_sdh|arm6_gripper]
+//
+// --robot arm6_gripper runs the mesh robot's primitives and scenarios (primitives/arm6/: 2
+// grasps, 1 place, 2 homings; docs/robots.md) instead of the lwr_sdh's 18.
 //
 // --aico and --ompl set a planner option (nidplan planners lists them) on top of each layer's
 // own; --planners aico runs AICO alone.
@@ -25,6 +28,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -70,6 +74,7 @@ int main(int argc, char** argv) {
   ompl.seed = 1;
   std::string planners_option;
   std::string layers = "both";
+  std::string robot = "lwr_sdh";
   std::vector<std::string> aico_assignments, ompl_assignments;
   CLI::App app{"AICO, OMPL and AICO with the OMPL fallback over the 18 shipped scenarios",
                "motion_planners"};
@@ -86,12 +91,15 @@ int main(int argc, char** argv) {
   app.add_option("--layers", layers, "the motion layers compared")
       ->capture_default_str()
       ->check(CLI::IsMember({"reference", "fast", "both"}));
+  app.add_option("--robot", robot, "whose primitives and scenarios")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"lwr_sdh", "arm6_gripper"}));
   if (const auto exit_code = bench::parseOptions(app, argc, argv))
     return *exit_code;
   const bool aico_only = !planners_option.empty();
   const bool out_given = out_option->count() > 0;
   // settings other than the defaults
-  bool custom = aico_only || layers != "both";
+  bool custom = aico_only || layers != "both" || robot != "lwr_sdh";
   // a setting's value is checked as the option would be used: in the order given
   const auto applySettings = [&](const char* option, const std::vector<std::string>& texts) {
     for (const std::string& text : texts) {
@@ -117,7 +125,8 @@ int main(int argc, char** argv) {
     command += std::string(" ") + argv[i];
   // The committed results are of the defaults: a run with other settings writes only to --out.
   const bool write_files = only.empty() && (!custom || out_given);
-  const std::string dir = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
+  const std::string dir =
+      std::string(NIDPLAN_SOURCE_DIR) + (robot == "lwr_sdh" ? "/primitives/" : "/primitives/arm6/");
   const std::vector<std::pair<std::string, std::string>> kinds = {
       {"grasp", "grasp_cylinder.yaml"}, {"place", "place_cylinder.yaml"}, {"home", "homing.yaml"}};
   // The fast layer's settings over the reference's; --aico settings apply to both.
@@ -151,7 +160,8 @@ int main(int argc, char** argv) {
       const motion::MotionPrimitive primitive = motion::MotionPrimitive::fromFile(dir + file);
       for (int k = 1; k <= 6; ++k) {
         const std::string name = kind + "_" + std::to_string(k);
-        if (name.compare(0, only.size(), only) != 0)
+        if (name.compare(0, only.size(), only) != 0 ||
+            !std::filesystem::exists(dir + "scenarios/" + name + ".yaml"))
           continue;
         const motion::Scene scene = motion::Scene::fromFile(dir + "scenarios/" + name + ".yaml");
         const auto bindings = primitive.defaultBindings(scene);
@@ -201,8 +211,10 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  std::string md = "# Motion planners over the 18 scenarios\n\n```\n" + command +
-                   "\n```\n\nMedians of " + std::to_string(repeats) +
+  std::string md = "# Motion planners over the " +
+                   std::to_string(same_goal.size() / layer_options.size()) + " scenarios of " +
+                   robot + "\n\n```\n" + command + "\n```\n\nMedians of " +
+                   std::to_string(repeats) +
                    " runs per scenario; wall-clock and the thread's CPU time.\n\n"
                    "| layer | planner | success | median time | median CPU | mean time | median "
                    "time, grasps | mean length (successes) |\n|---|---|---|---|---|---|---|---|\n";

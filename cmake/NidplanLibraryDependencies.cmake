@@ -8,6 +8,7 @@
 nidplan_find_dependency(Eigen3 3.3 NO_MODULE)             # Eigen3::Eigen
 nidplan_find_dependency(fcl 0.7)                          # target fcl
 nidplan_find_dependency(urdfdom)                          # urdfdom::urdfdom_model
+nidplan_find_dependency(assimp 5)                         # assimp::assimp (robot meshes)
 nidplan_find_dependency(yaml-cpp)                         # yaml-cpp
 nidplan_find_dependency(nlohmann_json 3)                  # nlohmann_json::nlohmann_json
 nidplan_find_dependency(Threads)

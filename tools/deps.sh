@@ -4,6 +4,7 @@
 NIDPLAN_PACKAGES=(
   cmake g++ make pkg-config
   libeigen3-dev libompl-dev libfcl-dev libbullet-dev liburdfdom-dev libsuitesparse-dev
+  libassimp-dev              # robot link meshes: STL, COLLADA (docs/robots.md)
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev

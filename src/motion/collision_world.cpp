@@ -15,6 +15,9 @@ namespace nidplan::motion {
 
 struct CollisionWorld::Fcl {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;  // one per body
+  // a mesh body's triangles, for the collision verdicts; null for primitives (objects[i] is
+  // exact) — objects[i] is then the mesh's convex hull, for distances
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> exact;
   fcl::DynamicAABBTreeCollisionManagerd link_manager;
   fcl::DynamicAABBTreeCollisionManagerd object_manager;
   std::vector<std::vector<char>> checked;  // checked[a][b]: is this pair tested
@@ -30,6 +33,16 @@ struct CollisionWorld::Fcl {
   // valid bound.
   std::vector<Eigen::Vector3d> normals;
   std::vector<char> aabb_stale;  // a link body moved since FCL last computed its AABB
+
+  // The object whose overlap with another is a collision: a mesh's triangles, else the shape.
+  fcl::CollisionObjectd* verdictObject(int body) const {
+    return exact[body] ? exact[body].get() : objects[body].get();
+  }
+  bool collide(int a, int b) const {
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    return fcl::collide(verdictObject(a), verdictObject(b), request, result) > 0;
+  }
 };
 
 namespace {
@@ -105,6 +118,8 @@ Capsule boundingCapsule(const CollisionShape& shape, const Eigen::Vector3d& c,
     }
     case CollisionShape::Kind::Sphere:
       return {c, c, shape.size.x()};
+    case CollisionShape::Kind::Mesh:
+      return {c, c, shape.mesh->hull.radius()};
     case CollisionShape::Kind::Box:
       break;
   }
@@ -113,7 +128,7 @@ Capsule boundingCapsule(const CollisionShape& shape, const Eigen::Vector3d& c,
 
 // How far the shape reaches from its centre along the unit world direction u (its support
 // function, minus u . centre). Shapes are symmetric about their centre, so this is the same
-// for -u.
+// for -u; a mesh's hull is not, and gives the larger of the two.
 double supportExtent(const CollisionShape& shape, const Eigen::Matrix3d& rotation,
                      const Eigen::Vector3d& u) {
   const Eigen::Vector3d l = rotation.transpose() * u;
@@ -125,6 +140,8 @@ double supportExtent(const CollisionShape& shape, const Eigen::Matrix3d& rotatio
              shape.size.x() * std::sqrt(std::max(0.0, 1.0 - l.z() * l.z()));
     case CollisionShape::Kind::Sphere:
       return shape.size.x();
+    case CollisionShape::Kind::Mesh:
+      return shape.mesh->hull.reach(l);
   }
   return INFINITY;
 }
@@ -156,6 +173,10 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const std::vector<SceneO
       obj->computeAABB();
     }
     fcl_->objects.push_back(std::move(obj));
+    std::unique_ptr<fcl::CollisionObjectd> exact;
+    if (auto triangles = fclExactGeometry(bodies_[i].shape))
+      exact = std::make_unique<fcl::CollisionObjectd>(triangles);
+    fcl_->exact.push_back(std::move(exact));
   }
 
   // Adjacency between rigid groups of links.
@@ -234,6 +255,8 @@ void CollisionWorld::update(const Kinematics& kin) {
       continue;
     const Eigen::Isometry3d pose = kin.linkPose(b.link) * b.shape.origin;
     fcl_->objects[i]->setTransform(pose);
+    if (fcl_->exact[i])
+      fcl_->exact[i]->setTransform(pose);
     fcl_->aabb_stale[i] = 1;
     fcl_->centre[i] = pose.translation();
     fcl_->rotation[i] = pose.linear();
@@ -324,10 +347,7 @@ void CollisionWorld::rememberNormal(const BodyPair& pair, const Eigen::Vector3d&
 }
 
 bool CollisionWorld::inCollision(const BodyPair& pair) const {
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  return fcl::collide(fcl_->objects[pair.a].get(), fcl_->objects[pair.b].get(), request, result) >
-         0;
+  return fcl_->collide(pair.a, pair.b);
 }
 
 double CollisionWorld::boundDistance(const BodyPair& pair) const {
@@ -413,9 +433,7 @@ bool CollisionWorld::anyCollision() const {
     auto* d = static_cast<Data*>(raw);
     if (!d->fcl->checked[bodyOf(o1)][bodyOf(o2)])
       return false;
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    if (fcl::collide(o1, o2, request, result) > 0)
+    if (d->fcl->collide(bodyOf(o1), bodyOf(o2)))
       d->hit = true;
     return d->hit;  // true stops the broad phase
   };

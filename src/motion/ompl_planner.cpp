@@ -34,11 +34,7 @@ class SeededSampler : public ob::RealVectorStateSampler {
 
 // The bounding radius of a shape about its link's origin.
 double shapeReach(const CollisionShape& s) {
-  const double r = s.kind == CollisionShape::Kind::Box ? 0.5 * s.size.norm()
-                   : s.kind == CollisionShape::Kind::Cylinder
-                       ? std::hypot(s.size.x(), 0.5 * s.size.y())
-                       : s.size.x();
-  return s.origin.translation().norm() + r;
+  return s.origin.translation().norm() + boundingRadius(s);
 }
 
 // Joint bounds for OMPL: the limits, or half a turn each way for continuous joints.
@@ -114,10 +110,12 @@ double thinnestBody(const CollisionWorld& world) {
   double thin = INFINITY;
   for (int i = 0; i < world.bodyCount(); ++i) {
     const CollisionShape& s = world.body(i).shape;
+    // a mesh: the diameter of a ball inside its hull, a lower bound of its thinnest width
     const double d = s.kind == CollisionShape::Kind::Box ? s.size.minCoeff()
                      : s.kind == CollisionShape::Kind::Cylinder
                          ? std::min(2 * s.size.x(), s.size.y())
-                         : 2 * s.size.x();
+                     : s.kind == CollisionShape::Kind::Mesh ? 2 * s.mesh->inner_radius
+                                                            : 2 * s.size.x();
     thin = std::min(thin, d);
   }
   return thin;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -12,6 +13,7 @@
 #include <string_view>
 #include <utility>
 
+#include "nidplan/motion/mesh_file.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 
@@ -352,7 +354,46 @@ Joint jointOf(const UrdfText& u, const urdf::Joint& uj, int parent, int child) {
   return joint;
 }
 
-// A collision shape of link `link`: a box, a cylinder or a sphere of admissible size.
+// The line of link `link`'s mesh `uri` (its first mention after the link's element begins).
+int lineOfMesh(const UrdfText& u, const std::string& link, const std::string& uri) {
+  const int link_line = u.lineOf(link);
+  std::size_t pos = 0;
+  while ((pos = u.text.find(uri, pos)) != std::string::npos) {
+    const int line = lineOfOffset(u.text, pos);
+    if (line >= link_line)
+      return line;
+    pos += uri.size();
+  }
+  return link_line;
+}
+
+// The mesh a <mesh> element names, resolved, read and scaled; an error at its line if any of
+// that fails.
+void readMesh(const UrdfText& u, const urdf::Mesh& m, const std::string& link, CollisionShape& s) {
+  const int line = lineOfMesh(u, link, m.filename);
+  const std::string where = "link '" + link + "': ";
+  const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
+  if (!(scale.array() > 0).all() || !scale.allFinite())
+    u.fail(line, where + "mesh '" + m.filename + "': its scale must be positive");
+  const std::string folder = std::filesystem::path(u.file).parent_path().string();
+  try {
+    const std::string file = resolveMeshUri(m.filename, folder);
+    TriangleMesh mesh = readMeshFile(file, scale);
+    s.mesh = std::make_shared<const MeshShape>(makeMeshShape(std::move(mesh), m.filename, file));
+  } catch (const util::InputError& e) {
+    u.fail(line, where + e.message());
+  } catch (const std::invalid_argument& e) {
+    u.fail(line, where + "mesh '" + m.filename + "': " + e.what());
+  }
+  s.kind = CollisionShape::Kind::Mesh;
+  s.size = s.mesh->hull.mesh.bounds().sizes();
+  if (!CollisionShape::admissibleSize(2 * s.mesh->inner_radius) ||
+      !CollisionShape::admissibleSize(s.size.maxCoeff()))
+    u.fail(line, where + "mesh '" + m.filename + "': its hull must be from 0.001 (thinnest) to " +
+                     "1000 m (widest)");
+}
+
+// A collision shape of link `link`: a box, a cylinder, a sphere or a mesh of admissible size.
 CollisionShape shapeOf(const UrdfText& u, const urdf::Collision& c, const std::string& link) {
   CollisionShape s;
   s.origin = toIsometry(c.origin);
@@ -375,9 +416,12 @@ CollisionShape shapeOf(const UrdfText& u, const urdf::Collision& c, const std::s
       s.size = Eigen::Vector3d(p.radius, 0.0, 0.0);
       break;
     }
+    case urdf::Geometry::MESH:
+      readMesh(u, static_cast<const urdf::Mesh&>(*c.geometry), link, s);
+      return s;
     default:
       u.fail(u.lineOf(link), "link '" + link +
-                                 "': only box, cylinder and sphere collision shapes are "
+                                 "': only box, cylinder, sphere and mesh collision shapes are "
                                  "supported");
   }
   const int dims = s.kind == CollisionShape::Kind::Box        ? 3
@@ -517,6 +561,8 @@ double boundingRadius(const CollisionShape& shape) {
       return 0.5 * shape.size.norm();
     case CollisionShape::Kind::Cylinder:
       return std::hypot(shape.size.x(), 0.5 * shape.size.y());
+    case CollisionShape::Kind::Mesh:
+      return shape.mesh->hull.radius();
     case CollisionShape::Kind::Sphere:
       break;
   }

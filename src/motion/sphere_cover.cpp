@@ -2,11 +2,46 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
+#include <tuple>
+
+#include "mesh_cover.h"
 
 namespace nidplan::motion {
 
 namespace {
+
+// The inner cover of a mesh: spheres of its link against those of the other links.
+constexpr int kMaxMeshSpheres = 32;
+
+// A mesh's covers in its own frame, made once per mesh and request: every plan builds the
+// covers of all its links again, and a mesh's take milliseconds where a box's take microseconds.
+// Keyed by the mesh's address, checked against a weak pointer (a freed mesh's address may
+// come back).
+SphereCover cachedMeshCover(const std::shared_ptr<const MeshShape>& mesh, bool inner, double error,
+                            int max_spheres) {
+  struct Entry {
+    std::weak_ptr<const MeshShape> owner;
+    std::map<std::tuple<bool, double, int>, SphereCover> covers;
+  };
+  static std::mutex mutex;
+  static std::map<const MeshShape*, Entry> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  Entry& e = cache[mesh.get()];
+  if (e.owner.lock() != mesh)
+    e = Entry{mesh, {}};
+  const auto key = std::make_tuple(inner, error, max_spheres);
+  auto it = e.covers.find(key);
+  if (it == e.covers.end())
+    it = e.covers
+             .emplace(key, inner ? insideHull(mesh->hull, error, max_spheres)
+                                 : coverHull(mesh->hull, error, max_spheres))
+             .first;
+  return it->second;
+}
 
 SphereCover coverCylinder(double r, double length, double error) {
   const int k = std::max(
@@ -120,6 +155,9 @@ SphereCover insideShape(const CollisionShape& shape, double error) {
     case CollisionShape::Kind::Sphere:
       cover.spheres.push_back({Eigen::Vector3d::Zero(), shape.size.x()});
       break;
+    case CollisionShape::Kind::Mesh:
+      cover = cachedMeshCover(shape.mesh, true, error, kMaxMeshSpheres);
+      break;
   }
   return placed(std::move(cover), shape.origin);
 }
@@ -137,6 +175,9 @@ SphereCover coverShape(const CollisionShape& shape, double error, int max_sphere
       break;
     case CollisionShape::Kind::Sphere:
       cover.spheres.push_back({Eigen::Vector3d::Zero(), shape.size.x()});
+      break;
+    case CollisionShape::Kind::Mesh:
+      cover = cachedMeshCover(shape.mesh, false, error, std::max(1, max_spheres));
       break;
   }
   return placed(std::move(cover), shape.origin);

@@ -86,12 +86,32 @@ Proximity sphereToCylinder(const Eigen::Vector3d& centre, double radius,
   return withSphere(centre, radius, -to_cap, o + w + side * h * a, side * a);
 }
 
+// To a mesh's convex hull: the nearest boundary point; inside, the normal is the nearest face's.
+Proximity sphereToHull(const Eigen::Vector3d& centre, double radius, const Eigen::Isometry3d& pose,
+                       const ConvexHull& hull) {
+  const Eigen::Vector3d local = pose.inverse() * centre;
+  const double d = hull.signedDistance(local);
+  const Eigen::Vector3d q = hull.closestPoint(local);
+  Eigen::Vector3d n = local - q;
+  if (d <= 0.0 || n.norm() < 1e-12) {
+    std::size_t nearest = 0;
+    for (std::size_t k = 0; k < hull.planes.size(); ++k)
+      if (hull.planes[k].head<3>().dot(local) - hull.planes[k][3] >
+          hull.planes[nearest].head<3>().dot(local) - hull.planes[nearest][3])
+        nearest = k;
+    n = hull.planes[nearest].head<3>();
+  }
+  return withSphere(centre, radius, d, pose * q, pose.linear() * n.normalized());
+}
+
 Proximity sphereToShape(const Eigen::Vector3d& centre, double radius, const CollisionShape& shape) {
   switch (shape.kind) {
     case CollisionShape::Kind::Box:
       return sphereToBox(centre, radius, shape.origin, shape.size);
     case CollisionShape::Kind::Cylinder:
       return sphereToCylinder(centre, radius, shape.origin, shape.size.x(), shape.size.y());
+    case CollisionShape::Kind::Mesh:
+      return sphereToHull(centre, radius, shape.origin, shape.mesh->hull);
     case CollisionShape::Kind::Sphere:
       break;
   }

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "nidplan/sim/robot_hand.h"
 #include "nidplan/util/error.h"
 
 namespace nidplan::sim {
@@ -46,6 +47,17 @@ bool allAtRest(const PhysicsWorld& world, const std::vector<int>& dynamic,
     return world.isHeld(o) || (world.objectLinearVelocity(o).norm() < s.rest_speed &&
                                world.objectAngularVelocity(o).norm() < s.rest_turn);
   });
+}
+
+// The settings' release posture, or, when it names none of the robot's joints (another
+// robot's hand), its fingers opened from where they are.
+std::map<std::string, double> releasePosture(const PhysicsWorld& world,
+                                             const ExecutionSettings& s) {
+  const std::vector<std::string> joints = world.robot().dofNames();
+  for (const auto& entry : s.release_posture)
+    if (std::find(joints.begin(), joints.end(), entry.first) != joints.end())
+      return s.release_posture;
+  return openedFingers(world.robot(), world.configuration());
 }
 
 }  // namespace
@@ -208,7 +220,7 @@ ExecutionResult executeTrajectory(PhysicsWorld& world, const Eigen::MatrixXd& tr
       held.push_back(o);
   if (!held.empty() && settings.release_held) {
     // open the hand, still holding, then let go
-    movePosture(world, settings.release_posture, settings.release_steps, observeAndRecord);
+    movePosture(world, releasePosture(world, settings), settings.release_steps, observeAndRecord);
     // from now on a released object's displacement and tilt count from where it was let go
     for (int o : held)
       world.release(o);

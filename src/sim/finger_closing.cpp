@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "nidplan/sim/robot_hand.h"
 #include "nidplan/util/error.h"
 
 namespace nidplan::sim {
@@ -12,12 +13,14 @@ struct FingerIndices {
   std::vector<int> dofs;
   std::vector<double> rates;
   std::vector<int> links;
+  bool sliding = true;  // all its joints prismatic: a step moves it by as much
 };
 
 std::vector<FingerIndices> resolve(const PhysicsWorld& world, const FingerClosingSettings& s) {
   const motion::RobotModel& robot = world.robot();
   std::vector<FingerIndices> out;
-  for (const FingerSpec& f : s.fingers) {
+  const std::vector<FingerSpec> specs = s.fingers.empty() ? robotFingers(robot) : s.fingers;
+  for (const FingerSpec& f : specs) {
     if (f.joints.empty() || f.links.empty())
       throw util::InputError("a finger needs at least one joint and one link");
     if (!f.rates.empty() && f.rates.size() != f.joints.size())
@@ -25,6 +28,8 @@ std::vector<FingerIndices> resolve(const PhysicsWorld& world, const FingerClosin
     FingerIndices ix;
     for (std::size_t k = 0; k < f.joints.size(); ++k) {
       ix.dofs.push_back(robot.dofIndex(f.joints[k]));
+      ix.sliding =
+          ix.sliding && robot.dofJoint(ix.dofs.back()).type == motion::JointType::Prismatic;
       ix.rates.push_back(f.rates.empty() ? 1.0 : f.rates[k]);
       if (!std::isfinite(ix.rates.back()))
         throw util::InputError("finger closing rates must be finite");
@@ -92,9 +97,11 @@ FingerClosingResult closeFingers(PhysicsWorld& world, const std::string& object,
       if (done[f])
         continue;
       // Far from the object a finger may turn by as much as brings its farthest point to the
-      // touch distance (few increments); near it, by angle_step (a precise squeeze).
+      // touch distance (few increments); near it, by angle_step (a precise squeeze). A sliding
+      // finger moves by the gap, near it by as far as angle_step turns a finger's tip.
       const double gap = distance[f] - settings.touch_distance;
-      double step = std::max(settings.angle_step, gap / settings.finger_reach);
+      const double scale = fingers[f].sliding ? settings.finger_reach : 1.0;
+      double step = scale * std::max(settings.angle_step, gap / settings.finger_reach);
       // the finger stops as a whole once one of its joints is at a limit
       for (std::size_t j = 0; j < fingers[f].dofs.size(); ++j) {
         const int d = fingers[f].dofs[j];

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "nidplan/sim/robot_hand.h"
 #include "nidplan/util/error.h"
 
 namespace nidplan::sim {
@@ -25,6 +26,8 @@ double verticalHalfExtent(const motion::CollisionShape& s, const Eigen::Isometry
     }
     case Kind::Sphere:
       return s.size[0];
+    case Kind::Mesh:  // robot links only; about the shape's frame
+      return s.mesh->hull.reach(r.transpose().row(2).transpose());
   }
   return 0.0;
 }
@@ -46,6 +49,8 @@ bool overTop(const motion::CollisionShape& b, const Eigen::Isometry3d& b_pose,
     }
     case Kind::Sphere:
       return offset.head<2>().norm() <= tolerance;
+    case Kind::Mesh:  // scene objects are never meshes
+      break;
   }
   return false;
 }
@@ -90,8 +95,12 @@ bool nearHome(const PhysicsWorld& world, const ObservationSettings& s) {
 /// For each link, the finger it belongs to, or -1; util::InputError for an unknown link.
 std::vector<int> fingerOfLink(const motion::RobotModel& robot, const ObservationSettings& s) {
   std::vector<int> finger_of(robot.linkCount(), -1);
-  for (std::size_t f = 0; f < s.fingers.size(); ++f)
-    for (const std::string& link : s.fingers[f])
+  std::vector<std::vector<std::string>> fingers = s.fingers;
+  if (fingers.empty())
+    for (const FingerSpec& f : robotFingers(robot))
+      fingers.push_back(f.links);
+  for (std::size_t f = 0; f < fingers.size(); ++f)
+    for (const std::string& link : fingers[f])
       finger_of[robot.linkIndex(link)] = static_cast<int>(f);
   return finger_of;
 }

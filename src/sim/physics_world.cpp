@@ -39,6 +39,19 @@ Eigen::Isometry3d fromBt(const btTransform& t) {
   return out;
 }
 
+// A mesh link as Bullet's convex hull of its hull's vertices. GJK meets a hull shape grown by
+// its margin (Bullet's default, 4 cm, would hold objects off the fingers): 0.5 mm here.
+constexpr double kLinkHullMargin = 0.0005;  // m
+
+std::unique_ptr<btCollisionShape> makeHullShape(const motion::ConvexHull& hull) {
+  auto shape = std::make_unique<btConvexHullShape>();
+  shape->setMargin(static_cast<btScalar>(kLinkHullMargin));  // before the bounding box
+  for (const Eigen::Vector3d& v : hull.mesh.vertices)
+    shape->addPoint(toBt(v), false);
+  shape->recalcLocalAabb();
+  return shape;
+}
+
 std::unique_ptr<btCollisionShape> makeShape(const motion::CollisionShape& s) {
   using Kind = motion::CollisionShape::Kind;
   switch (s.kind) {
@@ -50,6 +63,8 @@ std::unique_ptr<btCollisionShape> makeShape(const motion::CollisionShape& s) {
                                                           static_cast<btScalar>(s.size[1] * 0.5)));
     case Kind::Sphere:
       return std::make_unique<btSphereShape>(static_cast<btScalar>(s.size[0]));
+    case Kind::Mesh:
+      return makeHullShape(s.mesh->hull);
   }
   throw util::InputError("unknown collision shape kind");
 }
@@ -107,6 +122,8 @@ double volume(const motion::CollisionShape& s) {
       return kPi * s.size[0] * s.size[0] * s.size[1];
     case Kind::Sphere:
       return 4.0 / 3.0 * kPi * s.size[0] * s.size[0] * s.size[0];
+    case Kind::Mesh:
+      return s.mesh->hull.mesh.volume();
   }
   return 0.0;
 }

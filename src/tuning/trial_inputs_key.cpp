@@ -12,9 +12,17 @@ namespace nidplan::tuning {
 std::vector<std::string> sceneFiles(const std::vector<std::string>& scenario_paths,
                                     const TrialContext& context) {
   std::vector<std::string> files = expandScenarioPaths(scenario_paths);
-  for (const motion::Scene& scene : context.scenes)
-    if (std::find(files.begin(), files.end(), scene.robot_file) == files.end())
-      files.push_back(scene.robot_file);
+  auto add = [&files](const std::string& f) {
+    if (std::find(files.begin(), files.end(), f) == files.end())
+      files.push_back(f);
+  };
+  for (const motion::Scene& scene : context.scenes) {
+    add(scene.robot_file);
+    for (const motion::Link& link : scene.robot->links())  // a robot's meshes are its geometry
+      for (const motion::CollisionShape& s : link.shapes)
+        if (s.mesh)
+          add(s.mesh->file);
+  }
   return files;
 }
 

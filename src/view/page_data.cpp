@@ -39,6 +39,20 @@ json shapeJson(const motion::CollisionShape& s) {
       j["kind"] = "sphere";
       j["size"] = json::array({rounded(s.size[0])});
       break;
+    case motion::CollisionShape::Kind::Mesh: {
+      j["kind"] = "mesh";  // the triangles themselves, embedded: the page reads no file
+      j["size"] = pointJson(s.size);
+      json vertices = json::array(), triangles = json::array();
+      for (const Eigen::Vector3d& v : s.mesh->mesh.vertices)
+        for (int k = 0; k < 3; ++k)
+          vertices.push_back(rounded(v[k]));
+      for (const auto& t : s.mesh->mesh.triangles)
+        for (int k = 0; k < 3; ++k)
+          triangles.push_back(t[k]);
+      j["vertices"] = vertices;
+      j["triangles"] = triangles;
+      break;
+    }
   }
   return j;
 }

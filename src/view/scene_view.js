@@ -22,6 +22,13 @@ function nidplanSceneView(data, container) {
     const s = shape.size;
     if (shape.kind === "box") return new THREE.BoxBufferGeometry(s[0], s[1], s[2]);
     if (shape.kind === "sphere") return new THREE.SphereBufferGeometry(s[0], 20, 14);
+    if (shape.kind === "mesh") {
+      const g = new THREE.BufferGeometry();
+      g.setAttribute("position", new THREE.Float32BufferAttribute(shape.vertices, 3));
+      g.setIndex(shape.triangles);
+      g.computeVertexNormals();
+      return g;
+    }
     // three.js's cylinders stand along y, URDF's and nidplan's along z
     const g = new THREE.CylinderBufferGeometry(s[0], s[0], s[1], 24);
     g.rotateX(Math.PI / 2);

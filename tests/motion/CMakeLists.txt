@@ -22,3 +22,6 @@ nidplan_test(test_motion_block_tridiagonal SOURCES block_tridiagonal_test.cpp
              DEPENDS nidplan::motion)
 nidplan_test(test_motion_format_examples SOURCES format_examples_test.cpp
              DEPENDS nidplan::motion nidplan::relational)
+nidplan_test(test_motion_mesh_file SOURCES mesh_file_test.cpp DEPENDS nidplan::motion)
+nidplan_test(test_motion_mesh_paths SOURCES mesh_paths_test.cpp DEPENDS nidplan::motion)
+nidplan_test(test_motion_mesh_collision SOURCES mesh_collision_test.cpp DEPENDS nidplan::motion)

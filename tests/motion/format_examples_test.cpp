@@ -161,36 +161,53 @@ TEST(ShippedFiles, EveryFileUnderPrimitivesAndDomainsReads) {
         unread.insert(fs::canonical(e.path()));
   auto read = [&](const fs::path& p) { unread.erase(fs::canonical(p)); };
 
-  const fs::path primitives = kSource / "primitives";
-  for (const auto& e : fs::directory_iterator(primitives / "robots")) {
+  const fs::path top = kSource / "primitives";
+  for (const auto& e : fs::directory_iterator(top / "robots")) {
+    if (e.path().extension() != ".urdf")
+      continue;  // a robot's folder of meshes: read through the robot
     SCOPED_TRACE(e.path().string());
-    EXPECT_NO_THROW(RobotModel::fromFile(e.path().string()));
-    read(e.path());
-  }
-  for (const char* folder : {"scenarios", "worlds"})
-    for (const auto& e : fs::directory_iterator(primitives / folder)) {
-      SCOPED_TRACE(e.path().string());
-      EXPECT_NO_THROW(Scene::fromFile(e.path().string()));
-      read(e.path());
-    }
-  for (const auto& e : fs::directory_iterator(primitives)) {
-    if (!e.is_regular_file() || e.path().extension() != ".yaml")
-      continue;
-    SCOPED_TRACE(e.path().string());
-    const std::string name = e.path().filename().string();
-    const std::size_t dot = name.find('.');
     try {
-      if (name.substr(dot) == ".yaml") {
-        checkPrimitive(MotionPrimitive::fromFile(e.path().string()));
-      } else {  // PRIMITIVE.SOMETHING.yaml: precisions for PRIMITIVE.yaml
-        MotionPrimitive p =
-            MotionPrimitive::fromFile((primitives / (name.substr(0, dot) + ".yaml")).string());
-        applyPrecisionsFile(p, e.path().string());
-      }
+      const RobotModel robot = RobotModel::fromFile(e.path().string());
+      for (const Link& l : robot.links())
+        for (const CollisionShape& shape : l.shapes)
+          if (shape.mesh)
+            read(shape.mesh->file);
     } catch (const std::exception& ex) {
       ADD_FAILURE() << ex.what();
     }
     read(e.path());
+  }
+  // primitives/ and each robot's own primitive folder beside it (one with scenarios/)
+  std::vector<fs::path> folders{top};
+  for (const auto& e : fs::directory_iterator(top))
+    if (e.is_directory() && fs::exists(e.path() / "scenarios"))
+      folders.push_back(e.path());
+  for (const fs::path& primitives : folders) {
+    for (const char* folder : {"scenarios", "worlds"})
+      for (const auto& e : fs::directory_iterator(primitives / folder)) {
+        SCOPED_TRACE(e.path().string());
+        EXPECT_NO_THROW(Scene::fromFile(e.path().string()));
+        read(e.path());
+      }
+    for (const auto& e : fs::directory_iterator(primitives)) {
+      if (!e.is_regular_file() || e.path().extension() != ".yaml")
+        continue;
+      SCOPED_TRACE(e.path().string());
+      const std::string name = e.path().filename().string();
+      const std::size_t dot = name.find('.');
+      try {
+        if (name.substr(dot) == ".yaml") {
+          checkPrimitive(MotionPrimitive::fromFile(e.path().string()));
+        } else {  // PRIMITIVE.SOMETHING.yaml: precisions for PRIMITIVE.yaml
+          MotionPrimitive p =
+              MotionPrimitive::fromFile((primitives / (name.substr(0, dot) + ".yaml")).string());
+          applyPrecisionsFile(p, e.path().string());
+        }
+      } catch (const std::exception& ex) {
+        ADD_FAILURE() << ex.what();
+      }
+      read(e.path());
+    }
   }
 
   // every problem folder (one with a state), with each of its reward files

@@ -33,6 +33,7 @@ std::shared_ptr<fcl::CollisionGeometryd> geometry(const CollisionShape& s) {
     case CollisionShape::Kind::Cylinder:
       return std::make_shared<fcl::Cylinderd>(s.size.x(), s.size.y());
     case CollisionShape::Kind::Sphere:
+    case CollisionShape::Kind::Mesh:  // not among the shapes compared here
       break;
   }
   return std::make_shared<fcl::Sphered>(s.size.x());

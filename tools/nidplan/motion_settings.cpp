@@ -1,5 +1,6 @@
 #include "motion_settings.h"
 
+#include "nidplan/motion/mesh_file.h"
 #include "nidplan/motion/motion_planner.h"
 #include "nidplan/util/error.h"
 
@@ -20,7 +21,21 @@ void applyAll(const std::string& option, const std::vector<std::string>& setting
 
 }  // namespace
 
+void addPackagePathOption(CLI::App* sub) {
+  sub->add_option_function<std::vector<std::string>>(
+         "--package-path",
+         [](const std::vector<std::string>& folders) {
+           std::vector<std::string> path = motion::packagePath(false);
+           path.insert(path.end(), folders.begin(), folders.end());
+           motion::setPackagePath(path);
+         },
+         "a folder to find a robot's package://NAME/... meshes in (NAME or a package.xml naming "
+         "it, a few levels down), searched before ROS_PACKAGE_PATH's (docs/robots.md)")
+      ->check(CLI::ExistingDirectory);
+}
+
 void MotionSettings::addTo(CLI::App* sub) {
+  addPackagePathOption(sub);
   sub->add_option("--aico", aico,
                   "an AICO setting, NAME=VALUE, e.g. max_relocations=0 (see `nidplan planners`)");
   sub->add_option("--ompl", ompl,

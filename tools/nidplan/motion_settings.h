@@ -1,7 +1,8 @@
 #pragma once
 // The motion planners' own settings on the command line, shared by the subcommands that plan
-// motions (motion, tune, evaluate, export-rules): --aico NAME=VALUE and --ompl NAME=VALUE, any
-// setting AICO or the OMPL fallback declares (listed by `nidplan planners`).
+// motions (motion, tune, evaluate, export-rules, run): --aico NAME=VALUE and --ompl NAME=VALUE,
+// any setting AICO or the OMPL fallback declares (listed by `nidplan planners`), and where a
+// robot's package:// meshes are (--package-path DIR, also on view).
 
 #include <CLI/CLI.hpp>
 #include <string>
@@ -12,6 +13,10 @@
 #include "nidplan/sim/primitive_trial.h"
 
 namespace nidplan::cli {
+
+/// --package-path DIR (repeatable): each folder is added to motion's package path as the
+/// option is read, so before the command reads a robot.
+void addPackagePathOption(CLI::App* sub);
 
 struct MotionSettings {
   std::vector<std::string> aico, ompl;  // NAME=VALUE each

@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "motion_settings.h"
 #include "nidplan/motion/motion_primitive.h"
 #include "nidplan/motion/scene.h"
 #include "nidplan/sim/execution.h"
@@ -102,6 +103,7 @@ Subcommand addViewCommand(CLI::App& app) {
   sub->add_option("--primitive", o->primitive,
                   "primitive file (YAML): its task targets are shown and its measures judge the "
                   "trajectory (its arguments bound to the scenario's objects by default)");
+  addPackagePathOption(sub);
   sub->add_flag("--execute", o->execute,
                 "run the trajectory in Bullet: the objects move as the physics moves them");
   return {sub, [o]() { return run(*o); }};

@@ -3,20 +3,25 @@
 // first, so forward kinematics is one pass over them.
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "nidplan/motion/triangle_mesh.h"
 
 namespace nidplan::motion {
 
 enum class JointType { Revolute, Continuous, Prismatic, Fixed };
 
-/// A primitive collision shape in its link's frame. URDF cylinders have their axis along z.
+/// A collision shape in its link's frame. URDF cylinders have their axis along z. A mesh (robot
+/// links only) keeps its triangles and their convex hull in the shape's frame.
 struct CollisionShape {
-  enum class Kind { Box, Cylinder, Sphere };
+  enum class Kind { Box, Cylinder, Sphere, Mesh };
   Kind kind = Kind::Sphere;
-  Eigen::Vector3d size =
-      Eigen::Vector3d::Zero();  // box: x y z; cylinder: radius, length; sphere: r
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: x y z; cylinder: radius, length; sphere:
+                                                   // r; mesh: its bounding box's extents
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // shape frame in the link frame
+  std::shared_ptr<const MeshShape> mesh;                     // a mesh's, shared by copies
 
   /// The sizes the readers accept (m). The collision checks between trajectory steps resolve
   /// the thinnest body, so a thinner one would make them take without end.
@@ -25,7 +30,8 @@ struct CollisionShape {
   static bool admissibleSize(double v) { return v >= kMinSize && v <= kMaxSize; }
 };
 
-/// The radius of the smallest sphere about the shape's centre that holds it.
+/// The radius of the smallest sphere about the shape's centre that holds it (a mesh: about its
+/// frame's origin).
 double boundingRadius(const CollisionShape& shape);
 
 struct Link {
@@ -51,7 +57,8 @@ class RobotModel {
  public:
   /// Reads a URDF file. util::IoError if it cannot be read; util::InputError ("FILE:LINE:
   /// message") if it is not a valid tree of supported joints (revolute, continuous,
-  /// prismatic, fixed) with limits on every revolute and prismatic joint.
+  /// prismatic, fixed) with limits on every revolute and prismatic joint, or a mesh it names
+  /// cannot be found or read (mesh_file.h: package://, file:// or beside the robot file).
   static RobotModel fromFile(const std::string& path);
   /// The same from text; `file_name` is used in error messages only.
   static RobotModel fromString(const std::string& urdf_text, const std::string& file_name);

@@ -12,7 +12,8 @@
 // radius rho = min(r, L / 2) along a cylinder's axis (a box's least half extent on a grid in its
 // other two), so that the shape reaches at most `shortfall` beyond them. Between links the outer
 // covers' flat-end bulges would touch across every joint; the inner ones never make a contact
-// that is not there.
+// that is not there. A mesh is covered as its convex hull (mesh_cover.h): outer spheres each
+// holding a grid cell's share of the hull, inner spheres about grid points of their depth.
 
 #include <Eigen/Core>
 #include <vector>

@@ -38,8 +38,9 @@ struct ExecutionSettings {
   double unstable_speed = 5.0;
   // Letting go of held objects at the end (a place action): the hand moves to the release
   // posture (joint name -> angle; the lwr_sdh's fingers opened; joints the robot lacks are
-  // left alone) in release_steps, with the objects still attached, then lets go of them before
-  // the settling steps.
+  // left alone, and a posture naming none of its joints opens its own fingers by 1 cm or 0.5 rad,
+  // sim::openedFingers) in release_steps, with the objects still attached, then lets go of them
+  // before the settling steps.
   std::map<std::string, double> release_posture = sdhOpenHand();
   int release_steps = 50;
   // false: held objects stay in the hand (an action that carries an object but does not put

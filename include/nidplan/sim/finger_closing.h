@@ -28,9 +28,10 @@ struct FingerSpec {
 std::vector<FingerSpec> sdhFingers();
 
 struct FingerClosingSettings {
-  std::vector<FingerSpec> fingers = sdhFingers();
-  double angle_step = 0.005;     // rad per increment
-  int max_increments = 600;      // bounds the closing, whatever the joint limits
+  // empty: the robot's own (robotFingers in robot_hand.h: the lwr_sdh's for that robot)
+  std::vector<FingerSpec> fingers;
+  double angle_step = 0.005;  // rad per increment (a sliding finger: angle_step * finger_reach m)
+  int max_increments = 600;   // bounds the closing, whatever the joint limits
   double squeeze_depth = 0.002;  // m: a finger closes on until it presses this deep
   double touch_distance = 0.0;   // m: closer than this is touching
   // m: the farthest a finger's surface lies from its first joint (the SDH's 0.155 m finger

@@ -22,7 +22,8 @@ struct ObservationSettings {
   double xy_tolerance = 0.01;       // m: A's centre may lie this far beyond the edge of B's top
   double z_tolerance = 0.01;        // m: |A's bottom - B's top|
   double contact_distance = 0.002;  // m: a finger closer than this touches
-  std::vector<std::vector<std::string>> fingers = sdhFingerLinks();
+  // each finger's links; empty: the robot's own (robotFingers: the lwr_sdh's for that robot)
+  std::vector<std::vector<std::string>> fingers;
   Eigen::VectorXd home_posture;          // size dof; empty: home(R) never holds
   std::vector<std::string> home_joints;  // the joints compared; empty: all
   double home_tolerance = 0.05;          // rad (or m): the largest difference per joint

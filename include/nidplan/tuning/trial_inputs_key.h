@@ -19,8 +19,9 @@ struct TrialInputs {
   std::vector<std::string> extra_files;     // read by the command too, e.g. --tuned
 };
 
-/// The scenario files the paths name (folders expanded) and the robot files of the context's
-/// scenes, each once, in that order: what trials read besides the primitive and the domain.
+/// The scenario files the paths name (folders expanded), the robot files of the context's
+/// scenes and their mesh files, each once, in that order: what trials read besides the
+/// primitive and the domain.
 std::vector<std::string> sceneFiles(const std::vector<std::string>& scenario_paths,
                                     const TrialContext& context);
 
