@@ -25,6 +25,19 @@ HindsightPlanner::HindsightPlanner(const PlanningTask& task) : Planner(task) {
                   "1: a future's plan uses no action one of whose outcomes is a dead end (the "
                   "goal unreachable in the delete relaxation) unless there is no other plan",
                   &avoid_dead_ends_);
+  params_.declare("probe",
+                  "1: first plan as FF-Replan does, and take its step when no step of its plan is "
+                  "risky",
+                  &probe_);
+  params_.declare("min_futures",
+                  "futures solved before the sampling stops when each of them has a plan without "
+                  "risk (the most frequent first step is then taken)",
+                  &min_futures_, 1, 1e6);
+  params_.declare("dead_end_depth",
+                  "a dead end of depth k: the goal unreachable in the delete relaxation (k = 0), "
+                  "or every applicable action has an outcome that is a dead end of depth k - 1; "
+                  "the depth of the dead ends avoided",
+                  &dead_end_depth_, 0, 20);
   params_.declare("candidates",
                   "most actions evaluated in every future, those the most futures' plans start "
                   "with first",
@@ -54,24 +67,45 @@ int futureOutcome(std::uint64_t future, const State& s, std::size_t a, std::size
 
 }  // namespace
 
-bool HindsightPlanner::deadEnd(const State& s) {
+bool HindsightPlanner::deadEnd(const State& s, int level) {
   if (task_->isGoal(s))
     return false;
-  auto it = dead_ends_.find(s);
-  if (it != dead_ends_.end())
-    return it->second;
-  if (dead_ends_.size() > 1000000)
+  DeadEnd& known = dead_ends_[s];
+  if (known.dead_at >= 0 && known.dead_at <= level)
+    return true;
+  if (known.clear_at >= level)
+    return false;
+  if (dead_ends_.size() > 1000000) {
     dead_ends_.clear();  // a bound on the memory; the entries are cheap to recompute
-  const bool dead = heuristic_->hAdd(s) == RelaxedHeuristic::kInfinity;
-  dead_ends_.emplace(s, dead);
+    return deadEnd(s, level);
+  }
+  if (!heuristic_)
+    heuristic_ = std::make_unique<RelaxedHeuristic>(*task_, s);
+  bool dead = heuristic_->hAdd(s) == RelaxedHeuristic::kInfinity;
+  dead_end_met_ = dead_end_met_ || dead;
+  if (!dead && level > 0) {
+    // every action risks a dead end of the level below (none applies: stuck)
+    dead = true;
+    for (const PlanningTask::Applicable& ap : task_->applicable(s))
+      if (!risky(s, ap.covering, level - 1)) {
+        dead = false;
+        break;
+      }
+  }
+  DeadEnd& entry = dead_ends_[s];  // the recursion may have rehashed the map
+  if (dead)
+    entry.dead_at = static_cast<std::int8_t>(level);
+  else
+    entry.clear_at = static_cast<std::int8_t>(level);
   return dead;
 }
 
-bool HindsightPlanner::risky(const State& s, const Covering& c) {
+bool HindsightPlanner::risky(const State& s, const Covering& c, int level) {
   const Rule& rule = task_->domain().rules.rules[c.rule];
   const RuleSimulator sim(*task_);
   for (std::size_t k = 0; k < rule.outcomes.size(); ++k)
-    if (rule.outcomes[k].probability > 0.0 && deadEnd(sim.apply(s, c, static_cast<int>(k)).next))
+    if (rule.outcomes[k].probability > 0.0 &&
+        deadEnd(sim.apply(s, c, static_cast<int>(k)).next, level))
       return true;
   return false;
 }
@@ -93,7 +127,7 @@ HindsightPlanner::FuturePlan HindsightPlanner::solve(std::uint64_t future, const
     for (std::size_t i = 0; i < plan.actions.size() && clean; ++i) {
       const std::size_t a = plan.actions[i];
       const Covering c = task_->coverage().cover(s, task_->actions()[a]);
-      if (risky(s, c)) {
+      if (risky(s, c, dead_end_depth_)) {
         forbidden[s].push_back(a);
         clean = false;
         break;
@@ -105,7 +139,9 @@ HindsightPlanner::FuturePlan HindsightPlanner::solve(std::uint64_t future, const
       return plan;
     plan = search(future, start, depth, offset, &forbidden);
   }
-  return first;  // no plan without a risky step was found: the risky one
+  FuturePlan risky = first;  // no plan without a risky step was found: the risky one
+  risky.risky = true;
+  return risky;
 }
 
 HindsightPlanner::FuturePlan HindsightPlanner::search(std::uint64_t future, const State& start,
@@ -140,6 +176,8 @@ HindsightPlanner::FuturePlan HindsightPlanner::search(std::uint64_t future, cons
   std::size_t expanded = 0;
   const auto limit = static_cast<std::size_t>(expansions_);
   while (!open.empty() && goal < 0 && expanded < limit) {
+    if (expanded % 64 == 63 && outOfTime())
+      break;
     const std::size_t id = open.top().second;
     open.pop();
     // deferred evaluation, as in replan: a node waits with its parent's h
@@ -183,6 +221,67 @@ HindsightPlanner::FuturePlan HindsightPlanner::search(std::uint64_t future, cons
   return out;
 }
 
+HindsightPlanner::Score HindsightPlanner::evaluate(
+    const State& state, const std::vector<PlanningTask::Applicable>& applicable, std::size_t a,
+    const std::vector<std::uint64_t>& seeds, const std::vector<FuturePlan>& plans,
+    std::size_t depth) {
+  Score sc;
+  sc.action = a;
+  const Covering* covering = nullptr;
+  for (const auto& ap : applicable)
+    if (ap.action == a)
+      covering = &ap.covering;
+  const Rule& rule = task_->domain().rules.rules[covering->rule];
+  const RuleSimulator sim(*task_);
+  const bool risky_first = avoid_dead_ends_ && risky(state, *covering, dead_end_depth_);
+  for (std::size_t f = 0; f < plans.size(); ++f) {
+    if (sc.tried > 0 && outOfTime())
+      break;
+    ++sc.tried;
+    FuturePlan p;
+    if (plans[f].found && !plans[f].actions.empty() && plans[f].actions.front() == a) {
+      p = plans[f];  // the future's own plan starts with it
+      p.actions.erase(p.actions.begin());
+    } else {
+      const int k = futureOutcome(seeds[f], state, a, 0, rule);
+      const State next = sim.apply(state, *covering, k).next;
+      if (task_->isGoal(next))
+        p.found = true;
+      else if (depth > 1)
+        p = solve(seeds[f], next, depth - 1, 1);
+      // the first step itself may be the risk
+      p.risky = p.risky || risky_first;
+    }
+    if (p.found) {
+      ++sc.reached;
+      sc.clean += p.risky ? 0 : 1;
+      sc.steps += 1 + p.actions.size();
+    }
+  }
+  return sc;
+}
+
+std::optional<Decision> HindsightPlanner::safeReplan(const State& state, const Budget& budget) {
+  if (!replan_)
+    replan_ = std::make_unique<ReplanPlanner>(*task_);
+  if (!heuristic_)
+    heuristic_ = std::make_unique<RelaxedHeuristic>(*task_, state);
+  Decision d = replan_->decide(state, budget);
+  if (d.status != DecisionStatus::Chosen || d.plan.size() > depthLimit(budget, max_horizon_))
+    return std::nullopt;  // none, or longer than the steps left
+  const std::vector<State> expected = replan_->expectedStates();
+  State s = state;
+  for (std::size_t i = 0; i < d.plan.size() && i < expected.size(); ++i) {
+    if (outOfTime() || risky(s, task_->coverage().cover(s, d.plan[i]), dead_end_depth_))
+      return std::nullopt;
+    s = expected[i];
+  }
+  if (dead_end_met_)
+    return std::nullopt;  // the domain has dead ends: a safe-looking plan may still lead to one
+  d.value = 1.0;
+  return d;
+}
+
 Decision HindsightPlanner::decide(const State& state, const Budget& budget) {
   if (task_->isGoal(state))
     return Decision{DecisionStatus::GoalReached, {}, {}, 0, 0, "the goal holds"};
@@ -193,7 +292,11 @@ Decision HindsightPlanner::decide(const State& state, const Budget& budget) {
     d.reason = "no action is covered by a rule that changes something";
     return d;
   }
-  const util::Stopwatch clock;
+  clock_.restart();
+  seconds_ = budget.seconds;
+  if (probe_ && avoid_dead_ends_ && !dead_end_met_)
+    if (std::optional<Decision> safe = safeReplan(state, budget))
+      return *safe;
   const std::size_t depth = depthLimit(budget, max_horizon_);
   const std::size_t futures = sampleBudget(budget);
   std::vector<std::uint64_t> seeds(futures);
@@ -203,12 +306,20 @@ Decision HindsightPlanner::decide(const State& state, const Budget& budget) {
   // the futures' own plans from here name the candidates
   std::vector<FuturePlan> plans;
   std::map<std::size_t, std::size_t> starts;  // action -> futures whose plan starts with it
+  bool all_clean = true;
   for (std::size_t f = 0; f < futures; ++f) {
-    if (f > 0 && clock.seconds() > budget.seconds)
+    if (f > 0 && outOfTime())
       break;
     plans.push_back(solve(seeds[f], state, depth));
-    if (plans.back().found && !plans.back().actions.empty())
-      ++starts[plans.back().actions.front()];
+    const FuturePlan& p = plans.back();
+    if (p.found && !p.actions.empty())
+      ++starts[p.actions.front()];
+    all_clean = all_clean && p.found && !p.risky;
+    // every future so far has a plan without risk, and no dead end has been met (where there
+    // are some, a trap may be deeper than dead_end_depth): more futures would only refine the
+    // tie between safe plans
+    if (all_clean && !dead_end_met_ && plans.size() >= static_cast<std::size_t>(min_futures_))
+      break;
   }
   d.samples = plans.size();
   if (starts.empty()) {
@@ -227,57 +338,37 @@ Decision HindsightPlanner::decide(const State& state, const Budget& budget) {
   if (ranked.size() > static_cast<std::size_t>(candidates_))
     ranked.resize(static_cast<std::size_t>(candidates_));
 
-  // each candidate in each future: the goal reached after it, and in how many steps
-  struct Score {
-    std::size_t action = 0, tried = 0, reached = 0, steps = 0;
-    double rate() const { return tried ? static_cast<double>(reached) / tried : 0.0; }
-    double length() const { return reached ? static_cast<double>(steps) / reached : 1e300; }
-  };
   std::vector<Score> scores;
-  const RuleSimulator sim(*task_);
-  bool out_of_time = false;
   for (const auto& [n, a] : ranked) {
-    Score sc;
-    sc.action = a;
-    const Covering* covering = nullptr;
-    for (const auto& ap : applicable)
-      if (ap.action == a)
-        covering = &ap.covering;
-    const Rule& rule = task_->domain().rules.rules[covering->rule];
-    for (std::size_t f = 0; f < plans.size(); ++f) {
-      if (ranked.size() == 1)
-        break;  // one candidate: nothing to compare
-      if (!scores.empty() && clock.seconds() > budget.seconds) {
-        out_of_time = true;
-        break;
-      }
-      ++sc.tried;
-      if (plans[f].found && plans[f].actions.front() == a) {
-        ++sc.reached;
-        sc.steps += plans[f].actions.size();
-        continue;
-      }
-      const int k = futureOutcome(seeds[f], state, a, 0, rule);
-      const State next = sim.apply(state, *covering, k).next;
-      const FuturePlan p =
-          depth > 1 || task_->isGoal(next) ? solve(seeds[f], next, depth - 1, 1) : FuturePlan{};
-      if (p.found) {
-        ++sc.reached;
-        sc.steps += 1 + p.actions.size();
-      }
-    }
-    scores.push_back(sc);
-    if (out_of_time)
+    if (ranked.size() == 1 || all_clean)
+      break;  // nothing to compare, or every future safe with its own plan (below)
+    scores.push_back(evaluate(state, applicable, a, seeds, plans, depth));
+    if (outOfTime())
       break;
   }
+  if (all_clean) {
+    scores.push_back(Score{ranked.front().second, 1, 1, 1, 0});  // the most frequent first step
+  } else if (ranked.size() == 1) {
+    scores.push_back(evaluate(state, applicable, ranked.front().second, seeds, plans, depth));
+  }
+  // no candidate is safe in every future: the other actions may hold a safe detour
+  auto safe = [&](const Score& sc) { return sc.tried > 0 && sc.clean == sc.tried; };
+  if (std::none_of(scores.begin(), scores.end(), safe))
+    for (const PlanningTask::Applicable& ap : applicable) {
+      if (outOfTime() || scores.size() >= static_cast<std::size_t>(candidates_) + ranked.size())
+        break;
+      if (std::any_of(scores.begin(), scores.end(),
+                      [&](const Score& sc) { return sc.action == ap.action; }))
+        continue;
+      scores.push_back(evaluate(state, applicable, ap.action, seeds, plans, depth));
+    }
   const Score* best = &scores.front();
   for (const Score& sc : scores)
-    if (sc.tried > 0 &&
-        (sc.rate() > best->rate() || (sc.rate() == best->rate() && sc.length() < best->length())))
+    if (sc.tried > 0 && sc.better(*best))
       best = &sc;
   d.status = DecisionStatus::Chosen;
   d.action = task_->actions()[best->action];
-  d.value = ranked.size() == 1 ? 1.0 : best->rate();
+  d.value = best->rate();
   for (const FuturePlan& p : plans)
     if (p.found && !p.actions.empty() && p.actions.front() == best->action) {
       for (std::size_t a : p.actions)

@@ -20,6 +20,13 @@ std::uint32_t RelaxedHeuristic::atomId(GroundAtom a) {
   return id;
 }
 
+std::optional<std::uint32_t> RelaxedHeuristic::atomIndex(GroundAtom a) const {
+  auto it = ids_.find(a);
+  if (it == ids_.end())
+    return std::nullopt;
+  return it->second;
+}
+
 RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& reference) {
   const Domain& d = task.domain();
   const std::vector<char> statics = staticSymbols(d);
@@ -27,6 +34,7 @@ RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& refere
                     [&](std::size_t, std::size_t r, const Substitution& sub) {
                       const Rule& rule = d.rules.rules[r];
                       std::vector<std::uint32_t> pre;
+                      const auto first = static_cast<std::uint32_t>(ops_.size());
                       for (const Literal& l : rule.context)
                         if (l.relation == Relation::True && !statics[l.symbol] &&
                             !d.symbols[l.symbol].isDerived())
@@ -43,55 +51,98 @@ RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& refere
                           continue;  // adds nothing: useless in the relaxation
                         ops_.push_back(std::move(op));
                       }
+                      const auto last = static_cast<std::uint32_t>(ops_.size());
+                      if (last > first)
+                        groups_.push_back({static_cast<std::uint32_t>(pre.size()), first, last});
                     });
-  for (std::size_t i = 0; i < ops_.size(); ++i)
-    for (std::uint32_t p : ops_[i].pre)
-      ops_needing_[p].push_back(static_cast<std::uint32_t>(i));
+  for (std::size_t g = 0; g < groups_.size(); ++g)
+    for (std::uint32_t p : ops_[groups_[g].first].pre)
+      ops_needing_[p].push_back(static_cast<std::uint32_t>(g));
   const Substitution none;
   for (const Literal& l : d.goal.literals)
     if (l.relation == Relation::True && !d.symbols[l.symbol].isDerived())
       goal_.push_back(atomId(groundAtom(l, none)));
+  is_goal_.assign(ids_.size(), 0);
+  for (std::uint32_t g : goal_) {
+    goal_count_ += is_goal_[g] ? 0 : 1;
+    is_goal_[g] = 1;
+  }
+  pre_count_.resize(groups_.size());
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    pre_count_[g] = groups_[g].pre_count;
+    if (pre_count_[g] == 0)
+      no_pre_.push_back(static_cast<std::uint32_t>(g));
+  }
 }
 
 void RelaxedHeuristic::propagate(const State& s, bool max) {
   const std::size_t n = ids_.size();
   cost_.assign(n, kInfinity);
   supporter_.assign(n, -1);
-  remaining_.resize(ops_.size());
-  sum_.assign(ops_.size(), 0.0);
+  remaining_ = pre_count_;
+  sum_.assign(groups_.size(), 0.0);
+  for (auto& b : buckets_)
+    b.clear();
   using Item = std::pair<double, std::uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> overflow;  // costs past kBuckets
+  auto push = [&](double c, std::uint32_t a) {
+    if (c >= static_cast<double>(kBuckets)) {
+      overflow.push({c, a});
+      return;
+    }
+    const auto b = static_cast<std::size_t>(c);
+    if (b >= buckets_.size())
+      buckets_.resize(b + 1);
+    buckets_[b].push_back(a);
+  };
   for (GroundAtom a : s.facts()) {
     auto it = ids_.find(a);
     if (it == ids_.end())
       continue;
     cost_[it->second] = 0.0;
-    queue.push({0.0, it->second});
+    push(0.0, it->second);
   }
-  auto fire = [&](std::size_t i) {
-    const double c = sum_[i] + 1.0;  // unit cost per operator
-    for (std::uint32_t a : ops_[i].add)
-      if (c < cost_[a]) {
-        cost_[a] = c;
-        supporter_[a] = static_cast<std::int64_t>(i);
-        queue.push({c, a});
-      }
+  auto fire = [&](std::size_t g) {
+    const double c = sum_[g] + 1.0;  // unit cost per operator
+    for (std::uint32_t i = groups_[g].first; i < groups_[g].last; ++i)
+      for (std::uint32_t a : ops_[i].add)
+        if (c < cost_[a]) {
+          cost_[a] = c;
+          supporter_[a] = static_cast<std::int64_t>(i);
+          push(c, a);
+        }
   };
-  for (std::size_t i = 0; i < ops_.size(); ++i) {
-    remaining_[i] = static_cast<std::uint32_t>(ops_[i].pre.size());
-    if (remaining_[i] == 0)
-      fire(i);
-  }
-  while (!queue.empty()) {
-    const auto [c, a] = queue.top();
-    queue.pop();
+  for (std::uint32_t g : no_pre_)
+    fire(g);
+  std::size_t goals_left = goal_count_;
+  // settles atom a at cost c; false once every goal atom is settled
+  auto settle = [&](double c, std::uint32_t a) {
     if (c > cost_[a])
-      continue;  // stale
+      return true;  // stale
+    if (is_goal_[a] && --goals_left == 0)
+      return false;
     for (std::uint32_t i : ops_needing_[a]) {
       sum_[i] = max ? std::max(sum_[i], c) : sum_[i] + c;
       if (--remaining_[i] == 0)
         fire(i);
     }
+    return true;
+  };
+  if (goals_left == 0)
+    return;
+  for (std::size_t b = 0; b < buckets_.size(); ++b) {
+    std::vector<std::uint32_t>& bucket = buckets_[b];
+    std::sort(bucket.begin(), bucket.end());
+    bucket.erase(std::unique(bucket.begin(), bucket.end()), bucket.end());
+    for (std::uint32_t a : bucket)
+      if (!settle(static_cast<double>(b), a))
+        return;
+  }
+  while (!overflow.empty()) {
+    const auto [c, a] = overflow.top();
+    overflow.pop();
+    if (!settle(c, a))
+      return;
   }
 }
 

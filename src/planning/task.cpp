@@ -32,11 +32,24 @@ void checkProbabilities(const relational::RuleSet& rules) {
 }  // namespace
 
 PlanningTask::PlanningTask(const relational::Domain& domain)
-    : domain_(&domain), coverage_(domain.rules), actions_(domain.groundActions()) {
+    : domain_(&domain),
+      coverage_(domain.rules),
+      actions_(domain.groundActions()),
+      index_(domain, coverage_, actions_) {
   checkProbabilities(domain.rules);
 }
 
 std::vector<PlanningTask::Applicable> PlanningTask::applicable(const State& s) const {
+  std::vector<Applicable> out;
+  for (std::uint32_t i : index_.candidates(s)) {
+    relational::Covering c = coverage_.cover(s, actions_[i]);
+    if (!c.by_default && domain_->rules.rules[c.rule].changesSomething())
+      out.push_back({i, std::move(c)});
+  }
+  return out;
+}
+
+std::vector<PlanningTask::Applicable> PlanningTask::applicableByScan(const State& s) const {
   std::vector<Applicable> out;
   for (std::size_t i = 0; i < actions_.size(); ++i) {
     relational::Covering c = coverage_.cover(s, actions_[i]);

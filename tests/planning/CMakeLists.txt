@@ -5,3 +5,5 @@ nidplan_test(test_planning_replan SOURCES replan_test.cpp DEPENDS nidplan::plann
 nidplan_test(test_planning_task SOURCES task_test.cpp DEPENDS nidplan::planning)
 nidplan_test(test_planning_deepening SOURCES deepening_test.cpp DEPENDS nidplan::planning)
 nidplan_test(test_planning_hindsight SOURCES hindsight_test.cpp DEPENDS nidplan::planning)
+nidplan_test(test_planning_successor_index SOURCES successor_index_test.cpp DEPENDS nidplan::planning)
+nidplan_test(test_planning_relaxed_propagation SOURCES relaxed_propagation_test.cpp DEPENDS nidplan::planning)

@@ -81,9 +81,93 @@ TEST(Hindsight, AFutureIsDeterministicAndSolvedWithinItsDepth) {
 TEST(Hindsight, DeclaresItsParametersWithRanges) {
   const PlanningTask task(tireworld().domain);
   HindsightPlanner p(task);
-  for (const char* name :
-       {"samples", "expansions", "heuristic", "max_horizon", "avoid_dead_ends", "candidates"})
+  for (const char* name : {"samples", "expansions", "heuristic", "max_horizon", "avoid_dead_ends",
+                           "candidates", "dead_end_depth", "min_futures", "probe"})
     EXPECT_TRUE(p.parameters().has(name)) << name;
   EXPECT_THROW(p.parameters().setFromString("heuristic=2"), std::exception);
   EXPECT_THROW(p.parameters().setFromString("samples=0"), std::exception);
+  EXPECT_THROW(p.parameters().setFromString("dead_end_depth=21"), std::exception);
+  EXPECT_THROW(p.parameters().setFromString("min_futures=0"), std::exception);
+}
+
+namespace {
+
+// tests/data/ppddl/deep_trap_tireworld.pddl, and its states written by their atoms
+struct DeepTrap {
+  relational::io::ConvertedProblem conv = [] {
+    auto [d, pr] = relational::io::ppddl::readPpddl(
+        nidplan::testing::dataPath("ppddl/deep_trap_tireworld.pddl"), "");
+    return relational::io::convertToNid(d, pr);
+  }();
+  // the car at `place`, the tire as said, a spare carried or not, t's spare there or taken
+  State at(const std::string& place, bool tire_ok, bool carrying, bool spare_at_t) const {
+    const relational::Domain& d = conv.domain;
+    State s = d.state;
+    for (const std::string p : {"s", "t", "u", "g", "a", "b", "c"})
+      s.set(nidplan::testing::atom(d, "car_at", {p}), p == place);
+    s.set(nidplan::testing::atom(d, "tire_ok", {}), tire_ok);
+    s.set(nidplan::testing::atom(d, "carrying_spare", {}), carrying);
+    s.set(nidplan::testing::atom(d, "spare_at", {"t"}), spare_at_t);
+    s.derive(d.symbols);
+    return s;
+  }
+};
+
+}  // namespace
+
+// Each depth of dead end in the trap, from the flat tire at u (unreachable goal, depth 0) back
+// to the flat tire at t with its spare still there (depth 3), and the start, which is none.
+TEST(Hindsight, FindsDeadEndsOfEachDepth) {
+  const DeepTrap trap;
+  const PlanningTask task(trap.conv.domain);
+  HindsightPlanner p(task);
+  const State flat_at_u = trap.at("u", false, false, false);
+  const State stuck_at_t = trap.at("t", true, false, false);     // only the road to u is left
+  const State carrying_at_t = trap.at("t", false, true, false);  // only fitting it is left
+  const State flat_at_t = trap.at("t", false, false, true);      // only picking t's spare is left
+  EXPECT_TRUE(p.deadEnd(flat_at_u, 0));
+  EXPECT_FALSE(p.deadEnd(stuck_at_t, 0));
+  EXPECT_TRUE(p.deadEnd(stuck_at_t, 1));
+  EXPECT_FALSE(p.deadEnd(carrying_at_t, 1));
+  EXPECT_TRUE(p.deadEnd(carrying_at_t, 2));
+  EXPECT_FALSE(p.deadEnd(flat_at_t, 2));
+  EXPECT_TRUE(p.deadEnd(flat_at_t, 3));
+  EXPECT_TRUE(p.deadEnd(flat_at_t, 5));  // a dead end of depth 3 is one of every greater depth
+  EXPECT_FALSE(p.deadEnd(trap.conv.domain.state, 5));
+  // a spare carried into t makes the flat tire there harmless
+  EXPECT_FALSE(p.deadEnd(trap.at("t", false, true, true), 5));
+}
+
+// FF-Replan takes the way through t (one move shorter than the long way), which fails about half
+// the time; hindsight at its defaults sees the trap and takes the long way, which reaches the
+// goal every time.
+TEST(Hindsight, AvoidsATrapDeeperThanOneStep) {
+  const DeepTrap trap;
+  const PlanningTask task(trap.conv.domain);
+  TrialSettings ts;
+  ts.trials = 40;
+  ts.max_steps = 30;
+  ts.seed = 99;
+  auto h = makePlanner("hindsight", task), r = makePlanner("replan", task);
+  EXPECT_EQ(runTrials(task, *h, trap.conv.domain.state, ts).summary.successes, 40u);
+  EXPECT_LE(runTrials(task, *r, trap.conv.domain.state, ts).summary.successes, 30u);
+}
+
+// Where nothing is a dead end, hindsight's probe takes FF-Replan's steps: the same trials.
+TEST(Hindsight, IsFfReplanWithoutDeadEnds) {
+  const relational::Domain d =
+      nidplan::testing::loadProblem(nidplan::testing::domainPath("desktop/p6"));
+  const PlanningTask task(d);
+  TrialSettings ts;
+  ts.trials = 5;
+  ts.seed = 5;
+  auto h = makePlanner("hindsight", task), r = makePlanner("replan", task);
+  const TrialResults a = runTrials(task, *h, d.state, ts), b = runTrials(task, *r, d.state, ts);
+  ASSERT_EQ(a.trials.size(), b.trials.size());
+  for (std::size_t t = 0; t < a.trials.size(); ++t) {
+    ASSERT_EQ(a.trials[t].steps.size(), b.trials[t].steps.size()) << t;
+    for (std::size_t i = 0; i < a.trials[t].steps.size(); ++i)
+      EXPECT_EQ(a.trials[t].steps[i].action, b.trials[t].steps[i].action) << t << " " << i;
+  }
+  EXPECT_EQ(a.summary.successes, ts.trials);
 }

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -28,22 +29,47 @@ class RelaxedHeuristic {
   double hMax(const State& s);
   std::size_t operatorCount() const { return ops_.size(); }
 
- private:
+  /// The determinization's operators over atom ids, the goal's atom ids and the id of an atom
+  /// (none: an atom no operator or goal mentions), for tests that check the propagation.
   struct Op {
     std::vector<std::uint32_t> pre, add;
   };
+  const std::vector<Op>& operators() const { return ops_; }
+  const std::vector<std::uint32_t>& goalAtoms() const { return goal_; }
+  std::optional<std::uint32_t> atomIndex(relational::GroundAtom a) const;
+  std::size_t atomCount() const { return ids_.size(); }
+
+ private:
+  // Generalized Dijkstra over the atoms (Bonet & Geffner 2001, eq. 2 and 3), stopped once every
+  // goal atom has its final cost: the costs and best supporters it leaves are those of the whole
+  // fixpoint on every atom the relaxed plan can need.
   void propagate(const State& s, bool max = false);
   std::uint32_t atomId(relational::GroundAtom a);
 
   std::unordered_map<relational::GroundAtom, std::uint32_t> ids_;
+  // the outcomes of one ground rule share its preconditions: they are counted down once, as a
+  // group, and fire together (in the order of ops_, so the best supporters do not change)
+  struct Group {
+    std::uint32_t pre_count, first, last;  // ops_[first, last)
+  };
   std::vector<Op> ops_;
-  std::vector<std::vector<std::uint32_t>> ops_needing_;  // atom -> ops with it as a precondition
+  std::vector<Group> groups_;
+  std::vector<std::vector<std::uint32_t>> ops_needing_;  // atom -> groups with it as a precondition
+  std::vector<std::uint32_t> pre_count_;                 // per group: its number of preconditions
+  std::vector<std::uint32_t> no_pre_;                    // groups without preconditions
   std::vector<std::uint32_t> goal_;
+  std::vector<char> is_goal_;   // per atom
+  std::size_t goal_count_ = 0;  // distinct goal atoms
   // scratch of the last evaluation
   std::vector<double> cost_;
   std::vector<std::int64_t> supporter_;
-  std::vector<std::uint32_t> remaining_;
-  std::vector<double> sum_;
+  std::vector<std::uint32_t> remaining_;  // per group
+  std::vector<double> sum_;               // per group
+  // the queue: unit operator costs make every cost a whole number, and an atom reached by firing
+  // an operator costs more than the atom that fired it, so a bucket per cost, each sorted by atom
+  // when its turn comes, pops in the order of a heap of (cost, atom)
+  static constexpr std::size_t kBuckets = 1 << 16;  // costs beyond go to a heap
+  std::vector<std::vector<std::uint32_t>> buckets_;
 };
 
 }  // namespace nidplan::planning

@@ -16,6 +16,13 @@ class ReplanPlanner : public Planner {
   explicit ReplanPlanner(const PlanningTask& task);
   std::string name() const override { return "replan"; }
   Decision decide(const State& state, const Budget& budget) override;
+  /// The states the rest of the last decision's plan expects after each of its steps (the
+  /// first: after the step just chosen).
+  std::vector<State> expectedStates() const {
+    return next_ == 0 ? std::vector<State>{}
+                      : std::vector<State>(expected_.begin() + static_cast<long>(next_ - 1),
+                                           expected_.end());
+  }
 
  private:
   Decision search(const State& state, const Budget& budget);

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "nidplan/planning/successor_index.h"
 #include "nidplan/relational/coverage.h"
 #include "nidplan/relational/domain.h"
 
@@ -28,8 +29,12 @@ class PlanningTask {
     relational::Covering covering;  // the rule that covers it in the state
   };
   /// The actions a non-default rule that changes something covers, with that covering (so
-  /// callers that go on to apply an outcome need not look it up again).
+  /// callers that go on to apply an outcome need not look it up again), in the order of
+  /// actions(). Tests only the actions the successor index proposes.
   std::vector<Applicable> applicable(const State& s) const;
+  /// The same, by testing the coverage of every ground action (the reference for the index).
+  std::vector<Applicable> applicableByScan(const State& s) const;
+  const SuccessorIndex& successorIndex() const { return index_; }
   /// The same, the action indices only.
   std::vector<std::size_t> applicableActions(const State& s) const;
   std::string actionName(const GroundAction& a) const;
@@ -38,6 +43,7 @@ class PlanningTask {
   const relational::Domain* domain_;
   relational::CoverageChecker coverage_;
   std::vector<GroundAction> actions_;
+  SuccessorIndex index_;
 };
 
 }  // namespace nidplan::planning
