@@ -6,13 +6,15 @@
 // tuning box (what CMA-ES and Monte Carlo actually try). With --full it also times one whole
 // tuning trial as thesis chapter V ran it: CMA(1+40), 2000 evaluations x 6 scenarios, for the
 // grasp (the thesis: more than 12 hours on a laptop), with the reference motion layer and with
-// the fast one (AICO's Gauss-Newton form on sphere-covered links), side by side in one run.
+// the fast one (AICO's Gauss-Newton form on sphere-covered links) and the fast one with physics
+// version 3, side by side in one run (--capping-only: the trials with adaptive capping alone).
 // Last, the physics alone: each scenario's plan judged by the full run, by early stopping and
 // by the full run with one settling step more (the noise floor), in turn (--physics-only: that
 // table alone).
 //
-//   build/bench/tuning_throughput [--repeats N] [--threads N] [--full] [--physics-only]
-//                                 [--out DIR]
+//   build/bench/tuning_throughput [--repeats N] [--threads N]
+//                                 [--full [--capping-only] [--without-reference]]
+//                                 [--physics-only] [--out DIR]
 
 #include <algorithm>
 #include <cmath>
@@ -42,6 +44,8 @@ struct Options {
   int repeats = 2;
   std::size_t threads = 0;
   bool full = false;
+  bool capping_only = false;
+  bool without_reference = false;
   bool physics_only = false;
   std::string out = std::string(NIDPLAN_SOURCE_DIR) + "/bench/results";
 };
@@ -137,10 +141,12 @@ std::vector<PhysicsVariant> physicsVariants() {
       {"full run (every settling step)", [](sim::TrialSettings& t) { t.execution.rest_steps = 0; }},
       {"early stopping (the default)", [](sim::TrialSettings&) {}},
       // the noise floor: a step more of resting changes the objects' poses in the last bits
-      {"full run, one settling step more", [](sim::TrialSettings& t) {
+      {"full run, one settling step more",
+       [](sim::TrialSettings& t) {
          t.execution.rest_steps = 0;
          t.execution.settle_steps += 1;
-       }}};
+       }},
+      {"physics version 3", [](sim::TrialSettings& t) { t = sim::physicsVersion3(t); }}};
 }
 
 // What the early-stopping test compares (tests/sim/early_stopping_test.cpp).
@@ -265,12 +271,10 @@ struct FullTrial {
 };
 
 /// One tuning trial of the grasp as thesis chapter V: CMA(1+40), 2000 evaluations, 6 scenarios,
-/// planned with `aico`, with or without adaptive capping.
-FullTrial fullTrial(const Options& o, const motion::AicoOptions& aico, bool capping) {
+/// under `trial` (motion layer, physics), with or without adaptive capping.
+FullTrial fullTrial(const Options& o, const sim::TrialSettings& trial, bool capping) {
   const std::string file = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/grasp_cylinder.yaml";
   const motion::MotionPrimitive base = motion::MotionPrimitive::fromFile(file);
-  sim::TrialSettings trial;
-  trial.aico = aico;
   const tuning::TrialContext context =
       tuning::TrialContext::load(base, base.scenarioFiles(), "", trial);
   tuning::TuningSettings s = tuning::primitiveSettings(base, context);
@@ -301,6 +305,11 @@ int main(int argc, char** argv) {
       ->check(cli::kPositive);
   cli::addThreadsOption(&app, &o.threads, "threads of the all-cores rate (0: all cores)");
   app.add_flag("--full", o.full, "also time one whole tuning trial of the thesis (hours)");
+  app.add_flag(
+      "--capping-only", o.capping_only,
+      "with --full, only the trials with adaptive capping (one a motion layer and physics)");
+  app.add_flag("--without-reference", o.without_reference,
+               "with --full, no trial with the reference motion layer");
   app.add_flag("--physics-only", o.physics_only,
                "only the physics table (old and new physics on the same plans)");
   app.add_option("--out", o.out, "folder of tuning_throughput{.csv,.md}")->capture_default_str();
@@ -356,16 +365,24 @@ int main(int argc, char** argv) {
   if (o.full) {
     // The reference layer with adaptive capping (the default; the same search), then the fast
     // layer with every scenario run and with capping, one after the other in this run.
+    // With physics version 3 last (sim::physicsVersion3).
     struct Variant {
       std::string name;
-      motion::AicoOptions aico;
+      sim::TrialSettings trial;
       bool capping;
     };
-    const std::vector<Variant> variants = {
-        {"reference layer, adaptive capping (the default)", motion::AicoOptions(), true},
-        {"fast layer (gauss_newton=1 proximity_spheres=0.003), every scenario run", fastLayer(),
-         false},
-        {"fast layer, adaptive capping", fastLayer(), true}};
+    sim::TrialSettings reference, fast;
+    fast.aico = fastLayer();
+    const std::vector<Variant> all = {
+        {"reference layer, adaptive capping (the default)", reference, true},
+        {"fast layer (gauss_newton=1 proximity_spheres=0.003), every scenario run", fast, false},
+        {"fast layer, adaptive capping", fast, true},
+        {"fast layer, physics version 3, every scenario run", sim::physicsVersion3(fast), false},
+        {"fast layer, physics version 3, adaptive capping", sim::physicsVersion3(fast), true}};
+    std::vector<Variant> variants;
+    for (const Variant& v : all)
+      if ((v.capping || !o.capping_only) && (!o.without_reference || v.trial.aico.gauss_newton))
+        variants.push_back(v);
     std::snprintf(line, sizeof line,
                   "\nOne full tuning trial (grasp, CMA(1+40), 2000 evaluations x 6 scenarios, "
                   "%zu threads; the thesis: more than 12 h):\n\n"
@@ -375,7 +392,7 @@ int main(int argc, char** argv) {
     md += line;
     double first = 0.0;
     for (const Variant& v : variants) {
-      const FullTrial t = fullTrial(o, v.aico, v.capping);
+      const FullTrial t = fullTrial(o, v.trial, v.capping);
       if (first == 0.0)
         first = t.seconds;
       std::snprintf(line, sizeof line, "| %s | %zu | %.0f | %.2f | %.3f | %.2f |\n", v.name.c_str(),

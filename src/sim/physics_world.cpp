@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "nidplan/util/error.h"
+#include "support_contact.h"
 
 namespace nidplan::sim {
 namespace {
@@ -161,6 +162,7 @@ struct PhysicsWorld::Bullet {
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
+  std::unique_ptr<SupportContacts> support_contacts;  // PhysicsSettings::plane_support_contacts
 
   std::vector<std::unique_ptr<btCollisionShape>> shapes;  // children before compounds
   std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
@@ -214,6 +216,8 @@ void PhysicsWorld::build(const std::vector<motion::SceneObject>& objects,
   b.world.getSolverInfo().m_splitImpulse = 0;
   // the separating axis test for polyhedra with features (the objects, see makeObjectShape)
   b.world.getDispatchInfo().m_enableSatConvex = settings_.polyhedral_object_contacts;
+  if (settings_.polyhedral_object_contacts && settings_.plane_support_contacts)
+    b.support_contacts = std::make_unique<SupportContacts>(b.dispatcher, b.configuration);
   // Bullet's default friction acts along one direction per contact (that of the sliding
   // velocity), so a held object creeps sideways; two fixed directions per contact make the
   // friction cone isotropic, which a grasp needs to hold at one solver step per 10 ms.

@@ -163,6 +163,18 @@ std::unique_ptr<motion::MotionPlanner> TrialSettings::motionPlanner(std::uint64_
   return motion::makeMotionPlanner(planner, s);
 }
 
+TrialSettings physicsVersion3(TrialSettings settings) {
+  settings.world.polyhedral_object_contacts = true;
+  settings.world.plane_support_contacts = true;
+  return settings;
+}
+
+int physicsVersion(const TrialSettings& settings) {
+  if (!settings.world.polyhedral_object_contacts)
+    return 1;
+  return settings.world.plane_support_contacts ? 3 : kPhysicsVersion;
+}
+
 TrialResult runTrial(const motion::MotionPrimitive& primitive, const motion::Scene& scene,
                      const std::map<std::string, std::string>& bindings,
                      const relational::Domain& domain, const TrialSettings& settings,

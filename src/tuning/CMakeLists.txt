@@ -6,7 +6,7 @@ set(NIDPLAN_TUNING_DEPENDS nidplan::relational Eigen3::Eigen)
 if(TARGET nidplan_sim)
   # what runs primitives: scenario noise and the trials of tuning, evaluation and rule export
   list(APPEND NIDPLAN_TUNING_SOURCES scenario_noise.cpp primitive_trials.cpp primitive_tuning.cpp
-    trial_inputs_key.cpp tune_experiment.cpp noise_evaluation.cpp)
+    trial_inputs_key.cpp tune_experiment.cpp noise_evaluation.cpp physics_agreement.cpp)
   list(APPEND NIDPLAN_TUNING_DEPENDS nidplan::motion nidplan::sim)
 endif()
 nidplan_module(tuning

@@ -32,9 +32,8 @@ std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& 
     key += "planner " + inputs.planner + ";";
   if (!trial.physics)
     key += "motion only;";
-  else  // version 1 is Bullet's own object shapes, which version 2 can still be told to use
-    key += "physics " +
-           std::to_string(trial.world.polyhedral_object_contacts ? sim::kPhysicsVersion : 1) + ";";
+  else  // version 1 (Bullet's own object shapes) and 3 are settings beside the default
+    key += "physics " + std::to_string(sim::physicsVersion(trial)) + ";";
   settings("aico", trial.aico.parameters());
   if (trial.planner != "aico")
     settings("ompl", trial.ompl.parameters());

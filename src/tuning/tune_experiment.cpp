@@ -409,7 +409,7 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
           std::to_string(s.evaluations) + " evaluations x " + std::to_string(s.restarts) +
           " restarts, " +
           (!s.trial.physics ? std::string("success from the trajectory alone")
-                            : "physics version " + std::to_string(sim::kPhysicsVersion)) +
+                            : "physics version " + std::to_string(sim::physicsVersion(s.trial))) +
           changedAicoSettings(s.trial.aico) + noiseText(s, ts.noise_handling) + "\n\n" +
           result.table + result.means +
           scenarioTable(result.tuned_scenarios, result.expert_scenarios, ts.grasp));

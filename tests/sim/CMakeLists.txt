@@ -7,3 +7,4 @@ nidplan_test(test_sim_held_object SOURCES held_object_test.cpp DEPENDS nidplan::
 nidplan_test(test_sim_planned_grasp SOURCES planned_grasp_test.cpp DEPENDS nidplan::sim)
 nidplan_test(test_sim_hand_opening SOURCES hand_opening_test.cpp DEPENDS nidplan::sim)
 nidplan_test(test_sim_early_stopping SOURCES early_stopping_test.cpp DEPENDS nidplan::sim)
+nidplan_test(test_sim_support_contact SOURCES support_contact_test.cpp DEPENDS nidplan::sim)

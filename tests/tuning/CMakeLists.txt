@@ -15,6 +15,8 @@ if(TARGET nidplan_motion)
   nidplan_test(test_tuning_tune_experiment SOURCES tune_experiment_test.cpp DEPENDS nidplan::tuning)
   nidplan_test(test_tuning_noise_evaluation SOURCES noise_evaluation_test.cpp
     DEPENDS nidplan::tuning)
+  nidplan_test(test_tuning_physics_agreement SOURCES physics_agreement_test.cpp
+    DEPENDS nidplan::tuning)
 endif()
 nidplan_test(test_tuning_noisy_fitness SOURCES noisy_fitness_test.cpp DEPENDS nidplan::tuning)
 nidplan_test(test_tuning_noise_handling SOURCES noise_handling_test.cpp DEPENDS nidplan::tuning)

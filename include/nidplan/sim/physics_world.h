@@ -19,6 +19,8 @@ namespace nidplan::sim {
 /// Raised with every change to the physics that changes what a trial observes; tuning and
 /// evaluation checkpoints name it, so that a run is not resumed across such a change.
 /// 2: objects as polyhedra with whole-face contacts (PhysicsSettings::polyhedral_object_contacts).
+/// Version 3, made for speed, is selected by settings (sim::physicsVersion3 in primitive_trial.h)
+/// and named by physicsVersion() there; version 2 stays the default.
 constexpr int kPhysicsVersion = 2;
 
 struct PhysicsSettings {
@@ -39,6 +41,11 @@ struct PhysicsSettings {
   // Objects as convex polyhedra with whole-face contacts (a cylinder a 16-sided prism): a
   // cylinder stands on a small box. false: Bullet's own cylinders, which tip off it.
   bool polyhedral_object_contacts = true;
+  // Physics version 3 (physicsVersion3()): an object's polyhedron standing within a box's top
+  // face (the table's, a box object's) touches it at its face's vertices near the face's
+  // plane, found without the separating axis test: the polygon version 2 finds
+  // (src/sim/support_contact.h). Needs polyhedral_object_contacts.
+  bool plane_support_contacts = false;
 };
 
 /// A link of the robot touching (or penetrating) a dynamic object, at one moment.

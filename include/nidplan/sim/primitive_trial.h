@@ -44,6 +44,16 @@ struct TrialSettings {
   std::unique_ptr<motion::MotionPlanner> motionPlanner(std::uint64_t seed) const;
 };
 
+/// Physics version 3, made for speed beside version 2 (docs/physics.md): `settings` with an
+/// object's contact with a box's top face found from the object's face vertices, without the
+/// separating axis test (PhysicsSettings::plane_support_contacts). Judged against version 2 by
+/// its statistics (tuning/physics_agreement.h), not by identical runs.
+TrialSettings physicsVersion3(TrialSettings settings);
+
+/// The physics version trials under `settings` run: 1 (Bullet's own object shapes), 2 (the
+/// default, kPhysicsVersion) or 3.
+int physicsVersion(const TrialSettings& settings);
+
 struct TrialResult {
   motion::MotionPlan plan;
   bool motion_success = false;  // eq. 4.20 on the trajectory's measures
