@@ -17,6 +17,8 @@ if(TARGET nidplan_motion)
     LABELS threads)
   nidplan_test(test_tuning_noise_evaluation SOURCES noise_evaluation_test.cpp
     DEPENDS nidplan::tuning LABELS threads)
+  nidplan_test(test_tuning_physics_agreement SOURCES physics_agreement_test.cpp
+    DEPENDS nidplan::tuning)
 endif()
 nidplan_test(test_tuning_noisy_fitness SOURCES noisy_fitness_test.cpp DEPENDS nidplan::tuning)
 nidplan_test(test_tuning_noise_handling SOURCES noise_handling_test.cpp DEPENDS nidplan::tuning
