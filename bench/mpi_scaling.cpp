@@ -433,9 +433,15 @@ int main(int argc, char** argv) {
   m.ran_fraction = s.ran_fraction;
 
   // the tables
-  std::string md =
-      "Measured under load (a 2-core machine shared with other builds and fuzzers: "
-      "absolute times are inflated, ratios are from one run side by side).\n\n";
+  // the machine's load, measured: absolute times mean little on a loaded machine, the ratios
+  // of one run side by side still do
+  double load = -1.0;
+  std::sscanf(readOrEmpty("/proc/loadavg").c_str(), "%lf", &load);
+  char load_text[160];
+  std::snprintf(load_text, sizeof load_text,
+                "Load average over the last minute as the runs ended: %.2f on %u cores.\n\n", load,
+                std::thread::hardware_concurrency());
+  std::string md = load_text;
   md += "One scenario run, CPU seconds of one core (the expert and " +
         std::to_string(o.candidates) +
         " candidates uniform in the box on each of 6 scenarios):\n\n"
