@@ -1,5 +1,6 @@
 #include "nidplan/ippc/xml.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 
@@ -376,14 +377,111 @@ Element parse(const std::string& text, const std::string& source) {
   return e;
 }
 
-StreamReader::StreamReader(std::string source, std::size_t max_bytes)
-    : source_(std::move(source)), max_bytes_(max_bytes) {}
+StreamReader::StreamReader(std::string source, std::size_t max_bytes, std::size_t parse_every_piece)
+    : source_(std::move(source)), max_bytes_(max_bytes), parse_every_piece_(parse_every_piece) {}
 
 void StreamReader::feed(const char* data, std::size_t n) {
   buffer_.append(data, n);
 }
 
+namespace {
+
+enum ScanState { kText, kMarkup, kBang, kTag, kEndTag, kQuoted1, kQuoted2, kComment, kInstruction };
+
+// Advances `scan` over `text` until a top-level element ends or the text ends. It only
+// decides when the parser is worth calling: at the end of an element, and at anything the
+// parser may refuse outside one (text, DTDs), so that an error is not held back. The parser
+// stays the judge of every byte.
+void scanForElementEnd(const std::string& text, detail::ElementScan& scan) {
+  auto closeElement = [&scan](std::size_t at) {
+    scan.offset = at + 1;
+    scan.state = kText;
+    if (--scan.depth <= 0)
+      scan.ready = true;
+  };
+  for (std::size_t i = scan.offset; i < text.size() && !scan.ready; ++i) {
+    const char c = text[i];
+    switch (scan.state) {
+      case kText:
+        if (c == '<')
+          scan.state = kMarkup;
+        else if (scan.depth == 0 && !isSpace(c))
+          scan.ready = true;  // text outside an element: the parser's error
+        break;
+      case kMarkup:
+        scan.slash = false;
+        scan.matched = 0;
+        scan.state = c == '/' ? kEndTag : c == '!' ? kBang : c == '?' ? kInstruction : kTag;
+        if (scan.state == kTag && !isNameStart(c))
+          scan.ready = true;  // "<" and no name: the parser's error
+        else if (scan.state == kTag)
+          ++scan.depth;
+        break;
+      case kBang:  // "<!": a comment if "--" follows, else something the parser refuses
+        if (c != '-')
+          scan.ready = true;
+        else if (++scan.matched == 2)
+          scan.state = kComment, scan.matched = 0;
+        break;
+      case kComment:  // until "-->"
+        scan.matched = c == '-'                          ? std::min(scan.matched + 1, 2)
+                       : (c == '>' && scan.matched == 2) ? 3
+                                                         : 0;
+        if (scan.matched == 3)
+          scan.state = kText;
+        break;
+      case kInstruction:  // until "?>"
+        if (c == '>' && scan.matched == 1)
+          scan.state = kText;
+        scan.matched = c == '?' ? 1 : 0;
+        break;
+      case kTag:
+        if (c == '<') {
+          scan.ready = true;  // '<' inside a tag: the parser's error
+        } else if (c == '"' || c == '\'') {
+          scan.state = c == '"' ? kQuoted2 : kQuoted1;
+        } else if (c == '>') {
+          if (scan.slash)
+            closeElement(i);  // <name .../>
+          else
+            scan.state = kText;
+        }
+        scan.slash = c == '/';
+        break;
+      case kQuoted1:
+      case kQuoted2:
+        if (c == (scan.state == kQuoted2 ? '"' : '\''))
+          scan.state = kTag;
+        else if (c == '<')
+          scan.ready = true;  // '<' in an attribute value: the parser's error
+        break;
+      case kEndTag:
+        if (c == '>')
+          closeElement(i);
+        break;
+    }
+    if (!scan.ready)
+      scan.offset = i + 1;
+  }
+}
+
+}  // namespace
+
+bool StreamReader::worthParsing() {
+  if (buffer_.size() <= parse_every_piece_)
+    return true;
+  scanForElementEnd(buffer_, scan_);
+  return scan_.ready;
+}
+
 std::optional<Element> StreamReader::next() {
+  if (!worthParsing()) {
+    if (buffer_.size() > max_bytes_)
+      throw util::InputError(util::SourceLocation{source_, consumed_lines_ + 1, 0},
+                             "a message longer than " + std::to_string(max_bytes_) + " bytes");
+    return std::nullopt;
+  }
+  ++parses_;
   Parser p(buffer_, source_, true, consumed_lines_, consumed_column_);
   std::optional<Element> out;
   try {
@@ -394,6 +492,9 @@ std::optional<Element> StreamReader::next() {
     if (buffer_.size() > max_bytes_)
       throw util::InputError(util::SourceLocation{source_, consumed_lines_ + 1, 0},
                              "a message longer than " + std::to_string(max_bytes_) + " bytes");
+    // the scan and the parser disagree (bytes the parser will refuse once it sees more):
+    // scan on, and parse again at the next end
+    scan_.ready = false;
     return std::nullopt;
   }
   // drop what was read, keeping track of the position in the stream
@@ -406,6 +507,7 @@ std::optional<Element> StreamReader::next() {
     }
   }
   buffer_.erase(0, p.pos);
+  scan_ = detail::ElementScan{};
   return out;
 }
 

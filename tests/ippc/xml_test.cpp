@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -122,23 +123,33 @@ TEST(IppcXml, MalformedTextIsAnErrorWithItsPlace) {
 TEST(IppcXml, StreamReaderWaitsForWholeElementsSplitAnywhere) {
   const std::string stream =
       "<round-init><round>1</round></round-init>\n<state><atom><predicate>p&amp;q</predicate>"
-      "<term>a</term></atom><is-goal/></state>\n<end-round><turns-used>8</turns-used>"
-      "</end-round>\n";
-  // one byte at a time: an element comes out exactly when its last '>' arrives
-  StreamReader r("s");
-  std::vector<std::string> got;
-  for (char c : stream) {
-    r.feed(&c, 1);
-    while (auto e = r.next())
-      got.push_back(write(*e));
+      "<term a='1>2' b=\"/>\">a</term><!-- </state> --><?pi ?></atom><is-goal/></state>\n"
+      "<end-round><turns-used>8</turns-used></end-round>\n";
+  // one byte at a time: an element comes out exactly when its last '>' arrives, whether each
+  // piece is parsed (short messages) or the end is found by the scan first (long ones)
+  for (const std::size_t parse_every_piece : {std::size_t{64} << 10, std::size_t{0}}) {
+    StreamReader r("s", 16u << 20, parse_every_piece);
+    std::vector<std::string> got;
+    std::vector<std::size_t> at;
+    for (std::size_t i = 0; i < stream.size(); ++i) {
+      r.feed(&stream[i], 1);
+      while (auto e = r.next()) {
+        got.push_back(write(*e));
+        at.push_back(i);
+      }
+    }
+    ASSERT_EQ(got.size(), 3u);
+    EXPECT_EQ(got[0], "<round-init><round>1</round></round-init>");
+    EXPECT_EQ(got[1],
+              "<state><atom><predicate>p&amp;q</predicate><term a=\"1&gt;2\" "
+              "b=\"/&gt;\">a</term></atom><is-goal/></state>");
+    EXPECT_EQ(got[2], "<end-round><turns-used>8</turns-used></end-round>");
+    EXPECT_EQ(at[0], stream.find("</round-init>") + 12);
+    EXPECT_EQ(at[1], stream.find("</state>\n") + 7);
+    EXPECT_EQ(at[2], stream.find("</end-round>") + 11);
+    EXPECT_FALSE(r.hasPartial());
+    EXPECT_FALSE(r.next().has_value());
   }
-  ASSERT_EQ(got.size(), 3u);
-  EXPECT_EQ(got[0], "<round-init><round>1</round></round-init>");
-  EXPECT_EQ(got[1],
-            "<state><atom><predicate>p&amp;q</predicate><term>a</term></atom><is-goal/></state>");
-  EXPECT_EQ(got[2], "<end-round><turns-used>8</turns-used></end-round>");
-  EXPECT_FALSE(r.hasPartial());
-  EXPECT_FALSE(r.next().has_value());
 }
 
 TEST(IppcXml, StreamReaderTakesSeveralElementsFromOnePiece) {
@@ -178,6 +189,62 @@ TEST(IppcXml, StreamReaderBoundsTheSizeOfAnElement) {
   StreamReader text("s");
   text.feed("junk");
   EXPECT_THROW(text.next(), nidplan::util::InputError);
+}
+
+// A message of `atoms` atoms with the markup that could fool a scan for its end: '>' and "/>"
+// inside attribute values, a comment holding "</state>", a processing instruction, entities.
+std::string largeState(int atoms) {
+  std::string m = "<state note=\"a > b /> c\" other='/state>'>";
+  for (int i = 0; i < atoms; ++i)
+    m += "<atom><predicate>on</predicate><term>b" + std::to_string(i) +
+         "</term><!-- </state> -- > --><?pi </state>?><term k='x/>y'>&lt;t&gt;</term></atom>";
+  m += "<is-goal/></state>";
+  return m;
+}
+
+TEST(IppcXml, StreamReaderReadsALargeMessageInPiecesOnceItIsWhole) {
+  const std::string big = largeState(8000);  // about 1 MiB
+  ASSERT_GT(big.size(), 512u << 10);
+  const std::string stream = big + "\n<end-round/>\n" + big;
+  StreamReader r("s");
+  std::vector<std::string> got;
+  const std::size_t piece = 8192;
+  std::size_t pieces = 0;
+  for (std::size_t at = 0; at < stream.size(); at += piece, ++pieces) {
+    r.feed(stream.data() + at, std::min(piece, stream.size() - at));
+    while (auto e = r.next())
+      got.push_back(write(*e));
+  }
+  const std::string expected = write(nidplan::ippc::xml::parse(big));
+  ASSERT_EQ(got.size(), 3u);
+  EXPECT_EQ(got[0], expected);
+  EXPECT_EQ(got[1], "<end-round/>");
+  EXPECT_EQ(got[2], expected);
+  EXPECT_FALSE(r.hasPartial());
+  // Parsed on the pieces of its first 64 KiB, then once at each end: not on all ~260 pieces.
+  EXPECT_LT(r.parses(), 2 * (64u << 10) / piece + 6);
+  EXPECT_GT(pieces, 200u);
+}
+
+TEST(IppcXml, StreamReaderReportsAnErrorInALargeMessageWithoutWaitingForItsEnd) {
+  // a stray '<' in an attribute value past the first 64 KiB of a message whose end never comes
+  std::string m = largeState(2000);
+  const std::size_t bad = m.find("<atom>", m.size() / 2);
+  ASSERT_GT(bad, 64u << 10);
+  m.insert(bad, "<x a='<'>");
+  StreamReader r("s");
+  bool failed = false;
+  for (std::size_t at = 0; at < bad + 4096 && !failed; at += 4096) {
+    r.feed(m.data() + at, 4096);
+    try {
+      r.next();
+    } catch (const nidplan::util::InputError& e) {
+      failed = true;
+      EXPECT_NE(std::string(e.what()).find("'<' in an attribute value"), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_TRUE(failed);
 }
 
 }  // namespace
