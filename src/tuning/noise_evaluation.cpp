@@ -1,6 +1,7 @@
 #include "nidplan/tuning/noise_evaluation.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -50,18 +51,26 @@ std::string evaluationKey(const NoiseEvaluationSettings& s, const motion::Motion
   std::vector<std::string> extra;
   if (!s.tuned_file.empty())
     extra.push_back(s.tuned_file);
+  for (const ComparedPrecisions& c : s.compared)  // their files' contents, as the tuned one's
+    extra.push_back(c.file);
   return trialInputsKey({s.planner, s.primitive_file, s.scenarios, s.domain, extra}, s.trial,
                         expert, context) +
          ";noise " + s.noise + ";samples " + std::to_string(s.samples) + ";seed " +
-         std::to_string(s.seed) + ";perturbation " + std::to_string(kPerturbationVersion);
+         std::to_string(s.seed) + ";perturbation " + std::to_string(kPerturbationVersion) +
+         (s.compared.empty() ? "" : ";compared " + std::to_string(s.compared.size()));
 }
 
 void writeCheckpoint(const detail::CheckpointFile& file, const std::string& key,
                      const std::vector<NoiseLevelResult>& done) {
   json levels = json::array();
-  for (const NoiseLevelResult& l : done)
-    levels.push_back({l.expert.runs, l.expert.successes, l.expert.unstable, l.tuned.runs,
-                      l.tuned.successes, l.tuned.unstable});
+  for (const NoiseLevelResult& l : done) {
+    json level = {l.expert.runs, l.expert.successes, l.expert.unstable,
+                  l.tuned.runs,  l.tuned.successes,  l.tuned.unstable};
+    for (const SuccessCount& c : l.compared)
+      for (std::size_t v : {c.runs, c.successes, c.unstable})
+        level.push_back(v);
+    levels.push_back(std::move(level));
+  }
   file.write(json{{"version", 2}, {"key", key}, {"levels", levels}});
 }
 
@@ -80,31 +89,53 @@ std::vector<RuleAtNoise> rulesAtLevels(const NoiseEvaluationSettings& s,
     for (double at : s.rules_at)
       if (sameLevel(at, l.noise)) {
         const double re = l.expert.rate(), rt = l.tuned.rate();
-        out.push_back({l.noise, re, rt, rule(re), rule(rt), l.expert, l.tuned});
+        RuleAtNoise at_level{l.noise,  re,      rt,         rule(re), rule(rt),
+                             l.expert, l.tuned, l.compared, {}};
+        for (const SuccessCount& c : l.compared)
+          at_level.compared_rules.push_back(rule(c.rate()));
+        out.push_back(std::move(at_level));
       }
   return out;
 }
 
 std::vector<std::pair<std::string, std::string>> outputFiles(const NoiseEvaluationSettings& s,
                                                              const NoiseEvaluationResult& r) {
-  // each rate with its Wilson 95% interval
+  // each rate with its Wilson 95% interval; the compared precisions' columns after the others
   std::string csv =
-      "noise,runs,expert_success,tuned_success,expert_low,expert_high,tuned_low,tuned_high\n";
-  util::PlotSeries se{"expert", {}, {}, true},
-      st{s.tuned_file.empty() ? "tuned (= expert)" : "tuned", {}, {}, false};
+      "noise,runs,expert_success,tuned_success,expert_low,expert_high,tuned_low,tuned_high";
+  for (const ComparedPrecisions& c : s.compared)
+    csv += "," + c.label + "_success," + c.label + "_low," + c.label + "_high";
+  csv += "\n";
+  std::vector<util::PlotSeries> series = {
+      {"expert", {}, {}, true},
+      {s.tuned_file.empty() ? "tuned (= expert)" : "tuned", {}, {}, false}};
+  for (const ComparedPrecisions& c : s.compared)
+    series.push_back({c.label, {}, {}, false});
+  auto number = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    return std::string(text);
+  };
   for (const NoiseLevelResult& l : r.levels) {
     const auto [el, eh] = l.expert.wilson95();
     const auto [tl, th] = l.tuned.wilson95();
     char line[192];
-    std::snprintf(line, sizeof line, "%g,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", l.noise,
-                  l.expert.runs, l.expert.rate(), l.tuned.rate(), el, eh, tl, th);
+    std::snprintf(line, sizeof line, "%g,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g", l.noise, l.expert.runs,
+                  l.expert.rate(), l.tuned.rate(), el, eh, tl, th);
     csv += line;
-    for (auto [series, count] : {std::pair{&se, &l.expert}, std::pair{&st, &l.tuned}}) {
-      const auto [low, high] = count->wilson95();
-      series->x.push_back(l.noise);
-      series->y.push_back(count->rate());
-      series->low.push_back(low);
-      series->high.push_back(high);
+    std::vector<const SuccessCount*> counts = {&l.expert, &l.tuned};
+    for (const SuccessCount& c : l.compared) {
+      const auto [low, high] = c.wilson95();
+      csv += "," + number(c.rate()) + "," + number(low) + "," + number(high);
+      counts.push_back(&c);
+    }
+    csv += "\n";
+    for (std::size_t i = 0; i < series.size(); ++i) {
+      const auto [low, high] = counts[i]->wilson95();
+      series[i].x.push_back(l.noise);
+      series[i].y.push_back(counts[i]->rate());
+      series[i].low.push_back(low);
+      series[i].high.push_back(high);
     }
   }
   util::PlotOptions po;
@@ -113,23 +144,50 @@ std::vector<std::pair<std::string, std::string>> outputFiles(const NoiseEvaluati
   po.y_label = "success rate";
   std::vector<std::pair<std::string, std::string>> files = {
       {r.out + "/success_by_noise.csv", csv},
-      {r.out + "/success_by_noise.svg", util::renderLinePlot({se, st}, po)}};
+      {r.out + "/success_by_noise.svg", util::renderLinePlot(series, po)}};
   std::string rows;
   for (const RuleAtNoise& rule : r.rules)
     if (!rule.expert_rule.empty()) {
       char level[32];
       std::snprintf(level, sizeof level, "%g", rule.noise);
       rows += std::string("| ") + level + " | " + rateText(rule.expert) + " | `" +
-              rule.expert_rule + "` | " + rateText(rule.tuned) + " | `" + rule.tuned_rule + "` |\n";
+              rule.expert_rule + "` | " + rateText(rule.tuned) + " | `" + rule.tuned_rule + "` |";
+      for (std::size_t i = 0; i < rule.compared.size(); ++i)
+        rows += " " + rateText(rule.compared[i]) + " | `" + rule.compared_rules[i] + "` |";
+      rows += "\n";
     }
-  if (!rows.empty())
-    files.emplace_back(
-        r.out + "/rules.md",
-        "# " + r.action + ": the rule at the measured success rates\n\n" +
-            "| noise | expert s [95%] | with the expert's precisions | tuned s [95%] | with the "
-            "tuned precisions |\n" +
-            "|---|---|---|---|---|\n" + rows);
+  if (!rows.empty()) {
+    std::string head =
+        "| noise | expert s [95%] | with the expert's precisions | tuned s [95%] | "
+        "with the tuned precisions |";
+    std::string rule_line = "|---|---|---|---|---|";
+    for (const ComparedPrecisions& c : s.compared) {
+      head += " " + c.label + " s [95%] | with the " + c.label + " precisions |";
+      rule_line += "---|---|";
+    }
+    files.emplace_back(r.out + "/rules.md", "# " + r.action +
+                                                ": the rule at the measured success rates\n\n" +
+                                                head + "\n" + rule_line + "\n" + rows);
+  }
   return files;
+}
+
+// A compared set's label names CSV columns and plot lines: a plain word, unique.
+void checkComparedLabels(const std::vector<ComparedPrecisions>& compared) {
+  for (std::size_t i = 0; i < compared.size(); ++i) {
+    const std::string& label = compared[i].label;
+    const bool plain = !label.empty() && std::all_of(label.begin(), label.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+    });
+    if (!plain)
+      throw util::InputError("--compare LABEL=FILE: the label '" + label +
+                             "' must be letters, digits, '_' or '-'");
+    if (label == "expert" || label == "tuned" || label == "noise")
+      throw util::InputError("--compare: the label '" + label + "' is taken by a column");
+    for (std::size_t j = 0; j < i; ++j)
+      if (compared[j].label == label)
+        throw util::InputError("--compare: the label '" + label + "' is given twice");
+  }
 }
 
 }  // namespace
@@ -160,7 +218,7 @@ std::vector<double> noiseLevels(const std::string& spec) {
 std::vector<NoiseLevelResult> resumedNoiseLevels(const std::string& out, const std::string& key,
                                                  const std::vector<double>& levels,
                                                  std::size_t runs_per_level,
-                                                 const std::string& range) {
+                                                 const std::string& range, std::size_t compared) {
   const detail::CheckpointFile file = checkpointFile(out);
   json cp;
   try {
@@ -186,21 +244,27 @@ std::vector<NoiseLevelResult> resumedNoiseLevels(const std::string& out, const s
     auto damaged = [&](const std::string& why) { throw file.error(at + " " + why); };
     if (done.size() >= levels.size())
       damaged("is beyond the " + std::to_string(levels.size()) + " levels of --noise " + range);
-    if (!level.is_array() || level.size() != 6 ||
+    const std::size_t sets = 2 + compared;  // expert, tuned, then the compared ones
+    if (!level.is_array() || level.size() != 3 * sets ||
         !std::all_of(level.begin(), level.end(),
                      [](const json& v) { return v.is_number_unsigned(); }))
-      damaged("is not [runs, successes, physics unstable] x 2 in counts");
-    const SuccessCount e{level[0].get<std::size_t>(), level[1].get<std::size_t>(),
-                         level[2].get<std::size_t>()},
-        t{level[3].get<std::size_t>(), level[4].get<std::size_t>(), level[5].get<std::size_t>()};
-    if (e.runs != runs_per_level || t.runs != runs_per_level)
-      damaged("holds " + std::to_string(e.runs) + " and " + std::to_string(t.runs) +
-              " runs, not the " + std::to_string(runs_per_level) + " of its scenarios x samples");
-    if (e.successes > runs_per_level || t.successes > runs_per_level)
-      damaged("holds more successes than runs");
-    if (e.unstable > runs_per_level || t.unstable > runs_per_level)
-      damaged("holds more physics-unstable runs than runs");
-    done.push_back({levels[done.size()], e, t});
+      damaged("is not [runs, successes, physics unstable] x " + std::to_string(sets) +
+              " in counts");
+    std::vector<SuccessCount> counts;
+    for (std::size_t k = 0; k < sets; ++k)
+      counts.push_back({level[3 * k].get<std::size_t>(), level[3 * k + 1].get<std::size_t>(),
+                        level[3 * k + 2].get<std::size_t>()});
+    for (const SuccessCount& c : counts) {
+      if (c.runs != runs_per_level)
+        damaged("holds " + std::to_string(c.runs) + " runs of a precision, not the " +
+                std::to_string(runs_per_level) + " of its scenarios x samples");
+      if (c.successes > runs_per_level)
+        damaged("holds more successes than runs");
+      if (c.unstable > runs_per_level)
+        damaged("holds more physics-unstable runs than runs");
+    }
+    done.push_back({levels[done.size()], counts[0], counts[1],
+                    std::vector<SuccessCount>(counts.begin() + 2, counts.end())});
   }
   return done;
 }
@@ -214,9 +278,17 @@ NoiseEvaluationResult evaluateUnderNoise(
     motion::applyPrecisionsFile(tuned, s.tuned_file);
   const TrialContext context = TrialContext::load(expert, s.scenarios, s.domain, s.trial);
   // under mpirun the worker ranks serve the trials here and return when rank 0 is done
+  checkComparedLabels(s.compared);
+  std::vector<motion::MotionPrimitive> compared;
+  for (const ComparedPrecisions& c : s.compared) {
+    compared.push_back(expert);
+    motion::applyPrecisionsFile(compared.back(), c.file);
+  }
   SuccessTrials trials;
   trials.add(context, expert);
   trials.add(context, tuned);
+  for (const motion::MotionPrimitive& c : compared)
+    trials.add(context, c);
   const std::unique_ptr<util::TrialExecutor> executor = util::makeTrialExecutor(
       s.threads, [&trials](const std::string& trial) { return trials.serve(trial); });
   if (!executor)
@@ -239,18 +311,24 @@ NoiseEvaluationResult evaluateUnderNoise(
 
   const std::string key = evaluationKey(s, expert, context);
   if (s.resume)
-    r.levels = resumedNoiseLevels(
-        r.out, key, levels, context.scenes.size() * static_cast<std::size_t>(s.samples), s.noise);
+    r.levels = resumedNoiseLevels(r.out, key, levels,
+                                  context.scenes.size() * static_cast<std::size_t>(s.samples),
+                                  s.noise, s.compared.size());
   if (started)
     started(levels.size() - r.levels.size(), levels.size());
   // a level the sampler cannot arrange is found before the trials of any
   for (std::size_t l = r.levels.size(); l < levels.size(); ++l)
     checkNoiseLevel(context, levels[l], s.samples, util::Rng::derive(s.seed, l));
-  // both precisions at every level, the same perturbed scenes for both (same seeds)
+  // every precision at every level, the same perturbed scenes for all (same seeds)
   for (std::size_t l = r.levels.size(); l < levels.size(); ++l) {
     const std::uint64_t seed = util::Rng::derive(s.seed, l);
-    r.levels.push_back({levels[l], trials.measure(*executor, 0, levels[l], s.samples, seed),
-                        trials.measure(*executor, 1, levels[l], s.samples, seed)});
+    NoiseLevelResult level{levels[l],
+                           trials.measure(*executor, 0, levels[l], s.samples, seed),
+                           trials.measure(*executor, 1, levels[l], s.samples, seed),
+                           {}};
+    for (std::size_t c = 0; c < compared.size(); ++c)
+      level.compared.push_back(trials.measure(*executor, 2 + c, levels[l], s.samples, seed));
+    r.levels.push_back(std::move(level));
     writeCheckpoint(checkpoint, key, r.levels);
     util::stopIfAsked(checkpoint.path() + " holds " + std::to_string(r.levels.size()) + " of " +
                       std::to_string(levels.size()) +

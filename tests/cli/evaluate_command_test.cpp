@@ -238,18 +238,26 @@ TEST(EvaluateCommand, KilledBeforeItsFirstCheckpointItLeavesNoFolderAndRunsAgain
   std::filesystem::remove_all(dir);
 }
 
-TEST(EvaluateCommand, TunedTakesActionEqualsFileAsExportRulesAndRunDo) {
-  // precisions far from the expert's, so that a file not applied would show
-  const std::string dir =
-      ::testing::TempDir() + "nidplan-evaluate-tuned-" + std::to_string(::getpid());
-  std::filesystem::create_directories(dir);
-  const std::string precisions = dir + "/precisions.yaml";
-  std::ofstream(precisions) << "home.end: 0.1\nhome.mid: 0.0001\n";  // loose: the arm stops short
-  std::string common = "evaluate " + kPrimitives +
-                       "homing.yaml --noise 0:0:1 --motion-only "
-                       "--motion-planner aico --scenarios";
+// The homing on its six scenarios, one level, from the measures alone; and in `dir`
+// precisions far from the expert's (the arm stops short), so that a file not applied shows.
+struct LooseHoming {
+  std::string dir, precisions, command;
+};
+LooseHoming looseHoming(const std::string& name) {
+  LooseHoming h;
+  h.dir = ::testing::TempDir() + "nidplan-evaluate-" + name + "-" + std::to_string(::getpid());
+  std::filesystem::create_directories(h.dir);
+  h.precisions = h.dir + "/precisions.yaml";
+  std::ofstream(h.precisions) << "home.end: 0.1\nhome.mid: 0.0001\n";
+  h.command = "evaluate " + kPrimitives +
+              "homing.yaml --noise 0:0:1 --motion-only --motion-planner aico --scenarios";
   for (int k = 1; k <= 6; ++k)
-    common += " " + kPrimitives + "scenarios/home_" + std::to_string(k) + ".yaml";
+    h.command += " " + kPrimitives + "scenarios/home_" + std::to_string(k) + ".yaml";
+  return h;
+}
+
+TEST(EvaluateCommand, TunedTakesActionEqualsFileAsExportRulesAndRunDo) {
+  const auto [dir, precisions, common] = looseHoming("tuned");
   const auto as_file =
       nidplan::testing::runNidplan(common + " --tuned " + precisions + " --out " + dir + "/a");
   ASSERT_EQ(as_file.code, 0) << as_file.err;
@@ -270,6 +278,36 @@ TEST(EvaluateCommand, TunedTakesActionEqualsFileAsExportRulesAndRunDo) {
   EXPECT_EQ(wrong.code, 2);
   EXPECT_NE(wrong.err.find("executes homing, not graspCylinder"), std::string::npos) << wrong.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/c"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(EvaluateCommand, CompareAddsAColumnPerLabelledPrecisionsFile) {
+  const auto [dir, loose, common] = looseHoming("compare");
+  const auto r =
+      nidplan::testing::runNidplan(common + " --compare loose=" + loose + " --out " + dir + "/a");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("   noise   runs   expert    tuned    loose  unstable\n"), std::string::npos)
+      << r.out;
+  // the loose column, after the others, is below the expert's: the file was applied to it alone
+  const std::string csv = nidplan::testing::readText(dir + "/a/success_by_noise.csv");
+  ASSERT_NE(csv.find(",tuned_high,loose_success,loose_low,loose_high\n"), std::string::npos) << csv;
+  std::istringstream row(csv.substr(csv.find('\n') + 1));
+  std::vector<double> v;
+  for (std::string cell; std::getline(row, cell, ',');)
+    v.push_back(std::stod(cell));
+  ASSERT_EQ(v.size(), 11u) << csv;
+  EXPECT_EQ(v[1], 6);
+  EXPECT_EQ(v[2], v[3]);  // expert and tuned: no --tuned, both the expert's
+  EXPECT_LT(v[8], v[2]) << csv;
+  EXPECT_LE(v[9], v[8]);
+  EXPECT_GE(v[10], v[8]);
+  for (const std::string& bad :
+       {"--compare " + loose, "--compare =" + loose, "--compare tuned=" + loose}) {
+    const auto refused = nidplan::testing::runNidplan(common + " " + bad + " --out " + dir + "/b");
+    EXPECT_EQ(refused.code, 2) << bad;
+    EXPECT_NE(refused.err.find("--compare"), std::string::npos) << refused.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/b"));
   std::filesystem::remove_all(dir);
 }
 

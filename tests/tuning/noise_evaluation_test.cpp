@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
@@ -100,4 +101,56 @@ TEST(NoiseEvaluation, RulesAtLevelsNotMeasuredAreRefusedBeforeAnyTrial) {
   s.samples = 0;
   EXPECT_THROW(tuning::evaluateUnderNoise(s), util::InputError);
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// Compared precisions run on the scenes the expert and the tuned precisions run on: the same
+// file twice gives the same counts at every level, and loose precisions fewer successes.
+TEST(NoiseEvaluation, ComparedPrecisionsRunOnTheSameScenes) {
+  const std::string out = nidplan::testing::freshTempFolder("noise-evaluation-compared");
+  std::filesystem::create_directories(out + "/files");
+  const std::string loose = out + "/files/loose.yaml";
+  std::ofstream(loose) << "home.end: 0.1\nhome.mid: 0.0001\n";  // the arm stops short
+  tuning::NoiseEvaluationSettings s = smallEvaluation(out + "/run");
+  s.tuned_file = loose;
+  // a primitive file as tune writes it gives its precisions: here the expert's own
+  s.compared = {{"again", loose}, {"expert-file", kPrimitives + "homing.yaml"}};
+  const tuning::NoiseEvaluationResult r = tuning::evaluateUnderNoise(s);
+  ASSERT_EQ(r.levels.size(), 3u);
+  std::size_t expert = 0, tuned = 0;
+  for (const tuning::NoiseLevelResult& l : r.levels) {
+    ASSERT_EQ(l.compared.size(), 2u);
+    EXPECT_EQ(l.compared[0].runs, 4u);
+    EXPECT_EQ(l.compared[0].successes, l.tuned.successes);   // the same file
+    EXPECT_EQ(l.compared[1].successes, l.expert.successes);  // the expert's precisions
+    expert += l.expert.successes;
+    tuned += l.tuned.successes;
+  }
+  EXPECT_LT(tuned, expert);  // the loose precisions were applied
+  const std::string csv = util::readFile(out + "/run/success_by_noise.csv");
+  EXPECT_EQ(
+      csv.substr(0, csv.find('\n')),
+      "noise,runs,expert_success,tuned_success,expert_low,expert_high,tuned_low,tuned_high,"
+      "again_success,again_low,again_high,expert-file_success,expert-file_low,expert-file_high");
+  EXPECT_NE(util::readFile(out + "/run/success_by_noise.svg").find(">again<"), std::string::npos);
+
+  // the checkpoint holds the compared counts: a resume writes the same files
+  tuning::NoiseEvaluationSettings again = s;
+  again.resume = true;
+  tuning::evaluateUnderNoise(again);
+  EXPECT_EQ(util::readFile(out + "/run/success_by_noise.csv"), csv);
+  // ... and is of other settings without them
+  again.compared.pop_back();
+  EXPECT_THROW(tuning::evaluateUnderNoise(again), util::InputError);
+
+  // labels that would break the columns are refused before any trial
+  for (const char* bad : {"", "a b", "expert", "tuned", "x,y"}) {
+    tuning::NoiseEvaluationSettings b = smallEvaluation(out + "/bad");
+    b.compared = {{bad, loose}};
+    EXPECT_THROW(tuning::evaluateUnderNoise(b), util::InputError) << bad;
+  }
+  tuning::NoiseEvaluationSettings twice = smallEvaluation(out + "/bad");
+  twice.compared = {{"a", loose}, {"a", loose}};
+  EXPECT_THROW(tuning::evaluateUnderNoise(twice), util::InputError);
+  EXPECT_FALSE(std::filesystem::exists(out + "/bad"));
+  std::filesystem::remove_all(out);
 }

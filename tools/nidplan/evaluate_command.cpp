@@ -9,6 +9,7 @@
 #include "motion_settings.h"
 #include "nidplan/motion/motion_primitive.h"
 #include "nidplan/tuning/noise_evaluation.h"
+#include "nidplan/util/error.h"
 #include "nidplan/util/stop_request.h"
 #include "nidplan/util/trial_executor.h"
 #include "option_checks.h"
@@ -22,7 +23,8 @@ namespace {
 // before the call (the --tuned form, the trial settings) beside them.
 struct EvaluateOptions {
   tuning::NoiseEvaluationSettings s;
-  std::string tuned;  // ACTION=PRECISIONS_FILE, or the file alone
+  std::string tuned;                  // ACTION=PRECISIONS_FILE, or the file alone
+  std::vector<std::string> compared;  // LABEL=PRECISIONS_FILE
   bool motion_only = false;
   MotionSettings motion;  // --aico, --ompl
 };
@@ -34,6 +36,12 @@ int run(const EvaluateOptions& o) {
     checkTunedAction(tuned, motion::MotionPrimitive::fromFile(s.primitive_file).action(),
                      s.primitive_file);
   s.tuned_file = tuned.file;
+  for (const std::string& c : o.compared) {
+    const std::size_t eq = c.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == c.size())
+      throw util::InputError("--compare takes LABEL=PRECISIONS_FILE, got '" + c + "'");
+    s.compared.push_back({c.substr(0, eq), c.substr(eq + 1)});
+  }
   s.trial = o.motion.trialSettings(s.planner, o.motion_only);
   util::installStopHandlers();  // SIGINT, SIGTERM: stop at the next checkpoint
   // what this call runs, so that a resume is told from an evaluation started over
@@ -45,15 +53,24 @@ int run(const EvaluateOptions& o) {
   if (util::isClusterWorker())
     return kSolved;  // it ran rank 0's trials; rank 0 prints and writes (docs/cluster.md)
   // physics-unstable runs (expert/tuned) apart: a blow-up of the simulation, not of the motion
-  std::printf("%8s %6s %8s %8s %9s\n", "noise", "runs", "expert", "tuned", "unstable");
+  std::printf("%8s %6s %8s %8s", "noise", "runs", "expert", "tuned");
+  for (const tuning::ComparedPrecisions& c : s.compared)
+    std::printf(" %8s", c.label.c_str());
+  std::printf(" %9s\n", "unstable");
   std::size_t runs = 0, unstable = 0;
   for (const tuning::NoiseLevelResult& l : r.levels) {
     const double re = l.expert.rate(), rt = l.tuned.rate();
-    const std::string u =
-        std::to_string(l.expert.unstable) + "/" + std::to_string(l.tuned.unstable);
-    std::printf("%8.3f %6zu %8.3f %8.3f %9s\n", l.noise, l.expert.runs, re, rt, u.c_str());
+    std::string u = std::to_string(l.expert.unstable) + "/" + std::to_string(l.tuned.unstable);
+    std::printf("%8.3f %6zu %8.3f %8.3f", l.noise, l.expert.runs, re, rt);
     runs += l.expert.runs + l.tuned.runs;
     unstable += l.expert.unstable + l.tuned.unstable;
+    for (const tuning::SuccessCount& c : l.compared) {
+      std::printf(" %8.3f", c.rate());
+      u += "/" + std::to_string(c.unstable);
+      runs += c.runs;
+      unstable += c.unstable;
+    }
+    std::printf(" %9s\n", u.c_str());
     for (const tuning::RuleAtNoise& rule : r.rules)
       if (rule.noise == l.noise)
         std::printf("  rule at noise %g: %s: %s  -> expert %.2f / tuned %.2f, noise %.2f / %.2f\n",
@@ -81,6 +98,9 @@ Subcommand addEvaluateCommand(CLI::App& app) {
   sub->add_option("--tuned", o->tuned,
                   "tuned precisions to compare with the expert's: ACTION=PRECISIONS_FILE (or the "
                   "file alone), e.g. from nidplan tune");
+  sub->add_option("--compare", o->compared,
+                  "more precisions measured on the same scenes, each LABEL=PRECISIONS_FILE "
+                  "(repeatable): a column, a line of the plot and of the rules table each");
   sub->add_option("--planner,--motion-planner", o->s.planner, "aico, ompl or aico+ompl")
       ->capture_default_str();
   o->motion.addTo(sub);

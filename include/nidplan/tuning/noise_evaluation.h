@@ -22,12 +22,20 @@ namespace nidplan::tuning {
 /// naming --noise otherwise, or for more than 10,000 levels.
 std::vector<double> noiseLevels(const std::string& range);
 
+/// Precisions measured beside the expert's and the tuned ones, on the same perturbed scenes:
+/// e.g. hand-tuned ones, or those of another tuning. `label` names them in the outputs.
+struct ComparedPrecisions {
+  std::string label;  // letters, digits, '_' and '-'; not "expert", "tuned" or "noise"
+  std::string file;   // a precisions file, as tune writes it
+};
+
 struct NoiseEvaluationSettings {
   std::string primitive_file;
-  std::string tuned_file;              // precisions to compare with the expert's; "" for none
-  std::vector<std::string> scenarios;  // files, or folders of them
-  std::string domain;                  // of the action's rule; "" for the primitive's own
-  std::string planner = "aico";        // the motion planner's name, as the key records it
+  std::string tuned_file;                    // precisions to compare with the expert's; "" for none
+  std::vector<ComparedPrecisions> compared;  // more precisions, beside expert and tuned
+  std::vector<std::string> scenarios;        // files, or folders of them
+  std::string domain;                        // of the action's rule; "" for the primitive's own
+  std::string planner = "aico";              // the motion planner's name, as the key records it
   sim::TrialSettings trial;
   std::string noise = "0:0.2:0.05";  // FROM:TO:STEP
   int samples = 1;                   // perturbed runs per scenario and level
@@ -41,6 +49,7 @@ struct NoiseEvaluationSettings {
 struct NoiseLevelResult {
   double noise = 0.0;
   SuccessCount expert, tuned;
+  std::vector<SuccessCount> compared;  // one per NoiseEvaluationSettings::compared
 };
 
 /// The action's rule with the success rates measured at one of the rules_at levels.
@@ -49,6 +58,8 @@ struct RuleAtNoise {
   double expert_rate = 0.0, tuned_rate = 0.0;
   std::string expert_rule, tuned_rule;  // on one line; empty if the domain has no rules
   SuccessCount expert, tuned;           // what the rates are of (their intervals)
+  std::vector<SuccessCount> compared;   // the compared precisions' counts
+  std::vector<std::string> compared_rules;
 };
 
 struct NoiseEvaluationResult {
@@ -61,12 +72,14 @@ struct NoiseEvaluationResult {
 
 /// The levels that the checkpoint of an evaluation into folder `out` holds, each checked: its
 /// key must be `key` (what the runs depend on), and every level one of `levels` (the --noise
-/// `range`) run exactly runs_per_level times for each precision. util::InputError at the
-/// checkpoint if it is missing, is not one, is of other settings or is damaged.
+/// `range`) run exactly runs_per_level times for each precision (expert, tuned and `compared`
+/// more). util::InputError at the checkpoint if it is missing, is not one, is of other
+/// settings or is damaged.
 std::vector<NoiseLevelResult> resumedNoiseLevels(const std::string& out, const std::string& key,
                                                  const std::vector<double>& levels,
                                                  std::size_t runs_per_level,
-                                                 const std::string& range);
+                                                 const std::string& range,
+                                                 std::size_t compared = 0);
 
 /// Runs (or resumes) the evaluation; `started(to_run, total)` is told how many levels this call
 /// runs before the first. util::InputError, before any trial, for bad settings, a level the
