@@ -418,10 +418,12 @@ void scanForElementEnd(const std::string& text, detail::ElementScan& scan) {
           ++scan.depth;
         break;
       case kBang:  // "<!": a comment if "--" follows, else something the parser refuses
-        if (c != '-')
+        if (c != '-') {
           scan.ready = true;
-        else if (++scan.matched == 2)
-          scan.state = kComment, scan.matched = 0;
+        } else if (++scan.matched == 2) {
+          scan.state = kComment;
+          scan.matched = 0;
+        }
         break;
       case kComment:  // until "-->"
         scan.matched = c == '-'                          ? std::min(scan.matched + 1, 2)
