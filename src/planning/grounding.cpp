@@ -12,10 +12,16 @@ std::vector<char> staticSymbols(const Domain& d) {
     const Symbol& sym = d.symbols[static_cast<SymbolId>(s)];
     statics[s] = !sym.isAction() && !sym.isDerived();
   }
-  for (const Rule& r : d.rules.rules)
-    for (const Outcome& o : r.outcomes)
+  auto unmark = [&](const std::vector<Outcome>& outcomes) {
+    for (const Outcome& o : outcomes)
       for (const Literal& l : o.changes)
         statics[l.symbol] = 0;
+  };
+  for (const Rule& r : d.rules.rules) {
+    unmark(r.outcomes);
+    for (const ConditionalPart& p : r.parts)
+      unmark(p.outcomes);
+  }
   return statics;
 }
 

@@ -50,19 +50,25 @@ constexpr std::uint8_t kArrivals = 3;  // times one state may enter a future's s
 constexpr int kRepairs = 16;           // searches again after forbidding a risky step
 
 // The outcome a future gives action `a` in `s` at step `t`: a uniform number from the hash of
-// all four picks one by the rule's probabilities, the noise outcome included. The step is in
-// it so that an action that failed can succeed when tried again later, as in the world.
-int futureOutcome(std::uint64_t future, const State& s, std::size_t a, std::size_t t,
-                  const Rule& rule) {
+// all four picks one by the rule's probabilities, the noise outcome included, and seeds the
+// draws of the rule's conditional parts. The step is in it so that an action that failed can
+// succeed when tried again later, as in the world.
+struct FutureDraw {
+  int outcome = -1;
+  PartDraw parts;
+};
+FutureDraw futureOutcome(std::uint64_t future, const State& s, std::size_t a, std::size_t t,
+                         const Rule& rule) {
   const std::uint64_t h = util::Rng::derive(util::Rng::derive(future ^ s.hash(), t), a);
   const double u = static_cast<double>(h >> 11) * 0x1.0p-53 * rule.probabilityTotal();
+  const PartDraw parts = PartDraw::seeded(util::Rng::derive(h, 1));
   double sum = 0.0;
   for (std::size_t k = 0; k < rule.outcomes.size(); ++k) {
     sum += rule.outcomes[k].probability;
     if (u < sum)
-      return static_cast<int>(k);
+      return {static_cast<int>(k), parts};
   }
-  return -1;  // noise
+  return {-1, parts};  // noise
 }
 
 }  // namespace
@@ -133,7 +139,8 @@ HindsightPlanner::FuturePlan HindsightPlanner::solve(std::uint64_t future, const
         break;
       }
       const Rule& rule = task_->domain().rules.rules[c.rule];
-      s = sim.apply(s, c, futureOutcome(future, s, a, offset + i, rule)).next;
+      const FutureDraw draw = futureOutcome(future, s, a, offset + i, rule);
+      s = sim.apply(s, c, draw.outcome, draw.parts).next;
     }
     if (clean)
       return plan;
@@ -195,8 +202,8 @@ HindsightPlanner::FuturePlan HindsightPlanner::search(std::uint64_t future, cons
             std::find(it->second.begin(), it->second.end(), ap.action) != it->second.end())
           continue;
       }
-      const int k = futureOutcome(future, s, ap.action, offset + nodes[id].depth, rule);
-      Transition t = sim.apply(s, ap.covering, k);
+      const FutureDraw draw = futureOutcome(future, s, ap.action, offset + nodes[id].depth, rule);
+      Transition t = sim.apply(s, ap.covering, draw.outcome, draw.parts);
       // a state may be reached again later, where its actions have other outcomes (a retry),
       // but only a few times, so that the search stays within a few times the state space
       std::uint8_t& arrivals = seen[t.next];
@@ -243,8 +250,8 @@ HindsightPlanner::Score HindsightPlanner::evaluate(
       p = plans[f];  // the future's own plan starts with it
       p.actions.erase(p.actions.begin());
     } else {
-      const int k = futureOutcome(seeds[f], state, a, 0, rule);
-      const State next = sim.apply(state, *covering, k).next;
+      const FutureDraw draw = futureOutcome(seeds[f], state, a, 0, rule);
+      const State next = sim.apply(state, *covering, draw.outcome, draw.parts).next;
       if (task_->isGoal(next))
         p.found = true;
       else if (depth > 1)

@@ -54,6 +54,12 @@ PradaModel::PradaModel(const PlanningTask& task, const State& reference, Setting
   const Domain& d = task.domain();
   const SymbolTable& symbols = d.symbols;
   const std::size_t ns = symbols.size();
+  for (const Rule& r : d.rules.rules)
+    if (!r.parts.empty())
+      throw util::InputError(
+          r.where,
+          "PRADA's network does not model a rule's conditional parts (a "
+          "factored conditional effect): plan with replan, hindsight, uct or sst");
 
   // slots: one per ground atom, |range| for integer-set primitive functions
   base_.assign(ns, 0);

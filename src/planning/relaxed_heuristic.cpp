@@ -30,30 +30,47 @@ std::optional<std::uint32_t> RelaxedHeuristic::atomIndex(GroundAtom a) const {
 RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& reference) {
   const Domain& d = task.domain();
   const std::vector<char> statics = staticSymbols(d);
+  // one group per ground rule, and one per conditional part (its context adds preconditions)
+  auto addGroup = [&](const std::vector<std::uint32_t>& pre, const std::vector<Outcome>& outcomes,
+                      const Substitution& sub) {
+    const auto first = static_cast<std::uint32_t>(ops_.size());
+    for (const Outcome& o : outcomes) {
+      if (o.probability <= 0.0)
+        continue;
+      Op op;
+      op.pre = pre;
+      for (const Literal& l : o.changes)
+        if (l.relation == Relation::True)
+          op.add.push_back(atomId(groundAtom(l, sub)));
+      if (op.add.empty())
+        continue;  // adds nothing: useless in the relaxation
+      ops_.push_back(std::move(op));
+    }
+    const auto last = static_cast<std::uint32_t>(ops_.size());
+    if (last > first)
+      groups_.push_back({static_cast<std::uint32_t>(pre.size()), first, last});
+  };
+  // the positive context atoms that change; a part's are added to its rule's, once
+  auto relaxedPre = [&](const std::vector<Literal>& context, const Substitution& sub,
+                        std::vector<std::uint32_t>& pre, std::size_t distinct_from) {
+    for (const Literal& l : context)
+      if (l.relation == Relation::True && !statics[l.symbol] && !d.symbols[l.symbol].isDerived()) {
+        const std::uint32_t id = atomId(groundAtom(l, sub));
+        if (std::find(pre.begin(), pre.begin() + distinct_from, id) == pre.begin() + distinct_from)
+          pre.push_back(id);
+      }
+  };
   forEachGroundRule(task, reference, statics,
                     [&](std::size_t, std::size_t r, const Substitution& sub) {
                       const Rule& rule = d.rules.rules[r];
                       std::vector<std::uint32_t> pre;
-                      const auto first = static_cast<std::uint32_t>(ops_.size());
-                      for (const Literal& l : rule.context)
-                        if (l.relation == Relation::True && !statics[l.symbol] &&
-                            !d.symbols[l.symbol].isDerived())
-                          pre.push_back(atomId(groundAtom(l, sub)));
-                      for (const Outcome& o : rule.outcomes) {
-                        if (o.probability <= 0.0)
-                          continue;
-                        Op op;
-                        op.pre = pre;
-                        for (const Literal& l : o.changes)
-                          if (l.relation == Relation::True)
-                            op.add.push_back(atomId(groundAtom(l, sub)));
-                        if (op.add.empty())
-                          continue;  // adds nothing: useless in the relaxation
-                        ops_.push_back(std::move(op));
+                      relaxedPre(rule.context, sub, pre, 0);
+                      addGroup(pre, rule.outcomes, sub);
+                      for (const ConditionalPart& part : rule.parts) {
+                        std::vector<std::uint32_t> part_pre = pre;
+                        relaxedPre(part.context, sub, part_pre, pre.size());
+                        addGroup(part_pre, part.outcomes, sub);
                       }
-                      const auto last = static_cast<std::uint32_t>(ops_.size());
-                      if (last > first)
-                        groups_.push_back({static_cast<std::uint32_t>(pre.size()), first, last});
                     });
   for (std::size_t g = 0; g < groups_.size(); ++g)
     for (std::uint32_t p : ops_[groups_[g].first].pre)

@@ -4,6 +4,7 @@
 #include <queue>
 #include <unordered_map>
 
+#include "nidplan/planning/simulator.h"
 #include "nidplan/util/stopwatch.h"
 
 namespace nidplan::planning {
@@ -58,6 +59,7 @@ Decision ReplanPlanner::search(const State& start, const Budget& budget) {
     d.reason = "no action is covered by a rule that changes something";
     return d;
   }
+  const RuleSimulator sim(*task_);
   const double h0 = h(start);
   if (h0 == RelaxedHeuristic::kInfinity) {
     d.status = DecisionStatus::NoSensibleAction;
@@ -86,10 +88,15 @@ Decision ReplanPlanner::search(const State& start, const Budget& budget) {
       const std::size_t a = ap.action;
       const Covering& c = ap.covering;
       const Rule& rule = task_->domain().rules.rules[c.rule];
-      for (const Outcome& o : rule.outcomes) {
-        if (o.probability <= 0.0 || o.changes.empty())
+      for (std::size_t k = 0; k < rule.outcomes.size(); ++k) {
+        const Outcome& o = rule.outcomes[k];
+        if (o.probability <= 0.0 || (o.changes.empty() && rule.parts.empty()))
           continue;  // the determinization's actions
-        State next = applyOutcome(s, o, c.sub, task_->domain().symbols);
+        // conditional parts at their most likely outcomes
+        State next = rule.parts.empty() ? applyOutcome(s, o, c.sub, task_->domain().symbols)
+                                        : sim.apply(s, c, static_cast<int>(k)).next;
+        if (next == s)
+          continue;
         if (seen.count(next))
           continue;
         const bool is_goal = task_->isGoal(next);

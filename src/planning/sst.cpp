@@ -29,7 +29,10 @@ double SstPlanner::qValue(const State& s, const relational::Covering& c, int dep
     if (counts[k] == 0)
       continue;
     const int outcome = k + 1 == w.size() ? -1 : static_cast<int>(k);
-    const Transition t = sim_.apply(s, c, outcome);
+    // the successors sampled for one outcome share one draw of the rule's conditional parts
+    const Transition t = rule.parts.empty()
+                             ? sim_.apply(s, c, outcome)
+                             : sim_.apply(s, c, outcome, PartDraw::seeded(rng_.next()));
     double v = t.reward;
     reward_seen_ = reward_seen_ || t.reward > 0.0;
     if (task_->isGoal(t.next)) {

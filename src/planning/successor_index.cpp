@@ -13,10 +13,16 @@ namespace {
 // makes them the better watch.
 std::vector<char> changedSymbols(const Domain& d) {
   std::vector<char> changed(d.symbols.size(), 0);
-  for (const Rule& r : d.rules.rules)
-    for (const Outcome& o : r.outcomes)
+  auto mark = [&](const std::vector<Outcome>& outcomes) {
+    for (const Outcome& o : outcomes)
       for (const Literal& l : o.changes)
         changed[l.symbol] = 1;
+  };
+  for (const Rule& r : d.rules.rules) {
+    mark(r.outcomes);
+    for (const ConditionalPart& p : r.parts)
+      mark(p.outcomes);
+  }
   return changed;
 }
 

@@ -144,26 +144,60 @@ double clampToRange(const Symbol& s, double v) {
 }
 }  // namespace
 
+namespace {
+void applyChange(State& next, const Literal& l, const Substitution& sub,
+                 const SymbolTable& symbols) {
+  const GroundAtom a = groundAtom(l, sub);
+  switch (l.relation) {
+    case Relation::True:
+      next.set(a, true);
+      break;
+    case Relation::False:
+      next.set(a, false);
+      break;
+    case Relation::Increase:
+      next.setValue(a, clampToRange(symbols[l.symbol], next.value(a) + l.value));
+      break;
+    default:  // Equal: set the value (validated at load: outcomes use = or +=)
+      next.setValue(a, l.value);
+      break;
+  }
+}
+}  // namespace
+
 State applyOutcome(const State& state, const Outcome& o, const Substitution& sub,
                    const SymbolTable& symbols) {
   State next = state;
-  for (const Literal& l : o.changes) {
-    const GroundAtom a = groundAtom(l, sub);
-    switch (l.relation) {
-      case Relation::True:
-        next.set(a, true);
-        break;
-      case Relation::False:
-        next.set(a, false);
-        break;
-      case Relation::Increase:
-        next.setValue(a, clampToRange(symbols[l.symbol], next.value(a) + l.value));
-        break;
-      default:  // Equal: set the value (validated at load: outcomes use = or +=)
-        next.setValue(a, l.value);
-        break;
-    }
-  }
+  for (const Literal& l : o.changes)
+    applyChange(next, l, sub, symbols);
+  next.derive(symbols);
+  return next;
+}
+
+bool partFires(const ConditionalPart& part, const State& state, const Substitution& sub) {
+  for (const Literal& l : part.context)
+    if (!holds(l, sub, state))
+      return false;
+  return true;
+}
+
+State applyOutcomes(const State& state, const Outcome& o,
+                    const std::vector<const Outcome*>& part_outcomes, const Substitution& sub,
+                    const SymbolTable& symbols) {
+  if (part_outcomes.empty())
+    return applyOutcome(state, o, sub, symbols);
+  std::vector<const Outcome*> all = {&o};
+  all.insert(all.end(), part_outcomes.begin(), part_outcomes.end());
+  State next = state;
+  for (Relation pass : {Relation::False, Relation::True})
+    for (const Outcome* x : all)
+      for (const Literal& l : x->changes)
+        if (l.relation == pass)
+          applyChange(next, l, sub, symbols);
+  for (const Outcome* x : all)
+    for (const Literal& l : x->changes)
+      if (!l.isBinary())
+        applyChange(next, l, sub, symbols);
   next.derive(symbols);
   return next;
 }

@@ -60,8 +60,16 @@ bool Literal::operator==(const Literal& o) const {
 
 GroundAtom makeAtom(SymbolId s, const ObjectIndex* args, int arity) {
   GroundAtom a = static_cast<GroundAtom>(s) << 48;
+  if (arity <= kFullWidthArity) {
+    for (int i = 0; i < arity; ++i)
+      a |= static_cast<GroundAtom>(args[i]) << (36 - kAtomArgBits * i);
+    return a;
+  }
+  // wide: the arity in the top four bits, the arguments in equal shares of the low 48
+  const int w = atomArgBits(arity);
+  a |= static_cast<GroundAtom>(arity) << 60;
   for (int i = 0; i < arity; ++i)
-    a |= static_cast<GroundAtom>(args[i]) << (36 - kAtomArgBits * i);
+    a |= static_cast<GroundAtom>(args[i]) << (48 - w * (i + 1));
   return a;
 }
 

@@ -28,9 +28,20 @@ std::vector<int> Rule::deicticVariables() const {
   return out;
 }
 
-bool Rule::changesSomething() const {
+namespace {
+bool someChange(const std::vector<Outcome>& outcomes) {
   for (const Outcome& o : outcomes)
     if (!o.changes.empty() && o.probability > 0.0)
+      return true;
+  return false;
+}
+}  // namespace
+
+bool Rule::changesSomething() const {
+  if (someChange(outcomes))
+    return true;
+  for (const ConditionalPart& p : parts)
+    if (someChange(p.outcomes))
       return true;
   return false;
 }
@@ -51,9 +62,17 @@ bool operator==(const Rule& a, const Rule& b) {
     return false;
   if (!a.is_default && a.action != b.action)
     return false;
+  auto sameParts = [&] {
+    if (a.parts.size() != b.parts.size())
+      return false;
+    for (std::size_t i = 0; i < a.parts.size(); ++i)
+      if (a.parts[i].context != b.parts[i].context || a.parts[i].outcomes != b.parts[i].outcomes)
+        return false;
+    return true;
+  };
   return a.context == b.context && a.outcomes == b.outcomes &&
          a.noise_probability == b.noise_probability && a.variable_names == b.variable_names &&
-         a.comments == b.comments;
+         a.comments == b.comments && sameParts();
 }
 
 void RuleSet::ensureDefaultRule() {

@@ -92,8 +92,9 @@ bool operator==(const Symbol& a, const Symbol& b) {
 SymbolId SymbolTable::add(Symbol s) {
   if (find(s.name))
     throw util::InputError(s.where, "symbol '" + s.name + "' is declared twice");
-  if (symbols_.size() >= 0xFFFF)
-    throw util::InputError(s.where, "too many symbols");
+  if (symbols_.size() >= static_cast<std::size_t>(kMaxSymbols))
+    throw util::InputError(s.where,
+                           "too many symbols (at most " + std::to_string(kMaxSymbols) + ")");
   symbols_.push_back(std::move(s));
   return static_cast<SymbolId>(symbols_.size() - 1);
 }

@@ -120,6 +120,25 @@ TEST(PlanCommand, MalformedRulesFileIsAnInputErrorWithItsLocation) {
   EXPECT_TRUE(r.out.empty());
 }
 
+TEST(PlanCommand, PpddlPastItsBoundsIsAnInputErrorWithItsLocation) {
+  // six-parameter atoms over 301 objects (at most 256), and factored effects for PRADA
+  const std::string ppddl = kData + "ppddl/";
+  CommandResult r = run("plan " + ppddl + "relay_domain.pddl " + ppddl + "relay_p300.pddl");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("relay_domain.pddl:7:16: predicate 'relayed' has 6 parameters: at that "
+                       "arity nidplan names at most 256 objects, and this problem has 301"),
+            std::string::npos)
+      << r.err;
+  r = run("plan " + ppddl + "sysadmin_domain.pddl " + ppddl + "sysadmin_ring10.pddl --trials 1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("sysadmin_domain.pddl:10:3: PRADA's network does not model"),
+            std::string::npos)
+      << r.err;
+  r = run("plan " + ppddl + "sysadmin_domain.pddl " + ppddl +
+          "sysadmin_ring10.pddl --planner replan --trials 2 --quiet");
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
 TEST(PlanCommand, MissingFolderAndBadOptionsAreInputErrors) {
   CommandResult r = run("plan /nonexistent/domain");
   EXPECT_EQ(r.code, 2);

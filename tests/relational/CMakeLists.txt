@@ -9,3 +9,5 @@ nidplan_test(test_relational_trajectory_file SOURCES trajectory_file_test.cpp DE
 nidplan_test(test_relational_ppddl_bare_atoms SOURCES ppddl_bare_atoms_test.cpp DEPENDS nidplan::relational)
 nidplan_test(test_relational_ppddl_requirements SOURCES ppddl_requirements_test.cpp DEPENDS nidplan::relational)
 nidplan_test(test_relational_ppddl_redefined_domain SOURCES ppddl_redefined_domain_test.cpp DEPENDS nidplan::relational)
+nidplan_test(test_relational_ppddl_many_parameters SOURCES ppddl_many_parameters_test.cpp DEPENDS nidplan::relational nidplan::planning)
+nidplan_test(test_relational_ppddl_factored_effects SOURCES ppddl_factored_effects_test.cpp DEPENDS nidplan::relational nidplan::planning)

@@ -70,4 +70,14 @@ std::uint64_t actionKey(const GroundAction& a);
 State applyOutcome(const State& state, const Outcome& o, const Substitution& sub,
                    const SymbolTable& symbols);
 
+/// Whether a conditional part's context holds in `state` under `sub`.
+bool partFires(const ConditionalPart& part, const State& state, const Substitution& sub);
+
+/// The successor under outcome `o` of a rule together with the outcomes its firing parts drew
+/// (ConditionalPart: deletes before adds, then the function changes in order), derived symbols
+/// recomputed.
+State applyOutcomes(const State& state, const Outcome& o,
+                    const std::vector<const Outcome*>& part_outcomes, const Substitution& sub,
+                    const SymbolTable& symbols);
+
 }  // namespace nidplan::relational

@@ -29,4 +29,9 @@ struct Domain {
   std::vector<GroundAction> groundActions() const;
 };
 
+/// Throws util::InputError (at the symbol's declaration) when a symbol of more than
+/// kFullWidthArity arguments has more objects to name than its ground atoms hold
+/// (maxObjectsForArity).
+void checkArgumentWidths(const SymbolTable& symbols, std::size_t object_count);
+
 }  // namespace nidplan::relational

@@ -2,6 +2,7 @@
 // Terms, literals and ground atoms.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -43,17 +44,35 @@ struct Literal {
   bool operator!=(const Literal& o) const { return !(*this == o); }
 };
 
-/// A symbol applied to objects, packed into 64 bits: 12 bits symbol, 12 bits per argument.
+/// A symbol applied to objects, packed into 64 bits. Up to kFullWidthArity arguments: 12 bits
+/// symbol (bits 48-59), 12 bits per argument. A wider atom (5 to kMaxArity arguments) puts its
+/// arity in bits 60-63 and splits the remaining 48 bits evenly among its arguments, so it
+/// holds fewer objects (maxObjectsForArity); small arities keep the layout and the speed.
 using GroundAtom = std::uint64_t;
 constexpr int kAtomArgBits = 12;
 constexpr int kMaxObjects = 1 << kAtomArgBits;
+constexpr int kFullWidthArity = 4;
+
+/// Bits per argument of an atom of `arity` arguments.
+constexpr int atomArgBits(int arity) {
+  return arity <= kFullWidthArity ? kAtomArgBits : 48 / arity;
+}
+/// How many objects an atom (or a ground action) of `arity` arguments can name.
+constexpr std::size_t maxObjectsForArity(int arity) {
+  return arity <= kFullWidthArity ? static_cast<std::size_t>(kMaxObjects - 1)
+                                  : std::size_t{1} << atomArgBits(arity);
+}
 
 GroundAtom makeAtom(SymbolId s, const ObjectIndex* args, int arity);
 inline SymbolId atomSymbol(GroundAtom a) {
-  return static_cast<SymbolId>(a >> 48);
+  return static_cast<SymbolId>((a >> 48) & (kMaxSymbols - 1));
 }
 inline ObjectIndex atomArg(GroundAtom a, int i) {
-  return static_cast<ObjectIndex>((a >> (36 - kAtomArgBits * i)) & (kMaxObjects - 1));
+  const int wide = static_cast<int>(a >> 60);
+  if (wide == 0)
+    return static_cast<ObjectIndex>((a >> (36 - kAtomArgBits * i)) & (kMaxObjects - 1));
+  const int w = atomArgBits(wide);
+  return static_cast<ObjectIndex>((a >> (48 - w * (i + 1))) & ((1u << w) - 1));
 }
 
 /// A substitution: variable -> object, kUnbound where not bound.

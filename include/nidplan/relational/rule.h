@@ -17,6 +17,17 @@ struct Outcome {
   std::optional<double> reward;  // libPRADA's "= REWARD x" line
 };
 
+/// An independent conditional part of a rule: a conditional effect kept factored (PPDDL's
+/// `when`, converted where its conditions are too many to split into disjoint rules). When the
+/// rule covers an action in a state where the part's context holds too, one of the part's
+/// outcomes is drawn independently of the rule's outcome and of the other parts, and all their
+/// changes apply together, deletes before adds (an atom both deleted and added is added, PDDL's
+/// order); their rewards add up. A part never fires with the noise outcome.
+struct ConditionalPart {
+  std::vector<Literal> context;
+  std::vector<Outcome> outcomes;  // probabilities summing to 1
+};
+
 struct Rule {
   /// The action literal. For the default rule, `is_default` is set and `action` is unused.
   Literal action;
@@ -24,6 +35,8 @@ struct Rule {
   std::vector<Literal> context;
   std::vector<Outcome> outcomes;  // the non-noise outcomes
   double noise_probability = 0.0;
+  /// Conditional parts (none in libPRADA's rules, which cannot write them).
+  std::vector<ConditionalPart> parts;
   /// Names of variables by number (X Y Z V W U, then others as written).
   std::vector<std::string> variable_names;
   /// Comment lines just before the rule, kept so a rewritten file keeps them.
@@ -34,7 +47,8 @@ struct Rule {
   std::vector<int> deicticVariables() const;
   /// Action arguments that are variables, in order.
   std::vector<int> actionVariables() const;
-  /// Whether some outcome changes anything (the default rule's do not).
+  /// Whether some outcome, or some outcome of a part, changes anything (the default rule's do
+  /// not).
   bool changesSomething() const;
   /// The outcomes' probabilities plus the noise's. Files print few digits, so a rule may sum
   /// to 1 +- 0.005; planners divide by this so that every planner sees the same distribution.

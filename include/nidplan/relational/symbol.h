@@ -12,8 +12,12 @@
 namespace nidplan::relational {
 
 using SymbolId = std::uint16_t;
-constexpr int kMaxArity = 4;
+// Arguments of a symbol: up to 4 at the full object range; up to kMaxArity with fewer objects
+// (literal.h, maxObjectsForArity).
+constexpr int kMaxArity = 8;
 constexpr int kMaxVariables = 12;
+// Symbol ids take 12 bits of a ground atom (literal.h).
+constexpr int kMaxSymbols = 1 << 12;
 
 enum class SymbolKind {
   Action,

@@ -30,6 +30,7 @@ Domain loadDomain(const DomainFiles& files, const std::vector<std::string>& more
     if (!d.objects.find(name))
       d.objects.intern(name);
   d.state.setObjectCount(d.objects.size());
+  checkArgumentWidths(d.symbols, d.objects.size());
   d.rules =
       readRules(util::readFile(files.rules), files.rules, d.symbols, d.objects, NewObjects::Reject);
   d.rules.ensureDefaultRule();

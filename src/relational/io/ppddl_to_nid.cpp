@@ -7,8 +7,11 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
+
+#include "reachable_bindings.h"
 
 namespace nidplan::relational::io {
 
@@ -383,14 +386,23 @@ class Converter {
   void collectObjects();
   void findStaticPredicates();
   void collectInitialFacts();
-  std::vector<ActionInstance> groundActions() const;
-  void markReachable(const std::vector<ActionInstance>& actions);
+  void checkArities() const;
+  std::vector<Anchor> anchorsOf(const ppddl::Action& a) const;
+  std::vector<ActionInstance> groundReachable();
+  bool reach(const ActionInstance& a);
   void makeSymbols(ConvertedProblem& out);
   void nameObjects(ConvertedProblem& out) const;
   void writeRules(const std::vector<ActionInstance>& actions, ConvertedProblem& out) const;
   void writeRulesOf(const ActionInstance& a, RuleSet& rules) const;
+  void writeFactoredRulesOf(const ActionInstance& a, const Literal& action, RuleSet& rules) const;
+  std::vector<ConditionalPart> partsOf(const ActionInstance& a, const GroundEffect& conjunct,
+                                       SplitBudget& budget, std::size_t& contexts) const;
+  bool reachable(const Conjunction& context) const;
+  std::vector<Conjunction> contextsOf(const GroundFormula& cell, SplitBudget& budget,
+                                      std::size_t& contexts,
+                                      const util::SourceLocation& where) const;
   Rule ruleFor(const ActionInstance& a, const Literal& action, const Conjunction& context,
-               const std::vector<Branch>& distribution) const;
+               const std::vector<Branch>& distribution, bool strip_known = true) const;
   void writeStartState(Domain& dom) const;
   void writeGoal(Domain& dom) const;
 
@@ -408,9 +420,9 @@ class Converter {
   std::unordered_set<std::uint64_t> static_facts_;
   std::unordered_set<std::uint64_t> init_;     // the start state's facts that actions change
   std::unordered_set<std::uint64_t> reached_;  // atoms the relaxed problem reaches
-  std::vector<char> live_;                     // per ground action: relaxed-reachable
-  std::vector<SymbolId> action_symbol_;        // per PPDDL action
-  std::vector<SymbolId> pred_symbol_;          // per predicate index; 0xFFFF when static
+  std::vector<std::vector<GroundAtom>> reached_by_predicate_;  // the same, static facts too
+  std::vector<SymbolId> action_symbol_;                        // per PPDDL action
+  std::vector<SymbolId> pred_symbol_;  // per predicate index; 0xFFFF when static
 };
 
 void Converter::forEachBinding(const std::vector<ppddl::TypedName>& vars, Binding& b, std::size_t i,
@@ -497,11 +509,6 @@ GroundEffect Converter::ground(const Effect& e, Binding& b, std::vector<GroundFo
       auto it = std::find(keys.begin(), keys.end(), k);
       g.kind = GroundEffect::Kind::When;
       if (it == keys.end()) {
-        if (conditions.size() >= kMaxConditions)
-          throw InputError(
-              e.where,
-              "more than " + std::to_string(kMaxConditions) +
-                  " distinct conditions in one ground action: too many to split into rules");
         keys.push_back(k);
         conditions.push_back(c);
         g.condition = static_cast<int>(conditions.size() - 1);
@@ -533,8 +540,8 @@ ConvertedProblem Converter::run() {
   findStaticPredicates();
   collectInitialFacts();
   out.static_facts = static_facts_.size();
-  const std::vector<ActionInstance> actions = groundActions();
-  markReachable(actions);
+  checkArities();
+  const std::vector<ActionInstance> actions = groundReachable();
   makeSymbols(out);
   nameObjects(out);
   writeRules(actions, out);
@@ -565,13 +572,8 @@ void Converter::collectObjects() {
 // Predicates are static when no action adds or deletes them: they are compiled away.
 void Converter::findStaticPredicates() {
   static_.assign(d_.predicates.size(), 1);
-  for (std::size_t i = 0; i < d_.predicates.size(); ++i) {
-    if (d_.predicates[i].parameters.size() > static_cast<std::size_t>(kMaxArity))
-      throw InputError(
-          d_.predicates[i].where,
-          "predicates of more than " + std::to_string(kMaxArity) + " arguments are not supported");
+  for (std::size_t i = 0; i < d_.predicates.size(); ++i)
     pred_index_[d_.predicates[i].name] = static_cast<SymbolId>(i);
-  }
   std::function<void(const Effect&)> mark = [&](const Effect& e) {
     if (e.kind == Effect::Kind::Add || e.kind == Effect::Kind::Delete)
       static_[pred_index_.at(e.predicate)] = 0;
@@ -596,50 +598,140 @@ void Converter::collectInitialFacts() {
   }
 }
 
-// Every binding of every action's parameters whose precondition is not false on the static
-// facts, its effect ground.
-std::vector<Converter::ActionInstance> Converter::groundActions() const {
-  std::vector<ActionInstance> out;
-  for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
-    const ppddl::Action& a = d_.actions[ai];
-    if (a.parameters.size() > static_cast<std::size_t>(kMaxArity))
-      throw InputError(a.where, "actions of more than " + std::to_string(kMaxArity) +
-                                    " parameters are not supported");
-    Binding b;
-    forEachBinding(a.parameters, b, 0, [&]() {
-      GroundFormula pre = ground(a.precondition, b);
-      if (pre.kind == GroundFormula::Kind::False)
-        return;
-      ActionInstance g;
-      g.action = ai;
-      for (const auto& prm : a.parameters)
-        g.args.push_back(b.at(prm.name));
-      g.precondition = std::move(pre);
-      std::vector<std::string> keys;
-      g.effect = ground(a.effect, b, g.conditions, keys);
-      out.push_back(std::move(g));
-    });
-  }
+// Arities within what ground atoms and actions hold (literal.h): at most kMaxArity arguments,
+// and past kFullWidthArity no more objects than the narrower arguments can name.
+void Converter::checkArities() const {
+  auto check = [&](const std::string& what, const std::string& name, std::size_t arity,
+                   const util::SourceLocation& where) {
+    if (arity > static_cast<std::size_t>(kMaxArity))
+      throw InputError(where, what + " '" + name + "' has " + std::to_string(arity) +
+                                  " parameters: nidplan supports at most " +
+                                  std::to_string(kMaxArity));
+    const std::size_t fit = maxObjectsForArity(static_cast<int>(arity));
+    if (objects_.size() > fit)
+      throw InputError(where, what + " '" + name + "' has " + std::to_string(arity) +
+                                  " parameters: at that arity nidplan names at most " +
+                                  std::to_string(fit) + " objects, and this problem has " +
+                                  std::to_string(objects_.size()));
+  };
+  for (const ppddl::Predicate& p : d_.predicates)
+    check("predicate", p.name, p.parameters.size(), p.where);
+  for (const ppddl::Action& a : d_.actions)
+    check("action", a.name, a.parameters.size(), a.where);
+}
+
+// The positive atoms of the precondition's top-level conjunction, over the action's parameters
+// and constants: every applicable binding makes each of them a reached atom.
+std::vector<Anchor> Converter::anchorsOf(const ppddl::Action& a) const {
+  std::vector<Anchor> out;
+  std::function<void(const Formula&)> walk = [&](const Formula& f) {
+    if (f.kind == Formula::Kind::And) {
+      for (const Formula& c : f.children)
+        walk(c);
+      return;
+    }
+    if (f.kind != Formula::Kind::Atom)
+      return;
+    Anchor anchor;
+    anchor.predicate = pred_index_.at(f.predicate);
+    for (const ppddl::Term& t : f.args) {
+      AnchorArg arg;
+      if (t.variable) {
+        auto it = std::find_if(a.parameters.begin(), a.parameters.end(),
+                               [&](const ppddl::TypedName& p) { return p.name == t.name; });
+        if (it == a.parameters.end())
+          return;  // not a parameter (cannot happen at the top level): no anchor
+        arg.index = static_cast<int>(it - a.parameters.begin());
+      } else {
+        arg.parameter = false;
+        arg.index = objects_.find(t.name).value();
+      }
+      anchor.args.push_back(arg);
+    }
+    out.push_back(std::move(anchor));
+  };
+  walk(a.precondition);
   return out;
 }
 
-// Relaxed reachability from the start state (delete effects ignored): which ground actions
-// can ever apply, and which atoms can ever hold.
-void Converter::markReachable(const std::vector<ActionInstance>& actions) {
-  reached_ = init_;
-  live_.assign(actions.size(), 0);
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (std::size_t i = 0; i < actions.size(); ++i) {
-      if (live_[i] || !relaxedSat(actions[i].precondition, reached_))
-        continue;
-      live_[i] = 1;
-      changed = true;
-      std::vector<std::uint64_t> adds;
-      collectAdds(actions[i].effect, reached_, adds);
-      reached_.insert(adds.begin(), adds.end());
+// Adds what `a` adds in the relaxed problem (its conditional effects whose conditions are
+// relaxed-reachable) to the reached atoms; whether anything was new.
+bool Converter::reach(const ActionInstance& a) {
+  std::vector<std::uint64_t> adds;
+  collectAdds(a.effect, reached_, adds);
+  bool grew = false;
+  for (std::uint64_t atom : adds)
+    if (reached_.insert(atom).second) {
+      reached_by_predicate_[atomSymbol(atom)].push_back(atom);
+      grew = true;
     }
+  return grew;
+}
+
+// Relaxed reachability from the start state (deletes and probabilities ignored), grounding as
+// it goes: each round joins every action's precondition atoms with the atoms reached so far
+// (ReachableBindings), grounds the new bindings, keeps those whose precondition is
+// relaxed-reachable and adds what they add, until nothing new is reached. A binding whose
+// precondition is false on the static facts is dropped for good; one not reachable yet is
+// tried again next round. The result is in the order of the actions, then of their arguments.
+std::vector<Converter::ActionInstance> Converter::groundReachable() {
+  reached_ = init_;
+  reached_by_predicate_.assign(d_.predicates.size(), {});
+  for (std::uint64_t atom : init_)
+    reached_by_predicate_[atomSymbol(atom)].push_back(atom);
+  for (std::uint64_t atom : static_facts_)
+    reached_by_predicate_[atomSymbol(atom)].push_back(atom);
+  std::vector<ReachableBindings> joins;
+  for (const ppddl::Action& a : d_.actions) {
+    std::vector<std::vector<ObjectIndex>> candidates;
+    for (const ppddl::TypedName& prm : a.parameters)
+      candidates.push_back(ofType(prm.type));
+    joins.emplace_back(std::move(candidates), anchorsOf(a), objects_.size());
   }
+  std::vector<ActionInstance> out;
+  std::vector<std::set<std::vector<ObjectIndex>>> settled(d_.actions.size());
+  std::size_t tried = 0;
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
+      const ppddl::Action& a = d_.actions[ai];
+      joins[ai].forEach(reached_by_predicate_, [&](const std::vector<ObjectIndex>& args) {
+        if (settled[ai].count(args))
+          return;
+        if (++tried > limits_.max_bindings)
+          throw InputError(a.where,
+                           "grounding tries more than " + std::to_string(limits_.max_bindings) +
+                               " bindings of the actions' parameters: too large to ground");
+        Binding b;
+        for (std::size_t k = 0; k < args.size(); ++k)
+          b[a.parameters[k].name] = args[k];
+        GroundFormula pre = ground(a.precondition, b);
+        if (pre.kind != GroundFormula::Kind::False && !relaxedSat(pre, reached_))
+          return;  // not yet: a later round may reach it
+        settled[ai].insert(args);
+        if (pre.kind == GroundFormula::Kind::False)
+          return;  // never, by the static facts
+        if (out.size() >= limits_.max_ground_actions)
+          throw InputError(a.where, "more than " + std::to_string(limits_.max_ground_actions) +
+                                        " reachable ground actions: too many to convert");
+        ActionInstance g;
+        g.action = ai;
+        g.args = args;
+        g.precondition = std::move(pre);
+        std::vector<std::string> keys;
+        g.effect = ground(a.effect, b, g.conditions, keys);
+        out.push_back(std::move(g));
+        grew = reach(out.back()) || grew;
+      });
+    }
+    // a conditional effect's condition may have become reachable after its action did
+    for (const ActionInstance& g : out)
+      grew = reach(g) || grew;
+  }
+  std::sort(out.begin(), out.end(), [](const ActionInstance& x, const ActionInstance& y) {
+    return std::tie(x.action, x.args) < std::tie(y.action, y.args);
+  });
+  return out;
 }
 
 // One action symbol per PPDDL action, one binary primitive per changing predicate, named
@@ -710,13 +802,27 @@ Literal Converter::literalOf(std::uint64_t atom, bool value) const {
 void Converter::writeRules(const std::vector<ActionInstance>& actions,
                            ConvertedProblem& out) const {
   out.domain.rules.ensureDefaultRule();
-  for (std::size_t i = 0; i < actions.size(); ++i) {
-    if (!live_[i])
-      continue;
+  for (const ActionInstance& a : actions) {
     ++out.ground_actions;
-    writeRulesOf(actions[i], out.domain.rules);
+    writeRulesOf(a, out.domain.rules);
   }
   out.domain.rules.reindex();
+}
+
+// The disjoint contexts of `cell`, counted against the ground action's bound on contexts.
+std::vector<Conjunction> Converter::contextsOf(const GroundFormula& cell, SplitBudget& budget,
+                                               std::size_t& contexts,
+                                               const util::SourceLocation& where) const {
+  std::vector<Conjunction> terms;
+  Conjunction prefix;
+  budget.max_terms = limits_.max_contexts - contexts;
+  disjointDnf(cell, prefix, terms, budget, where);
+  contexts += terms.size();
+  if (contexts > limits_.max_contexts)
+    throw InputError(where, "this action splits into more than " +
+                                std::to_string(limits_.max_contexts) +
+                                " disjoint contexts: too many to write as rules");
+  return terms;
 }
 
 // A ground action's rules: for each truth assignment to its k distinct conditions (a cell),
@@ -730,6 +836,14 @@ void Converter::writeRulesOf(const ActionInstance& a, RuleSet& rules) const {
     action.args[k] = Term::object(a.args[k]);
   const util::SourceLocation& where = d_.actions[a.action].where;
   const std::size_t k = a.conditions.size();
+  if (k > limits_.factor_above) {
+    writeFactoredRulesOf(a, action, rules);
+    return;
+  }
+  if (k > kMaxConditions)
+    throw InputError(where, "more than " + std::to_string(kMaxConditions) +
+                                " distinct conditions in one ground action: too many to split "
+                                "into rules");
   SplitBudget budget{limits_.max_contexts, limits_.max_splits};  // all this action's cells
   std::size_t contexts = 0;
   for (std::uint64_t mask = 0; mask < (1ULL << k); ++mask) {
@@ -740,32 +854,142 @@ void Converter::writeRulesOf(const ActionInstance& a, RuleSet& rules) const {
       parts.push_back(sigma[j] ? a.conditions[j] : negate(a.conditions[j]));
     }
     const GroundFormula cell = junction(GroundFormula::Kind::And, std::move(parts));
-    std::vector<Conjunction> terms;
-    Conjunction prefix;
-    budget.max_terms = limits_.max_contexts - contexts;
-    disjointDnf(cell, prefix, terms, budget, where);
-    contexts += terms.size();
-    if (contexts > limits_.max_contexts)
-      throw InputError(where, "this action splits into more than " +
-                                  std::to_string(limits_.max_contexts) +
-                                  " disjoint contexts: too many to write as rules");
+    const std::vector<Conjunction> terms = contextsOf(cell, budget, contexts, where);
     if (terms.empty())
       continue;
     const std::vector<Branch> distribution = flatten(a.effect, sigma);
-    for (const Conjunction& t : terms) {
-      // a context that needs an unreachable atom never holds
-      if (std::any_of(t.begin(), t.end(),
-                      [&](const auto& l) { return l.second && !reached_.count(l.first); }))
+    for (const Conjunction& t : terms)
+      if (reachable(t))
+        rules.rules.push_back(ruleFor(a, action, t, distribution));
+  }
+}
+
+// A context that needs an unreachable atom never holds.
+bool Converter::reachable(const Conjunction& context) const {
+  return std::none_of(context.begin(), context.end(),
+                      [&](const auto& l) { return l.second && !reached_.count(l.first); });
+}
+
+namespace {
+
+void conjunctsOf(const GroundEffect& e, std::vector<const GroundEffect*>& out) {
+  if (e.kind != GroundEffect::Kind::And) {
+    out.push_back(&e);
+    return;
+  }
+  for (const GroundEffect& c : e.children)
+    conjunctsOf(c, out);
+}
+
+void conditionsOf(const GroundEffect& e, std::vector<int>& out) {
+  if (e.kind == GroundEffect::Kind::When &&
+      std::find(out.begin(), out.end(), e.condition) == out.end())
+    out.push_back(e.condition);
+  for (const GroundEffect& c : e.children)
+    conditionsOf(c, out);
+}
+
+bool changesNothing(const std::vector<Branch>& distribution) {
+  return std::all_of(distribution.begin(), distribution.end(),
+                     [](const Branch& b) { return b.changes.empty() && b.reward == 0.0; });
+}
+
+std::vector<Outcome> outcomesOf(const std::vector<Branch>& distribution,
+                                const std::function<Literal(std::uint64_t, bool)>& literal) {
+  std::vector<Outcome> out;
+  for (const Branch& b : distribution) {
+    Outcome o;
+    o.probability = b.p;
+    if (b.reward != 0.0)
+      o.reward = b.reward;
+    for (const auto& [atom, v] : b.changes)
+      o.changes.push_back(literal(atom, v));
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+}  // namespace
+
+// Factored (Rule::parts): the precondition's disjoint contexts make the rules, the effect's
+// conjuncts without conditions their outcomes; each conjunct with conditions becomes
+// conditional parts, one per truth assignment to the conditions it names and disjoint context
+// of that assignment, so the rules grow with the conjuncts, not with 2^(all conditions). Given
+// the state the conjuncts draw their branches independently, which is what PPDDL says.
+void Converter::writeFactoredRulesOf(const ActionInstance& a, const Literal& action,
+                                     RuleSet& rules) const {
+  std::vector<const GroundEffect*> conjuncts;
+  conjunctsOf(a.effect, conjuncts);
+  GroundEffect fixed;  // an And of the conjuncts without conditions
+  std::vector<ConditionalPart> parts;
+  SplitBudget budget{limits_.max_contexts, limits_.max_splits};
+  std::size_t contexts = 0;
+  for (const GroundEffect* c : conjuncts) {
+    std::vector<int> conds;
+    conditionsOf(*c, conds);
+    if (conds.empty()) {
+      fixed.children.push_back(*c);
+      continue;
+    }
+    std::vector<ConditionalPart> more = partsOf(a, *c, budget, contexts);
+    parts.insert(parts.end(), std::make_move_iterator(more.begin()),
+                 std::make_move_iterator(more.end()));
+  }
+  const std::vector<Branch> distribution = flatten(fixed, std::vector<bool>(a.conditions.size()));
+  for (const Conjunction& t :
+       contextsOf(a.precondition, budget, contexts, d_.actions[a.action].where)) {
+    if (!reachable(t))
+      continue;
+    Rule r = ruleFor(a, action, t, distribution, false);
+    r.parts = parts;
+    rules.rules.push_back(std::move(r));
+  }
+}
+
+// The parts of one conjunct of the effect that names conditions: for each truth assignment to its
+// conditions under which it changes something, the assignment's disjoint contexts, each with the
+// conjunct's distribution under it.
+std::vector<ConditionalPart> Converter::partsOf(const ActionInstance& a,
+                                                const GroundEffect& conjunct, SplitBudget& budget,
+                                                std::size_t& contexts) const {
+  const util::SourceLocation& where = d_.actions[a.action].where;
+  std::vector<int> conds;
+  conditionsOf(conjunct, conds);
+  std::vector<ConditionalPart> out;
+  if (conds.size() > kMaxConditions)
+    throw InputError(where, "more than " + std::to_string(kMaxConditions) +
+                                " distinct conditions in one conditional effect: too many to "
+                                "split into parts");
+  const auto literal = [&](std::uint64_t atom, bool v) { return literalOf(atom, v); };
+  for (std::uint64_t mask = 0; mask < (1ULL << conds.size()); ++mask) {
+    std::vector<bool> sigma(a.conditions.size(), false);
+    std::vector<GroundFormula> cell_parts;
+    for (std::size_t j = 0; j < conds.size(); ++j) {
+      const bool v = (mask >> j) & 1;
+      sigma[conds[j]] = v;
+      cell_parts.push_back(v ? a.conditions[conds[j]] : negate(a.conditions[conds[j]]));
+    }
+    const std::vector<Branch> distribution = flatten(conjunct, sigma);
+    if (changesNothing(distribution))
+      continue;
+    const GroundFormula cell = junction(GroundFormula::Kind::And, std::move(cell_parts));
+    for (const Conjunction& t : contextsOf(cell, budget, contexts, where)) {
+      if (!reachable(t))
         continue;
-      rules.rules.push_back(ruleFor(a, action, t, distribution));
+      ConditionalPart p;
+      for (const auto& [atom, v] : t)
+        p.context.push_back(literalOf(atom, v));
+      p.outcomes = outcomesOf(distribution, literal);
+      out.push_back(std::move(p));
     }
   }
+  return out;
 }
 
 // The rule of one context: its outcomes are the distribution's change sets less the changes
 // the context already makes true, merged where that makes them equal.
 Rule Converter::ruleFor(const ActionInstance& a, const Literal& action, const Conjunction& context,
-                        const std::vector<Branch>& distribution) const {
+                        const std::vector<Branch>& distribution, bool strip_known) const {
   Rule r;
   r.action = action;
   r.variable_names = standardVariableNames();
@@ -774,7 +998,8 @@ Rule Converter::ruleFor(const ActionInstance& a, const Literal& action, const Co
     r.context.push_back(literalOf(atom, v));
   std::vector<Branch> outcomes;
   for (Branch b : distribution) {
-    for (auto it = b.changes.begin(); it != b.changes.end();) {
+    // (not beside conditional parts: a part's delete must meet the add it would undo)
+    for (auto it = b.changes.begin(); strip_known && it != b.changes.end();) {
       const auto known =
           std::find(context.begin(), context.end(), std::make_pair(it->first, it->second));
       it = known != context.end() ? b.changes.erase(it) : std::next(it);
@@ -782,15 +1007,7 @@ Rule Converter::ruleFor(const ActionInstance& a, const Literal& action, const Co
     outcomes.push_back(std::move(b));
   }
   merge(outcomes);
-  for (const Branch& b : outcomes) {
-    Outcome o;
-    o.probability = b.p;
-    if (b.reward != 0.0)
-      o.reward = b.reward;
-    for (const auto& [atom, v] : b.changes)
-      o.changes.push_back(literalOf(atom, v));
-    r.outcomes.push_back(std::move(o));
-  }
+  r.outcomes = outcomesOf(outcomes, [&](std::uint64_t atom, bool v) { return literalOf(atom, v); });
   r.noise_probability = 0.0;
   return r;
 }

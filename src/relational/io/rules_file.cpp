@@ -320,6 +320,12 @@ RuleSet readRules(const std::string& text, const std::string& file, const Symbol
 }
 
 std::string writeRules(const RuleSet& set, const SymbolTable& symbols, const ObjectTable& objects) {
+  for (const Rule& r : set.rules)
+    if (!r.parts.empty())
+      throw util::InputError(r.where,
+                             "this action's conditional effects are kept factored (too many "
+                             "conditions to split into rules), which libPRADA's rule files cannot "
+                             "write; nidplan plans the PPDDL files directly");
   std::string out = "#rules = " + std::to_string(set.rules.size()) + "\n";
   for (std::size_t k = 0; k < set.rules.size(); ++k) {
     const PradaRule prada = toPradaForm(set.rules[k]);

@@ -3,8 +3,10 @@
 // action becomes ground rules with disjoint contexts (the precondition and the conditions of its
 // conditional effects, split by Shannon expansion), whose outcomes are the flattened
 // probabilistic branches (nested probabilities multiplied out, identical branches merged, the
-// missing mass an explicit no-change). The rules define the same transition distribution as the
-// PPDDL semantics; rewards ride on the outcomes and the goal reward on the goal.
+// missing mass an explicit no-change). An action with many conditions keeps its conditional
+// effects factored: conditional parts of its rules, drawn independently (ConversionLimits). The
+// rules define the same transition distribution as the PPDDL semantics; rewards ride on the
+// outcomes and the goal reward on the goal.
 
 #include <string>
 #include <vector>
@@ -31,11 +33,23 @@ struct ConversionLimits {
   // Branches that end false make no context but cost time: the case splits of one ground
   // action (and of the goal) are bounded too.
   std::size_t max_splits = 1000000;
+  // Grounding keeps only the ground actions relaxed-reachable from the start state; past this
+  // many the problem is refused before their rules would exhaust memory.
+  std::size_t max_ground_actions = 200000;
+  // Bindings of the parameters that grounding tries (each joined from reached atoms, or, for
+  // parameters no positive precondition atom names, every object of the type).
+  std::size_t max_bindings = 20000000;
+  // A ground action whose conditional effects name more distinct conditions than this keeps
+  // them factored, as conditional parts of its rules (relational::ConditionalPart), instead of
+  // one rule per truth assignment (2^k of them). libPRADA's files cannot hold such rules.
+  std::size_t factor_above = 12;
 };
 
 /// Throws util::InputError (with the PPDDL file's location) for goals that are not a
-/// conjunction of literals, and for effects with too many conditions to split (more than 16
-/// distinct conditions in one ground action, or beyond `limits`).
+/// conjunction of literals, for predicates and actions of more than kMaxArity parameters or
+/// with more objects than their arity can name (relational::maxObjectsForArity), for problems
+/// beyond `limits`, and for effects with too many conditions to split (more than 16 distinct
+/// conditions in one conjunct of a factored effect).
 ConvertedProblem convertToNid(const ppddl::Domain& domain, const ppddl::Problem& problem,
                               const ConversionLimits& limits = {});
 

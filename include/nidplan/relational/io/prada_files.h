@@ -27,7 +27,8 @@ RuleSet readRules(const std::string& text, const std::string& file, const Symbol
                   ObjectTable& objects, NewObjects policy = NewObjects::Add);
 /// Each rule in the form libPRADA's reader takes (io/libprada_form.h: variables X Y Z V W U,
 /// negated context literals last). A rule with more than six variables is written with its
-/// own names, and a warning on stderr names it.
+/// own names, and a warning on stderr names it. Rules with conditional parts cannot be written:
+/// util::InputError at the first such rule.
 std::string writeRules(const RuleSet& rules, const SymbolTable& symbols,
                        const ObjectTable& objects);
 

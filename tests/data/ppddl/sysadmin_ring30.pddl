@@ -1,0 +1,6 @@
+; 30 computers in a ring, 3 of them down at the start; the goal: all of them up.
+(define (problem sysadmin-ring30) (:domain sysadmin)
+  (:objects c0 c1 c2 c3 c4 c5 c6 c7 c8 c9 c10 c11 c12 c13 c14 c15 c16 c17 c18 c19 c20 c21 c22 c23 c24 c25 c26 c27 c28 c29 - computer)
+  (:init (conn c0 c1) (conn c1 c2) (conn c2 c3) (conn c3 c4) (conn c4 c5) (conn c5 c6) (conn c6 c7) (conn c7 c8) (conn c8 c9) (conn c9 c10) (conn c10 c11) (conn c11 c12) (conn c12 c13) (conn c13 c14) (conn c14 c15) (conn c15 c16) (conn c16 c17) (conn c17 c18) (conn c18 c19) (conn c19 c20) (conn c20 c21) (conn c21 c22) (conn c22 c23) (conn c23 c24) (conn c24 c25) (conn c25 c26) (conn c26 c27) (conn c27 c28) (conn c28 c29) (conn c29 c0)
+         (up c0) (up c1) (up c2) (up c4) (up c5) (up c6) (up c7) (up c8) (up c9) (up c10) (up c12) (up c13) (up c14) (up c15) (up c16) (up c17) (up c18) (up c19) (up c21) (up c22) (up c23) (up c24) (up c25) (up c26) (up c27) (up c28) (up c29))
+  (:goal (and (up c0) (up c1) (up c2) (up c3) (up c4) (up c5) (up c6) (up c7) (up c8) (up c9) (up c10) (up c11) (up c12) (up c13) (up c14) (up c15) (up c16) (up c17) (up c18) (up c19) (up c20) (up c21) (up c22) (up c23) (up c24) (up c25) (up c26) (up c27) (up c28) (up c29))))
