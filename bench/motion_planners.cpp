@@ -2,7 +2,7 @@
 // run, over the 18 shipped scenarios (6 each for grasping, placing, homing) with the expert
 // precisions: success, planning time, trajectory length; each with two motion layers, the
 // reference (AICO's sweeps with relocation, FCL's distances in the collision cost) and the fast
-// one (the whole-trajectory Gauss-Newton form and the sphere-covered links). Beside them, for the
+// one (the whole-trajectory Gauss-Newton form, warm-started, and the sphere-covered links). Beside them, for the
 // issue's ratio target, RRTConnect + shortcutting alone from the start to AICO's own final
 // configuration (the same goal, the same validity checker and motion resolution), where that
 // configuration is free. Markdown on stdout and in bench/results/motion_planners.md, CSV in
@@ -11,12 +11,15 @@
 //   build/bench/motion_planners [--repeats K] [--out DIR] [--only PREFIX]
 //                               [--aico NAME=VALUE]... [--ompl NAME=VALUE]... [--planners aico]
 //                               [--layers reference|fast|both] [--robot lwr_sdh|arm6_gripper]
+//                               [--variant LABEL:NAME=VALUE[,NAME=VALUE...]]...
 //
 // --robot arm6_gripper runs the mesh robot's primitives and scenarios (primitives/arm6/: 2
 // grasps, 1 place, 2 homings; docs/robots.md) instead of the lwr_sdh's 18.
 //
 // --aico and --ompl set a planner option (nidplan planners lists them) on top of each layer's
-// own; --planners aico runs AICO alone.
+// own; --planners aico runs AICO alone. --variant adds a layer: the fast one with the AICO
+// settings given changed (e.g. cold:warm_start=0, the fast layer before its warm start), so that
+// old and new run side by side in one run.
 // Runs with either write their files only to an --out given with them.
 //
 // Each time is the median of K runs (same seed: the planners are deterministic given it), as
@@ -87,6 +90,11 @@ int main(int argc, char** argv) {
   app.add_option("--aico", aico_assignments, "an AICO option NAME=VALUE over each layer's own")
       ->allow_extra_args(false);
   app.add_option("--ompl", ompl_assignments, "an OMPL option NAME=VALUE")->allow_extra_args(false);
+  std::vector<std::string> variant_texts;
+  app.add_option("--variant", variant_texts,
+                 "LABEL:NAME=VALUE[,NAME=VALUE...]: the fast layer with these AICO settings "
+                 "changed, as one more layer (repeatable)")
+      ->allow_extra_args(false);
   app.add_option("--planners", planners_option, "aico: AICO alone")->check(CLI::IsMember({"aico"}));
   app.add_option("--layers", layers, "the motion layers compared")
       ->capture_default_str()
@@ -119,6 +127,28 @@ int main(int argc, char** argv) {
   };
   if (!applySettings("--aico", aico_assignments) || !applySettings("--ompl", ompl_assignments))
     return bench::kBadOptions;
+  std::vector<std::pair<std::string, std::vector<std::string>>> variants;
+  for (const std::string& text : variant_texts) {
+    const std::size_t colon = text.find(':');
+    std::vector<std::string> settings;
+    for (std::size_t from = colon + 1; colon != std::string::npos && from <= text.size();) {
+      const std::size_t comma = std::min(text.find(',', from), text.size());
+      settings.push_back(text.substr(from, comma - from));
+      from = comma + 1;
+    }
+    motion::AicoOptions check;
+    try {
+      if (colon == 0 || colon == std::string::npos)
+        throw util::InputError("expected LABEL:NAME=VALUE[,NAME=VALUE...]");
+      for (const std::string& s : settings)
+        check.parameters().setFromString(s);
+    } catch (const util::InputError& e) {
+      std::fprintf(stderr, "--variant %s: %s\n", text.c_str(), e.what());
+      return bench::kBadOptions;
+    }
+    variants.push_back({text.substr(0, colon), settings});
+    custom = true;
+  }
   // the command as run, for the results' heading
   std::string command = "build/bench/motion_planners";
   for (int i = 1; i < argc; ++i)
@@ -137,9 +167,17 @@ int main(int argc, char** argv) {
     motion::AicoOptions fast;
     fast.gauss_newton = 1;
     fast.proximity_spheres = 0.003;
+    fast.warm_start = 1;
     for (const std::string& s : aico_settings)
       fast.parameters().setFromString(s);
     layer_options.push_back({"fast", fast});
+    // each variant: the fast layer with some settings changed, for old against new in one run
+    for (const auto& [label, settings] : variants) {
+      motion::AicoOptions v = fast;
+      for (const std::string& s : settings)
+        v.parameters().setFromString(s);
+      layer_options.push_back({label, v});
+    }
   }
   struct Row {
     std::string layer, scenario, planner, produced;
@@ -217,10 +255,11 @@ int main(int argc, char** argv) {
                    std::to_string(repeats) +
                    " runs per scenario; wall-clock and the thread's CPU time.\n\n"
                    "| layer | planner | success | median time | median CPU | mean time | median "
-                   "time, grasps | mean length (successes) |\n|---|---|---|---|---|---|---|---|\n";
+                   "time, grasps | median CPU, grasps | mean length (successes) |\n"
+                   "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [layer, layer_aico] : layer_options)
     for (const motion::MotionPlannerEntry& pl : motion::motionPlannerRegistry()) {
-      std::vector<double> wall, cpu, grasp;
+      std::vector<double> wall, cpu, grasp, grasp_cpu;
       int ok = 0;
       double len = 0.0, mean = 0.0;
       for (const Row& r : rows) {
@@ -229,8 +268,10 @@ int main(int argc, char** argv) {
         wall.push_back(r.time.wall);
         cpu.push_back(r.time.cpu);
         mean += r.time.wall;
-        if (r.scenario.rfind("grasp", 0) == 0)
+        if (r.scenario.rfind("grasp", 0) == 0) {
           grasp.push_back(r.time.wall);
+          grasp_cpu.push_back(r.time.cpu);
+        }
         if (r.success) {
           ++ok;
           len += r.length;
@@ -241,7 +282,7 @@ int main(int argc, char** argv) {
       mean /= static_cast<double>(wall.size());
       md += "| " + layer + " | " + pl.name + " | " + std::to_string(ok) + "/" +
             std::to_string(wall.size()) + " | " + ms(median(wall)) + " | " + ms(median(cpu)) +
-            " | " + ms(mean) + " | " + ms(median(grasp)) + " | " +
+            " | " + ms(mean) + " | " + ms(median(grasp)) + " | " + ms(median(grasp_cpu)) + " | " +
             number(ok ? len / ok : 0.0, "%.2f") + " rad |\n";
     }
   md +=

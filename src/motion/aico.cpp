@@ -7,6 +7,7 @@
 
 #include "aico_gauss_newton.h"
 #include "nidplan/motion/aico_messages.h"
+#include "nidplan/motion/aico_warm_start.h"
 
 namespace nidplan::motion {
 
@@ -44,6 +45,10 @@ util::ParameterSet aicoParameters(Options& o) {
             "0: collision cost on the exact shapes (FCL); > 0: links covered by spheres sticking "
             "out at most this far (m), closed-form distances",
             &o.proximity_spheres, 0.0, 0.05);
+  s.declare("warm_start",
+            "1: start from the tasks solved by inverse kinematics at the ends of their windows "
+            "and at T, joined by straight lines; 0: from q_0 held still",
+            &o.warm_start, 0, 1);
   return s;
 }
 
@@ -181,6 +186,14 @@ AicoResult Aico::solve(KinematicWorld& world, const MotionProblem& problem,
   problem.check();
   ProximityGeometry geometry(world, options_.proximity_spheres);
   const int n = problem.dof(), T = problem.horizon;
+  if (initial.size() == 0 && options_.warm_start) {
+    const WarmStart warm = warmStart(world, problem, options_);
+    AicoOptions cold = options_;
+    cold.warm_start = 0;  // a warm start that collides: from q_0 held still
+    AicoResult result = Aico(cold).solve(world, problem, warm.trajectory);
+    result.task_evaluations += warm.evaluations;
+    return result;
+  }
   Eigen::MatrixXd start = initial.size() == 0
                               ? Eigen::MatrixXd(problem.start.transpose().replicate(T + 1, 1))
                               : initial;

@@ -24,14 +24,12 @@ std::vector<int> viaTimes(const MotionProblem& problem) {
   return times;
 }
 
-bool configurationAt(KinematicWorld& world, const MotionProblem& problem, int t,
-                     const Eigen::VectorXd& from, const AicoOptions& options, std::uint64_t seed,
-                     int restarts, Eigen::VectorXd* q) {
-  // One step with the tasks of step t at its end, and a weak step metric.
+MotionProblem stepProblem(const MotionProblem& problem, int t, const Eigen::VectorXd& from,
+                          double metric_scale) {
   MotionProblem ik;
   ik.horizon = 1;
   ik.start = from;
-  ik.step_metric = 1e-3 * problem.step_metric;
+  ik.step_metric = metric_scale * problem.step_metric;
   for (const Task& task : problem.tasks) {
     if (task.precisions[t] <= 0)
       continue;
@@ -40,6 +38,14 @@ bool configurationAt(KinematicWorld& world, const MotionProblem& problem, int t,
     at.precisions = Eigen::Vector2d(0.0, task.precisions[t]);
     ik.tasks.push_back(at);
   }
+  return ik;
+}
+
+bool configurationAt(KinematicWorld& world, const MotionProblem& problem, int t,
+                     const Eigen::VectorXd& from, const AicoOptions& options, std::uint64_t seed,
+                     int restarts, Eigen::VectorXd* q) {
+  // One step with the tasks of step t at its end, and a weak step metric.
+  const MotionProblem ik = stepProblem(problem, t, from);
   AicoOptions o = options;
   o.max_iterations = std::max(o.max_iterations, 200);
   util::Rng rng(seed);

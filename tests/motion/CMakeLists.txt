@@ -5,6 +5,7 @@ nidplan_test(test_motion_collision SOURCES collision_world_test.cpp DEPENDS nidp
 nidplan_test(test_motion_scene_contacts SOURCES scene_contacts_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_task_maps SOURCES task_maps_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_aico SOURCES aico_test.cpp DEPENDS nidplan::motion)
+nidplan_test(test_motion_aico_warm_start SOURCES aico_warm_start_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_measures SOURCES trajectory_measures_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_ompl SOURCES ompl_fallback_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_primitives SOURCES motion_primitive_test.cpp DEPENDS nidplan::motion)

@@ -32,6 +32,10 @@ struct AicoOptions {
   // The geometry of the proximity task maps: 0, the exact shapes (FCL's GJK); > 0, the links
   // covered by spheres sticking out at most this far (m), with closed-form distances.
   double proximity_spheres = 0.0;
+  // The first trajectory when the caller gives none: 0, q_0 held for all t; 1, the tasks solved
+  // by inverse kinematics at the end of each task window and at T, joined by straight lines in
+  // joint space (aico_warm_start.h).
+  int warm_start = 0;
 
   /// The settings by name with their ranges, bound to this instance (which must outlive the
   /// set; not to a temporary): --aico NAME=VALUE and `nidplan planners` read them.

@@ -19,6 +19,12 @@ namespace nidplan::motion {
 /// and off at T. Sorted, without repeats; empty for a problem whose tasks all hold to the end.
 std::vector<int> viaTimes(const MotionProblem& problem);
 
+/// The tasks as they stand at step t (their targets and precisions at t) as a problem of one
+/// step from `from`, its step metric the problem's scaled by `metric_scale` (weak: it keeps the
+/// solution near `from`). Solving it is inverse kinematics.
+MotionProblem stepProblem(const MotionProblem& problem, int t, const Eigen::VectorXd& from,
+                          double metric_scale = 1e-3);
+
 /// Solves the tasks as they stand at step t (their targets and precisions at t) in one step
 /// from `from`, with a weak step metric that keeps the solution near it: inverse kinematics.
 /// Limited joints are clamped into their limits and continuous ones wrapped. Tries `restarts`
