@@ -14,9 +14,9 @@ namespace {
 // side of a contact. Measured over the 18 shipped scenarios: with no contact allowed the
 // warm-started grasp_3 (0.7 mm) starts cold and fails; allowing 6 mm, home_4 (1.4 mm) takes 27
 // iterations instead of 20.
-bool entersABody(KinematicWorld& world, const Eigen::MatrixXd& trajectory) {
+bool entersABody(KinematicWorld& world, const Eigen::MatrixXd& trajectory, int from, int to) {
   std::vector<std::pair<BodyPair, Proximity>> contacts;
-  for (int t = 1; t < trajectory.rows(); ++t) {
+  for (int t = from; t <= to; ++t) {
     world.setConfiguration(trajectory.row(t).transpose());
     world.closePairs(-kWarmStartDepth, contacts);
     if (!contacts.empty())
@@ -49,11 +49,14 @@ WarmStart warmStart(KinematicWorld& world, const MotionProblem& problem,
       const double f = static_cast<double>(s - t_from) / (t - t_from);
       out.trajectory.row(s) = ((1.0 - f) * from + f * to).transpose();
     }
+    // a stretch through a body refuses the whole, before the next solve
+    if (entersABody(world, out.trajectory, t_from + 1, t)) {
+      out.trajectory.resize(0, 0);
+      return out;
+    }
     from = to;
     t_from = t;
   }
-  if (entersABody(world, out.trajectory))
-    out.trajectory.resize(0, 0);
   return out;
 }
 
