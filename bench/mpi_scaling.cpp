@@ -10,6 +10,8 @@
 //
 //   build/bench/mpi_scaling [--candidates N] [--evaluations N] [--repeats N] [--out DIR]
 //   (it starts `mpirun -np 2 mpi_scaling --round-trip` itself for the round trip)
+//   build/bench/mpi_scaling --model-from bench/results/mpi_scaling.csv [--ran-fraction F]
+//   (the model again from an earlier run's measurements, measuring nothing)
 
 #include <algorithm>
 #include <atomic>
@@ -18,8 +20,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
 #include <numeric>
 #include <queue>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <tuple>
@@ -52,7 +56,9 @@ struct Options {
   std::size_t evaluations = 81;  // of the timed tuning trial
   int repeats = 2;
   int round_trips = 2000;
-  bool round_trip = false;  // this process is a rank of the round trip's mpirun
+  bool round_trip = false;     // this process is a rank of the round trip's mpirun
+  std::string model_from;      // a results CSV whose measurements the model is made from again
+  double ran_fraction = -1.0;  // with model_from, where its CSV has no capping row
   std::string out = kSource + "/bench/results";
 };
 
@@ -192,6 +198,14 @@ struct SpeedUp {
   std::string command;
 };
 
+// The tuning trial's command as the results give it.
+std::string tuneCommand(const Options& o) {
+  return "nidplan tune primitives/grasp_cylinder.yaml --scenarios primitives/scenarios/grasp_"
+         "{1..6}.yaml --evaluations " +
+         std::to_string(o.evaluations) +
+         " --restarts 1 --lambda 40 --motion-planner aico --threads 1";
+}
+
 // The tuning trial: `nidplan tune` on the grasp, CMA(1+40), one restart, six scenarios.
 SpeedUp speedUp(const Options& o) {
   const fs::path dir = fs::temp_directory_path() / "nidplan-mpi-scaling";
@@ -200,10 +214,7 @@ SpeedUp speedUp(const Options& o) {
   for (int k = 1; k <= 6; ++k)
     scenarios += " " + kSource + "/primitives/scenarios/grasp_" + std::to_string(k) + ".yaml";
   SpeedUp s;
-  s.command =
-      "nidplan tune primitives/grasp_cylinder.yaml --scenarios primitives/scenarios/grasp_"
-      "{1..6}.yaml --evaluations " +
-      std::to_string(o.evaluations) + " --restarts 1 --lambda 40 --motion-planner aico --threads 1";
+  s.command = tuneCommand(o);
   const std::string tune = std::string(NIDPLAN_BINARY) + " tune " + kSource +
                            "/primitives/grasp_cylinder.yaml --scenarios" + scenarios +
                            " --evaluations " + std::to_string(o.evaluations) +
@@ -248,6 +259,49 @@ struct Measured {
   double generation = 0.0;                  // the search's own seconds per generation
   double ran_fraction = 1.0;                // with capping
 };
+
+// The measurements of an earlier run, read back from its results CSV (what main writes): the
+// model made again from them without measuring, e.g. on a loaded machine from an idle one's.
+bool readMeasurements(const std::string& file, Measured& m, SpeedUp& s, double& trip_p90) {
+  std::istringstream in(readOrEmpty(file));
+  std::string line;
+  bool trip = false, generation = false;
+  m.trials.assign(std::size(kPrimitives), {});
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::istringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');)
+      f.push_back(cell);
+    if (f.size() < 4 || f[0] == "model" || f[0] == "kind")
+      continue;
+    auto value = [&](std::size_t i) {
+      return i < f.size() && !f[i].empty() ? std::stod(f[i]) : 0.0;
+    };
+    if (f[0] == "trial") {
+      for (std::size_t p = 0; p < std::size(kPrimitives); ++p)
+        if (f[1] == kPrimitives[p])
+          m.trials[p].push_back(value(3));
+    } else if (f[0] == "round_trip") {
+      m.round_trip = value(3);
+      trip_p90 = value(4);
+      m.dispatch = value(5);
+      trip = true;
+    } else if (f[0] == "generation") {
+      m.generation = value(3);
+      generation = true;
+    } else if (f[0] == "speedup") {
+      s.one = {value(3)};
+      s.two = {value(4)};
+      s.threads = {value(5)};
+    } else if (f[0] == "capping") {
+      s.ran_fraction = value(3);
+    }
+  }
+  for (const auto& t : m.trials)
+    if (t.empty())
+      return false;
+  return trip && generation && !s.one.empty();
+}
 
 using Generation = std::vector<std::vector<double>>;  // its candidates' chains of runs
 
@@ -331,6 +385,27 @@ struct ModelRow {
 
 enum class Layout { OneAfterAnother, SideBySide, RestartsAtOnce };
 
+// The cores of runs side by side in proportion to their work, at least one each, that add up
+// to `cores` (largest remainders): shares rounded one by one may add up to more cores than
+// there are, which made efficiencies above 100%.
+std::vector<std::size_t> coreShares(const std::vector<double>& work, std::size_t cores) {
+  const double all = std::accumulate(work.begin(), work.end(), 0.0);
+  const std::size_t spare = cores - std::min(cores, work.size());  // beyond one each
+  std::vector<std::size_t> share(work.size(), 1);
+  std::vector<std::pair<double, std::size_t>> remainder;
+  std::size_t given = 0;
+  for (std::size_t r = 0; r < work.size(); ++r) {
+    const double exact = static_cast<double>(spare) * work[r] / all;
+    share[r] += static_cast<std::size_t>(exact);
+    given += static_cast<std::size_t>(exact);
+    remainder.emplace_back(exact - std::floor(exact), r);
+  }
+  std::sort(remainder.rbegin(), remainder.rend());
+  for (std::size_t i = 0; given < spare; ++i, ++given)
+    ++share[remainder[i].second];
+  return share;
+}
+
 // The full chapter V tuning: 3 primitives x 2 optimizers, each 10 restarts x 50 generations.
 // One after another: each run on all the cores. Side by side: the six runs at once, each its
 // own mpirun on a share of the cores in proportion to its work. Restarts at once (what tune
@@ -355,12 +430,9 @@ ModelRow model(const Measured& m, std::size_t cores, bool capping, Layout layout
     all += work[r];
   }
   double wall = 0.0, rank0 = 0.0;
+  const std::vector<std::size_t> shares = coreShares(work, cores);
   for (std::size_t r = 0; r < 6; ++r) {
-    const auto share = layout == Layout::OneAfterAnother
-                           ? cores
-                           : std::max<std::size_t>(
-                                 1, static_cast<std::size_t>(
-                                        std::lround(static_cast<double>(cores) * work[r] / all)));
+    const std::size_t share = layout == Layout::OneAfterAnother ? cores : shares[r];
     if (layout == Layout::RestartsAtOnce)
       span[r] = streamsTime(runs[r], share, m);
     else
@@ -404,6 +476,12 @@ int main(int argc, char** argv) {
       ->check(cli::kPositive);
   app.add_option("--round-trips", o.round_trips, "round trips timed")->check(cli::kPositive);
   app.add_flag("--round-trip", o.round_trip, "be a rank of the round trip (under mpirun -np 2)");
+  app.add_option("--model-from", o.model_from,
+                 "make the model again from the measurements of this results CSV, measuring "
+                 "nothing");
+  app.add_option("--ran-fraction", o.ran_fraction,
+                 "with --model-from: the share of scenario runs capping ran, for a CSV without it")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--out", o.out, "results folder");
   if (const auto exit_code = bench::parseOptions(app, argc, argv))
     return *exit_code;
@@ -411,25 +489,39 @@ int main(int argc, char** argv) {
     return roundTrip(o);
 
   Measured m;
-  for (const char* p : kPrimitives) {
-    m.trials.push_back(trialSeconds(p, o.candidates));
-    std::fprintf(stderr, "%s: %zu runs, median %.1f ms\n", p, m.trials.back().size(),
-                 1e3 * bench::median(m.trials.back()));
-  }
-  m.generation = generationSeconds();
-  const std::string self = fs::canonical("/proc/self/exe").string();
-  const std::string trip_file = (fs::temp_directory_path() / "nidplan-mpi-trip.txt").string();
-  const auto trip =
-      timed(std::string(NIDPLAN_MPIRUN) + " --allow-run-as-root -np 2 " + self +
-            " --round-trip --round-trips " + std::to_string(o.round_trips) + " >" + trip_file);
+  SpeedUp s;
   double trip_p90 = 0.0;
-  if (trip.second != 0 || std::sscanf(readOrEmpty(trip_file).c_str(), "%lf %lf %lf", &m.round_trip,
-                                      &trip_p90, &m.dispatch) != 3) {
-    std::fprintf(stderr, "mpi_scaling: the round trip under mpirun failed\n");
-    return 1;
+  if (!o.model_from.empty()) {
+    if (!readMeasurements(o.model_from, m, s, trip_p90)) {
+      std::fprintf(stderr,
+                   "mpi_scaling: %s holds no trial, round trip, generation and speed-up "
+                   "rows\n",
+                   o.model_from.c_str());
+      return 1;
+    }
+    if (o.ran_fraction >= 0.0)
+      s.ran_fraction = o.ran_fraction;
+    s.command = tuneCommand(o);
+  } else {
+    for (const char* p : kPrimitives) {
+      m.trials.push_back(trialSeconds(p, o.candidates));
+      std::fprintf(stderr, "%s: %zu runs, median %.1f ms\n", p, m.trials.back().size(),
+                   1e3 * bench::median(m.trials.back()));
+    }
+    m.generation = generationSeconds();
+    const std::string self = fs::canonical("/proc/self/exe").string();
+    const std::string trip_file = (fs::temp_directory_path() / "nidplan-mpi-trip.txt").string();
+    const auto trip =
+        timed(std::string(NIDPLAN_MPIRUN) + " --allow-run-as-root -np 2 " + self +
+              " --round-trip --round-trips " + std::to_string(o.round_trips) + " >" + trip_file);
+    if (trip.second != 0 || std::sscanf(readOrEmpty(trip_file).c_str(), "%lf %lf %lf",
+                                        &m.round_trip, &trip_p90, &m.dispatch) != 3) {
+      std::fprintf(stderr, "mpi_scaling: the round trip under mpirun failed\n");
+      return 1;
+    }
+    fs::remove(trip_file);
+    s = speedUp(o);
   }
-  fs::remove(trip_file);
-  const SpeedUp s = speedUp(o);
   m.ran_fraction = s.ran_fraction;
 
   // the tables
@@ -441,7 +533,11 @@ int main(int argc, char** argv) {
   std::snprintf(load_text, sizeof load_text,
                 "Load average over the last minute as the runs ended: %.2f on %u cores.\n\n", load,
                 std::thread::hardware_concurrency());
-  std::string md = load_text;
+  std::string md =
+      o.model_from.empty()
+          ? std::string(load_text)
+          : "The measurements are those of " + o.model_from +
+                ", read back, not measured again; the model is made from them now.\n\n";
   md += "One scenario run, CPU seconds of one core (the expert and " +
         std::to_string(o.candidates) +
         " candidates uniform in the box on each of 6 scenarios):\n\n"
@@ -473,18 +569,24 @@ int main(int argc, char** argv) {
   csv += "generation,,1," + fmt("%.6g", m.generation) + ",,\n";
   const double one = bench::median(s.one), two = bench::median(s.two),
                threads = bench::median(s.threads);
-  md += "One tuning trial, `" + s.command + "` (medians of " + std::to_string(o.repeats) +
-        ", run in turn):\n\n| run | wall [s] | speed-up |\n|---|---|---|\n"
+  md += "One tuning trial, `" + s.command + "`" +
+        (o.model_from.empty() ? " (medians of " + std::to_string(o.repeats) + ", run in turn)"
+                              : " (as " + o.model_from + " has it)") +
+        ":\n\n| run | wall [s] | speed-up |\n|---|---|---|\n"
         "| one process, 1 thread | " +
         fmt("%.1f", one) + " | 1.00 |\n| `mpirun -np 2`, 1 thread each | " + fmt("%.1f", two) +
         " | " + fmt("%.2f", one / two) + " |\n| one process, `--threads 2` | " +
         fmt("%.1f", threads) + " | " + fmt("%.2f", one / threads) + " |\n\n" +
-        (s.same ? "The log, checkpoint, summary and precisions of all three are the same bytes."
-                : "THE FILES DIFFER between the runs.") +
+        (!o.model_from.empty() ? std::string("As the earlier run measured them.")
+         : s.same
+             ? std::string(
+                   "The log, checkpoint, summary and precisions of all three are the same bytes.")
+             : std::string("THE FILES DIFFER between the runs.")) +
         " Capping ran " + fmt("%.0f", 100.0 * s.ran_fraction) +
         "% of the candidates' scenario runs.\n\n";
   csv += "speedup,tune,2," + fmt("%.6g", one) + "," + fmt("%.6g", two) + "," +
          fmt("%.6g", threads) + "\n";
+  csv += "capping,tune,1," + fmt("%.6g", s.ran_fraction) + ",,\n";
 
   md +=
       "Model of the full chapter V tuning (3 primitives x CMA and MC x 10 restarts x 2000 "

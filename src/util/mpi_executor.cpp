@@ -1,11 +1,13 @@
 #include "mpi_executor.h"
 
 #include <mpi.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <cstdio>
 #include <deque>
 #include <iterator>
 #include <list>
@@ -25,12 +27,35 @@ namespace {
 enum Tag : int { kHello = 1, kTrial = 2, kResult = 3, kStop = 4 };
 
 // MPI's own waits spin on a core; a trial takes milliseconds to seconds, so the messengers
-// poll MPI every kPoll when idle and leave the cores to the trials, and are woken at once by
-// what their own threads have to send.
+// poll MPI every kPoll, and only while a message can come, and leave the cores to the trials
+// otherwise; their own threads wake them at once with what they have to send.
 constexpr std::chrono::microseconds kPoll(200);
 
+// The cores this rank may run on: mpirun binds each rank to one core (with 2 ranks or fewer)
+// or to one socket by default, whatever the machine has.
+std::size_t usableCores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0)
+    return std::max<std::size_t>(1, std::thread::hardware_concurrency());
+  return static_cast<std::size_t>(std::max(1, CPU_COUNT(&set)));
+}
+
+// 0: one thread per usable core. More threads than this rank's cores share them, which mpirun's
+// default binding does to `--threads` without a word: said on stderr, once per rank.
 std::size_t threadsOf(std::size_t threads) {
-  return threads ? threads : std::max<std::size_t>(1, std::thread::hardware_concurrency());
+  const std::size_t cores = usableCores();
+  if (threads > cores && cores < std::thread::hardware_concurrency() && mpiCluster().size > 1) {
+    static const bool said = [&] {
+      std::fprintf(stderr,
+                   "nidplan: rank %d runs %zu trial threads on the %zu core%s mpirun bound it "
+                   "to: start it with mpirun --bind-to none (docs/cluster.md)\n",
+                   mpiCluster().rank, threads, cores, cores == 1 ? "" : "s");
+      return true;
+    }();
+    (void)said;
+  }
+  return threads ? threads : cores;
 }
 
 // Messages on their way: sent without blocking, so that two ranks sending each other a message
@@ -50,6 +75,7 @@ class Outbox {
       m = done ? pending_.erase(m) : std::next(m);
     }
   }
+  bool empty() const { return pending_.empty(); }
   void flush() {
     for (auto& m : pending_)
       MPI_Wait(&m.first, MPI_STATUS_IGNORE);
@@ -174,7 +200,11 @@ class MpiExecutor : public TrialExecutor {
       }
       if (stop_ && queue_.empty() && sent_.empty())
         break;
-      if (!busy)
+      // with no trial on a worker no result can come, and MPI need not be polled until this
+      // process has a trial to send; otherwise every kPoll
+      if (!busy && sent_.empty() && outbox_.empty())
+        wake_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+      else if (!busy)
         wake_.wait_for(lock, kPoll, [&] { return stop_ || !queue_.empty(); });
     }
     for (int r = 1; r < mpiCluster().size; ++r)
@@ -236,6 +266,7 @@ void serveTrials(std::size_t threads, const TrialFunction& trial) {
   std::mutex mutex;
   std::condition_variable wake, sent;       // a trial for the threads; a result for the messenger
   std::deque<std::string> inbox, finished;  // trials as sent; results to send
+  std::uint64_t held = 0;                   // trials received whose result is not yet sent
   bool stop = false;
   Outbox mail;
   std::vector<std::thread> threads_here;
@@ -274,6 +305,7 @@ void serveTrials(std::size_t threads, const TrialFunction& trial) {
       stopped = status.MPI_TAG == kStop;
       if (!stopped) {
         std::lock_guard<std::mutex> lock(mutex);
+        ++held;
         inbox.push_back(std::move(message));
         wake.notify_one();
       }
@@ -282,8 +314,14 @@ void serveTrials(std::size_t threads, const TrialFunction& trial) {
     std::deque<std::string> results;
     {
       std::unique_lock<std::mutex> lock(mutex);
-      if (!busy && finished.empty())
+      // rank 0 sends a trial only to a thread that is free, and stop only when it holds no
+      // trial here: with every thread busy nothing can come, and MPI need not be polled (its
+      // wakes would take the trials' cores) until a result is to be sent
+      if (!busy && finished.empty() && held == count && mail.empty())
+        sent.wait(lock, [&] { return !finished.empty(); });
+      else if (!busy && finished.empty())
         sent.wait_for(lock, kPoll, [&] { return !finished.empty(); });
+      held -= finished.size();
       results.swap(finished);
     }
     for (const std::string& r : results)

@@ -16,9 +16,11 @@ extern "C" void askToStop(int signal) {
   // either signal again ends the program at once (signal() is async-signal-safe in POSIX)
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  std::signal(SIGUSR1, SIG_DFL);
   // write() is async-signal-safe, stdio is not
   static const char kSaid[] =
-      "nidplan: stopping at the next checkpoint (another SIGINT or SIGTERM stops at once)\n";
+      "nidplan: stopping at the next checkpoint (another SIGINT, SIGTERM or SIGUSR1 stops at "
+      "once)\n";
   const ssize_t written = ::write(STDERR_FILENO, kSaid, sizeof kSaid - 1);
   (void)written;
 }
@@ -35,6 +37,10 @@ void installStopHandlers() {
   action.sa_flags = SA_RESTART;  // a read or write under way goes on
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  // mpirun forwards SIGUSR1 to every rank and goes on, where it kills the ranks a second after
+  // forwarding SIGTERM (docs/cluster.md): the one signal that reaches rank 0 under mpirun and
+  // leaves it the time to reach its checkpoint
+  sigaction(SIGUSR1, &action, nullptr);
 }
 
 int stopSignal() {
@@ -46,6 +52,8 @@ std::string signalName(int signal) {
     return "SIGINT";
   if (signal == SIGTERM)
     return "SIGTERM";
+  if (signal == SIGUSR1)
+    return "SIGUSR1";
   return "signal " + std::to_string(signal);
 }
 

@@ -1,7 +1,8 @@
 // The commands under mpirun (docs/cluster.md). `tune`: the same files, byte for byte, for one
 // process without mpirun and for 2 and 3 ranks with 1 and 2 threads each; a worker rank or the
 // whole job killed mid-run leaves the last checkpoint, from which --resume on another number of
-// ranks (or without mpirun) ends with the uninterrupted run's files. `evaluate` and
+// ranks (or without mpirun) ends with the uninterrupted run's files; SIGUSR1 to mpirun or
+// SIGTERM to rank 0 stops the job at its next checkpoint with exit code 4. `evaluate` and
 // `export-rules`: the one process's files on 3 ranks; any other command is refused. Skipped,
 // saying why, in a build without MPI or on a machine without mpirun.
 
@@ -171,6 +172,35 @@ TEST_F(MpiTune, AJobKilledMidRunThenResumedWithoutMpirunEndsAsTheUninterruptedRu
   const std::string out = folder("job-killed");
   killMidRun(out, 2, 0);
   const auto r = nidplan::testing::runNidplan(kTune + " --threads 2 --resume --out " + out);
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  EXPECT_EQ(folderFiles(out), *reference_);
+  fs::remove_all(out);
+}
+
+// mpirun forwards SIGUSR1 to every rank and waits for them: rank 0 stops at its next
+// checkpoint and exits 4, and so does the job; resumed on 3 ranks it ends as the uninterrupted
+// run. SIGTERM to rank 0 alone does the same (SIGTERM to mpirun kills the ranks a second later).
+TEST_F(MpiTune, SigusrToMpirunOrSigtermToRankZeroStopsAtTheNextCheckpointWithExitFour) {
+  const std::string out = folder("signalled");
+  for (const bool to_mpirun : {false, true}) {
+    fs::remove_all(out);
+    nidplan::testing::BackgroundNidplan job(kTune + " --threads 1 --out " + out, mpirun(2));
+    ASSERT_TRUE(job.waitForFile(out + "/checkpoint-cma.json")) << job.err();
+    pid_t target = to_mpirun ? job.pid() : -1;
+    while (target < 0 && job.pid() > 0)
+      target = rankOf(job.pid(), 0);
+    ASSERT_GT(target, 0) << "rank 0 not found";
+    ASSERT_EQ(::kill(target, to_mpirun ? SIGUSR1 : SIGTERM), 0);
+    EXPECT_EQ(job.waitForExit(), 4) << job.err();
+    EXPECT_NE(job.err().find(std::string("stopped by ") + (to_mpirun ? "SIGUSR1" : "SIGTERM") +
+                             ": " + out + "/checkpoint-cma.json holds the run so far: the same " +
+                             "command with --resume continues it"),
+              std::string::npos)
+        << job.err();
+    EXPECT_FALSE(fs::exists(out + "/summary.md")) << "the run ended before the signal";
+  }
+  const auto r = nidplan::testing::runCommand(mpirun(3) + NIDPLAN_BINARY + " " + kTune +
+                                              " --threads 1 --resume --out " + out);
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
   EXPECT_EQ(folderFiles(out), *reference_);
   fs::remove_all(out);

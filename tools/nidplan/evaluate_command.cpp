@@ -35,7 +35,7 @@ int run(const EvaluateOptions& o) {
                      s.primitive_file);
   s.tuned_file = tuned.file;
   s.trial = o.motion.trialSettings(s.planner, o.motion_only);
-  util::installStopHandlers();  // SIGINT, SIGTERM: stop at the next checkpoint
+  util::installStopHandlers();  // SIGINT, SIGTERM, SIGUSR1: stop at the next checkpoint
   // what this call runs, so that a resume is told from an evaluation started over
   const tuning::NoiseEvaluationResult r =
       tuning::evaluateUnderNoise(s, [](std::size_t to_run, std::size_t total) {

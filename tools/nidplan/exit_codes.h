@@ -9,7 +9,7 @@ enum ExitCode : int {
   kNotSolved = 1,      // it ran, but the goal was missed in at least one trial
   kInputError = 2,     // a malformed or inconsistent input file, or a bad option
   kInternalError = 3,  // a bug: please report it with the command line
-  kInterrupted = 4,    // stopped by SIGINT or SIGTERM at a checkpoint, to be resumed
+  kInterrupted = 4,    // stopped by SIGINT, SIGTERM or SIGUSR1 at a checkpoint, to be resumed
 };
 
 struct ExitCodeDoc {
@@ -31,8 +31,8 @@ inline constexpr ExitCodeDoc kExitCodeDocs[] = {
      "nothing was written"},
     {kInternalError, "internal error: a bug; please report it with the command line"},
     {kInterrupted,
-     "interrupted: `tune`, `evaluate` or `export-rules` stopped by SIGINT or SIGTERM at its next "
-     "checkpoint, "
+     "interrupted: `tune`, `evaluate` or `export-rules` stopped by SIGINT, SIGTERM or SIGUSR1 "
+     "(under mpirun: SIGUSR1 to mpirun, or SIGTERM to rank 0) at its next checkpoint, "
      "which stderr names (the same command with `--resume` continues it; a second signal ends "
      "the program at once); nothing else was written"},
 };

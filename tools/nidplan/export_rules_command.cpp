@@ -40,7 +40,7 @@ int run(const ExportOptions& o) {
   s.target = o.in_place ? s.domain + "/rules.dat" : o.out;
   bool header = false;
   std::size_t runs = 0, unstable = 0;
-  util::installStopHandlers();  // SIGINT, SIGTERM: stop at the next checkpoint
+  util::installStopHandlers();  // SIGINT, SIGTERM, SIGUSR1: stop at the next checkpoint
   agent::exportRules(s, [&](const agent::MeasuredRate& r) {
     if (!header)
       std::printf("%-16s %-36s %8s %6s %9s\n", "action", "desired outcome", "runs", "s",

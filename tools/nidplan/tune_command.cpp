@@ -187,7 +187,7 @@ int run(const TuneOptions& o) {
                                  return view::tuneReportPage(s, r);
                                }});
   ProgressLines lines(o, o.motion_only);
-  util::installStopHandlers();  // SIGINT, SIGTERM: stop at the next checkpoint
+  util::installStopHandlers();  // SIGINT, SIGTERM, SIGUSR1: stop at the next checkpoint
   const tuning::TuneExperimentResult r = tuning::runTuneExperiment(s, &lines);
   if (util::isClusterWorker())
     return kSolved;  // it ran rank 0's trials; rank 0 prints and writes (docs/cluster.md)

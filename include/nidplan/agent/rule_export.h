@@ -55,7 +55,7 @@ bool scenarioIsFor(const motion::MotionPrimitive& primitive, const motion::Scene
 /// the domain, or one of settings.scenarios that no primitive is for (at its file); util::IoError
 /// for a target that cannot be written or is one of the inputs (other than the domain's rules.dat).
 /// With `resume`, the rates the checkpoint holds are taken as measured (util::InputError for a
-/// checkpoint that is missing, damaged or of other settings); SIGINT and SIGTERM, when
+/// checkpoint that is missing, damaged or of other settings); SIGINT, SIGTERM and SIGUSR1, when
 /// util::installStopHandlers() made them ask for a stop, end it with util::Interrupted after the
 /// next checkpoint.
 std::vector<MeasuredRate> exportRules(
