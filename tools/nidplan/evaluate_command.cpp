@@ -43,7 +43,7 @@ int run(const EvaluateOptions& o) {
     s.compared.push_back({c.substr(0, eq), c.substr(eq + 1)});
   }
   s.trial = o.motion.trialSettings(s.planner, o.motion_only);
-  util::installStopHandlers();  // SIGINT, SIGTERM: stop at the next checkpoint
+  util::installStopHandlers();  // SIGINT, SIGTERM, SIGUSR1: stop at the next checkpoint
   // what this call runs, so that a resume is told from an evaluation started over
   const tuning::NoiseEvaluationResult r =
       tuning::evaluateUnderNoise(s, [](std::size_t to_run, std::size_t total) {
