@@ -4,12 +4,15 @@
 // which the remaining rounds count as failures (IPPC-2008 allowed 15 minutes per problem).
 //
 //   build/bench/ippc_benchmark [--rounds 30] [--turns 100] [--budget SECONDS] [--decision SECONDS]
-//                              [--only SUBSTRING] [--out DIR]
+//                              [--only SUBSTRING] [--planners LIST] [--set NAME=VALUE]... [--out
+//                              DIR]
 //
 // Planners, each at its defaults: prada and uct (which deepen their horizons up to the turns
-// left), replan (FF-Replan), hindsight (FF-Hindsight), random. Writes a Markdown table to stdout
-// (cells: success rate / mean total reward / seconds for the rounds / mean seconds a decision)
-// and DIR/ippc.csv (default bench/results).
+// left), replan (FF-Replan), hindsight (FF-Hindsight), lrtdp (labelled RTDP), random. One planner
+// object plays all the rounds of a problem, told before each where the session stands
+// (Planner::beginRound: the round, the rounds left, the budget's seconds left). Writes a Markdown
+// table to stdout (cells: success rate / mean total reward / seconds for the rounds / mean seconds
+// a decision) and DIR/ippc.csv (default bench/results).
 
 #include <algorithm>
 #include <cstdio>
@@ -66,19 +69,22 @@ int main(int argc, char** argv) {
   app.add_option("--only", only, "the problems whose path contains SUBSTRING");
   std::string planners;
   app.add_option("--planners", planners,
-                 "comma-separated subset of prada,uct,replan,hindsight,random (default: all)")
+                 "comma-separated subset of prada,uct,replan,hindsight,lrtdp,random (default: all)")
       ->check([](const std::string& v) {
         std::size_t from = 0;
         while (from <= v.size()) {
           const std::size_t to = std::min(v.find(',', from), v.size());
           const std::string name = v.substr(from, to - from);
           if (name != "prada" && name != "uct" && name != "replan" && name != "hindsight" &&
-              name != "random")
+              name != "lrtdp" && name != "random")
             return "unknown planner '" + name + "'";
           from = to + 1;
         }
         return std::string();
       });
+  std::vector<std::string> sets;
+  app.add_option("--set", sets,
+                 "NAME=VALUE for every planner that has the parameter NAME (repeatable)");
   app.add_option("--out", out, "folder of ippc.csv")->capture_default_str();
   if (const auto exit_code = bench::parseOptions(app, argc, argv))
     return *exit_code;
@@ -93,11 +99,9 @@ int main(int argc, char** argv) {
         e.path().string().find(only) != std::string::npos)
       problems.push_back(e.path().string());
   std::sort(problems.begin(), problems.end());
-  std::vector<Contestant> contestants = {{"prada", "prada", {}},
-                                         {"uct", "uct", {}},
-                                         {"replan", "replan", {}},
-                                         {"hindsight", "hindsight", {}},
-                                         {"random", "random", {}}};
+  std::vector<Contestant> contestants = {{"prada", "prada", {}},   {"uct", "uct", {}},
+                                         {"replan", "replan", {}}, {"hindsight", "hindsight", {}},
+                                         {"lrtdp", "lrtdp", {}},   {"random", "random", {}}};
   if (!planners.empty()) {
     std::vector<Contestant> chosen;
     for (const Contestant& c : contestants)
@@ -129,6 +133,9 @@ int main(int argc, char** argv) {
         auto planner = planning::makePlanner(c.planner, task);
         for (const auto& s : c.settings)
           planner->parameters().setFromString(s);
+        for (const auto& s : sets)
+          if (planner->parameters().has(s.substr(0, s.find('='))))
+            planner->parameters().setFromString(s);
         planning::TrialSettings ts;
         ts.trials = 1;
         ts.max_steps = turns;
@@ -142,6 +149,9 @@ int main(int argc, char** argv) {
           if (clock.seconds() > budget)
             break;  // out of time: the rest are failures
           ts.seed = util::Rng::derive(1234, r);
+          ts.first_round = r;  // the planner keeps its knowledge across the rounds
+          ts.session_rounds = rounds;
+          ts.session_seconds = budget - clock.seconds();
           const planning::TrialResults tr =
               planning::runTrials(task, *planner, conv.domain.state, ts);
           ++done;

@@ -133,6 +133,12 @@ RoundRecord Session::playRound(int round, bool& session_over, SessionSummary& su
     r.time_left_ms = integer(init, "time-left");
   const util::Stopwatch round_clock;
   r.seed = util::Rng::derive(settings_.seed, static_cast<std::uint64_t>(round));
+  planning::Round where;
+  where.index = static_cast<std::size_t>(std::max(0, round - 1));
+  where.left = static_cast<std::size_t>(std::max(1, setting_.rounds - round + 1));
+  if (r.time_left_ms)
+    where.seconds_left = static_cast<double>(*r.time_left_ms) / 1000.0;
+  planner_.beginRound(where);
   planner_.seed(r.seed);
 
   // The server sends at most one state per turn, and one more when the turn limit is not the

@@ -1,6 +1,7 @@
 #include "nidplan/planning/registry.h"
 
 #include "nidplan/planning/hindsight.h"
+#include "nidplan/planning/lrtdp.h"
 #include "nidplan/planning/prada.h"
 #include "nidplan/planning/random_planner.h"
 #include "nidplan/planning/replan.h"
@@ -30,6 +31,11 @@ const std::vector<PlannerEntry>& plannerRegistry() {
        "FF-Hindsight (Yoon et al. 2008): sampled futures, each solved by greedy best-first "
        "search with h_FF; the action the most futures reach the goal after",
        [](const PlanningTask& t) { return std::make_unique<HindsightPlanner>(t); }},
+      {"lrtdp",
+       "Labelled RTDP (Bonet & Geffner 2003) on a stochastic shortest path with dead ends, "
+       "values first from h_FF on the all-outcomes determinization, kept across decisions and "
+       "rounds",
+       [](const PlanningTask& t) { return std::make_unique<LrtdpPlanner>(t); }},
       {"random", "baseline: a uniformly random applicable action",
        [](const PlanningTask& t) { return std::make_unique<RandomPlanner>(t); }},
   };

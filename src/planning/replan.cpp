@@ -14,6 +14,10 @@ ReplanPlanner::ReplanPlanner(const PlanningTask& task) : Planner(task) {
   params_ = util::ParameterSet(name());
   params_.declare("heuristic", "0: h_add, 1: h_FF", &heuristic_choice_, 0, 1);
   params_.declare("samples", "node expansions allowed in one search", &samples_, 1, 1e9);
+  params_.declare("min_probability",
+                  "outcomes less likely than this are left out of the determinization (0: all "
+                  "outcomes)",
+                  &min_probability_, 0, 1);
 }
 
 Decision ReplanPlanner::decide(const State& state, const Budget& budget) {
@@ -87,12 +91,13 @@ Decision ReplanPlanner::search(const State& start, const Budget& budget) {
       const Covering& c = ap.covering;
       const Rule& rule = task_->domain().rules.rules[c.rule];
       for (const Outcome& o : rule.outcomes) {
-        if (o.probability <= 0.0 || o.changes.empty())
+        if (o.probability <= 0.0 || o.changes.empty() ||
+            o.probability < min_probability_ * rule.probabilityTotal())
           continue;  // the determinization's actions
         State next = applyOutcome(s, o, c.sub, task_->domain().symbols);
         if (seen.count(next))
           continue;
-        const bool is_goal = task_->isGoal(next);
+        const bool is_goal = task_->isGoal(next) || (waypoints_ && waypoints_->count(next) > 0);
         nodes.push_back({next, static_cast<std::int64_t>(id), a});
         seen.emplace(std::move(next), nodes.size() - 1);
         if (is_goal) {
@@ -109,7 +114,10 @@ Decision ReplanPlanner::search(const State& start, const Budget& budget) {
   if (goal < 0) {
     d.status = DecisionStatus::NoSensibleAction;
     d.reason = open.empty()
-                   ? "no plan reaches the goal, even when every outcome can be chosen"
+                   ? (min_probability_ > 0.0
+                          ? "no plan reaches the goal with the outcomes of probability at least " +
+                                std::to_string(min_probability_)
+                          : "no plan reaches the goal, even when every outcome can be chosen")
                    : "the search stopped after " + std::to_string(expanded) + " expansions";
     return d;
   }

@@ -13,9 +13,17 @@ TrialResults runTrials(const PlanningTask& task, Planner& planner, const State& 
   const RuleSimulator sim(task);
   std::size_t decisions = 0;
   double decision_time = 0.0;
+  const util::Stopwatch session_clock;
+  const std::size_t session_rounds =
+      std::max(settings.session_rounds, settings.first_round + settings.trials);
   for (std::size_t k = 0; k < settings.trials; ++k) {
     TrialRecord trial;
     trial.seed = util::Rng::derive(settings.seed, 2 * k);
+    Round round;
+    round.index = settings.first_round + k;
+    round.left = session_rounds - round.index;
+    round.seconds_left = settings.session_seconds - session_clock.seconds();
+    planner.beginRound(round);
     planner.seed(trial.seed);
     util::Rng world(util::Rng::derive(settings.seed, 2 * k + 1));
     State s = start;

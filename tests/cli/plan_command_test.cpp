@@ -128,7 +128,7 @@ TEST(PlanCommand, MissingFolderAndBadOptionsAreInputErrors) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(
       r.err.find(
-          "unknown planner 'astar' (known: prada, aprada, uct, sst, replan, hindsight, random)"),
+          "unknown planner 'astar' (known: prada, aprada, uct, sst, replan, hindsight, lrtdp, random)"),
       std::string::npos)
       << r.err;
   r = run("plan " + kDomains + "desktop/p4 --discount 2");

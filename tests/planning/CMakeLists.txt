@@ -7,3 +7,4 @@ nidplan_test(test_planning_deepening SOURCES deepening_test.cpp DEPENDS nidplan:
 nidplan_test(test_planning_hindsight SOURCES hindsight_test.cpp DEPENDS nidplan::planning)
 nidplan_test(test_planning_successor_index SOURCES successor_index_test.cpp DEPENDS nidplan::planning)
 nidplan_test(test_planning_relaxed_propagation SOURCES relaxed_propagation_test.cpp DEPENDS nidplan::planning)
+nidplan_test(test_planning_lrtdp SOURCES lrtdp_test.cpp DEPENDS nidplan::planning)

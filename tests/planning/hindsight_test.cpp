@@ -18,12 +18,7 @@ using namespace nidplan::planning;
 namespace {
 
 const relational::io::ConvertedProblem& tireworld() {
-  static const relational::io::ConvertedProblem p = [] {
-    const std::string file = nidplan::testing::dataPath("ppddl/small_triangle_tireworld.pddl");
-    auto [d, pr] = relational::io::ppddl::readPpddl(file, "");
-    return relational::io::convertToNid(d, pr);
-  }();
-  return p;
+  return nidplan::testing::smallTriangleTireworld();
 }
 
 TrialSummary rounds(const std::string& planner, std::size_t n, std::uint64_t seed) {

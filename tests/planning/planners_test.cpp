@@ -212,7 +212,7 @@ TEST(Planners, PradaValuesFixedSequencesAsWorkedOutByHand) {
 }
 
 TEST(Planners, RegistryKnowsEveryPlannerAndRejectsOthers) {
-  EXPECT_EQ(plannerNames(), "prada|aprada|uct|sst|replan|hindsight|random");
+  EXPECT_EQ(plannerNames(), "prada|aprada|uct|sst|replan|hindsight|lrtdp|random");
   const relational::Domain d =
       nidplan::testing::loadProblem(nidplan::testing::domainPath("desktop/p4"));
   const PlanningTask task(d);

@@ -6,6 +6,8 @@
 
 #include "nidplan/planning/task.h"
 #include "nidplan/relational/io/domain_folder.h"
+#include "nidplan/relational/io/ppddl.h"
+#include "nidplan/relational/io/ppddl_to_nid.h"
 
 namespace nidplan::testing {
 
@@ -17,6 +19,16 @@ inline std::string domainPath(const std::string& rel) {
 }
 inline std::string dataPath(const std::string& rel) {
   return std::string(NIDPLAN_TEST_DATA) + "/" + rel;
+}
+
+/// tests/data/ppddl/small_triangle_tireworld.pddl converted into NID rules, read once.
+inline const relational::io::ConvertedProblem& smallTriangleTireworld() {
+  static const relational::io::ConvertedProblem p = [] {
+    auto [d, pr] =
+        relational::io::ppddl::readPpddl(dataPath("ppddl/small_triangle_tireworld.pddl"), "");
+    return relational::io::convertToNid(d, pr);
+  }();
+  return p;
 }
 
 /// Index into task.actions() of the action written "name(arg ...)" with object names.

@@ -59,3 +59,42 @@ TEST(Replan, ReportsAnUnreachableGoal) {
   EXPECT_EQ(dec.status, DecisionStatus::NoSensibleAction);
   EXPECT_EQ(dec.reason, "no plan reaches the goal, even when every outcome can be chosen");
 }
+
+// min_probability leaves the unlikely outcomes out of the determinization: on the small triangle
+// tireworld every drive keeps the tire with probability 1/2, so at 0.5 FF-Replan still drives,
+// and above it no drive is left and no plan reaches the goal.
+TEST(Replan, LeavesOutcomesBelowMinProbabilityOut) {
+  const relational::io::ConvertedProblem& conv = nidplan::testing::smallTriangleTireworld();
+  const PlanningTask task(conv.domain);
+  ReplanPlanner planner(task);
+  planner.parameters().set("min_probability", 0.5);
+  const Decision kept = planner.decide(conv.domain.state, Budget{});
+  ASSERT_EQ(kept.status, DecisionStatus::Chosen);
+  EXPECT_EQ(kept.plan.size(), 2u);  // the short way: s, m, g
+  ReplanPlanner strict(task);
+  strict.parameters().set("min_probability", 0.6);
+  const Decision none = strict.decide(conv.domain.state, Budget{});
+  EXPECT_EQ(none.status, DecisionStatus::NoSensibleAction);
+  EXPECT_NE(none.reason.find("at least"), std::string::npos) << none.reason;
+}
+
+// A search ends at a waypoint as at the goal: given the state after the first step of its own
+// plan, FF-Replan plans that one step.
+TEST(Replan, EndsItsSearchAtAWaypoint) {
+  const relational::Domain d =
+      nidplan::testing::loadProblem(nidplan::testing::domainPath("desktop/p4"));
+  const PlanningTask task(d);
+  ReplanPlanner planner(task);
+  const Decision full = planner.decide(d.state, Budget{});
+  ASSERT_EQ(full.status, DecisionStatus::Chosen);
+  ASSERT_GE(full.plan.size(), 2u);
+  const std::unordered_map<State, std::size_t, relational::StateHash> waypoints = {
+      {planner.expectedStates().front(), 0}};
+  ReplanPlanner short_of(task);
+  short_of.setWaypoints(&waypoints);
+  const Decision one = short_of.decide(d.state, Budget{});
+  ASSERT_EQ(one.status, DecisionStatus::Chosen);
+  EXPECT_EQ(one.plan.size(), 1u);
+  EXPECT_EQ(*one.action, *full.action);
+  EXPECT_EQ(short_of.expectedStates().back(), waypoints.begin()->first);
+}

@@ -32,6 +32,15 @@ enum class DecisionStatus {
 };
 const char* toString(DecisionStatus s);
 
+/// Where a round stands in its session: the rounds of one problem, played one after another by
+/// the same planner (an IPPC session: 30 rounds in 15 minutes a problem).
+struct Round {
+  std::size_t index = 0;  // 0 for the first round
+  std::size_t left = 1;   // the rounds left, this one included
+  /// The session's seconds left, this round's included (infinity: not limited).
+  double seconds_left = std::numeric_limits<double>::infinity();
+};
+
 struct Decision {
   DecisionStatus status = DecisionStatus::NoApplicableAction;
   std::optional<GroundAction> action;
@@ -51,6 +60,11 @@ class Planner {
   virtual std::string name() const = 0;
   virtual Decision decide(const State& state, const Budget& budget) = 0;
 
+  /// Called before each round of a session (each trial of runTrials, each round of the IPPC
+  /// client), before seed(). A planner keeps what it has learned about the problem across the
+  /// rounds (none forgets it here); one that spreads the session's time over its rounds reads
+  /// the time left here.
+  virtual void beginRound(const Round& round) { (void)round; }
   void seed(std::uint64_t s) { rng_.seed(s); }
   /// Its settings, bound to the variables decide() reads.
   util::ParameterSet& parameters() { return params_; }

@@ -20,7 +20,7 @@ struct PlannerEntry {
 const std::vector<PlannerEntry>& plannerRegistry();
 /// The planner called `name`; util::InputError naming the known planners if there is none.
 std::unique_ptr<Planner> makePlanner(const std::string& name, const PlanningTask& task);
-/// "prada|aprada|uct|sst|random"
+/// "prada|aprada|uct|sst|replan|hindsight|lrtdp|random"
 std::string plannerNames(const char* separator = "|");
 
 }  // namespace nidplan::planning

@@ -3,8 +3,11 @@
 // determinization (every outcome of a rule becomes a deterministic action) by greedy best-first
 // search with h_FF or h_add (lazy: a node is evaluated when expanded), follow the plan while the
 // world does what the plan expected, and plan again from wherever an unexpected outcome leads.
+// With min_probability > 0 the determinization keeps only the outcomes at least that likely
+// (min_probability 0.5 is most-likely-outcome determinization where one outcome is above half).
 
 #include <memory>
+#include <unordered_map>
 
 #include "nidplan/planning/planner.h"
 #include "nidplan/planning/relaxed_heuristic.h"
@@ -18,6 +21,19 @@ class ReplanPlanner : public Planner {
   Decision decide(const State& state, const Budget& budget) override;
   /// The states the rest of the last decision's plan expects after each of its steps (the
   /// first: after the step just chosen).
+  /// The indices into task.actions() of the rest of the last decision's plan, the step just chosen
+  /// first (the actions expectedStates() expects to lead to its states).
+  std::vector<std::size_t> plannedActions() const {
+    return next_ == 0 ? std::vector<std::size_t>{}
+                      : std::vector<std::size_t>(plan_.begin() + static_cast<long>(next_ - 1),
+                                                 plan_.end());
+  }
+  /// States from which a plan is already known (a policy's, as RFF keeps one): a search ends at
+  /// the first one it generates as it ends at the goal, and its plan leads there. nullptr: none.
+  /// The map must outlive the searches that use it.
+  void setWaypoints(const std::unordered_map<State, std::size_t, relational::StateHash>* w) {
+    waypoints_ = w;
+  }
   std::vector<State> expectedStates() const {
     return next_ == 0 ? std::vector<State>{}
                       : std::vector<State>(expected_.begin() + static_cast<long>(next_ - 1),
@@ -33,6 +49,8 @@ class ReplanPlanner : public Planner {
   std::size_t next_ = 0;           // the plan step to take next
   int heuristic_choice_ = 1;       // 0: h_add, 1: h_FF
   int samples_ = 100000;
+  double min_probability_ = 0.0;  // outcomes below it are not in the determinization
+  const std::unordered_map<State, std::size_t, relational::StateHash>* waypoints_ = nullptr;
 };
 
 }  // namespace nidplan::planning

@@ -3,6 +3,7 @@
 // the goal holds, the step limit is reached, or the planner chooses nothing.
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,12 @@ struct TrialSettings {
   /// Discount of the reported reward: sum_t gamma^t r_t, with r = 1 on reaching the goal plus
   /// the outcomes' rewards.
   double discount = 0.95;
+  /// The session these trials are part of (Planner::beginRound): trial k is round
+  /// first_round + k of max(session_rounds, first_round + trials), and the session has
+  /// session_seconds left when the first trial begins.
+  std::size_t first_round = 0;
+  std::size_t session_rounds = 0;
+  double session_seconds = std::numeric_limits<double>::infinity();
 };
 
 struct StepRecord {
@@ -61,6 +68,7 @@ struct TrialResults {
 
 /// Runs the trials from `start`. Trial k seeds the planner with Rng::derive(seed, 2k) and the
 /// world with Rng::derive(seed, 2k + 1), so each trial is reproducible on its own.
+/// Before trial k, planner.beginRound() is told where it stands in the session (TrialSettings).
 /// `after_trial` (optional) is called after each trial, e.g. for progress.
 TrialResults runTrials(
     const PlanningTask& task, Planner& planner, const State& start, const TrialSettings& settings,
