@@ -13,13 +13,20 @@ std::vector<LoopTrial> runLoopTrials(planning::Planner& planner, const ActionPri
                                      const motion::Scene& world, const LoopSettings& settings,
                                      int trials, double noise,
                                      const std::function<void(const LoopTrial&, int)>& on_trial,
-                                     const std::function<void(const LoopStep&, int)>& on_step) {
+                                     const std::function<void(const LoopStep&, int)>& on_step,
+                                     std::vector<LoopTrial> resumed) {
   if (trials < 1)
     throw util::InputError("the loop needs at least one trial");
   if (!(noise >= 0.0))
     throw util::InputError("the noise must be a non-negative number of metres");
-  std::vector<LoopTrial> out;
-  for (int k = 0; k < trials; ++k) {
+  if (resumed.size() > static_cast<std::size_t>(trials))
+    throw util::InputError("more trials resumed (" + std::to_string(resumed.size()) +
+                           ") than the run has (" + std::to_string(trials) + ")");
+  std::vector<LoopTrial> out = std::move(resumed);
+  for (std::size_t k = 0; k < out.size(); ++k)
+    if (on_trial)
+      on_trial(out[k], static_cast<int>(k));
+  for (int k = static_cast<int>(out.size()); k < trials; ++k) {
     LoopTrial t;
     t.seed = util::Rng::derive(settings.seed, static_cast<std::uint64_t>(k));
     LoopSettings s = settings;

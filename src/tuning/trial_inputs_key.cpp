@@ -56,6 +56,10 @@ std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& 
     if (relational::io::hasObjectNames(d))  // the names the trials' states speak in
       files.push_back(d.objects);
   }
+  return key + "inputs " + filesHash(files);
+}
+
+std::string filesHash(const std::vector<std::string>& files) {
   std::uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
   for (const std::string& f : files) {
     const std::string text = util::readFile(f);
@@ -63,9 +67,9 @@ std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& 
     for (const unsigned char c : length + text)
       h = (h ^ c) * 1099511628211ull;
   }
-  char hash[40];
-  std::snprintf(hash, sizeof hash, "inputs %016llx", static_cast<unsigned long long>(h));
-  return key + hash;
+  char hash[20];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(h));
+  return hash;
 }
 
 std::string plannerHint(const std::string& difference) {

@@ -124,12 +124,43 @@ TEST(KillResume, TuneWithUhCmaEsEndsAsTheUninterruptedRun) {
       folder("tune-uh"), "checkpoint-cma.json", 31, 5);
 }
 
+// On perturbed scenes the grasp's measurements disagree, and with these settings (the rank
+// change of every offspring, unsmoothed, against the limit 0) UH-CMA-ES raises its measurements
+// per candidate after the first generation: a resume that does not restore the uncertainty
+// level measures fewer and ends elsewhere (without noise the level never moves from 1, so the
+// test above cannot tell).
+TEST(KillResume, TuneWithUhCmaEsUnderNoiseEndsAsTheUninterruptedRun) {
+  expectKilledRunsEndAsTheWholeOne(
+      into("tune " + kPrimitives + "grasp_cylinder.yaml --scenarios " + kPrimitives +
+           "scenarios/grasp_1.yaml --noise 0.03 --samples 2 --noise-handling uh-cma-es "
+           "--noise-setting theta=0 --noise-setting smoothing=1 --noise-setting "
+           "reevaluated_fraction=1 --evaluations 21 --restarts 1 --lambda 5 --planner aico "
+           "--threads 1"),
+      folder("tune-uh-noise"), "checkpoint-cma.json", 47, 2);
+}
+
 TEST(KillResume, EvaluateEndsAsTheUninterruptedRun) {
   expectKilledRunsEndAsTheWholeOne(
       into("evaluate " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
            "scenarios/home_1.yaml " + kPrimitives +
            "scenarios/home_2.yaml --noise 0:0.2:0.02 --planner aico --threads 1"),
       folder("evaluate"), "checkpoint-evaluate.json", 37, 8);
+}
+
+// Four trials of the loop, each a checkpoint; its stdout and experience file the outputs. The
+// checkpoint goes once the outputs are written, so a start after a run that ended begins anew.
+TEST(KillResume, RunTrialsEndAsTheUninterruptedRun) {
+  const std::string source = NIDPLAN_SOURCE_DIR;
+  expectKilledRunsEndAsTheWholeOne(
+      [source](const std::string& out) {
+        return "run " + source + "/domains/robot_table --world " + kPrimitives +
+               "worlds/robot_table.yaml --primitives " + kPrimitives + " --reward " + source +
+               "/domains/robot_table/reward-stack.dat --motion-planner aico --trials 4 --noise "
+               "0.02 --experience " +
+               out + "/experience.dat --checkpoint " + out + "/checkpoint-run.json > " + out +
+               "/stdout.txt";
+      },
+      folder("run"), "checkpoint-run.json", 43, 5);
 }
 
 // The checkpoint goes with the rules written: the folder then holds the rules alone. Three

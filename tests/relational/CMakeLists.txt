@@ -9,3 +9,4 @@ nidplan_test(test_relational_trajectory_file SOURCES trajectory_file_test.cpp DE
 nidplan_test(test_relational_ppddl_bare_atoms SOURCES ppddl_bare_atoms_test.cpp DEPENDS nidplan::relational)
 nidplan_test(test_relational_ppddl_requirements SOURCES ppddl_requirements_test.cpp DEPENDS nidplan::relational)
 nidplan_test(test_relational_ppddl_redefined_domain SOURCES ppddl_redefined_domain_test.cpp DEPENDS nidplan::relational)
+nidplan_test(test_relational_read_limits SOURCES read_limits_test.cpp DEPENDS nidplan::relational)

@@ -31,9 +31,9 @@ inline constexpr ExitCodeDoc kExitCodeDocs[] = {
      "nothing was written"},
     {kInternalError, "internal error: a bug; please report it with the command line"},
     {kInterrupted,
-     "interrupted: `tune`, `evaluate` or `export-rules` stopped by SIGINT or SIGTERM at its next "
-     "checkpoint, "
-     "which stderr names (the same command with `--resume` continues it; a second signal ends "
+     "interrupted: `tune`, `evaluate`, `export-rules` or `run --checkpoint` stopped by SIGINT or "
+     "SIGTERM at its next checkpoint, which stderr names (the same command with `--resume` "
+     "continues it; a second signal ends "
      "the program at once); nothing else was written"},
 };
 static_assert(sizeof kExitCodeDocs / sizeof kExitCodeDocs[0] == kInterrupted + 1,

@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "motion_settings.h"
+#include "nidplan/agent/loop_checkpoint.h"
 #include "nidplan/agent/loop_trials.h"
 #include "nidplan/agent/primitive_folder.h"
 #include "nidplan/relational/io/experience_file.h"
@@ -21,6 +22,7 @@
 #include "nidplan/relational/io/trajectory_file.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/stop_request.h"
 #include "nidplan/view/loop_page.h"
 #include "nidplan/view/trajectory_page.h"
 #include "option_checks.h"
@@ -48,6 +50,8 @@ struct RunOptions {
   std::string experience;    // write the observed (state, action, next state) triples here
   std::string trajectories;  // a folder: each trial as a libPRADA trajectory
   std::string html;          // the first trial's page
+  std::string checkpoint;    // the trials ended so far, after each
+  bool resume = false;       // continue from the checkpoint
 };
 
 std::string stateText(const relational::State& s, const relational::Domain& d) {
@@ -111,16 +115,16 @@ nlohmann::json trialJson(const agent::LoopTrial& t, const relational::Domain& d)
           {"steps", steps}};
 }
 
-nlohmann::json toJson(const std::vector<agent::LoopTrial>& trials,
-                      const agent::LoopTrialsSummary& summary, const relational::Domain& d,
-                      const planning::Planner& planner, const RunOptions& o) {
+nlohmann::json toJson(const std::vector<nlohmann::json>& trials,
+                      const agent::LoopTrialsSummary& summary, const planning::Planner& planner,
+                      const RunOptions& o) {
   using nlohmann::json;
   json params = json::object();
   for (const auto& p : planner.parameters().all())
     params[p.name] = p.value();
   json all = json::array();
-  for (const agent::LoopTrial& t : trials)
-    all.push_back(trialJson(t, d));
+  for (const json& t : trials)
+    all.push_back(t);
   json actions = json::array();
   for (const agent::ActionTally& a : summary.actions) {
     const auto [low, high] = a.interval();
@@ -217,6 +221,23 @@ void printCalibration(const agent::LoopTrialsSummary& summary) {
   }
 }
 
+/// The checks of --checkpoint and --resume, before anything runs.
+void checkCheckpointOptions(const RunOptions& o, const std::vector<std::string>& inputs) {
+  if (o.resume && o.checkpoint.empty())
+    throw util::InputError("--resume continues from the file of --checkpoint FILE: give it");
+  if (o.checkpoint.empty())
+    return;
+  if (!o.html.empty())
+    throw util::InputError(
+        "--html and --checkpoint: the page shows the first trial's motions, which a checkpoint "
+        "does not keep; write the page in a run of its own");
+  for (const std::string& out : {o.experience, o.html})
+    if (out == o.checkpoint)
+      throw util::InputError("--checkpoint " + o.checkpoint + " is an output of the run too");
+  util::checkWritable(o.checkpoint);
+  util::checkNotAnInput(o.checkpoint, inputs);
+}
+
 int run(const RunOptions& o) {
   // the objects are the world's: a goal may name one the domain's state file lacks
   const motion::Scene world = motion::Scene::fromFile(o.world);
@@ -255,6 +276,18 @@ int run(const RunOptions& o) {
     }
   if (!o.trajectories.empty())
     util::checkWritable(trajectoryFiles(o.trajectories, o.trials).back(), true);
+  checkCheckpointOptions(o, inputs);
+  const std::string key =
+      o.checkpoint.empty() ? "" : agent::loopTrialsKey(*planner, settings, o.noise, inputs);
+  std::vector<agent::CheckpointedTrial> kept;  // the trials ended so far, as the checkpoint has
+  if (o.resume)
+    kept = agent::resumedLoopTrials(o.checkpoint, key, domain, settings,
+                                    static_cast<std::size_t>(o.trials));
+  std::vector<agent::LoopTrial> resumed;
+  for (const agent::CheckpointedTrial& c : kept)
+    resumed.push_back(c.trial);
+  if (!o.checkpoint.empty())
+    util::installStopHandlers();  // SIGINT, SIGTERM: stop after the next trial's checkpoint
 
   if (!o.json) {
     std::printf("nidplan run %s: world %s, planner %s, motion %s, seed %llu\n",
@@ -265,7 +298,23 @@ int run(const RunOptions& o) {
   }
   const bool progress = isatty(STDERR_FILENO) != 0 && (o.json || o.trials > 1);
   const bool detailed = !o.json && o.trials == 1;  // one run: every step; more: a line each
+  std::vector<nlohmann::json> trial_json;          // each trial as --json prints it
+  // After each trial: its JSON, and with --checkpoint the trials so far (a resumed one is in
+  // the checkpoint already), then the stop a signal asked for.
+  auto keepTrial = [&](const agent::LoopTrial& t, int k) {
+    const bool restored = static_cast<std::size_t>(k) < kept.size();
+    if (o.json || !o.checkpoint.empty())
+      trial_json.push_back(restored ? nlohmann::json::parse(kept[k].extra) : trialJson(t, domain));
+    if (o.checkpoint.empty() || restored)
+      return;
+    kept.push_back({t, trial_json.back().dump()});
+    agent::writeLoopCheckpoint(o.checkpoint, key, kept, domain);
+    util::stopIfAsked(o.checkpoint + " holds " + std::to_string(kept.size()) + " of " +
+                      std::to_string(o.trials) +
+                      " trials: the same command with --resume continues it");
+  };
   auto printTrial = [&](const agent::LoopTrial& t, int k) {
+    keepTrial(t, k);
     if (progress)
       std::fprintf(stderr, "\rtrial %d/%d ", k + 1, o.trials);
     if (o.json)
@@ -314,8 +363,9 @@ int run(const RunOptions& o) {
     printStep(step, printed);
     std::fflush(stdout);
   };
-  const std::vector<agent::LoopTrial> trials = agent::runLoopTrials(
-      *planner, actions, world, settings, o.trials, o.noise, printTrial, printOneStep);
+  const std::vector<agent::LoopTrial> trials =
+      agent::runLoopTrials(*planner, actions, world, settings, o.trials, o.noise, printTrial,
+                           printOneStep, std::move(resumed));
   if (progress)
     std::fprintf(stderr, "\r%20s\r", "");
   const agent::LoopTrialsSummary summary = agent::summarize(trials, domain);
@@ -344,13 +394,16 @@ int run(const RunOptions& o) {
       std::printf("wrote the page of the loop %s\n", o.html.c_str());
   }
   if (o.json) {
-    std::cout << toJson(trials, summary, domain, *planner, o).dump(2) << "\n";
+    std::cout << toJson(trial_json, summary, *planner, o).dump(2) << "\n";
   } else if (!detailed) {
     std::printf("\n%8s %8s %13s   (noise %g m)\n", "trials", "goal", "mean actions", o.noise);
     std::printf("%8d %7.1f%% %13.2f\n", summary.trials, 100.0 * summary.goals / summary.trials,
                 summary.mean_actions);
     printCalibration(summary);
   }
+  std::fflush(stdout);
+  if (!o.checkpoint.empty())  // the outputs are written: nothing is left to resume
+    std::filesystem::remove(o.checkpoint);
   return summary.goals == summary.trials ? kSolved : kNotSolved;
 }
 
@@ -392,6 +445,13 @@ Subcommand addRunCommand(CLI::App& app) {
   sub->add_option("--html", o->html,
                   "write FILE: a page that shows the first trial's actions in 3D, one after "
                   "another, each with its observed change and rule outcome (docs/viewer.md)");
+  sub->add_option("--checkpoint", o->checkpoint,
+                  "after each trial, write the trials ended so far to FILE (atomically; removed "
+                  "once the outputs are written); SIGINT and SIGTERM stop the run there (exit "
+                  "4); not with --html");
+  sub->add_flag("--resume", o->resume,
+                "continue an interrupted run from its --checkpoint FILE: its trials are not run "
+                "again, and the outputs end as an uninterrupted run's");
   return {sub, [o] { return run(*o); }};
 }
 

@@ -48,12 +48,15 @@ struct LoopTrialsSummary {
 /// Runs `trials` loops. With noise > 0 each trial's world is the given one perturbed by
 /// U(-noise, noise) on every object's x and y (util::InputError if no admissible arrangement
 /// exists). `on_step` is called after each action (with the trial's number), `on_trial` after
-/// each trial. The planner is reseeded for every trial.
+/// each trial. The planner is reseeded for every trial. `resumed` are trials 0, 1, ... of an
+/// earlier run with the same settings (read from its checkpoint, loop_checkpoint.h): they are
+/// taken as they are, `on_trial` called for each in turn, and the run goes on after them.
 std::vector<LoopTrial> runLoopTrials(
     planning::Planner& planner, const ActionPrimitives& primitives, const motion::Scene& world,
     const LoopSettings& settings, int trials, double noise,
     const std::function<void(const LoopTrial&, int)>& on_trial = {},
-    const std::function<void(const LoopStep&, int)>& on_step = {});
+    const std::function<void(const LoopStep&, int)>& on_step = {},
+    std::vector<LoopTrial> resumed = {});
 
 LoopTrialsSummary summarize(const std::vector<LoopTrial>& trials, const relational::Domain& domain);
 

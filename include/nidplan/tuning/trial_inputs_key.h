@@ -32,6 +32,10 @@ std::vector<std::string> sceneFiles(const std::vector<std::string>& scenario_pat
 std::string trialInputsKey(const TrialInputs& inputs, const sim::TrialSettings& trial,
                            const motion::MotionPrimitive& primitive, const TrialContext& context);
 
+/// An FNV-1a hash of the files, each file's length and then its bytes, as 16 hex digits (the
+/// "inputs" of a trial key).
+std::string filesHash(const std::vector<std::string>& files);
+
 /// What to add to a refused resume whose keys differ as `difference` says (util::keyDifference's
 /// words): a checkpoint whose key names no planner was made with AICO alone (which records
 /// none), so resuming it with another planner is told to pass --motion-planner aico; "" for

@@ -3,6 +3,7 @@
 #include "nidplan/relational/io/experience_file.h"
 
 #include "nidplan/relational/io/prada_files.h"
+#include "nidplan/relational/io/read_limits.h"
 #include "prada_syntax.h"
 
 namespace nidplan::relational::io {
@@ -27,7 +28,8 @@ std::string writeExperiences(const std::vector<Experience>& experiences, const S
 }
 
 std::vector<Experience> readExperiences(const std::string& text, const std::string& file,
-                                        const SymbolTable& symbols, ObjectTable& objects) {
+                                        const SymbolTable& symbols, ObjectTable& objects,
+                                        std::size_t max_transitions) {
   int number = 0;
   std::vector<Experience> out;
   Experience current;
@@ -53,6 +55,9 @@ std::vector<Experience> readExperiences(const std::string& text, const std::stri
       listed = true;
       continue;
     }
+    if (part == 0 && out.size() >= max_transitions)
+      lex.fail(
+          beyondBoundMessage(max_transitions, "transitions", "relational::io::kMaxTransitions"));
     const NewObjects policy = listed ? NewObjects::Reject : NewObjects::Add;
     if (part == 1) {
       LiteralSyntax syn{symbols, objects, policy == NewObjects::Add, nullptr};

@@ -10,6 +10,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "nidplan/relational/io/read_limits.h"
+
 namespace nidplan::relational::io {
 
 namespace {
@@ -610,6 +612,10 @@ std::vector<Converter::ActionInstance> Converter::groundActions() const {
       GroundFormula pre = ground(a.precondition, b);
       if (pre.kind == GroundFormula::Kind::False)
         return;
+      if (out.size() >= limits_.max_ground_actions)
+        throw InputError(p_.where, beyondBoundMessage(limits_.max_ground_actions,
+                                                      "ground actions (grounding " + a.name + ")",
+                                                      "ConversionLimits::max_ground_actions"));
       ActionInstance g;
       g.action = ai;
       for (const auto& prm : a.parameters)

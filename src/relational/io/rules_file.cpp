@@ -7,6 +7,7 @@
 
 #include "nidplan/relational/io/libprada_form.h"
 #include "nidplan/relational/io/prada_files.h"
+#include "nidplan/relational/io/read_limits.h"
 #include "prada_syntax.h"
 
 namespace nidplan::relational::io {
@@ -57,8 +58,8 @@ std::optional<Section> sectionKeyword(const LineLexer& lex) {
 class RulesReader {
  public:
   RulesReader(const std::string& file, const SymbolTable& symbols, ObjectTable& objects,
-              NewObjects policy)
-      : file_(file), symbols_(symbols), objects_(objects), policy_(policy) {}
+              NewObjects policy, std::size_t max_rules)
+      : file_(file), symbols_(symbols), objects_(objects), policy_(policy), max_rules_(max_rules) {}
 
   RuleSet read(const std::string& text) {
     int number = 0;
@@ -128,6 +129,8 @@ class RulesReader {
     }
     if (s == Section::Action) {
       finishRule(lex.here());
+      if (set_.rules.size() >= max_rules_)
+        lex.fail(beyondBoundMessage(max_rules_, "rules", "relational::io::kMaxRules"));
       rule_ = Rule();
       scope_ = VariableScope();
       rule_.where = lex.here();
@@ -287,11 +290,12 @@ class RulesReader {
                                               " < 1 (with a noise outcome given)");
     if (!has_noise_)
       rule_.noise_probability = std::max(0.0, 1.0 - sum);
-    if (rule_.is_default && set_.hasDefaultRule())
+    if (rule_.is_default && has_default_)
       throw util::InputError(rule_.where, "a second default rule");
+    has_default_ = has_default_ || rule_.is_default;
     rule_.variable_names = scope_.names();
+    // indexed once, at the end: indexing after every rule made reading quadratic in the rules
     set_.rules.push_back(std::move(rule_));
-    set_.reindex();
     section_ = Section::None;
   }
 
@@ -299,7 +303,9 @@ class RulesReader {
   const SymbolTable& symbols_;
   ObjectTable& objects_;
   NewObjects policy_;
+  std::size_t max_rules_;
   RuleSet set_;
+  bool has_default_ = false;
   Rule rule_;
   VariableScope scope_;
   Section section_ = Section::None;
@@ -315,8 +321,8 @@ class RulesReader {
 }  // namespace
 
 RuleSet readRules(const std::string& text, const std::string& file, const SymbolTable& symbols,
-                  ObjectTable& objects, NewObjects policy) {
-  return RulesReader(file, symbols, objects, policy).read(text);
+                  ObjectTable& objects, NewObjects policy, std::size_t max_rules) {
+  return RulesReader(file, symbols, objects, policy, max_rules).read(text);
 }
 
 std::string writeRules(const RuleSet& set, const SymbolTable& symbols, const ObjectTable& objects) {

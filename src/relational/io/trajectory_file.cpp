@@ -31,7 +31,8 @@ std::optional<long> timeOf(const std::string& comment) {
 }  // namespace
 
 std::vector<Experience> readTrajectory(const std::string& text, const std::string& file,
-                                       const SymbolTable& symbols, ObjectTable& objects) {
+                                       const SymbolTable& symbols, ObjectTable& objects,
+                                       std::size_t max_transitions) {
   std::vector<State> states;
   std::vector<GroundAction> actions;
   long zero_time = -1;     // k of the first state, from the first `# t=k` (-1: none yet)
@@ -71,6 +72,9 @@ std::vector<Experience> readTrajectory(const std::string& text, const std::strin
       states.push_back(readState(line, file, symbols, objects, NewObjects::Add, number));
       pending_time = -1;
     } else {
+      if (actions.size() >= max_transitions)
+        lex.fail(
+            beyondBoundMessage(max_transitions, "transitions", "relational::io::kMaxTransitions"));
       LiteralSyntax syn{symbols, objects, true, nullptr};
       actions.push_back(parseActionLine(lex, syn));
     }
@@ -126,10 +130,12 @@ LearningDataForm detectLearningDataForm(const std::string& text) {
 
 std::vector<Experience> readLearningData(const std::string& text, const std::string& file,
                                          const SymbolTable& symbols, ObjectTable& objects,
-                                         const LearningDataForm* form) {
+                                         const LearningDataForm* form,
+                                         std::size_t max_transitions) {
   const LearningDataForm f = form ? *form : detectLearningDataForm(text);
-  return f == LearningDataForm::Trajectory ? readTrajectory(text, file, symbols, objects)
-                                           : readExperiences(text, file, symbols, objects);
+  return f == LearningDataForm::Trajectory
+             ? readTrajectory(text, file, symbols, objects, max_transitions)
+             : readExperiences(text, file, symbols, objects, max_transitions);
 }
 
 }  // namespace nidplan::relational::io

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "nidplan/relational/coverage.h"
+#include "nidplan/relational/io/read_limits.h"
 #include "nidplan/relational/object.h"
 #include "nidplan/relational/state.h"
 #include "nidplan/relational/symbol.h"
@@ -27,8 +28,10 @@ std::string writeExperiences(const std::vector<Experience>& experiences, const S
                              const ObjectTable& objects);
 
 /// util::InputError with FILE:LINE:COL for a malformed line, an unknown object or symbol, a
-/// non-action where the action belongs, or a triple cut short.
+/// non-action where the action belongs, a triple cut short, or a triple beyond the first
+/// `max_transitions` (read_limits.h).
 std::vector<Experience> readExperiences(const std::string& text, const std::string& file,
-                                        const SymbolTable& symbols, ObjectTable& objects);
+                                        const SymbolTable& symbols, ObjectTable& objects,
+                                        std::size_t max_transitions = kMaxTransitions);
 
 }  // namespace nidplan::relational::io

@@ -31,11 +31,15 @@ struct ConversionLimits {
   // Branches that end false make no context but cost time: the case splits of one ground
   // action (and of the goal) are bounded too.
   std::size_t max_splits = 1000000;
+  // Ground actions whose precondition the static facts do not falsify, reachable or not:
+  // bench/limits' road map reaches 0.94 GB at the bound.
+  std::size_t max_ground_actions = 1000000;
 };
 
 /// Throws util::InputError (with the PPDDL file's location) for goals that are not a
 /// conjunction of literals, and for effects with too many conditions to split (more than 16
-/// distinct conditions in one ground action, or beyond `limits`).
+/// distinct conditions in one ground action, or beyond `limits`), and problems of more than
+/// `limits.max_ground_actions` ground actions (at the problem, before they fill the memory).
 ConvertedProblem convertToNid(const ppddl::Domain& domain, const ppddl::Problem& problem,
                               const ConversionLimits& limits = {});
 

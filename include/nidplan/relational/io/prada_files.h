@@ -9,6 +9,7 @@
 #include <string>
 
 #include "nidplan/relational/goal.h"
+#include "nidplan/relational/io/read_limits.h"
 #include "nidplan/relational/object.h"
 #include "nidplan/relational/rule.h"
 #include "nidplan/relational/state.h"
@@ -23,8 +24,11 @@ enum class NewObjects { Add, Reject };
 SymbolTable readSymbols(const std::string& text, const std::string& file);
 std::string writeSymbols(const SymbolTable& symbols);
 
+/// A file of more than `max_rules` rules is refused at the line of the first rule beyond them
+/// (read_limits.h).
 RuleSet readRules(const std::string& text, const std::string& file, const SymbolTable& symbols,
-                  ObjectTable& objects, NewObjects policy = NewObjects::Add);
+                  ObjectTable& objects, NewObjects policy = NewObjects::Add,
+                  std::size_t max_rules = kMaxRules);
 /// Each rule in the form libPRADA's reader takes (io/libprada_form.h: variables X Y Z V W U,
 /// negated context literals last). A rule with more than six variables is written with its
 /// own names, and a warning on stderr names it.

@@ -16,9 +16,11 @@ namespace nidplan::relational::io {
 /// (counted from the first `# t=k`, or from 0 without any).
 /// util::InputError with FILE:LINE:COL for a malformed literal, an unknown symbol, a state
 /// where an action belongs (or the reverse), an object list, a `# t=k` that does not count the
-/// states, or a trajectory that ends with an action.
+/// states, a trajectory that ends with an action, or one of more than `max_transitions` actions
+/// (read_limits.h).
 std::vector<Experience> readTrajectory(const std::string& text, const std::string& file,
-                                       const SymbolTable& symbols, ObjectTable& objects);
+                                       const SymbolTable& symbols, ObjectTable& objects,
+                                       std::size_t max_transitions = kMaxTransitions);
 
 /// One trajectory in libPRADA's form: the experiences of consecutive steps (each one's `after`
 /// the next one's `before`; std::invalid_argument otherwise), each state preceded by `# t=k`,
@@ -36,6 +38,7 @@ LearningDataForm detectLearningDataForm(const std::string& text);
 /// Reads a file of either form (detectLearningDataForm unless `form` is given).
 std::vector<Experience> readLearningData(const std::string& text, const std::string& file,
                                          const SymbolTable& symbols, ObjectTable& objects,
-                                         const LearningDataForm* form = nullptr);
+                                         const LearningDataForm* form = nullptr,
+                                         std::size_t max_transitions = kMaxTransitions);
 
 }  // namespace nidplan::relational::io
