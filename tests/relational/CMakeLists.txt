@@ -11,3 +11,4 @@ nidplan_test(test_relational_ppddl_requirements SOURCES ppddl_requirements_test.
 nidplan_test(test_relational_ppddl_redefined_domain SOURCES ppddl_redefined_domain_test.cpp DEPENDS nidplan::relational)
 nidplan_test(test_relational_ppddl_many_parameters SOURCES ppddl_many_parameters_test.cpp DEPENDS nidplan::relational nidplan::planning)
 nidplan_test(test_relational_ppddl_factored_effects SOURCES ppddl_factored_effects_test.cpp DEPENDS nidplan::relational nidplan::planning)
+nidplan_test(test_relational_read_limits SOURCES read_limits_test.cpp DEPENDS nidplan::relational)

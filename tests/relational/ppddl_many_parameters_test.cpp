@@ -144,7 +144,8 @@ TEST(PpddlManyParameters, TooManyGroundActionsAreRefusedBeforeTheyAreMade) {
   ConversionLimits limits;
   limits.max_ground_actions = 1000;
   EXPECT_EQ(errorOf([&] { convertToNid(d, p, limits); }),
-            "free.pddl:3:3: more than 1000 reachable ground actions: too many to convert");
+            "free1.pddl:1:1: more than 1000 reachable ground actions (grounding touch): refused "
+            "before it fills the memory (the bound is ConversionLimits::max_ground_actions)");
   limits.max_ground_actions = 1000000;
   limits.max_bindings = 5000;
   EXPECT_EQ(errorOf([&] { convertToNid(d, p, limits); }),

@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "nidplan/relational/io/read_limits.h"
 #include "reachable_bindings.h"
 
 namespace nidplan::relational::io {
@@ -712,8 +713,10 @@ std::vector<Converter::ActionInstance> Converter::groundReachable() {
         if (pre.kind == GroundFormula::Kind::False)
           return;  // never, by the static facts
         if (out.size() >= limits_.max_ground_actions)
-          throw InputError(a.where, "more than " + std::to_string(limits_.max_ground_actions) +
-                                        " reachable ground actions: too many to convert");
+          throw InputError(p_.where,
+                           beyondBoundMessage(limits_.max_ground_actions,
+                                              "reachable ground actions (grounding " + a.name + ")",
+                                              "ConversionLimits::max_ground_actions"));
         ActionInstance g;
         g.action = ai;
         g.args = args;

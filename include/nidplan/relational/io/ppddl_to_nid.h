@@ -34,8 +34,9 @@ struct ConversionLimits {
   // action (and of the goal) are bounded too.
   std::size_t max_splits = 1000000;
   // Grounding keeps only the ground actions relaxed-reachable from the start state; past this
-  // many the problem is refused before their rules would exhaust memory.
-  std::size_t max_ground_actions = 200000;
+  // many the problem is refused at the problem, before their rules fill the memory
+  // (bench/limits' road map reaches 0.94 GB at the bound).
+  std::size_t max_ground_actions = 1000000;
   // Bindings of the parameters that grounding tries (each joined from reached atoms, or, for
   // parameters no positive precondition atom names, every object of the type).
   std::size_t max_bindings = 20000000;
