@@ -143,7 +143,7 @@ TEST(KillResume, EvaluateEndsAsTheUninterruptedRun) {
   expectKilledRunsEndAsTheWholeOne(
       into("evaluate " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
            "scenarios/home_1.yaml " + kPrimitives +
-           "scenarios/home_2.yaml --noise 0:0.2:0.02 --planner aico --threads 1"),
+           "scenarios/home_2.yaml --noise 0:0.4:0.01 --planner aico --threads 1"),
       folder("evaluate"), "checkpoint-evaluate.json", 37, 8);
 }
 
