@@ -2,9 +2,9 @@
 // run, over the 18 shipped scenarios (6 each for grasping, placing, homing) with the expert
 // precisions: success, planning time, trajectory length; each with two motion layers, the
 // reference (AICO's sweeps with relocation, FCL's distances in the collision cost) and the fast
-// one (the whole-trajectory Gauss-Newton form, warm-started, and the sphere-covered links). Beside them, for the
-// issue's ratio target, RRTConnect + shortcutting alone from the start to AICO's own final
-// configuration (the same goal, the same validity checker and motion resolution), where that
+// one (the whole-trajectory Gauss-Newton form, warm-started, and the sphere-covered links). Beside
+// them, for the ratio target, RRTConnect + shortcutting alone from the start to AICO's own
+// final configuration (the same goal, the same validity checker and motion resolution), where that
 // configuration is free. Markdown on stdout and in bench/results/motion_planners.md, CSV in
 // bench/results/motion_planners.csv.
 //

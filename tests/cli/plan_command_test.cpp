@@ -145,10 +145,9 @@ TEST(PlanCommand, MissingFolderAndBadOptionsAreInputErrors) {
   EXPECT_NE(r.err.find("cannot read /nonexistent/domain/symbols.dat"), std::string::npos) << r.err;
   r = run("plan " + kDomains + "desktop/p4 --planner astar");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(
-      r.err.find(
-          "unknown planner 'astar' (known: prada, aprada, uct, sst, replan, hindsight, lrtdp, random)"),
-      std::string::npos)
+  EXPECT_NE(r.err.find("unknown planner 'astar' (known: prada, aprada, uct, sst, replan, "
+                       "hindsight, lrtdp, random)"),
+            std::string::npos)
       << r.err;
   r = run("plan " + kDomains + "desktop/p4 --discount 2");
   EXPECT_EQ(r.code, 2);

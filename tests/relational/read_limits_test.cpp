@@ -124,7 +124,8 @@ TEST(ReadLimits, GroundActionsBeyondTheBoundAreRefusedAtTheProblem) {
   const util::InputError e = refusal([&] { io::convertToNid(d, p, limits); });
   EXPECT_EQ(e.where().file, "map.pddl");
   EXPECT_EQ(e.where().line, 2);
-  EXPECT_NE(e.message().find("more than 5 reachable ground actions (grounding move)"), std::string::npos)
+  EXPECT_NE(e.message().find("more than 5 reachable ground actions (grounding move)"),
+            std::string::npos)
       << e.message();
   EXPECT_NE(e.message().find("ConversionLimits::max_ground_actions"), std::string::npos)
       << e.message();
