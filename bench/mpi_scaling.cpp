@@ -54,6 +54,8 @@ const char* const kPrimitives[] = {"grasp_cylinder", "place_cylinder", "homing"}
 struct Options {
   int candidates = 4;            // per primitive, uniform in the box, besides the expert
   std::size_t evaluations = 81;  // of the timed tuning trial
+  std::size_t restarts = 1;      // of the timed tuning trial
+  std::size_t restarts_at_once = 1;
   int repeats = 2;
   int round_trips = 2000;
   bool round_trip = false;     // this process is a rank of the round trip's mpirun
@@ -198,12 +200,19 @@ struct SpeedUp {
   std::string command;
 };
 
+// " --restarts R", and " --restarts-at-once K" unless one at a time.
+std::string restartOptions(const Options& o) {
+  return " --restarts " + std::to_string(o.restarts) +
+         (o.restarts_at_once == 1 ? std::string()
+                                  : " --restarts-at-once " + std::to_string(o.restarts_at_once));
+}
+
 // The tuning trial's command as the results give it.
 std::string tuneCommand(const Options& o) {
   return "nidplan tune primitives/grasp_cylinder.yaml --scenarios primitives/scenarios/grasp_"
          "{1..6}.yaml --evaluations " +
-         std::to_string(o.evaluations) +
-         " --restarts 1 --lambda 40 --motion-planner aico --threads 1";
+         std::to_string(o.evaluations) + restartOptions(o) +
+         " --lambda 40 --motion-planner aico --threads 1";
 }
 
 // The tuning trial: `nidplan tune` on the grasp, CMA(1+40), one restart, six scenarios.
@@ -217,8 +226,8 @@ SpeedUp speedUp(const Options& o) {
   s.command = tuneCommand(o);
   const std::string tune = std::string(NIDPLAN_BINARY) + " tune " + kSource +
                            "/primitives/grasp_cylinder.yaml --scenarios" + scenarios +
-                           " --evaluations " + std::to_string(o.evaluations) +
-                           " --restarts 1 --lambda 40 --motion-planner aico --no-report --force";
+                           " --evaluations " + std::to_string(o.evaluations) + restartOptions(o) +
+                           " --lambda 40 --motion-planner aico --no-report --force";
   const std::string mpirun = std::string(NIDPLAN_MPIRUN) + " --allow-run-as-root -np 2 ";
   auto read = [](const fs::path& f) { return readOrEmpty(f.string()); };
   for (int r = 0; r < o.repeats; ++r) {
@@ -245,7 +254,7 @@ SpeedUp speedUp(const Options& o) {
     const auto from = counts.rfind("and ", at);
     if (at != std::string::npos && from != std::string::npos)
       s.ran_fraction = std::stod(counts.substr(from + 4, at - from - 4)) /
-                       (static_cast<double>(o.evaluations) * 6.0);
+                       (static_cast<double>(o.evaluations * o.restarts) * 6.0);
   }
   fs::remove_all(dir);
   return s;
@@ -383,7 +392,7 @@ struct ModelRow {
   double hours = 0.0, efficiency = 0.0, rank0_load = 0.0;
 };
 
-enum class Layout { OneAfterAnother, SideBySide, RestartsAtOnce };
+enum class Layout { OneAfterAnother, RestartsAtOnce, SideBySide, SideBySideRestartsAtOnce };
 
 // The cores of runs side by side in proportion to their work, at least one each, that add up
 // to `cores` (largest remainders): shares rounded one by one may add up to more cores than
@@ -407,9 +416,10 @@ std::vector<std::size_t> coreShares(const std::vector<double>& work, std::size_t
 }
 
 // The full chapter V tuning: 3 primitives x 2 optimizers, each 10 restarts x 50 generations.
-// One after another: each run on all the cores. Side by side: the six runs at once, each its
-// own mpirun on a share of the cores in proportion to its work. Restarts at once (what tune
-// does not do): as side by side, with each run's ten restarts at once on its share.
+// One after another: each run on all the cores, its restarts one after another, or at once
+// (`tune --restarts-at-once 0`: the ten restarts' generations in flight together). Side by
+// side: the six runs at once, each its own mpirun on a share of the cores in proportion to its
+// work, its restarts one after another or at once.
 ModelRow model(const Measured& m, std::size_t cores, bool capping, Layout layout) {
   util::Rng rng(5);
   std::vector<std::vector<std::vector<Generation>>> runs(6);  // run, restart, generation
@@ -432,21 +442,23 @@ ModelRow model(const Measured& m, std::size_t cores, bool capping, Layout layout
   double wall = 0.0, rank0 = 0.0;
   const std::vector<std::size_t> shares = coreShares(work, cores);
   for (std::size_t r = 0; r < 6; ++r) {
-    const std::size_t share = layout == Layout::OneAfterAnother ? cores : shares[r];
-    if (layout == Layout::RestartsAtOnce)
+    const bool in_turn = layout == Layout::OneAfterAnother || layout == Layout::RestartsAtOnce;
+    const std::size_t share = in_turn ? cores : shares[r];
+    if (layout == Layout::RestartsAtOnce || layout == Layout::SideBySideRestartsAtOnce)
       span[r] = streamsTime(runs[r], share, m);
     else
       for (const auto& restart : runs[r])
         span[r] += streamsTime({restart}, share, m);
-    wall = layout == Layout::OneAfterAnother ? wall + span[r] : std::max(wall, span[r]);
+    wall = in_turn ? wall + span[r] : std::max(wall, span[r]);
     rank0 = std::max(rank0, trials[r] * m.dispatch / span[r]);
   }
   ModelRow row;
-  row.layout = std::string(layout == Layout::OneAfterAnother ? "one run after another"
-                           : layout == Layout::SideBySide    ? "the six runs side by side"
-                                                             : "side by side, restarts at once "
-                                                               "(not implemented)") +
-               (capping ? ", capping" : ", every run");
+  row.layout =
+      std::string(layout == Layout::OneAfterAnother  ? "one run after another"
+                  : layout == Layout::RestartsAtOnce ? "one run after another, restarts at once"
+                  : layout == Layout::SideBySide     ? "the six runs side by side"
+                                                     : "side by side, restarts at once") +
+      (capping ? ", capping" : ", every run");
   row.cores = cores;
   row.hours = wall / 3600.0;
   row.efficiency = all / (static_cast<double>(cores) * wall);
@@ -472,6 +484,10 @@ int main(int argc, char** argv) {
       ->check(cli::kPositive);
   app.add_option("--evaluations", o.evaluations, "evaluations of the timed tuning trial")
       ->check(cli::kPositive);
+  app.add_option("--restarts", o.restarts, "restarts of the timed tuning trial")
+      ->check(cli::kPositive);
+  app.add_option("--restarts-at-once", o.restarts_at_once,
+                 "the timed tuning trial's --restarts-at-once (0: all)");
   app.add_option("--repeats", o.repeats, "repeats of the timed tuning trial")
       ->check(cli::kPositive);
   app.add_option("--round-trips", o.round_trips, "round trips timed")->check(cli::kPositive);
@@ -593,7 +609,8 @@ int main(int argc, char** argv) {
       "evaluations x 6 scenarios) from the figures above:\n\n"
       "| layout | cores | time [h] | efficiency | rank 0 busy |\n|---|---|---|---|---|\n";
   std::vector<util::PlotSeries> series;
-  for (Layout layout : {Layout::OneAfterAnother, Layout::SideBySide, Layout::RestartsAtOnce})
+  for (Layout layout : {Layout::OneAfterAnother, Layout::RestartsAtOnce, Layout::SideBySide,
+                        Layout::SideBySideRestartsAtOnce})
     for (bool capping : {true, false}) {
       util::PlotSeries line;
       for (std::size_t cores = 16; cores <= 1024; cores *= 2) {

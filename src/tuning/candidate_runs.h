@@ -1,7 +1,8 @@
 #pragma once
 // The scenario runs of a tuning run's generations on a thread pool, seeded from (seed, restart,
-// evaluation, scenario), with adaptive capping: what tuning_run.cpp's TuningRun measures its
-// candidates with.
+// evaluation, scenario), with adaptive capping: what a restart (restart_search.h) measures its
+// candidates with. Each restart has its own, so that the failure counts that order its
+// scenarios are its own, whatever runs beside it.
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -32,12 +33,11 @@ namespace nidplan::tuning::detail {
 class CandidateRuns {
  public:
   CandidateRuns(const ScenarioEvaluation& evaluate, const TuningSettings& s, const Box& box,
-                TuningResult& counts)
+                TuningResult& counts, util::TrialExecutor& pool)
       : evaluate_(evaluate),
         s_(s),
         box_(box),
-        own_(s.executor ? nullptr : util::makeLocalExecutor(s.threads)),
-        pool_(s.executor ? *s.executor : *own_),
+        pool_(pool),
         counts_(counts),
         failures_(s.scenarios, 0) {}
 
@@ -189,7 +189,6 @@ class CandidateRuns {
   const ScenarioEvaluation& evaluate_;
   const TuningSettings& s_;
   const Box& box_;
-  std::unique_ptr<util::TrialExecutor> own_;  // without TuningSettings::executor
   util::TrialExecutor& pool_;
   TuningResult& counts_;               // evaluations and scenario runs of this call
   std::vector<std::size_t> failures_;  // per scenario, over this call's runs

@@ -75,7 +75,7 @@ void checkConsistent(const CheckpointBody& c, const TuningSettings& s, const Sea
   const std::vector<std::size_t> whole = restartRows(s);
   // the rows a run with this restart and evaluation count has written
   std::vector<LogRow> expected;
-  for (std::size_t r = 0; r < c.restart; ++r)
+  for (std::size_t r = c.first; r < c.restart; ++r)
     for (std::size_t e : whole)
       expected.push_back({r, e, 0.0, 0.0});
   if (c.current) {
@@ -93,7 +93,7 @@ void checkConsistent(const CheckpointBody& c, const TuningSettings& s, const Sea
   }
   if (c.log.size() != expected.size())
     throw std::runtime_error("the log has " + std::to_string(c.log.size()) + " rows, where " +
-                             std::to_string(c.restart) + " finished restarts and " +
+                             std::to_string(c.restart - c.first) + " finished restarts and " +
                              std::to_string(c.evaluations) + " evaluations write " +
                              std::to_string(expected.size()));
   if (c.current && c.generations) {
@@ -140,7 +140,7 @@ void checkConsistent(const CheckpointBody& c, const TuningSettings& s, const Sea
                                number(l->best_success) + ")");
   };
   for (std::size_t r = 0; r < c.restarts.size(); ++r)
-    agrees(c.restarts[r], "restart " + std::to_string(r + 1) + "'s best", r);
+    agrees(c.restarts[r], "restart " + std::to_string(c.first + r + 1) + "'s best", c.first + r);
   if (c.current) {
     agrees(*c.current, "current", c.restart);
     if (c.search_fitness && *c.search_fitness != c.current->gamma)

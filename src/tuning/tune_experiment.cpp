@@ -267,6 +267,7 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
   ts.lambda = s.lambda;
   ts.evaluations = s.evaluations;
   ts.restarts = s.restarts;
+  ts.restarts_at_once = s.restarts_at_once;
   ts.seed = s.seed;
   ts.capping = s.capping;
   ts.threads = s.threads;

@@ -16,56 +16,69 @@ ThreadPool::~ThreadPool() {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
   }
-  wake_.notify_all();
+  changed_.notify_all();
   for (std::thread& t : workers_)
     t.join();
 }
 
-void ThreadPool::drain(std::unique_lock<std::mutex>& lock) {
-  while (next_ < n_) {
-    const std::size_t i = next_++;
-    ++active_;
-    const auto* job = job_;
-    lock.unlock();
-    std::exception_ptr failure;
-    try {
-      (*job)(i);
-    } catch (...) {
-      failure = std::current_exception();
-    }
-    lock.lock();
-    if (failure && !error_)
-      error_ = failure;
-    --active_;
+ThreadPool::Loop* ThreadPool::nextLoop() {
+  if (running_ >= size())
+    return nullptr;
+  for (Loop& l : loops_)
+    if (l.next < l.n)
+      return &l;
+  return nullptr;
+}
+
+void ThreadPool::runItem(Loop& loop, std::unique_lock<std::mutex>& lock) {
+  const std::size_t i = loop.next++;
+  ++loop.active;
+  ++running_;
+  lock.unlock();
+  std::exception_ptr failure;
+  try {
+    (*loop.f)(i);
+  } catch (...) {
+    failure = std::current_exception();
   }
-  if (active_ == 0)
-    done_.notify_all();
+  lock.lock();
+  if (failure && !loop.error)
+    loop.error = failure;
+  --loop.active;
+  --running_;
+  // a thread is free: for a waiting caller's items, a worker's, or a caller whose loop is done
+  changed_.notify_all();
 }
 
 void ThreadPool::work() {
-  std::size_t seen = 0;
   std::unique_lock<std::mutex> lock(mutex_);
-  while (true) {
-    wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+  for (;;) {
+    Loop* loop = nullptr;
+    changed_.wait(lock, [&] { return stop_ || (loop = nextLoop()) != nullptr; });
     if (stop_)
       return;
-    seen = generation_;
-    drain(lock);
+    runItem(*loop, lock);
   }
 }
 
 void ThreadPool::parallelFor(std::size_t n, const std::function<void(std::size_t)>& f) {
   std::unique_lock<std::mutex> lock(mutex_);
-  job_ = &f;
-  n_ = n;
-  next_ = 0;
-  error_ = nullptr;
-  ++generation_;
-  wake_.notify_all();
-  drain(lock);
-  done_.wait(lock, [&] { return next_ >= n_ && active_ == 0; });
-  job_ = nullptr;
-  const std::exception_ptr e = error_;
+  loops_.push_back(Loop{&f, n, 0, 0, nullptr});
+  Loop& loop = loops_.back();
+  changed_.notify_all();
+  // the caller works on its own loop's items while a thread is free for them
+  for (;;) {
+    changed_.wait(lock, [&] { return loop.done() || (loop.next < loop.n && running_ < size()); });
+    if (loop.done())
+      break;
+    runItem(loop, lock);
+  }
+  const std::exception_ptr e = loop.error;
+  for (auto it = loops_.begin(); it != loops_.end(); ++it)
+    if (&*it == &loop) {
+      loops_.erase(it);
+      break;
+    }
   lock.unlock();
   if (e)
     std::rethrow_exception(e);

@@ -116,6 +116,16 @@ TEST(KillResume, TuneEndsAsTheUninterruptedRun) {
       folder("tune"), "checkpoint-cma.json", 29, 8);
 }
 
+// Three restarts side by side: killed, the checkpoint holds several running (version 2).
+TEST(KillResume, TuneWithRestartsSideBySideEndsAsTheUninterruptedRun) {
+  expectKilledRunsEndAsTheWholeOne(
+      into("tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+           "scenarios/home_1.yaml " + kPrimitives +
+           "scenarios/home_2.yaml --evaluations 31 --restarts 3 --restarts-at-once 0 --lambda 5 "
+           "--planner aico --threads 2"),
+      folder("tune-at-once"), "checkpoint-cma.json", 37, 6);
+}
+
 TEST(KillResume, TuneWithUhCmaEsEndsAsTheUninterruptedRun) {
   expectKilledRunsEndAsTheWholeOne(
       into("tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +

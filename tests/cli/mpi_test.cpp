@@ -116,8 +116,9 @@ class MpiTune : public Mpi {
 
   // Kills rank `rank` (0: what a scheduler's kill of the job does to the search) once the
   // first checkpoint is there, and checks that the job ends, not finished, with it in place.
-  void killMidRun(const std::string& out, int ranks, int rank) {
-    nidplan::testing::BackgroundNidplan job(kTune + " --threads 1 --out " + out, mpirun(ranks));
+  void killMidRun(const std::string& out, int ranks, int rank, const std::string& extra = "") {
+    nidplan::testing::BackgroundNidplan job(kTune + " --threads 1 --out " + out + extra,
+                                            mpirun(ranks));
     ASSERT_TRUE(job.waitForFile(out + "/checkpoint-cma.json")) << job.err();
     pid_t victim = -1;
     while (victim < 0 && job.pid() > 0)
@@ -172,6 +173,27 @@ TEST_F(MpiTune, AJobKilledMidRunThenResumedWithoutMpirunEndsAsTheUninterruptedRu
   const std::string out = folder("job-killed");
   killMidRun(out, 2, 0);
   const auto r = nidplan::testing::runNidplan(kTune + " --threads 2 --resume --out " + out);
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  EXPECT_EQ(folderFiles(out), *reference_);
+  fs::remove_all(out);
+}
+
+// The restarts side by side: the files of one restart after another, in one process and on
+// three ranks; killed mid-run (a version 2 checkpoint) and resumed one at a time on two ranks,
+// the same again.
+TEST_F(MpiTune, RestartsSideBySideWriteTheFilesOfOneAfterAnother) {
+  for (const std::string& launcher : {std::string(), mpirun(3)}) {
+    const std::string out = folder(launcher.empty() ? "at-once-1" : "at-once-3");
+    const auto r = nidplan::testing::runCommand(launcher + NIDPLAN_BINARY + " " + kTune +
+                                                " --restarts-at-once 0 --threads 2 --out " + out);
+    ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+    EXPECT_EQ(folderFiles(out), *reference_) << launcher;
+    fs::remove_all(out);
+  }
+  const std::string out = folder("at-once-killed");
+  killMidRun(out, 3, 0, " --restarts-at-once 0");
+  const auto r = nidplan::testing::runCommand(mpirun(2) + NIDPLAN_BINARY + " " + kTune +
+                                              " --threads 1 --resume --out " + out);
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
   EXPECT_EQ(folderFiles(out), *reference_);
   fs::remove_all(out);

@@ -4,6 +4,8 @@ nidplan_test(test_tuning_adaptive_capping SOURCES adaptive_capping_test.cpp DEPE
   LABELS threads)
 nidplan_test(test_tuning_run SOURCES tuning_run_test.cpp
   DEPENDS nidplan::tuning nlohmann_json::nlohmann_json LABELS threads)
+nidplan_test(test_tuning_restarts_at_once SOURCES restarts_at_once_test.cpp
+  DEPENDS nidplan::tuning nlohmann_json::nlohmann_json LABELS threads)
 nidplan_test(test_tuning_success_rate_export SOURCES success_rate_export_test.cpp DEPENDS nidplan::tuning)
 if(TARGET nidplan_motion)
   nidplan_test(test_tuning_primitive_rule_link SOURCES primitive_rule_link_test.cpp

@@ -22,29 +22,19 @@
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
+#include "synthetic_primitive.h"
 
 using namespace nidplan;
 using namespace nidplan::tuning;
 
 namespace {
 
-// A stand-in for "run the primitive on scenario k": the grasp centre ends at distance
-// |y - target_k| / 10 from the object, with a little seeded noise; success within 0.05.
 Measures synthetic(const Eigen::VectorXd& y, std::size_t k, std::uint64_t seed) {
-  Eigen::VectorXd target(3);
-  target << 1.0 + 0.2 * static_cast<double>(k), 2.0, -0.5;
-  util::Rng rng(seed);
-  Measures m;
-  m.d = (y - target).norm() / 10.0 + 0.001 * rng.uniform();
-  m.c = 0.3 + 0.1 * rng.uniform();
-  m.l = 20.0;
-  m.i = 10.0;
-  m.s = m.d < 0.05 ? 1.0 : 0.0;
-  return m;
+  return nidplan::tuning::testing::syntheticRun(y, k, seed, 0.001);
 }
 
 SearchBox box() {
-  return {Eigen::VectorXd::Constant(3, -3.0), Eigen::VectorXd::Constant(3, 9.0)};
+  return nidplan::tuning::testing::syntheticBox();
 }
 
 TuningSettings settings() {

@@ -6,6 +6,8 @@
 #include <chrono>
 #include <condition_variable>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 using nidplan::util::ThreadPool;
 
@@ -48,4 +50,43 @@ TEST(ThreadPool, UsesMoreThanOneThreadAndRethrows) {
   std::atomic<int> n{0};
   pool.parallelFor(10, [&](std::size_t) { ++n; });
   EXPECT_EQ(n.load(), 10);
+}
+
+// A tuning's restarts side by side: several threads run loops on one pool at once; every item
+// of every loop runs once, never more at once than the pool has threads, and a loop's
+// exception reaches its own caller only.
+TEST(ThreadPool, LoopsFromSeveralThreadsShareItsThreads) {
+  ThreadPool pool(3);
+  constexpr std::size_t kCallers = 5, kItems = 200;
+  std::vector<std::vector<int>> hits(kCallers, std::vector<int>(kItems, 0));
+  std::atomic<int> running{0}, most{0};
+  std::vector<int> threw(kCallers, 0);
+  std::vector<std::thread> callers;
+  for (std::size_t c = 0; c < kCallers; ++c)
+    callers.emplace_back([&, c] {
+      try {
+        pool.parallelFor(kItems, [&, c](std::size_t i) {
+          const int now = ++running;
+          for (int m = most.load(); now > m && !most.compare_exchange_weak(m, now);) {
+          }
+          std::this_thread::sleep_for(std::chrono::microseconds(50));
+          hits[c][i] += 1;
+          --running;
+          if (c == 2 && i == 17)
+            throw std::runtime_error("caller 2's item 17");
+        });
+      } catch (const std::runtime_error&) {
+        threw[c] = 1;
+      }
+    });
+  for (std::thread& t : callers)
+    t.join();
+  for (std::size_t c = 0; c < kCallers; ++c) {
+    SCOPED_TRACE(c);
+    for (int h : hits[c])
+      ASSERT_EQ(h, 1);
+    EXPECT_EQ(threw[c], c == 2 ? 1 : 0);
+  }
+  EXPECT_LE(most.load(), 3);
+  EXPECT_GE(most.load(), 2);
 }

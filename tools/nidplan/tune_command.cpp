@@ -29,7 +29,7 @@ struct TuneOptions {
   std::string primitive;
   std::vector<std::string> scenarios;
   std::string optimizer = "cma";
-  std::size_t evaluations = 2000, restarts = 10, threads = 0;
+  std::size_t evaluations = 2000, restarts = 10, restarts_at_once = 1, threads = 0;
   int lambda = 40;
   std::uint64_t seed = 1;
   std::string out;
@@ -88,7 +88,7 @@ class ProgressLines : public tuning::TuneObserver {
       return;
     last_line_ = clock_.seconds();
     // evaluations done in this call (a resumed run starts with some done already)
-    const std::size_t now = p.restart * o_.evaluations + p.evaluations;
+    const std::size_t now = p.done_evaluations;
     if (!seen_) {
       first_seen_ = now;
       seen_ = true;
@@ -165,6 +165,7 @@ int run(const TuneOptions& o) {
   s.optimizers = tuning::optimizersFromName(o.optimizer);
   s.evaluations = o.evaluations;
   s.restarts = o.restarts;
+  s.restarts_at_once = o.restarts_at_once;
   s.lambda = o.lambda;
   s.seed = o.seed;
   s.threads = o.threads;
@@ -214,6 +215,10 @@ Subcommand addTuneCommand(CLI::App& app) {
   sub->add_option("--restarts", o->restarts, "independent restarts")
       ->capture_default_str()
       ->check(kPositive);
+  sub->add_option("--restarts-at-once", o->restarts_at_once,
+                  "restarts run side by side (0: all), their trials in flight together: for more "
+                  "threads or ranks than a generation keeps busy; the same results for any value")
+      ->capture_default_str();
   sub->add_option("--lambda", o->lambda, "offspring per generation")
       ->capture_default_str()
       ->check(kPositive);

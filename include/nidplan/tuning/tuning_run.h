@@ -4,9 +4,10 @@
 // a candidate run on all K scenarios, its measures averaged (eq. 4.11) and mapped to gamma.
 // The scenario runs of a generation go to a thread pool, and adaptive capping skips those that
 // cannot change the search (TuningSettings::capping); every random choice is seeded from
-// (seed, restart, evaluation, scenario), so the log is the same for any thread count. After every
-// generation the state is written to a checkpoint, from which an interrupted run resumes to the
-// same result as an uninterrupted one.
+// (seed, restart, evaluation, scenario), so the log is the same for any thread count and for
+// restarts run one after another or side by side. After every generation the state is written
+// to a checkpoint, from which an interrupted run resumes to the same result as an uninterrupted
+// one.
 
 #include <Eigen/Dense>
 #include <functional>
@@ -31,6 +32,12 @@ struct TuningSettings {
   int lambda = 40;
   std::size_t evaluations = 2000;  // per restart, the first parent's included
   std::size_t restarts = 10;
+  /// How many restarts run side by side, their generations' trials in flight together (each a
+  /// thread that waits on the executor); 0: all. The restarts are independent, so the log, the
+  /// bests and the result are the same for any value; more keeps more threads and ranks busy
+  /// (a generation has only lambda x scenarios trials, fewer still with capping). The
+  /// checkpoint holds every restart in progress (its version 2 once several are).
+  std::size_t restarts_at_once = 1;
   std::uint64_t seed = 1;
   std::size_t threads = 0;  // 0: all cores
   /// Runs the scenario runs' loops (its threads, and the ranks of mpirun whose trials the
@@ -48,7 +55,8 @@ struct TuningSettings {
   // What the evaluations depend on beyond these settings (e.g. the planner's options), kept in
   // the checkpoint so that --resume refuses a run evaluated otherwise; empty: nothing.
   std::string evaluation_key;
-  /// Stop (as if interrupted) after this many generations in this call; 0: run to the end.
+  /// Stop (as if interrupted) after this many generations in this call, over all restarts;
+  /// 0: run to the end.
   std::size_t stop_after_generations = 0;
   /// Adaptive capping: skip a candidate's remaining scenarios once those already run prove it
   /// worse than the optimiser's parent or best. The same search, log and result either way
@@ -98,9 +106,12 @@ struct TuningResult {
   const BestCandidate& best() const;
 };
 
+/// A restart's generation done: the restart, its evaluations so far, the run's budget, its best
+/// so far, and the evaluations of all restarts so far (a resumed run's included).
 struct TuningProgress {
   std::size_t restart, evaluations, total_evaluations;
   double best_gamma, best_success;
+  std::size_t done_evaluations;
 };
 
 /// util::InputError unless settings.checkpoint holds a checkpoint of a run with these settings,
