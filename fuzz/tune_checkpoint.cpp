@@ -1,4 +1,5 @@
-// A tune checkpoint, as `tune --resume` reads it before any trial (tuning::checkResumable).
+// A tune checkpoint (version 1, or 2 with restarts side by side), as `tune --resume` reads it
+// before any trial (tuning::checkResumable).
 // The reader compares the checkpoint's settings with the run's before it reads the body, so the
 // target takes the run's settings from the input's own "settings" whenever they describe a run
 // (and the defaults otherwise): mutations then reach the log, the restarts' bests, the search's
@@ -61,7 +62,7 @@ bool runOf(const json& cp, TuningSettings& t, SearchBox& box) {
     return false;
   const json& s = cp["settings"];
   if (!s.contains("optimizer") || !s["optimizer"].is_string() || !whole(s, "lambda", kMaxLambda) ||
-      !whole(s, "evaluations", 1e9) || !whole(s, "restarts", 1e6) || !whole(s, "seed", 1.8e19) ||
+      !whole(s, "evaluations", 1e9) || !whole(s, "restarts", 1e4) || !whole(s, "seed", 1.8e19) ||
       !whole(s, "scenarios", 1e6) || !s.contains("grasp") || !s["grasp"].is_boolean() ||
       !s.contains("sigma0") || !s["sigma0"].is_number() || !s.contains("lower") ||
       !s.contains("upper"))

@@ -4,10 +4,10 @@
 
 namespace nidplan::util {
 
-ThreadPool::ThreadPool(std::size_t threads) {
-  if (threads == 0)
-    threads = std::max<std::size_t>(1, std::thread::hardware_concurrency());
-  for (std::size_t i = 1; i < threads; ++i)
+ThreadPool::ThreadPool(std::size_t threads)
+    : threads_(threads ? threads : std::max<std::size_t>(1, std::thread::hardware_concurrency())) {
+  workers_.reserve(threads_ - 1);
+  for (std::size_t i = 1; i < threads_; ++i)
     workers_.emplace_back([this] { work(); });
 }
 

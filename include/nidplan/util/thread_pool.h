@@ -24,7 +24,7 @@ class ThreadPool {
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
 
-  std::size_t size() const { return workers_.size() + 1; }
+  std::size_t size() const { return threads_; }
   /// Runs f(i) for every i in [0, n) and waits for all; the first exception is rethrown. From
   /// any thread but the pool's own (f must not call it).
   void parallelFor(std::size_t n, const std::function<void(std::size_t)>& f);
@@ -43,6 +43,8 @@ class ThreadPool {
   /// Runs one item of `loop` (the lock held on entry and on return).
   void runItem(Loop& loop, std::unique_lock<std::mutex>& lock);
 
+  // fixed before the workers start, which read it while the constructor still starts others
+  const std::size_t threads_;
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable changed_;  // an item started or ended, a loop came, or stop
