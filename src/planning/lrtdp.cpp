@@ -35,6 +35,12 @@ LrtdpPlanner::LrtdpPlanner(const PlanningTask& task) : Planner(task) {
                   "the probe's determinization keeps the outcomes at least this likely (all, "
                   "when that finds no plan)",
                   &probe_probability_, 0, 1);
+  params_.declare("probe_heuristic", "the probe's search: 0: h_add, 1: h_FF", &probe_heuristic_, 0,
+                  1);
+  params_.declare("probe_round_time",
+                  "1: the probe's search may take the round's time left (up to the decision's "
+                  "seconds); 0: the decision's share of it, as the trials",
+                  &probe_round_time_);
   params_.declare("max_horizon",
                   "longest trial (0: the steps left in the trial or round, --max-steps)",
                   &max_horizon_, 0, 100000);
@@ -182,6 +188,12 @@ bool LrtdpPlanner::checkSolved(Slot* x) {
   return rv;
 }
 
+double LrtdpPlanner::roundSecondsLeft(const Budget& budget) const {
+  if (!std::isfinite(round_seconds_))
+    return budget.seconds;
+  return std::min(budget.seconds, std::max(round_seconds_ - round_clock_.seconds(), 1e-3));
+}
+
 double LrtdpPlanner::decisionSeconds(const Budget& budget, double v) const {
   if (!std::isfinite(round_seconds_))
     return budget.seconds;
@@ -218,10 +230,12 @@ std::optional<Decision> LrtdpPlanner::probe(const State& state, const Budget& bu
   }
   Budget left = budget;
   left.seconds = seconds_;
+  replan_->parameters().set("heuristic", probe_heuristic_);
   replan_->parameters().set("min_probability", probe_probability_);
   d = replan_->decide(state, left);
   if (d.status != DecisionStatus::Chosen && probe_probability_ > 0.0 && !outOfTime()) {
     replan_->parameters().set("min_probability", 0.0);
+    left.seconds = seconds_ - clock_.seconds();
     d = replan_->decide(state, left);
   }
   if (d.status != DecisionStatus::Chosen || planMeetsDeadEnd(state, d))
@@ -262,9 +276,17 @@ Decision LrtdpPlanner::decide(const State& state, const Budget& budget) {
     return d;
   }
   seconds_ = decisionSeconds(budget, root->second.v);
-  if (probe_ && !dead_end_met_)
+  if (probe_ && !dead_end_met_) {
+    // a plan found serves the steps after this one too: its search may take the round's time
+    // left (up to the decision's), not this step's share of it
+    const double share = seconds_;
+    if (probe_round_time_)
+      seconds_ = roundSecondsLeft(budget);
     if (std::optional<Decision> planned = probe(state, budget))
       return *planned;
+    seconds_ = std::max(0.0, share - clock_.seconds());
+    clock_.restart();
+  }
   const std::size_t depth = depthLimit(budget, max_horizon_);
   const std::size_t trials = sampleBudget(budget);
   std::size_t used = 0;

@@ -27,15 +27,17 @@ std::optional<std::uint32_t> RelaxedHeuristic::atomIndex(GroundAtom a) const {
   return it->second;
 }
 
-RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& reference) {
+RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& reference,
+                                   double min_probability, bool prune_dominated) {
   const Domain& d = task.domain();
   const std::vector<char> statics = staticSymbols(d);
   // one group per ground rule, and one per conditional part (its context adds preconditions)
+  // `least`: the probability below which an outcome is not in the determinization
   auto addGroup = [&](const std::vector<std::uint32_t>& pre, const std::vector<Outcome>& outcomes,
-                      const Substitution& sub) {
+                      const Substitution& sub, double least) {
     const auto first = static_cast<std::uint32_t>(ops_.size());
     for (const Outcome& o : outcomes) {
-      if (o.probability <= 0.0)
+      if (o.probability <= 0.0 || o.probability < least)
         continue;
       Op op;
       op.pre = pre;
@@ -65,13 +67,15 @@ RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& refere
                       const Rule& rule = d.rules.rules[r];
                       std::vector<std::uint32_t> pre;
                       relaxedPre(rule.context, sub, pre, 0);
-                      addGroup(pre, rule.outcomes, sub);
+                      addGroup(pre, rule.outcomes, sub, min_probability * rule.probabilityTotal());
                       for (const ConditionalPart& part : rule.parts) {
                         std::vector<std::uint32_t> part_pre = pre;
                         relaxedPre(part.context, sub, part_pre, pre.size());
-                        addGroup(part_pre, part.outcomes, sub);
+                        addGroup(part_pre, part.outcomes, sub, 0.0);  // as the search takes them
                       }
                     });
+  if (prune_dominated)
+    pruneDominated();
   for (std::size_t g = 0; g < groups_.size(); ++g)
     for (std::uint32_t p : ops_[groups_[g].first].pre)
       ops_needing_[p].push_back(static_cast<std::uint32_t>(g));
@@ -92,7 +96,62 @@ RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& refere
   }
 }
 
+namespace {
+
+bool subset(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+  return std::includes(b.begin(), b.end(), a.begin(), a.end());  // both sorted
+}
+
+}  // namespace
+
+void RelaxedHeuristic::pruneDominated() {
+  std::vector<std::vector<std::uint32_t>> pre(ops_.size()), add(ops_.size());
+  std::vector<std::vector<std::uint32_t>> achievers(ids_.size());
+  for (std::size_t i = 0; i < ops_.size(); ++i) {
+    pre[i] = ops_[i].pre;
+    add[i] = ops_[i].add;
+    std::sort(pre[i].begin(), pre[i].end());
+    std::sort(add[i].begin(), add[i].end());
+    add[i].erase(std::unique(add[i].begin(), add[i].end()), add[i].end());
+    for (std::uint32_t a : add[i])
+      achievers[a].push_back(static_cast<std::uint32_t>(i));
+  }
+  // op i is dominated by op j when j needs no more and adds no less (the first of equal ones
+  // stays): every relaxed cost through i is reached through j at no more, so h_add and h_max
+  // keep their values
+  std::vector<char> dominated(ops_.size(), 0);
+  for (std::size_t i = 0; i < ops_.size(); ++i) {
+    const std::uint32_t rarest =
+        *std::min_element(add[i].begin(), add[i].end(), [&](std::uint32_t a, std::uint32_t b) {
+          return achievers[a].size() < achievers[b].size();
+        });
+    for (std::uint32_t j : achievers[rarest]) {
+      if (j == i || pre[j].size() > pre[i].size() || add[j].size() < add[i].size())
+        continue;
+      const bool equal = pre[j] == pre[i] && add[j] == add[i];
+      if ((equal && j < i) || (!equal && subset(pre[j], pre[i]) && subset(add[i], add[j]))) {
+        dominated[i] = 1;
+        break;
+      }
+    }
+  }
+  std::vector<Op> ops;
+  std::vector<Group> groups;
+  for (const Group& g : groups_) {
+    const auto first = static_cast<std::uint32_t>(ops.size());
+    for (std::uint32_t i = g.first; i < g.last; ++i)
+      if (!dominated[i])
+        ops.push_back(std::move(ops_[i]));
+    const auto last = static_cast<std::uint32_t>(ops.size());
+    if (last > first)
+      groups.push_back({g.pre_count, first, last});
+  }
+  ops_ = std::move(ops);
+  groups_ = std::move(groups);
+}
+
 void RelaxedHeuristic::propagate(const State& s, bool max) {
+  ++evaluations_;
   const std::size_t n = ids_.size();
   cost_.assign(n, kInfinity);
   supporter_.assign(n, -1);
@@ -179,8 +238,27 @@ double RelaxedHeuristic::hMax(const State& s) {
   return h;
 }
 
+bool RelaxedHeuristic::helpful(GroundAtom a) const {
+  auto it = ids_.find(a);
+  return it != ids_.end() && it->second < helpful_.size() && helpful_[it->second];
+}
+
 double RelaxedHeuristic::hFF(const State& s) {
   propagate(s);
+  return relaxedPlan();
+}
+
+double RelaxedHeuristic::hAddMarked(const State& s) {
+  const double h = hAdd(s);
+  relaxedPlan();
+  return h;
+}
+
+double RelaxedHeuristic::relaxedPlan() {
+  helpful_.resize(ids_.size(), 0);
+  for (std::uint32_t a : helpful_atoms_)
+    helpful_[a] = 0;
+  helpful_atoms_.clear();
   std::vector<char> used(ops_.size(), 0), seen(ids_.size(), 0);
   std::vector<std::uint32_t> open;
   for (std::uint32_t g : goal_) {
@@ -195,6 +273,10 @@ double RelaxedHeuristic::hFF(const State& s) {
     if (seen[a] || cost_[a] == 0.0)
       continue;
     seen[a] = 1;
+    if (cost_[a] == 1.0) {
+      helpful_[a] = 1;
+      helpful_atoms_.push_back(a);
+    }
     const std::int64_t op = supporter_[a];
     if (op < 0 || used[op])
       continue;

@@ -8,3 +8,5 @@ nidplan_test(test_planning_hindsight SOURCES hindsight_test.cpp DEPENDS nidplan:
 nidplan_test(test_planning_successor_index SOURCES successor_index_test.cpp DEPENDS nidplan::planning)
 nidplan_test(test_planning_relaxed_propagation SOURCES relaxed_propagation_test.cpp DEPENDS nidplan::planning)
 nidplan_test(test_planning_lrtdp SOURCES lrtdp_test.cpp DEPENDS nidplan::planning)
+nidplan_test(test_planning_relaxed_pruning SOURCES relaxed_pruning_test.cpp DEPENDS nidplan::planning)
+nidplan_test(test_planning_replan_search SOURCES replan_search_test.cpp DEPENDS nidplan::planning)

@@ -184,14 +184,40 @@ TEST(Lrtdp, RunTrialsTellsThePlannerWhereTheSessionStands) {
   EXPECT_TRUE(std::isinf(q.rounds[2].seconds_left));
 }
 
+// A probe search that its budget (5 expansions a decision here, where a plan from the start
+// takes about 20) stops before a plan is kept, and a later decision from the same state (the
+// next round's first) goes on with it until it has a plan, which the policy keeps.
+TEST(Lrtdp, ProbeSearchGoesOnAcrossRounds) {
+  const relational::io::ConvertedProblem& conv = nidplan::testing::smallBlocksworld();
+  const PlanningTask task(conv.domain);
+  TrialSettings ts;
+  ts.trials = 1;
+  ts.max_steps = 60;
+  ts.budget.samples = 5;
+  LrtdpPlanner p(task);
+  std::size_t successes = 0;
+  for (std::size_t round = 0; round < 40; ++round) {
+    ts.seed = round;
+    ts.first_round = round;
+    successes += runTrials(task, p, conv.domain.state, ts).summary.successes;
+  }
+  ASSERT_NE(p.probePlanner(), nullptr);
+  EXPECT_FALSE(p.deadEndMet());
+  EXPECT_GT(p.probePlanner()->resumedSearches(), 0u);
+  EXPECT_GT(p.policyStates(), 0u);
+  EXPECT_GE(successes, 36u);
+}
+
 TEST(Lrtdp, DeclaresItsParametersWithRanges) {
   const PlanningTask task(tireworld().domain);
   LrtdpPlanner p(task);
-  for (const char* name : {"samples", "heuristic", "dead_end_cost", "epsilon", "max_states",
-                           "max_horizon", "probe", "probe_probability"})
+  for (const char* name :
+       {"samples", "heuristic", "dead_end_cost", "epsilon", "max_states", "max_horizon", "probe",
+        "probe_probability", "probe_heuristic", "probe_round_time"})
     EXPECT_TRUE(p.parameters().has(name)) << name;
   EXPECT_THROW(p.parameters().setFromString("heuristic=2"), std::exception);
   EXPECT_THROW(p.parameters().setFromString("dead_end_cost=0"), std::exception);
   EXPECT_THROW(p.parameters().setFromString("samples=0"), std::exception);
   EXPECT_THROW(p.parameters().setFromString("probe_probability=1.5"), std::exception);
+  EXPECT_THROW(p.parameters().setFromString("probe_heuristic=2"), std::exception);
 }

@@ -31,6 +31,15 @@ inline const relational::io::ConvertedProblem& smallTriangleTireworld() {
   return p;
 }
 
+/// tests/data/ppddl/small_blocksworld.pddl converted into NID rules, read once.
+inline const relational::io::ConvertedProblem& smallBlocksworld() {
+  static const relational::io::ConvertedProblem p = [] {
+    auto [d, pr] = relational::io::ppddl::readPpddl(dataPath("ppddl/small_blocksworld.pddl"), "");
+    return relational::io::convertToNid(d, pr);
+  }();
+  return p;
+}
+
 /// Index into task.actions() of the action written "name(arg ...)" with object names.
 inline std::size_t actionIndex(const planning::PlanningTask& task, const std::string& text) {
   for (std::size_t i = 0; i < task.actions().size(); ++i)

@@ -110,7 +110,8 @@ TEST(PpddlManyParameters, ThePlannersRelayTheTokenToTheGoal) {
     const planning::TrialResults r = planning::runTrials(task, *planner, c.domain.state, settings);
     EXPECT_EQ(r.summary.successes, 5u);
   }
-  // FF-Replan's plan from the start: two relays of four links and a step
+  // FF-Replan's plan from the start: two relays of four links and a step (in an order its
+  // search's ties decide: the step between the relays or after them)
   auto replan = planning::makePlanner("replan", task);
   const planning::Decision d = replan->decide(c.domain.state, {});
   ASSERT_EQ(d.status, planning::DecisionStatus::Chosen);
@@ -118,8 +119,11 @@ TEST(PpddlManyParameters, ThePlannersRelayTheTokenToTheGoal) {
   std::vector<std::string> plan;
   for (const GroundAction& a : d.plan)
     plan.push_back(toString(a, c.domain.symbols, c.domain.objects));
-  EXPECT_EQ(plan, (std::vector<std::string>{"relay(t n0 n1 n2 n3 n4)", "relay(t n4 n5 n6 n7 n8)",
-                                            "step(t n8 n9)"}));
+  const std::vector<std::vector<std::string>> shortest = {
+      {"relay(t n0 n1 n2 n3 n4)", "relay(t n4 n5 n6 n7 n8)", "step(t n8 n9)"},
+      {"relay(t n0 n1 n2 n3 n4)", "step(t n4 n5)", "relay(t n5 n6 n7 n8 n9)"}};
+  EXPECT_NE(std::find(shortest.begin(), shortest.end(), plan), shortest.end())
+      << ::testing::PrintToString(plan);
 }
 
 TEST(PpddlManyParameters, MoreObjectsThanTheArityCanNameAreRefusedAtTheSymbol) {

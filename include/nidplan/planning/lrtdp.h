@@ -31,7 +31,9 @@
 // domain without dead ends (blocksworld) that is the whole planner: LRTDP's Bellman backups cost a
 // heuristic evaluation per successor, too many there. The first dead end met (a state whose goal is
 // unreachable in the relaxation, or where nothing applies) turns the probe off for good (triangle
-// tireworld).
+// tireworld). The probe's search (h_add by default) may take the round's time left, up to the
+// decision's, since its plan serves the steps after it; one stopped by its time goes on at the
+// next decision from the same state (FF-Replan's resume), which is the next round's first.
 
 #include <limits>
 #include <memory>
@@ -62,6 +64,10 @@ class LrtdpPlanner : public Planner {
   /// the probe's plans left.
   bool deadEndMet() const { return dead_end_met_; }
   std::size_t policyStates() const { return policy_.size(); }
+  /// The probe's FF-Replan (nullptr before the first probe), for its counts.
+  const ReplanPlanner* probePlanner() const { return replan_.get(); }
+  /// The heuristic evaluations of the states the table valued (the probe's searches not included).
+  std::size_t heuristicEvaluations() const { return heuristic_ ? heuristic_->evaluations() : 0; }
 
  private:
   struct Node;
@@ -90,6 +96,7 @@ class LrtdpPlanner : public Planner {
   bool checkSolved(Slot* x);
   bool outOfTime() const { return clock_.seconds() > seconds_; }
   double decisionSeconds(const Budget& budget, double v) const;
+  double roundSecondsLeft(const Budget& budget) const;  // at most the decision's seconds
   // the probe: the policy's action, else an FF-Replan plan without a dead end among its outcomes
   std::optional<Decision> probe(const State& state, const Budget& budget);
   bool planMeetsDeadEnd(const State& state, const Decision& plan);
@@ -108,6 +115,8 @@ class LrtdpPlanner : public Planner {
   int max_horizon_ = 0;
   bool probe_ = true;
   double probe_probability_ = 0.25;
+  bool probe_round_time_ = true;
+  int probe_heuristic_ = 0;
   bool dead_end_met_ = false;
   std::unique_ptr<ReplanPlanner> replan_;
   std::unordered_map<State, std::size_t, relational::StateHash> policy_;  // state -> action

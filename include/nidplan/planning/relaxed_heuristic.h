@@ -4,7 +4,10 @@
 // literals and whose effects are the outcome's positive changes. h_add (Bonet & Geffner 2001)
 // sums the relaxed costs of the goal atoms; h_FF (Hoffmann & Nebel 2001) counts the operators of
 // a relaxed plan extracted from h_add's best supporters. Literals over derived symbols are not
-// relaxed (they are dropped, which keeps both optimistic), nor are negative ones.
+// relaxed (they are dropped, which keeps both optimistic), nor are negative ones. With
+// min_probability > 0 the operators are those of the determinization that keeps only the
+// outcomes at least that likely (FF-Replan's search in it then gets the heuristic of the problem
+// it searches: blocksworld's tower moves, which succeed 1 time in 10, are out of both).
 
 #include <cstdint>
 #include <limits>
@@ -20,14 +23,26 @@ class RelaxedHeuristic {
  public:
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-  RelaxedHeuristic(const PlanningTask& task, const State& reference);
+  /// prune_dominated: leave out every operator that another one dominates (it needs no fewer
+  /// atoms and adds no more; the values of h_add and h_max are the same without it, and h_FF's
+  /// up to the choice among supporters of equal cost).
+  RelaxedHeuristic(const PlanningTask& task, const State& reference, double min_probability = 0.0,
+                   bool prune_dominated = true);
 
   double hAdd(const State& s);
   double hFF(const State& s);
+  /// h_add, with the helpful atoms of h_FF's relaxed plan marked (below).
+  double hAddMarked(const State& s);
+  /// After hFF(s) or hAddMarked(s): whether `a` is an atom the relaxed plan needs at relaxed cost 1
+  /// (FF's G1, Hoffmann & Nebel 2001, sec. 4.2.2): an action applicable in s that adds it is
+  /// helpful.
+  bool helpful(relational::GroundAtom a) const;
   /// h_max: the costliest goal atom's relaxed cost, a lower bound on the length of any plan in
   /// the determinization (kInfinity: the goal is unreachable whatever the outcomes).
   double hMax(const State& s);
   std::size_t operatorCount() const { return ops_.size(); }
+  /// How many times the relaxed costs were propagated (one per h_add, h_max or h_FF call).
+  std::size_t evaluations() const { return evaluations_; }
 
   /// The determinization's operators over atom ids, the goal's atom ids and the id of an atom
   /// (none: an atom no operator or goal mentions), for tests that check the propagation.
@@ -44,6 +59,9 @@ class RelaxedHeuristic {
   // goal atom has its final cost: the costs and best supporters it leaves are those of the whole
   // fixpoint on every atom the relaxed plan can need.
   void propagate(const State& s, bool max = false);
+  void pruneDominated();
+  // h_FF's relaxed plan from the last propagation's supporters: its size, its helpful atoms marked
+  double relaxedPlan();
   std::uint32_t atomId(relational::GroundAtom a);
 
   std::unordered_map<relational::GroundAtom, std::uint32_t> ids_;
@@ -60,11 +78,14 @@ class RelaxedHeuristic {
   std::vector<std::uint32_t> goal_;
   std::vector<char> is_goal_;   // per atom
   std::size_t goal_count_ = 0;  // distinct goal atoms
+  std::size_t evaluations_ = 0;
   // scratch of the last evaluation
   std::vector<double> cost_;
   std::vector<std::int64_t> supporter_;
   std::vector<std::uint32_t> remaining_;  // per group
   std::vector<double> sum_;               // per group
+  std::vector<char> helpful_;             // per atom: G1 of the last hFF
+  std::vector<std::uint32_t> helpful_atoms_;
   // the queue: unit operator costs make every cost a whole number, and an atom reached by firing
   // an operator costs more than the atom that fired it, so a bucket per cost, each sorted by atom
   // when its turn comes, pops in the order of a heap of (cost, atom)
