@@ -29,6 +29,7 @@
 #include <tuple>
 #include <vector>
 
+#include "bench_command.h"
 #include "bench_options.h"
 #include "bench_output.h"
 #include "bench_timing.h"
@@ -47,6 +48,8 @@ using namespace nidplan;
 namespace {
 
 namespace fs = std::filesystem;
+using bench::readOrEmpty;
+using bench::timed;
 
 const std::string kSource = NIDPLAN_SOURCE_DIR;
 const char* const kPrimitives[] = {"grasp_cylinder", "place_cylinder", "homing"};
@@ -63,11 +66,6 @@ struct Options {
   double ran_fraction = -1.0;  // with model_from, where its CSV has no capping row
   std::string out = kSource + "/bench/results";
 };
-
-// "" for a file that is not there (a run that failed before writing it)
-std::string readOrEmpty(const std::string& path) {
-  return fs::exists(path) ? util::readFile(path) : std::string();
-}
 
 double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
@@ -184,13 +182,6 @@ int roundTrip(const Options& o) {
   });
   std::printf("%.6g %.6g %.6g\n", bench::median(trips), quantile(trips, 0.9), flood_seconds);
   return 0;
-}
-
-// A shell command's wall seconds and exit code.
-std::pair<double, int> timed(const std::string& command) {
-  util::Stopwatch clock;
-  const int status = std::system(command.c_str());
-  return {clock.seconds(), WIFEXITED(status) ? WEXITSTATUS(status) : -1};
 }
 
 struct SpeedUp {

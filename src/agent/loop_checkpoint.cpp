@@ -169,6 +169,20 @@ void writeLoopCheckpoint(const std::string& path, const std::string& key,
                             json{{"version", kVersion}, {"key", key}, {"trials", all}}.dump());
 }
 
+std::string checkpointedTrialText(const CheckpointedTrial& trial,
+                                  const relational::Domain& domain) {
+  return trialJson(trial, domain).dump();
+}
+
+CheckpointedTrial readCheckpointedTrial(const std::string& text, const relational::Domain& domain,
+                                        const std::string& where) {
+  try {
+    return TrialReader(where, domain).read(json::parse(text), "a trial's result");
+  } catch (const json::exception& e) {
+    throw checkpointError(where, std::string("a trial's result: ") + e.what());
+  }
+}
+
 std::vector<CheckpointedTrial> resumedLoopTrials(const std::string& path, const std::string& key,
                                                  const relational::Domain& domain,
                                                  const LoopSettings& settings, std::size_t max) {

@@ -9,36 +9,56 @@
 
 namespace nidplan::agent {
 
+namespace {
+
+void checkNoise(double noise) {
+  if (!(noise >= 0.0))
+    throw util::InputError("the noise must be a non-negative number of metres");
+}
+
+}  // namespace
+
+void checkLoopTrials(int trials, double noise, std::size_t resumed) {
+  if (trials < 1)
+    throw util::InputError("the loop needs at least one trial");
+  checkNoise(noise);
+  if (resumed > static_cast<std::size_t>(trials))
+    throw util::InputError("more trials resumed (" + std::to_string(resumed) +
+                           ") than the run has (" + std::to_string(trials) + ")");
+}
+
+LoopTrial runLoopTrial(planning::Planner& planner, const ActionPrimitives& primitives,
+                       const motion::Scene& world, const LoopSettings& settings, double noise,
+                       int k, const std::function<void(const LoopStep&)>& on_step) {
+  checkNoise(noise);
+  LoopTrial t;
+  t.seed = util::Rng::derive(settings.seed, static_cast<std::uint64_t>(k));
+  LoopSettings s = settings;
+  s.seed = t.seed;
+  // the world's noise draws from a stream of its own, apart from the planner's and OMPL's
+  t.world =
+      noise > 0.0 ? tuning::perturbScene(world, noise, util::Rng::derive(t.seed, 1u << 20)) : world;
+  t.result = runIntegratedLoop(planner, primitives, t.world, s, on_step);
+  return t;
+}
+
 std::vector<LoopTrial> runLoopTrials(planning::Planner& planner, const ActionPrimitives& primitives,
                                      const motion::Scene& world, const LoopSettings& settings,
                                      int trials, double noise,
                                      const std::function<void(const LoopTrial&, int)>& on_trial,
                                      const std::function<void(const LoopStep&, int)>& on_step,
                                      std::vector<LoopTrial> resumed) {
-  if (trials < 1)
-    throw util::InputError("the loop needs at least one trial");
-  if (!(noise >= 0.0))
-    throw util::InputError("the noise must be a non-negative number of metres");
-  if (resumed.size() > static_cast<std::size_t>(trials))
-    throw util::InputError("more trials resumed (" + std::to_string(resumed.size()) +
-                           ") than the run has (" + std::to_string(trials) + ")");
+  checkLoopTrials(trials, noise, resumed.size());
   std::vector<LoopTrial> out = std::move(resumed);
   for (std::size_t k = 0; k < out.size(); ++k)
     if (on_trial)
       on_trial(out[k], static_cast<int>(k));
   for (int k = static_cast<int>(out.size()); k < trials; ++k) {
-    LoopTrial t;
-    t.seed = util::Rng::derive(settings.seed, static_cast<std::uint64_t>(k));
-    LoopSettings s = settings;
-    s.seed = t.seed;
-    // the world's noise draws from a stream of its own, apart from the planner's and OMPL's
-    t.world = noise > 0.0 ? tuning::perturbScene(world, noise, util::Rng::derive(t.seed, 1u << 20))
-                          : world;
-    t.result = runIntegratedLoop(planner, primitives, t.world, s, [&](const LoopStep& step) {
-      if (on_step)
-        on_step(step, k);
-    });
-    out.push_back(std::move(t));
+    out.push_back(
+        runLoopTrial(planner, primitives, world, settings, noise, k, [&](const LoopStep& step) {
+          if (on_step)
+            on_step(step, k);
+        }));
     if (on_trial)
       on_trial(out.back(), k);
   }

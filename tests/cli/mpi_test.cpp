@@ -2,9 +2,11 @@
 // process without mpirun and for 2 and 3 ranks with 1 and 2 threads each; a worker rank or the
 // whole job killed mid-run leaves the last checkpoint, from which --resume on another number of
 // ranks (or without mpirun) ends with the uninterrupted run's files; SIGUSR1 to mpirun or
-// SIGTERM to rank 0 stops the job at its next checkpoint with exit code 4. `evaluate` and
-// `export-rules`: the one process's files on 3 ranks; any other command is refused. Skipped,
-// saying why, in a build without MPI or on a machine without mpirun.
+// SIGTERM to rank 0 stops the job at its next checkpoint with exit code 4. `run --trials`: the
+// one process's stdout and files for 2 and 3 ranks with 1 and 2 threads, and a job whose rank 0
+// is killed resumed on other ranks to them. `evaluate` and `export-rules`: the one process's
+// files on 3 ranks; any other command is refused. Skipped, saying why, in a build without MPI
+// or on a machine without mpirun.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -13,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -225,6 +228,100 @@ TEST_F(MpiTune, SigusrToMpirunOrSigtermToRankZeroStopsAtTheNextCheckpointWithExi
                                               " --threads 1 --resume --out " + out);
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
   EXPECT_EQ(folderFiles(out), *reference_);
+  fs::remove_all(out);
+}
+
+// Six noisy trials of the stacking goal into `out` (made here): stdout, the experience and
+// trajectories.
+std::string runTrials(const std::string& out, const std::string& extra) {
+  fs::create_directories(out);
+  const std::string source = NIDPLAN_SOURCE_DIR;
+  return "run " + source + "/domains/robot_table --world " + kPrimitives +
+         "worlds/robot_table.yaml --primitives " + kPrimitives + " --reward " + source +
+         "/domains/robot_table/reward-stack.dat --motion-planner aico --trials 6 --noise 0.02 " +
+         "--experience " + out + "/experience.dat --trajectories " + out + "/trajectories " + extra;
+}
+
+// What a run of runTrials printed and wrote.
+std::map<std::string, std::string> runOutputs(const std::string& out, const std::string& stdout) {
+  std::map<std::string, std::string> files = folderFiles(out + "/trajectories");
+  files["experience.dat"] = nidplan::testing::readText(out + "/experience.dat");
+  files["stdout"] = stdout;
+  return files;
+}
+
+// The run's JSON without the seconds (wall-clock: they differ from one run to the next).
+std::string withoutSeconds(const std::string& text) {
+  nlohmann::json j = nlohmann::json::parse(text);
+  for (nlohmann::json& t : j["trials"])
+    for (nlohmann::json& step : t["steps"])
+      for (const char* key : {"decision_seconds", "motion_seconds", "physics_seconds"})
+        step.erase(key);
+  return j.dump(1);
+}
+
+TEST_F(Mpi, RunTrialsOnTwoAndThreeRanksWithOneAndTwoThreadsPrintAndWriteTheOneProcessOutputs) {
+  const std::string one = folder("run-1");
+  const auto r = nidplan::testing::runNidplan(runTrials(one, "--threads 1"));
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  const auto expected = runOutputs(one, r.out);
+  EXPECT_EQ(expected.size(), 9u);  // six trajectories, objects.dat, experience, stdout
+  for (int ranks : {1, 2, 3})
+    for (int threads : {1, 2}) {
+      if (ranks == 1 && threads == 1)
+        continue;
+      const std::string out =
+          folder("run-" + std::to_string(ranks) + "x" + std::to_string(threads));
+      const std::string args = runTrials(out, "--threads " + std::to_string(threads));
+      const auto m =
+          ranks == 1 ? nidplan::testing::runNidplan(args)
+                     : nidplan::testing::runCommand(mpirun(ranks) + NIDPLAN_BINARY + " " + args);
+      EXPECT_EQ(m.code, r.code) << m.err;
+      const auto got = runOutputs(out, m.out);
+      for (const auto& [name, text] : expected)
+        EXPECT_EQ(got.at(name), text)
+            << name << " differs on " << ranks << " ranks x " << threads << " threads";
+      fs::remove_all(out);
+    }
+  const auto json = nidplan::testing::runNidplan(runTrials(one, "--threads 1 --json"));
+  const std::string three = folder("run-json");
+  const auto m = nidplan::testing::runCommand(mpirun(3) + NIDPLAN_BINARY + " " +
+                                              runTrials(three, "--threads 2 --json"));
+  EXPECT_EQ(m.code, json.code) << m.err;
+  EXPECT_EQ(withoutSeconds(m.out), withoutSeconds(json.out));
+  fs::remove_all(one);
+  fs::remove_all(three);
+}
+
+// Rank 0 of a 3-rank run killed once its checkpoint holds a trial, before the run ended;
+// resumed on 2 ranks it prints and writes what the run never killed does.
+TEST_F(Mpi, RunTrialsKilledOnThreeRanksThenResumedOnTwoEndAsTheUninterruptedRun) {
+  const std::string whole = folder("run-whole"), out = folder("run-killed");
+  const auto r = nidplan::testing::runNidplan(runTrials(whole, "--threads 1"));
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  const std::string checkpoint = out + "/checkpoint-run.json";
+  {
+    nidplan::testing::BackgroundNidplan job(
+        runTrials(out, "--threads 1 --checkpoint " + checkpoint), mpirun(3));
+    ASSERT_TRUE(job.waitForFile(checkpoint)) << job.err();
+    pid_t victim = -1;
+    while (victim < 0 && job.pid() > 0)
+      victim = rankOf(job.pid(), 0);
+    ASSERT_GT(victim, 0) << "rank 0 not found";
+    ASSERT_EQ(::kill(victim, SIGKILL), 0);
+    EXPECT_NE(job.waitForExit(), 0) << job.err();
+  }
+  EXPECT_FALSE(fs::exists(out + "/experience.dat")) << "the run ended before the kill";
+  const auto kept = nlohmann::json::parse(nidplan::testing::readText(checkpoint));
+  EXPECT_GE(kept["trials"].size(), 1u);
+  EXPECT_LT(kept["trials"].size(), 6u);
+  const auto m = nidplan::testing::runCommand(
+      mpirun(2) + NIDPLAN_BINARY + " " +
+      runTrials(out, "--threads 2 --checkpoint " + checkpoint + " --resume"));
+  EXPECT_EQ(m.code, r.code) << m.err;
+  EXPECT_EQ(runOutputs(out, m.out), runOutputs(whole, r.out));
+  EXPECT_FALSE(fs::exists(checkpoint));
+  fs::remove_all(whole);
   fs::remove_all(out);
 }
 

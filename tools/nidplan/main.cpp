@@ -48,15 +48,16 @@ int main(int argc, char** argv) {
   try {
     for (const Subcommand& c : commands)
       if (c.app->parsed()) {
-        // under mpirun the worker ranks serve the trials of tune, evaluate and export-rules;
-        // another command would run once per rank and write its files from each
+        // under mpirun the worker ranks serve the trials of tune, evaluate, export-rules and
+        // run; another command would run once per rank and write its files from each
         const std::string name = c.app->get_name();
         if (nidplan::util::clusterSize() > 1 && name != "tune" && name != "evaluate" &&
-            name != "export-rules") {
+            name != "export-rules" && name != "run") {
           if (!nidplan::util::isClusterWorker())
             std::cerr << "nidplan: " << c.app->get_name()
-                      << " runs in one process: run it without mpirun (tune, evaluate and "
-                         "export-rules spread their trials over mpirun's ranks, docs/cluster.md)\n";
+                      << " runs in one process: run it without mpirun (tune, evaluate, "
+                         "export-rules and run spread their trials over mpirun's ranks, "
+                         "docs/cluster.md)\n";
           return kInputError;
         }
         return c.run();

@@ -4,6 +4,7 @@
 
 #include "nidplan/planning/registry.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/trial_executor.h"
 #include "option_checks.h"
 
 namespace nidplan::cli {
@@ -21,7 +22,8 @@ void PlannerOptions::addTo(CLI::App* sub) {
   sub->add_option("--set", sets, "any planner parameter, NAME=VALUE (see `nidplan planners`)");
 }
 
-std::unique_ptr<planning::Planner> PlannerOptions::make(const planning::PlanningTask& task) const {
+std::unique_ptr<planning::Planner> PlannerOptions::make(const planning::PlanningTask& task,
+                                                        bool noted) const {
   auto p = planning::makePlanner(planner, task);
   util::ParameterSet& params = p->parameters();
   // The common options reach every planner that has the setting; one that has not says so and
@@ -29,6 +31,8 @@ std::unique_ptr<planning::Planner> PlannerOptions::make(const planning::Planning
   // parameter of one planner).
   auto setIf = [&](const char* name, double v, const char* option) {
     if (!params.has(name)) {
+      if (!noted || util::isClusterWorker())
+        return;
       std::fprintf(stderr, "nidplan: planner '%s' has no %s setting: %s ignored\n", planner.c_str(),
                    name, option);
       return;

@@ -22,8 +22,10 @@ struct PlannerOptions {
   void addTo(CLI::App* sub);
   /// The planner with the options applied; util::InputError for an unknown planner, a --set
   /// parameter the planner does not have, or a value outside its range. --horizon, --samples
-  /// and --discount that the planner has no setting for are ignored, with a note on stderr.
-  std::unique_ptr<planning::Planner> make(const planning::PlanningTask& task) const;
+  /// and --discount that the planner has no setting for are ignored, with a note on stderr
+  /// (unless `noted` is false: a planner made again; and by rank 0 alone under mpirun).
+  std::unique_ptr<planning::Planner> make(const planning::PlanningTask& task,
+                                          bool noted = true) const;
 };
 
 }  // namespace nidplan::cli

@@ -15,6 +15,7 @@
 #include "motion_settings.h"
 #include "nidplan/agent/loop_checkpoint.h"
 #include "nidplan/agent/loop_trials.h"
+#include "nidplan/agent/parallel_loop_trials.h"
 #include "nidplan/agent/primitive_folder.h"
 #include "nidplan/relational/io/experience_file.h"
 #include "nidplan/relational/io/object_numbers.h"
@@ -23,6 +24,7 @@
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
 #include "nidplan/util/stop_request.h"
+#include "nidplan/util/trial_executor.h"
 #include "nidplan/view/loop_page.h"
 #include "nidplan/view/trajectory_page.h"
 #include "option_checks.h"
@@ -46,6 +48,7 @@ struct RunOptions {
   int trials = 1;
   double noise = 0.0;
   std::uint64_t seed = 1;
+  std::size_t threads = 0;  // 0: all cores
   bool json = false;
   std::string experience;    // write the observed (state, action, next state) triples here
   std::string trajectories;  // a folder: each trial as a libPRADA trajectory
@@ -283,11 +286,19 @@ int run(const RunOptions& o) {
   if (o.resume)
     kept = agent::resumedLoopTrials(o.checkpoint, key, domain, settings,
                                     static_cast<std::size_t>(o.trials));
-  std::vector<agent::LoopTrial> resumed;
-  for (const agent::CheckpointedTrial& c : kept)
-    resumed.push_back(c.trial);
   if (!o.checkpoint.empty())
     util::installStopHandlers();  // SIGINT, SIGTERM: stop after the next trial's checkpoint
+  // each trial's JSON is made where it ran, from the whole trial, and kept beside it
+  const agent::LoopTrialServer server(
+      [&] { return o.planner.make(task, false); }, domain, actions, world, settings, o.noise,
+      [&](const agent::LoopTrial& t) {
+        return o.json || !o.checkpoint.empty() ? trialJson(t, domain).dump() : std::string();
+      });
+  // under mpirun the worker ranks serve the trials here and return when rank 0 is done
+  const std::unique_ptr<util::TrialExecutor> executor = util::makeTrialExecutor(
+      o.threads, [&server](const std::string& trial) { return server.serve(trial); });
+  if (!executor)
+    return kSolved;  // rank 0 prints and writes (docs/cluster.md)
 
   if (!o.json) {
     std::printf("nidplan run %s: world %s, planner %s, motion %s, seed %llu\n",
@@ -299,22 +310,23 @@ int run(const RunOptions& o) {
   const bool progress = isatty(STDERR_FILENO) != 0 && (o.json || o.trials > 1);
   const bool detailed = !o.json && o.trials == 1;  // one run: every step; more: a line each
   std::vector<nlohmann::json> trial_json;          // each trial as --json prints it
-  // After each trial: its JSON, and with --checkpoint the trials so far (a resumed one is in
-  // the checkpoint already), then the stop a signal asked for.
-  auto keepTrial = [&](const agent::LoopTrial& t, int k) {
+  // After each trial, in trial order: its JSON, and with --checkpoint the trials so far (a
+  // resumed one is in the checkpoint already), then the stop a signal asked for.
+  auto keepTrial = [&](const agent::CheckpointedTrial& c, int k) {
     const bool restored = static_cast<std::size_t>(k) < kept.size();
     if (o.json || !o.checkpoint.empty())
-      trial_json.push_back(restored ? nlohmann::json::parse(kept[k].extra) : trialJson(t, domain));
+      trial_json.push_back(nlohmann::json::parse(c.extra));
     if (o.checkpoint.empty() || restored)
       return;
-    kept.push_back({t, trial_json.back().dump()});
+    kept.push_back(c);
     agent::writeLoopCheckpoint(o.checkpoint, key, kept, domain);
     util::stopIfAsked(o.checkpoint + " holds " + std::to_string(kept.size()) + " of " +
                       std::to_string(o.trials) +
                       " trials: the same command with --resume continues it");
   };
-  auto printTrial = [&](const agent::LoopTrial& t, int k) {
-    keepTrial(t, k);
+  auto printTrial = [&](const agent::CheckpointedTrial& c, int k) {
+    keepTrial(c, k);
+    const agent::LoopTrial& t = c.trial;
     if (progress)
       std::fprintf(stderr, "\rtrial %d/%d ", k + 1, o.trials);
     if (o.json)
@@ -355,7 +367,7 @@ int run(const RunOptions& o) {
     std::fflush(stdout);
   };
   std::size_t printed = 0;  // one trial, for people: every step as it ends
-  auto printOneStep = [&](const agent::LoopStep& step, int) {
+  auto printOneStep = [&](const agent::LoopStep& step) {
     if (!detailed)
       return;
     if (printed++ == 0)
@@ -363,9 +375,10 @@ int run(const RunOptions& o) {
     printStep(step, printed);
     std::fflush(stdout);
   };
+  // one trial's steps and the page's motions need the whole trial: it runs here
+  const agent::LoopTrialsReport report{printTrial, detailed || !o.html.empty(), printOneStep};
   const std::vector<agent::LoopTrial> trials =
-      agent::runLoopTrials(*planner, actions, world, settings, o.trials, o.noise, printTrial,
-                           printOneStep, std::move(resumed));
+      agent::runLoopTrials(*executor, server, o.trials, report, kept);
   if (progress)
     std::fprintf(stderr, "\r%20s\r", "");
   const agent::LoopTrialsSummary summary = agent::summarize(trials, domain);
@@ -434,6 +447,8 @@ Subcommand addRunCommand(CLI::App& app) {
                       "uniform noise on the objects' x and y in each trial's world");
   addSeedOption(sub, &o->seed,
                 "random seed; trial k seeds its world, planner and OMPL from (seed, k)");
+  addThreadsOption(sub, &o->threads,
+                   "trials run at once (0: one per core); the outputs are the same for any number");
   sub->add_flag("--json", o->json, "print every step and the summary as JSON");
   sub->add_option("--experience", o->experience,
                   "write the observed (state, action, next state) triples to FILE, for rule "

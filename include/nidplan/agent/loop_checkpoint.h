@@ -38,6 +38,14 @@ void writeLoopCheckpoint(const std::string& path, const std::string& key,
                          const std::vector<CheckpointedTrial>& trials,
                          const relational::Domain& domain);
 
+/// One trial as the checkpoint writes it, and read back as resumedLoopTrials reads it
+/// (util::InputError, naming `where`, for one that does not fit the domain): how a trial's
+/// result comes back from the thread or rank that ran it (parallel_loop_trials.h), so that it is
+/// what a resumed run reads.
+std::string checkpointedTrialText(const CheckpointedTrial& trial, const relational::Domain& domain);
+CheckpointedTrial readCheckpointedTrial(const std::string& text, const relational::Domain& domain,
+                                        const std::string& where);
+
 /// The trials of the checkpoint at `path`, at most `max`. util::InputError at the file if it is
 /// missing, is not a checkpoint of run, holds another key (naming what differs), or is damaged
 /// (a trial whose seed is not (settings.seed, k)'s, a state, action or outcome that does not

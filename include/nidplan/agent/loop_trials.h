@@ -4,6 +4,7 @@
 // (thesis chapter V's perturbation, tuning::perturbScene), each trial seeded from (seed, k),
 // and how often the goal was reached and each action had its desired outcome.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -45,12 +46,24 @@ struct LoopTrialsSummary {
   std::vector<ActionTally> actions;  // sorted by action name
 };
 
-/// Runs `trials` loops. With noise > 0 each trial's world is the given one perturbed by
-/// U(-noise, noise) on every object's x and y (util::InputError if no admissible arrangement
-/// exists). `on_step` is called after each action (with the trial's number), `on_trial` after
-/// each trial. The planner is reseeded for every trial. `resumed` are trials 0, 1, ... of an
-/// earlier run with the same settings (read from its checkpoint, loop_checkpoint.h): they are
-/// taken as they are, `on_trial` called for each in turn, and the run goes on after them.
+/// util::InputError for fewer than one trial, a negative noise, or more trials resumed than
+/// `trials`: the checks of runLoopTrials before any trial.
+void checkLoopTrials(int trials, double noise, std::size_t resumed);
+
+/// Trial k of a run of `settings`: seeded from (settings.seed, k), on the world perturbed with
+/// `noise` > 0 from a stream of that seed's own, the planner reseeded (util::InputError as
+/// below). It depends on (seed, k) alone, so the trials of a run may run in any order.
+LoopTrial runLoopTrial(planning::Planner& planner, const ActionPrimitives& primitives,
+                       const motion::Scene& world, const LoopSettings& settings, double noise,
+                       int k, const std::function<void(const LoopStep&)>& on_step = {});
+
+/// Runs `trials` loops, one after another (parallel_loop_trials.h spreads them). With noise > 0
+/// each trial's world is the given one perturbed by U(-noise, noise) on every object's x and y
+/// (util::InputError if no admissible arrangement exists). `on_step` is called after each action
+/// (with the trial's number), `on_trial` after each trial. The planner is reseeded for every trial.
+/// `resumed` are trials 0, 1, ... of an earlier run with the same settings (read from its
+/// checkpoint, loop_checkpoint.h): they are taken as they are, `on_trial` called for each in turn,
+/// and the run goes on after them.
 std::vector<LoopTrial> runLoopTrials(
     planning::Planner& planner, const ActionPrimitives& primitives, const motion::Scene& world,
     const LoopSettings& settings, int trials, double noise,
