@@ -1,15 +1,20 @@
 // The loop's trials spread over an executor's threads: the same trials as one after another,
-// reported in trial order; a stop or a failure ends the run as it would one after another; a
-// trial's input error travels through the result's bytes as it was thrown.
+// reported in trial order (one that ends early waits for those before it); a stop or a failure ends
+// the run as it would one after another; a trial's input error travels through the result's bytes
+// as it was thrown.
 
 #include "nidplan/agent/parallel_loop_trials.h"
 
 #include <gtest/gtest.h>
 
+#include <condition_variable>
+#include <mutex>
+
 #include "nidplan/agent/primitive_folder.h"
 #include "nidplan/planning/registry.h"
 #include "nidplan/relational/io/domain_folder.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/random.h"
 
 namespace nidplan::agent {
 namespace {
@@ -85,6 +90,53 @@ TEST(ParallelLoopTrials, TwoThreadsRunTheTrialsOfOneAfterAnotherAndReportThemInO
   EXPECT_EQ(steps_seen, one[0].result.steps.size());  // trial 0's steps as they ended
   EXPECT_FALSE(two[0].world.objects.empty());
   EXPECT_TRUE(two[1].world.objects.empty());
+}
+
+// Two threads whose trial 0 starts only once trial 1 has ended: trial 1 ends first.
+class TrialOneFirst : public util::TrialExecutor {
+ public:
+  explicit TrialOneFirst(const LoopTrialServer& server)
+      : threads_(util::makeLocalExecutor(
+            2, [&server](const std::string& trial) { return server.serve(trial); })) {}
+  std::size_t size() const override { return threads_->size(); }
+  void parallelFor(std::size_t n, const std::function<void(std::size_t)>& f) override {
+    threads_->parallelFor(n, f);
+  }
+  std::string run(const std::string& trial) override {
+    if (trial == LoopTrialServer::request(0)) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      one_ended_.wait(lock, [&] { return ended_; });
+    }
+    std::string result = threads_->run(trial);
+    if (trial == LoopTrialServer::request(1)) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ended_ = true;
+      one_ended_.notify_all();
+    }
+    return result;
+  }
+
+ private:
+  std::unique_ptr<util::TrialExecutor> threads_;
+  std::mutex mutex_;
+  std::condition_variable one_ended_;
+  bool ended_ = false;
+};
+
+TEST(ParallelLoopTrials, ATrialThatEndsBeforeOneBeforeItWaitsForIt) {
+  const StackingRun run;
+  const LoopTrialServer server = run.server(0.02);
+  TrialOneFirst executor(server);
+  std::vector<int> reported;
+  LoopTrialsReport report;
+  report.on_trial = [&](const CheckpointedTrial& c, int k) {
+    reported.push_back(k);
+    EXPECT_EQ(c.trial.seed, util::Rng::derive(run.settings.seed, static_cast<std::uint64_t>(k)));
+  };
+  const std::vector<LoopTrial> trials = runLoopTrials(executor, server, 3, report);
+  EXPECT_EQ(reported, (std::vector<int>{0, 1, 2}));
+  ASSERT_EQ(trials.size(), 3u);
+  EXPECT_EQ(trials[1].seed, util::Rng::derive(run.settings.seed, 1));
 }
 
 TEST(ParallelLoopTrials, AStopAfterATrialStartsNoMoreAndDropsThoseUnderWay) {
