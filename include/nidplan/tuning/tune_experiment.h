@@ -46,7 +46,7 @@ struct TuneExperimentSettings {
   std::size_t evaluations = 2000;  // per restart
   std::size_t restarts = 10;
   std::size_t restarts_at_once = 1;  // TuningSettings::restarts_at_once
-  int lambda = 40;  // 1 to 10000
+  int lambda = 40;                   // 1 to 10000
   std::uint64_t seed = 1;
   std::size_t threads = 0;  // 0: all cores; the results are the same for any number
   bool capping = true;
