@@ -17,7 +17,6 @@
 #include "nidplan/tuning/tuning_run.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
-#include "nidplan/util/random.h"
 #include "synthetic_primitive.h"
 
 using namespace nidplan;
