@@ -21,7 +21,6 @@
 #include "nidplan/tuning/monte_carlo_search.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
-#include "nidplan/util/random.h"
 #include "synthetic_primitive.h"
 
 using namespace nidplan;
