@@ -1,6 +1,5 @@
 #include "nidplan/motion/collision_world.h"
 
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
@@ -18,10 +17,6 @@ struct CollisionWorld::Fcl {
   // a mesh body's triangles, for the collision verdicts; null for primitives (objects[i] is
   // exact) — objects[i] is then the mesh's convex hull, for distances
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> exact;
-  fcl::DynamicAABBTreeCollisionManagerd link_manager;
-  fcl::DynamicAABBTreeCollisionManagerd object_manager;
-  std::vector<std::vector<char>> checked;  // checked[a][b]: is this pair tested
-  bool manager_stale = false;  // the broad phase is refreshed only when a check needs it
   std::vector<double> radius;  // of each body's bounding sphere about its centre
   // Each body's world pose, as FCL holds it, kept here so that the cull reads it without
   // calls into FCL.
@@ -33,12 +28,29 @@ struct CollisionWorld::Fcl {
   // valid bound.
   std::vector<Eigen::Vector3d> normals;
   std::vector<char> aabb_stale;  // a link body moved since FCL last computed its AABB
+  // A link body moved since FCL's objects were given its pose: most poses are only culled,
+  // so FCL gets a pose when a query first needs it.
+  std::vector<char> pose_stale;
 
+  // Body i's FCL object (and its triangles) at its current pose.
+  fcl::CollisionObjectd* posed(int i) {
+    if (pose_stale[i]) {
+      fcl::Transform3d pose = fcl::Transform3d::Identity();
+      pose.linear() = rotation[i];
+      pose.translation() = centre[i];
+      objects[i]->setTransform(pose);
+      if (exact[i])
+        exact[i]->setTransform(pose);
+      pose_stale[i] = 0;
+    }
+    return objects[i].get();
+  }
   // The object whose overlap with another is a collision: a mesh's triangles, else the shape.
-  fcl::CollisionObjectd* verdictObject(int body) const {
+  fcl::CollisionObjectd* verdictObject(int body) {
+    posed(body);
     return exact[body] ? exact[body].get() : objects[body].get();
   }
-  bool collide(int a, int b) const {
+  bool collide(int a, int b) {
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     return fcl::collide(verdictObject(a), verdictObject(b), request, result) > 0;
@@ -46,10 +58,6 @@ struct CollisionWorld::Fcl {
 };
 
 namespace {
-
-int bodyOf(const fcl::CollisionObjectd* o) {
-  return static_cast<int>(reinterpret_cast<std::intptr_t>(o->getUserData()));
-}
 
 // The link that carries `link` rigidly: the nearest ancestor reached through fixed joints only.
 int rigidRoot(const RobotModel& robot, int link) {
@@ -167,7 +175,6 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const std::vector<SceneO
 
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     auto obj = std::make_unique<fcl::CollisionObjectd>(fclGeometry(bodies_[i].shape));
-    obj->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
     if (bodies_[i].object >= 0) {
       obj->setTransform(bodies_[i].shape.origin);
       obj->computeAABB();
@@ -190,17 +197,14 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const std::vector<SceneO
            shapedParentGroup(robot, group_has_shapes, lb) == ga;
   };
 
-  fcl_->checked.assign(bodies_.size(), std::vector<char>(bodies_.size(), 0));
   for (int a = 0; a < link_bodies; ++a) {
     for (int b = link_bodies; b < bodyCount(); ++b) {
       link_object_pairs_.push_back({a, b});
-      fcl_->checked[a][b] = fcl_->checked[b][a] = 1;
     }
     for (int b = a + 1; b < link_bodies; ++b) {
       if (adjacent(bodies_[a].link, bodies_[b].link))
         continue;
       link_link_pairs_.push_back({a, b});
-      fcl_->checked[a][b] = fcl_->checked[b][a] = 1;
     }
   }
 
@@ -211,15 +215,7 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const std::vector<SceneO
   }
   fcl_->normals.assign(bodies_.size() * bodies_.size(), Eigen::Vector3d::Zero());
   fcl_->aabb_stale.assign(bodies_.size(), 0);
-
-  for (int i = 0; i < bodyCount(); ++i)
-    (i < link_bodies ? fcl_->link_manager : fcl_->object_manager)
-        .registerObject(fcl_->objects[i].get());
-  fcl_->object_manager.setup();
-  fcl_->link_manager.setup();
-  // The links' tree is refitted on every check; rebalancing it each time (FCL's default, ten
-  // passes) cost more than the check itself for a robot of some twenty bodies.
-  fcl_->link_manager.tree_incremental_balance_pass = 0;
+  fcl_->pose_stale.assign(bodies_.size(), 0);
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -230,21 +226,17 @@ void CollisionWorld::ignoreCurrentContacts(const std::string& name) {
   };
   for (std::vector<BodyPair>* pairs : {&link_object_pairs_, &link_link_pairs_}) {
     std::vector<BodyPair> kept;
-    for (const BodyPair& p : *pairs) {
-      if (touching(p))
-        fcl_->checked[p.a][p.b] = fcl_->checked[p.b][p.a] = 0;
-      else
+    for (const BodyPair& p : *pairs)
+      if (!touching(p))
         kept.push_back(p);
-    }
     *pairs = std::move(kept);
   }
-  fcl_->manager_stale = true;
 }
 
 void CollisionWorld::refreshAabb(int i) const {
   if (!fcl_->aabb_stale[i])
     return;
-  fcl_->objects[i]->computeAABB();
+  fcl_->posed(i)->computeAABB();
   fcl_->aabb_stale[i] = 0;
 }
 
@@ -254,14 +246,11 @@ void CollisionWorld::update(const Kinematics& kin) {
     if (b.link < 0)
       continue;
     const Eigen::Isometry3d pose = kin.linkPose(b.link) * b.shape.origin;
-    fcl_->objects[i]->setTransform(pose);
-    if (fcl_->exact[i])
-      fcl_->exact[i]->setTransform(pose);
+    fcl_->pose_stale[i] = 1;
     fcl_->aabb_stale[i] = 1;
     fcl_->centre[i] = pose.translation();
     fcl_->rotation[i] = pose.linear();
   }
-  fcl_->manager_stale = true;
 }
 
 int CollisionWorld::objectBody(const std::string& name) const {
@@ -279,16 +268,13 @@ int CollisionWorld::linkBody(const std::string& name) const {
 }
 
 Eigen::Isometry3d CollisionWorld::bodyPose(int i) const {
-  return Eigen::Isometry3d(fcl_->objects[i]->getTransform().matrix());
+  return Eigen::Isometry3d(fcl_->posed(i)->getTransform().matrix());
 }
 
 void CollisionWorld::allowContact(const std::string& link, const std::string& object) {
   auto match = [&](const BodyPair& p) {
     return bodies_[p.a].name == link && bodies_[p.b].object >= 0 && bodies_[p.b].name == object;
   };
-  for (const BodyPair& p : link_object_pairs_)
-    if (match(p))
-      fcl_->checked[p.a][p.b] = fcl_->checked[p.b][p.a] = 0;
   link_object_pairs_.erase(
       std::remove_if(link_object_pairs_.begin(), link_object_pairs_.end(), match),
       link_object_pairs_.end());
@@ -296,8 +282,8 @@ void CollisionWorld::allowContact(const std::string& link, const std::string& ob
 
 Proximity CollisionWorld::distance(const BodyPair& pair) const {
   ++distance_queries_;
-  fcl::CollisionObjectd* oa = fcl_->objects[pair.a].get();
-  fcl::CollisionObjectd* ob = fcl_->objects[pair.b].get();
+  fcl::CollisionObjectd* oa = fcl_->posed(pair.a);
+  fcl::CollisionObjectd* ob = fcl_->posed(pair.b);
   Proximity p;
   // Separated bodies: GJK distance. FCL's signed distance (its own EPA) is avoided: in Debian's
   // libfcl 0.7 it aborts on an internal assertion for some penetrating cylinder pairs.
@@ -419,30 +405,12 @@ std::vector<std::pair<BodyPair, Proximity>> CollisionWorld::closePairs(double ma
 }
 
 bool CollisionWorld::anyCollision() const {
-  struct Data {
-    const Fcl* fcl;
-    bool hit = false;
-  } data{fcl_.get()};
-  if (fcl_->manager_stale) {
-    for (int i = 0; i < bodyCount(); ++i)
-      refreshAabb(i);
-    fcl_->link_manager.update();
-    fcl_->manager_stale = false;
-  }
-  auto callback = [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* raw) -> bool {
-    auto* d = static_cast<Data*>(raw);
-    if (!d->fcl->checked[bodyOf(o1)][bodyOf(o2)])
-      return false;
-    if (d->fcl->collide(bodyOf(o1), bodyOf(o2)))
-      d->hit = true;
-    return d->hit;  // true stops the broad phase
-  };
-  fcl_->link_manager.collide(&fcl_->object_manager, &data, callback);
-  if (data.hit)
-    return true;
-  for (const BodyPair& pair : link_link_pairs_)
-    if (!spheresApart(pair, 0.0) && lowerBound(pair, 0.0) <= 0 && inCollision(pair))
-      return true;
+  // Pair by pair, each culled as the link-link pairs are, rather than through FCL's broad phase:
+  // refitting its tree at every configuration cost more than the culls it saved.
+  for (const auto* pairs : {&link_object_pairs_, &link_link_pairs_})
+    for (const BodyPair& pair : *pairs)
+      if (!spheresApart(pair, 0.0) && lowerBound(pair, 0.0) <= 0 && inCollision(pair))
+        return true;
   return false;
 }
 

@@ -1,10 +1,11 @@
 // FCL distances against exact values at known poses, witness points and normals, collision
-// checks through the broad phase, and which link pairs are excluded.
+// checks pair by pair behind the cull, and which link pairs are excluded.
 
 #include "nidplan/motion/collision_world.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -138,7 +139,7 @@ TEST(CollisionWorld, ArmWithHandIsFreeAtStart) {
   EXPECT_TRUE(fingers_paired);
 }
 
-// The broad phase's bound may skip a pair only if the pair is really that far apart.
+// The cull's bound may skip a pair only if the pair is really that far apart.
 TEST(CollisionWorld, BoundNeverExceedsTheDistance) {
   Scene scene = Scene::fromFile(kScenes + "table_scene.yaml");
   Kinematics kin(*scene.robot, scene.robot_base);
@@ -165,6 +166,37 @@ TEST(CollisionWorld, BoundNeverExceedsTheDistance) {
     }
   }
   EXPECT_GT(tight, 100);  // and it is often within a centimetre
+}
+
+// anyCollision() culls pairs and gives FCL its poses only when a query needs them: its verdict
+// must be FCL's on every pair, where the arm is thrown about the table and its objects (about
+// half of the configurations collide) and where it is only nudged between queries.
+TEST(CollisionWorld, AnyCollisionIsTheVerdictOfEveryPair) {
+  Scene scene = Scene::fromFile(kScenes + "table_scene.yaml");
+  Kinematics kin(*scene.robot, scene.robot_base);
+  CollisionWorld world(*scene.robot, scene.objects);
+  util::Rng rng(11);
+  int colliding = 0, free = 0;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(scene.robot->dof());
+  for (int trial = 0; trial < 400; ++trial) {
+    for (int i = 0; i < q.size(); ++i) {
+      const Joint& j = scene.robot->dofJoint(i);
+      q[i] = trial % 2 ? std::clamp(q[i] + rng.uniform(-0.05, 0.05), j.lower, j.upper)
+                       : rng.uniform(j.lower, j.upper);
+    }
+    kin.update(q);
+    world.update(kin);
+    if (trial % 3 == 0)
+      world.boundDistance(world.linkObjectPairs().front());  // a query that poses one body
+    bool any = false;
+    for (const auto* pairs : {&world.linkObjectPairs(), &world.linkLinkPairs()})
+      for (const BodyPair& pair : *pairs)
+        any = any || world.inCollision(pair);
+    ASSERT_EQ(world.anyCollision(), any) << "configuration " << trial;
+    ++(any ? colliding : free);
+  }
+  EXPECT_GT(colliding, 40);
+  EXPECT_GT(free, 40);
 }
 
 }  // namespace

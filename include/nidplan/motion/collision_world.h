@@ -1,7 +1,7 @@
 #pragma once
 // FCL collision objects for the robot's links and the scene's objects: distances with witness
-// points and normals, collision checks, and a broad phase. FCL stays inside the .cpp file (its
-// headers are slow to compile).
+// points and normals, and collision checks behind a cull of cheap bounds. FCL stays inside the .cpp
+// file (its headers are slow to compile).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -89,8 +89,8 @@ class CollisionWorld {
   /// whose boundDistance() is below it go to FCL's narrow phase. The hinge costs and measures
   /// over these pairs are zero beyond the margin, so culling changes no result.
   std::vector<std::pair<BodyPair, Proximity>> closePairs(double margin) const;
-  /// Whether any checked pair collides: link bodies against objects through FCL's dynamic
-  /// AABB tree broad phase, then the link-link pairs.
+  /// Whether any checked pair collides: the link-object pairs, then the link-link pairs, each
+  /// through FCL's narrow phase unless its lower bound holds it apart.
   bool anyCollision() const;
 
  private:
@@ -100,7 +100,7 @@ class CollisionWorld {
   /// that lowerBound(pair, enough) >= enough for certain; decided without a square root.
   bool spheresApart(const BodyPair& pair, double enough) const;
   /// Keeps FCL's normal of the pair for lowerBound(). Queries are therefore not safe from
-  /// several threads on one world (as the broad phase's refresh was not before).
+  /// several threads on one world (nor is giving FCL a moved body's pose, done when first needed).
   void rememberNormal(const BodyPair& pair, const Eigen::Vector3d& normal) const;
   /// FCL's AABB of body i, computed when first needed after the body moved.
   void refreshAabb(int i) const;
