@@ -62,7 +62,8 @@ std::string measuresJson(const MotionPlan& plan) {
       << ", \"collision_free\": " << (plan.collision_free ? "true" : "false")
       << ", \"seconds\": " << number(plan.seconds)
       << ", \"worst_pair\": " << jsonString(m.worst_pair)
-      << ", \"fallback_message\": " << jsonString(plan.ompl.message) << ", \"via_times\": [";
+      << ", \"fallback_message\": " << jsonString(plan.ompl.message)
+      << ", \"fallback_checks\": " << plan.ompl.checks << ", \"via_times\": [";
   for (std::size_t k = 0; k < plan.ompl.via_times.size(); ++k)
     out << (k ? ", " : "") << plan.ompl.via_times[k];
   out << "]}\n";

@@ -66,7 +66,12 @@ template <typename Options>
 util::ParameterSet omplParameters(Options& o) {
   util::ParameterSet s("OMPL");
   // beyond 600 s OMPL's timer overflows into an instant time-out
-  s.declare("time_limit", "seconds for RRTConnect", &o.time_limit, 0.01, 600);
+  s.declare("checks",
+            "collision checks RRTConnect may make (the budget that decides: the same result on "
+            "any machine and load)",
+            &o.checks, 1, 1e8);
+  s.declare("time_limit", "seconds for RRTConnect, a safety net behind checks", &o.time_limit, 0.01,
+            600);
   s.declare("shortcut_attempts", "random shortcuts on the path", &o.shortcut_attempts, 0, 10000);
   s.declare("range", "RRTConnect step in joint space (0: OMPL's default)", &o.range, 0.0, 10.0);
   s.declare("via_points",
@@ -209,7 +214,9 @@ OmplResult planJointPath(KinematicWorld& world, const Eigen::VectorXd& start,
     return std::make_shared<SeededSampler>(s, seed);
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker([&world, n, &si](const ob::State* s) {
+  int checks = 0;
+  si->setStateValidityChecker([&world, n, &si, &checks](const ob::State* s) {
+    ++checks;
     return si->satisfiesBounds(s) && configurationIsFree(world, toVector(s, n));
   });
   // OMPL checks motions at steps of this fraction of the space's extent.
@@ -232,10 +239,17 @@ OmplResult planJointPath(KinematicWorld& world, const Eigen::VectorXd& start,
     planner->setRange(options.range);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const ob::PlannerStatus status =
-      planner->solve(ob::timedPlannerTerminationCondition(options.time_limit));
+  // RRTConnect reads the condition once an iteration; an iteration's checks are a function of
+  // the seed, so the budget ends it at the same iteration on any machine.
+  const int budget = options.checks;
+  const ob::PlannerStatus status = planner->solve(ob::plannerOrTerminationCondition(
+      ob::PlannerTerminationCondition([&checks, budget] { return checks >= budget; }),
+      ob::timedPlannerTerminationCondition(options.time_limit)));
+  result.checks = checks;
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
-    result.message = "RRTConnect found no exact path within the time limit";
+    result.message = checks >= budget ? "RRTConnect found no exact path within " +
+                                            std::to_string(budget) + " collision checks"
+                                      : "RRTConnect found no exact path within the time limit";
     result.seconds = clock.seconds();
     return result;
   }

@@ -80,13 +80,18 @@ OmplResult planJointPathVia(KinematicWorld& world,
   // Each stretch after this one keeps a share of the limit, so that a hard early stretch
   // cannot leave the later ones no time at all.
   const double reserve = options.time_limit / (2.0 * static_cast<double>(stretches));
+  const int check_reserve = options.checks / (2 * static_cast<int>(stretches));
+  int checks_left = options.checks;
   for (std::size_t k = 1; k < configurations.size(); ++k) {
     OmplOptions o = options;
     o.seed = options.seed + (k - 1);
     const double left = options.time_limit - clock.seconds();
     o.time_limit = std::max(0.0, left - reserve * static_cast<double>(stretches - k));
+    o.checks = std::max(0, checks_left - check_reserve * static_cast<int>(stretches - k));
     const OmplResult stretch =
         planJointPath(world, configurations[k - 1], configurations[k], times[k] - times[k - 1], o);
+    checks_left -= stretch.checks;
+    result.checks += stretch.checks;
     if (!stretch.solved) {
       result.message = stretch.message;
       if (configurations.size() > 2)
@@ -113,9 +118,11 @@ OmplResult planJointPathThrough(KinematicWorld& world,
     return via;
   OmplOptions rest = options;
   rest.time_limit = std::max(0.01, options.time_limit - via.seconds);
+  rest.checks = std::max(0, options.checks - via.checks);
   OmplResult direct = planJointPathVia(world, {configurations.front(), configurations.back()},
                                        {0, times.back()}, rest);
   direct.seconds += via.seconds;
+  direct.checks += via.checks;
   if (!direct.solved)
     direct.message = via.message + "; straight to the goal: " + direct.message;
   return direct;

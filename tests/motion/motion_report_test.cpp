@@ -48,6 +48,7 @@ TEST(MotionReport, MeasuresJson) {
   plan.measures.i = 7;
   plan.measures.worst_pair = "palm - \"box\"";
   plan.ompl.message = "no collision-free end configuration";
+  plan.ompl.checks = 1234;
   const std::string json = measuresJson(plan);
   EXPECT_NE(json.find("\"planner\": \"ompl\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"success\": true"), std::string::npos) << json;
@@ -56,7 +57,8 @@ TEST(MotionReport, MeasuresJson) {
   EXPECT_NE(json.find("palm - \\\"box\\\""), std::string::npos) << json;
   EXPECT_NE(
       json.find(
-          "\"fallback_message\": \"no collision-free end configuration\", \"via_times\": []}"),
+          "\"fallback_message\": \"no collision-free end configuration\", \"fallback_checks\": "
+          "1234, \"via_times\": []}"),
       std::string::npos)
       << json;
 }

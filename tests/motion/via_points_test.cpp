@@ -114,7 +114,7 @@ TEST_F(PlanarVia, ConfigurationAtSolvesTheTasksOfThatStep) {
 
 // A via configuration that is free but cannot be reached: the stretched arm's tip in a cage
 // that only link3, thinner than the tip, enters. The path through it fails, and the direct one
-// to the goal is taken in the time left.
+// to the goal is taken with the collision checks left.
 TEST(ViaPoints, UnreachableViaConfigurationFallsBackToTheDirectPath) {
   const Scene scene = Scene::fromFile(kScenes + "planar_tip_cage.yaml");
   KinematicWorld world(scene);
@@ -122,12 +122,19 @@ TEST(ViaPoints, UnreachableViaConfigurationFallsBackToTheDirectPath) {
   world.setConfiguration(caged);
   ASSERT_FALSE(world.collisions().anyCollision());  // free, in a free pocket of its own
   OmplOptions o;
-  o.time_limit = 0.4;
+  o.checks = 20000;
   const OmplResult via = planJointPathVia(world, {start, caged, goal}, {0, 10, 20}, o);
   EXPECT_FALSE(via.solved);
   EXPECT_NE(via.message.find("(steps 0 to 10)"), std::string::npos) << via.message;
+  // The first stretch keeps half a stretch's share back for the second, and stops at its
+  // budget, whatever the machine's speed: within one RRTConnect iteration of it.
+  EXPECT_NE(via.message.find("within 15000 collision checks"), std::string::npos) << via.message;
+  EXPECT_GE(via.checks, 15000);
+  EXPECT_LT(via.checks, 15000 + 200);
+  EXPECT_EQ(planJointPathVia(world, {start, caged, goal}, {0, 10, 20}, o).checks, via.checks);
   const OmplResult r = planJointPathThrough(world, {start, caged, goal}, {0, 10, 20}, o);
   ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_LE(r.checks, o.checks + 200);  // the direct path had what the stretches left
   EXPECT_TRUE(r.via_times.empty());
   ASSERT_EQ(r.trajectory.rows(), 21);
   EXPECT_TRUE(r.trajectory.row(20).transpose().isApprox(goal, 1e-12));

@@ -30,7 +30,7 @@ struct MotionOptions {
   std::string planner = "aico+ompl";
   std::string precisions;
   std::uint64_t seed = 1;
-  double time_limit = 2.0;
+  double time_limit = motion::OmplOptions{}.time_limit;
   std::vector<std::string> binds;
   std::string out;
   std::string html;  // the trajectory page
@@ -238,7 +238,9 @@ Subcommand addMotionCommand(CLI::App& app) {
                   "TASK.FIELD: value)");
   sub->add_option("--bind", o->binds, "bind a primitive argument to a scene object, ARG=OBJECT");
   addSeedOption(sub, &o->seed, "seed of the OMPL fallback");
-  sub->add_option("--time-limit", o->time_limit, "seconds for RRTConnect")
+  sub->add_option("--time-limit", o->time_limit,
+                  "seconds for RRTConnect, a safety net behind its budget of collision checks "
+                  "(--ompl checks=N)")
       ->capture_default_str()
       ->check(kPositive);
   sub->add_option("-o,--out", o->out,

@@ -1,7 +1,9 @@
 #pragma once
 // The sampling-based fallback: OMPL's RRTConnect in joint space within the joint limits, with
 // an FCL validity checker, then shortcutting and resampling to T + 1 states. Seeded (OMPL's
-// sampler and the shortcuts use the given seed); obeys a time limit.
+// sampler and the shortcuts use the given seed); RRTConnect stops at a budget of collision
+// checks, so that whether and where it finds a path is a function of the seed and the inputs,
+// not of the machine's speed or load, with a time limit behind it as a safety net.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -14,7 +16,10 @@
 namespace nidplan::motion {
 
 struct OmplOptions {
-  double time_limit = 2.0;  // seconds for RRTConnect
+  // collision checks RRTConnect may make (the validity of its states and motions); the budget
+  // that decides, shared among the stretches of a path through via points
+  int checks = 200000;
+  double time_limit = 20.0;  // seconds for RRTConnect: a safety net behind `checks`
   std::uint64_t seed = 1;
   int shortcut_attempts = 200;     // random shortcuts tried on the found path
   double range = 0.0;              // RRTConnect's step in joint space; 0: OMPL's default
@@ -35,6 +40,7 @@ struct OmplResult {
   Eigen::MatrixXd trajectory;  // (T + 1) x n, start to goal; empty if not solved
   int waypoints = 0;           // of the simplified path, before resampling
   double seconds = 0.0;
+  int checks = 0;              // collision checks RRTConnect made
   std::string message;         // why it failed
   std::vector<int> via_times;  // steps where the path passes a via configuration (via_points.h)
 };
