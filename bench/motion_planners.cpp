@@ -241,7 +241,7 @@ int main(int argc, char** argv) {
         const SameGoal& g = same_goal.back();
         std::fprintf(stderr, "%-9s %-8s rrt to aico's goal %s (cpu %s), ratio %s\n", layer.c_str(),
                      name.c_str(), ms(g.rrt.wall).c_str(), ms(g.rrt.cpu).c_str(),
-                     number(g.rrt.wall / g.aico.wall, "%.1f").c_str());
+                     number(g.rrt.cpu / g.aico.cpu, "%.1f").c_str());
       }
     }
   if (rows.empty()) {
@@ -287,8 +287,9 @@ int main(int argc, char** argv) {
     }
   md +=
       "\nRRTConnect + shortcutting from the start to AICO's final configuration (where it is "
-      "free), against the AICO planner of each layer (ratio = RRTConnect time / AICO time, wall "
-      "clock):\n\n| layer | scenario | AICO | RRTConnect, same goal | ratio |\n"
+      "free), against the AICO planner of each layer (ratio = RRTConnect time / AICO time, the "
+      "thread's CPU time, which a shared machine stretches less than the wall clock):\n\n"
+      "| layer | scenario | AICO, CPU | RRTConnect to the same goal, CPU | ratio |\n"
       "|---|---|---|---|---|\n";
   std::string summary;
   for (const auto& [layer, layer_aico] : layer_options) {
@@ -296,13 +297,13 @@ int main(int argc, char** argv) {
     for (const SameGoal& g : same_goal) {
       if (g.layer != layer)
         continue;
-      const double ratio = g.rrt.wall / g.aico.wall;
+      const double ratio = g.rrt.cpu / g.aico.cpu;
       if (!std::isnan(ratio)) {
         ratios.push_back(ratio);
         if (g.scenario.rfind("grasp", 0) == 0)
           grasp_ratios.push_back(ratio);
       }
-      md += "| " + layer + " | " + g.scenario + " | " + ms(g.aico.wall) + " | " + ms(g.rrt.wall) +
+      md += "| " + layer + " | " + g.scenario + " | " + ms(g.aico.cpu) + " | " + ms(g.rrt.cpu) +
             " | " + number(ratio, "%.1f") + " |\n";
     }
     // Where AICO's time goes: the reference sweep relinearises each step while its belief moves
