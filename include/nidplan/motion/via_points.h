@@ -37,9 +37,8 @@ bool configurationAt(KinematicWorld& world, const MotionProblem& problem, int t,
 /// times[k] (times[0] = 0, increasing): one RRTConnect and shortcutting per stretch, each
 /// resampled to its number of steps, together (times.back() + 1) states. The stretches share
 /// options.checks and options.time_limit (each later stretch keeps budget / (2 stretches) of
-/// each); the k-th stretch,
-/// counted from 0, uses the seed options.seed + k. Fails, with the stretch named in the
-/// message, if any stretch does.
+/// each); the k-th stretch, counted from 0, uses the seed options.seed + k. Fails, with the
+/// stretch named in the message, if any stretch does.
 OmplResult planJointPathVia(KinematicWorld& world,
                             const std::vector<Eigen::VectorXd>& configurations,
                             const std::vector<int>& times, const OmplOptions& options);
