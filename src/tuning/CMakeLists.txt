@@ -7,7 +7,7 @@ if(TARGET nidplan_sim)
   # what runs primitives: scenario noise and the trials of tuning, evaluation and rule export
   list(APPEND NIDPLAN_TUNING_SOURCES scenario_noise.cpp primitive_trials.cpp primitive_tuning.cpp
     trial_inputs_key.cpp tune_experiment.cpp tune_trials.cpp noise_evaluation.cpp
-    rate_checkpoint.cpp physics_agreement.cpp)
+    rate_checkpoint.cpp physics_agreement.cpp precision_sweep.cpp)
   list(APPEND NIDPLAN_TUNING_DEPENDS nidplan::motion nidplan::sim)
 endif()
 nidplan_module(tuning

@@ -183,8 +183,10 @@ TEST(ShippedFiles, EveryFileUnderPrimitivesAndDomainsReads) {
     if (e.is_directory() && fs::exists(e.path() / "scenarios"))
       folders.push_back(e.path());
   for (const fs::path& primitives : folders) {
-    for (const char* folder : {"scenarios", "worlds"})
-      for (const auto& e : fs::directory_iterator(primitives / folder)) {
+    for (const char* folder : {"scenarios", "worlds"})  // with scenarios/replacements/
+      for (const auto& e : fs::recursive_directory_iterator(primitives / folder)) {
+        if (!e.is_regular_file())
+          continue;
         SCOPED_TRACE(e.path().string());
         EXPECT_NO_THROW(Scene::fromFile(e.path().string()));
         read(e.path());

@@ -10,3 +10,4 @@ nidplan_test(test_sim_early_stopping SOURCES early_stopping_test.cpp DEPENDS nid
 nidplan_test(test_sim_mesh_contacts SOURCES mesh_contacts_test.cpp DEPENDS nidplan::sim)
 nidplan_test(test_sim_robot_hand SOURCES robot_hand_test.cpp DEPENDS nidplan::sim)
 nidplan_test(test_sim_support_contact SOURCES support_contact_test.cpp DEPENDS nidplan::sim)
+nidplan_test(test_sim_grasp_feasibility SOURCES grasp_feasibility_test.cpp DEPENDS nidplan::sim)

@@ -21,6 +21,8 @@ if(TARGET nidplan_motion)
     DEPENDS nidplan::tuning LABELS threads)
   nidplan_test(test_tuning_physics_agreement SOURCES physics_agreement_test.cpp
     DEPENDS nidplan::tuning)
+  nidplan_test(test_tuning_precision_sweep SOURCES precision_sweep_test.cpp
+    DEPENDS nidplan::tuning LABELS threads)
 endif()
 nidplan_test(test_tuning_noisy_fitness SOURCES noisy_fitness_test.cpp DEPENDS nidplan::tuning)
 nidplan_test(test_tuning_noise_handling SOURCES noise_handling_test.cpp DEPENDS nidplan::tuning
