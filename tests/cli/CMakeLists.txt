@@ -1,8 +1,9 @@
-# nidplan_cli_test(NAME SOURCE [LABELS ...]): a test that runs the nidplan program
-# (NIDPLAN_BINARY).
+# nidplan_cli_test(NAME SOURCE [LABELS ...] [PROPERTIES ...]): a test that runs the nidplan
+# program (NIDPLAN_BINARY).
 function(nidplan_cli_test name source)
-  cmake_parse_arguments(C "" "" "LABELS" ${ARGN})
-  nidplan_test(${name} SOURCES ${source} DEPENDS nlohmann_json::nlohmann_json LABELS ${C_LABELS})
+  cmake_parse_arguments(C "" "" "LABELS;PROPERTIES" ${ARGN})
+  nidplan_test(${name} SOURCES ${source} DEPENDS nlohmann_json::nlohmann_json LABELS ${C_LABELS}
+               PROPERTIES ${C_PROPERTIES})
   target_compile_definitions(${name} PRIVATE NIDPLAN_BINARY="$<TARGET_FILE:nidplan>")
   add_dependencies(${name} nidplan)
 endfunction()
@@ -20,7 +21,14 @@ if(TARGET nidplan_motion)
   nidplan_cli_test(test_cli_seed_option seed_option_test.cpp)
   nidplan_cli_test(test_cli_misspelt_option misspelt_option_test.cpp)
   # mpirun -np 2 and 3 on this machine (docs/cluster.md); skips without MPI or mpirun
-  nidplan_cli_test(test_cli_mpi mpi_test.cpp)
+  set(mpi_properties)
+  if(NIDPLAN_SANITIZE MATCHES address)
+    # Open MPI's leaks at MPI_Finalize are suppressed by its libraries' names (fuzz/lsan.supp),
+    # which only the slow unwinder reaches: Open MPI is built without frame pointers
+    set(mpi_properties ENVIRONMENT_MODIFICATION
+                       "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
+  endif()
+  nidplan_cli_test(test_cli_mpi mpi_test.cpp PROPERTIES ${mpi_properties})
   if(NIDPLAN_MPI AND MPIEXEC_EXECUTABLE)
     set(NIDPLAN_MPIRUN_PATH ${MPIEXEC_EXECUTABLE})
   else()
