@@ -142,7 +142,7 @@ int roundTrip(const Options& o) {
       });
   if (!executor)
     return 0;  // rank 1 served
-  if (util::clusterSize() != 2 || executor->size() != kSenders + 1) {
+  if (util::clusterSize() != 2 || executor->size() < kSenders + 1) {
     std::fprintf(stderr, "mpi_scaling --round-trip: run it under mpirun -np 2\n");
     return 2;
   }
@@ -564,7 +564,8 @@ int main(int argc, char** argv) {
   md += "\nOne trial through the MPI executor, rank 0 to rank 1 and back (" +
         std::to_string(o.round_trips) + " trials of 120 bytes): median " +
         fmt("%.0f", 1e6 * m.round_trip) + " us, 90% " + fmt("%.0f", 1e6 * trip_p90) +
-        " us (the messengers poll every 200 us when idle); from 32 threads at once, one trial "
+        " us (rank 0 polls every 200 us while messages come, up to every 3.2 ms when none has); "
+        "from 32 threads at once, one trial "
         "every " +
         fmt("%.0f", 1e6 * m.dispatch) +
         " us (rank 0's cost per trial in the model: an upper bound, rank 1 shares its cores). The "

@@ -18,16 +18,11 @@ struct Attempt {
           const std::map<std::string, std::string>& bindings, const OmplOptions& ompl)
       : inst(primitive.instantiate(scene, bindings)), problem(inst.problem), world(scene) {
     applyAllowedContacts(world, inst);
-    step = jointStepForClearance(
-        world.robot(), 0.5 * (ompl.thinnest_obstacle > 0 ? ompl.thinnest_obstacle
-                                                         : thinnestBody(world.collisions())));
+    step = collisionCheckStep(world, ompl);
   }
 
-  // The plan's trajectory, measured, and whether it is free at the states and between them.
   void judge(MotionPlan& plan, const Eigen::MatrixXd& trajectory, int iterations) {
-    plan.trajectory = trajectory;
-    plan.measures = measureTrajectory(world, trajectory, iterations, inst.measures);
-    plan.collision_free = plan.measures.c < 1.0 && trajectoryIsFree(world, trajectory, step);
+    judgeTrajectory(world, inst.measures, step, trajectory, iterations, plan);
   }
 
   util::Stopwatch clock;
@@ -173,6 +168,19 @@ class AicoOmplPlanner : public MotionPlanner {
 };
 
 }  // namespace
+
+double collisionCheckStep(const KinematicWorld& world, const OmplOptions& ompl) {
+  return jointStepForClearance(
+      world.robot(), 0.5 * (ompl.thinnest_obstacle > 0 ? ompl.thinnest_obstacle
+                                                       : thinnestBody(world.collisions())));
+}
+
+void judgeTrajectory(KinematicWorld& world, const MeasureSettings& measures, double step,
+                     const Eigen::MatrixXd& trajectory, int iterations, MotionPlan& plan) {
+  plan.trajectory = trajectory;
+  plan.measures = measureTrajectory(world, trajectory, iterations, measures);
+  plan.collision_free = plan.measures.c < 1.0 && trajectoryIsFree(world, trajectory, step);
+}
 
 const std::vector<MotionPlannerEntry>& motionPlannerRegistry() {
   static const std::vector<MotionPlannerEntry> registry = {

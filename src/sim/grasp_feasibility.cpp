@@ -235,15 +235,9 @@ GraspPoseResult tryPose(const motion::MotionPrimitive& primitive, const motion::
   pose.stage = GraspStage::Path;
 
   // judged as the motion planners judge a plan, then in Bullet as a trial
-  const double step = motion::jointStepForClearance(
-      world.robot(),
-      0.5 * (trial.ompl.thinnest_obstacle > 0 ? trial.ompl.thinnest_obstacle
-                                              : motion::thinnestBody(world.collisions())));
   plan.planner = "ompl";
-  plan.trajectory = plan.ompl.trajectory;
-  plan.measures = motion::measureTrajectory(world, plan.trajectory, 0, inst.measures);
-  plan.collision_free =
-      plan.measures.c < 1.0 && motion::trajectoryIsFree(world, plan.trajectory, step);
+  motion::judgeTrajectory(world, inst.measures, motion::collisionCheckStep(world, trial.ompl),
+                          plan.ompl.trajectory, 0, plan);
   const bool measured = plan.measures.s && plan.collision_free;
   const TrialResult result = judgePlan(primitive, scene, bindings, domain, trial, std::move(plan));
   pose.g = result.g();

@@ -27,9 +27,35 @@ namespace {
 enum Tag : int { kHello = 1, kTrial = 2, kResult = 3, kStop = 4 };
 
 // MPI's own waits spin on a core; a trial takes milliseconds to seconds, so the messengers
-// poll MPI every kPoll, and only while a message can come, and leave the cores to the trials
-// otherwise; their own threads wake them at once with what they have to send.
+// poll MPI, and only while a message can come, and leave the cores to the trials otherwise;
+// their own threads wake them at once with what they have to send. Rank 0 polls at kPoll while
+// messages come, and less often the longer none has come, up to kPollMax: at a fixed 200 us, a
+// run of 100 ms trials woke it 5,000 times a second on the core its own trial runs on, and cost
+// 6 to 8% more CPU than the same run on two threads of one process.
 constexpr std::chrono::microseconds kPoll(200);
+constexpr std::chrono::microseconds kPollMax(3200);
+
+// The wait before the next poll: an eighth of the time since the last message, within
+// [kPoll, kPollMax].
+class PollInterval {
+ public:
+  std::chrono::microseconds next(bool busy) {
+    const auto now = std::chrono::steady_clock::now();
+    if (busy)
+      last_ = now;
+    const auto quiet = std::chrono::duration_cast<std::chrono::microseconds>(now - last_);
+    return std::clamp(quiet / 8, kPoll, kPollMax);
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+// Each worker is sent one trial more than it has threads, so that a thread there that finishes
+// finds its next trial waiting: otherwise it waits for rank 0's messenger to see the result and
+// send the next one, which took 5.6 ms a trial (median; 7% of a worker's time) on 2 cores, where
+// rank 0's messenger wakes on the core its own trial thread holds.
+constexpr std::size_t kReserve = 1;
 
 // The cores this rank may run on: mpirun binds each rank to one core (with 2 ranks or fewer)
 // or to one socket by default, whatever the machine has.
@@ -120,7 +146,8 @@ struct Pending {
 };
 
 // Rank 0: `local` threads here, and a messenger thread that hands queued trials to the workers
-// with a thread free (their credits: the threads each announced, less the trials it holds).
+// with room for one (their credits: the threads each announced and kReserve, less the trials it
+// holds).
 class MpiExecutor : public TrialExecutor {
  public:
   MpiExecutor(std::size_t threads, TrialFunction trial)
@@ -129,8 +156,8 @@ class MpiExecutor : public TrialExecutor {
     for (int r = 1; r < mpiCluster().size; ++r) {
       std::uint64_t count = 0;
       MPI_Recv(&count, 1, MPI_UINT64_T, r, kHello, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      credits_[r] = static_cast<std::size_t>(count);
-      remote += static_cast<std::size_t>(count);
+      credits_[r] = static_cast<std::size_t>(count) + kReserve;
+      remote += credits_[r];
     }
     pool_ = std::make_unique<ThreadPool>(local_free_ + remote);
     messenger_ = std::thread([this] { communicate(); });
@@ -149,8 +176,8 @@ class MpiExecutor : public TrialExecutor {
     pool_->parallelFor(n, f);
   }
 
-  // Here when a thread of this process is free (the pool has as many threads as there are
-  // threads here and on the workers, so otherwise a worker's is).
+  // Here when a thread of this process is free (the pool has as many threads as there is room
+  // for trials here and on the workers, so otherwise a worker has room).
   std::string run(const std::string& trial) override {
     std::unique_lock<std::mutex> lock(mutex_);
     if (local_free_ > 0) {
@@ -201,11 +228,12 @@ class MpiExecutor : public TrialExecutor {
       if (stop_ && queue_.empty() && sent_.empty())
         break;
       // with no trial on a worker no result can come, and MPI need not be polled until this
-      // process has a trial to send; otherwise every kPoll
+      // process has a trial to send; otherwise at the poll's interval
+      const auto wait = poll_.next(busy);
       if (!busy && sent_.empty() && outbox_.empty())
         wake_.wait(lock, [&] { return stop_ || !queue_.empty(); });
       else if (!busy)
-        wake_.wait_for(lock, kPoll, [&] { return stop_ || !queue_.empty(); });
+        wake_.wait_for(lock, wait, [&] { return stop_ || !queue_.empty(); });
     }
     for (int r = 1; r < mpiCluster().size; ++r)
       outbox_.send(std::string(), r, kStop);
@@ -245,7 +273,8 @@ class MpiExecutor : public TrialExecutor {
   std::deque<Pending*> queue_;
   std::map<std::uint64_t, Pending*> sent_;
   std::uint64_t next_id_ = 0;
-  Outbox outbox_;  // the messenger's alone
+  Outbox outbox_;      // the messenger's alone
+  PollInterval poll_;  // the messenger's alone
   bool stop_ = false;
 };
 
@@ -262,6 +291,7 @@ std::unique_ptr<TrialExecutor> makeMpiExecutor(std::size_t threads, TrialFunctio
 
 void serveTrials(std::size_t threads, const TrialFunction& trial) {
   const std::uint64_t count = threadsOf(threads);
+  const std::uint64_t room = count + kReserve;  // the most trials rank 0 sends here at once
   MPI_Send(&count, 1, MPI_UINT64_T, 0, kHello, MPI_COMM_WORLD);
   std::mutex mutex;
   std::condition_variable wake, sent;       // a trial for the threads; a result for the messenger
@@ -314,10 +344,11 @@ void serveTrials(std::size_t threads, const TrialFunction& trial) {
     std::deque<std::string> results;
     {
       std::unique_lock<std::mutex> lock(mutex);
-      // rank 0 sends a trial only to a thread that is free, and stop only when it holds no
-      // trial here: with every thread busy nothing can come, and MPI need not be polled (its
-      // wakes would take the trials' cores) until a result is to be sent
-      if (!busy && finished.empty() && held == count && mail.empty())
+      // rank 0 sends no more trials than there is room for, and stop only when it holds no
+      // trial here: with the room full nothing can come, and MPI need not be polled (its
+      // wakes would take the trials' cores) until a result is to be sent; otherwise the poll
+      // stays at kPoll (a thread here may be waiting for a trial, its core free)
+      if (!busy && finished.empty() && held == room && mail.empty())
         sent.wait(lock, [&] { return !finished.empty(); });
       else if (!busy && finished.empty())
         sent.wait_for(lock, kPoll, [&] { return !finished.empty(); });

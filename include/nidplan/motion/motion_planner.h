@@ -38,6 +38,17 @@ struct MotionPlan {
   double seconds = 0.0;
 };
 
+/// The joint step at which the motion planners check a trajectory between its states: no point
+/// of the robot moves more than half the thinnest obstacle (ompl.thinnest_obstacle, or else the
+/// world's thinnest body).
+double collisionCheckStep(const KinematicWorld& world, const OmplOptions& ompl);
+
+/// A trajectory judged as the motion planners judge theirs: plan.trajectory is `trajectory`,
+/// plan.measures its measures (eq. 4.20, `iterations` the optimiser's), and plan.collision_free
+/// whether it is free at its states and between them at joint steps of `step`.
+void judgeTrajectory(KinematicWorld& world, const MeasureSettings& measures, double step,
+                     const Eigen::MatrixXd& trajectory, int iterations, MotionPlan& plan);
+
 /// What a motion planner is made with. Every planner reads both: ompl solves its goal and via
 /// configurations with AICO's settings, and each judges a trajectory's segments at steps set by
 /// ompl.thinnest_obstacle.

@@ -5,9 +5,9 @@
 // result wherever it runs, and a run the same result on any number of ranks and threads.
 //
 // Rank 0 runs the search and writes every file; its executor hands each trial to a thread of
-// its own or to a worker rank that has a thread free (each worker's result is its request for
-// the next trial: dynamic scheduling). The other ranks only serve trials, in
-// makeTrialExecutor, until rank 0's executor is destroyed.
+// its own or to a worker rank that has room (a thread free, or its one trial in reserve; each
+// worker's result is its request for the next trial: dynamic scheduling). The other ranks only
+// serve trials, in makeTrialExecutor, until rank 0's executor is destroyed.
 
 #include <cstddef>
 #include <functional>
