@@ -23,6 +23,11 @@ UctPlanner::UctPlanner(const PlanningTask& task) : Planner(task), sim_(task) {
   params_.declare("max_horizon",
                   "deepest horizon when deepening (0: the steps left in the trial, --max-steps)",
                   &max_horizon_, 0, 1000);
+  params_.declare("heuristic",
+                  "0: episodes run to the horizon and average their returns (libPRADA's UCT); "
+                  "1: a state new to the tree ends the episode, valued goal reward x "
+                  "discount^h_FF, and values are backed up by their best action (MaxUCT)",
+                  &heuristic_, 0, 1);
 }
 
 namespace {
@@ -48,7 +53,8 @@ Decision UctPlanner::decide(const State& state, const Budget& budget) {
     Budget left = budget;
     left.seconds = budget.seconds - clock.seconds();
     bool reward_seen = false;
-    Decision d = search(state, left, static_cast<int>(depth), reward_seen);
+    Decision d = heuristic_ ? searchWithHeuristic(state, left, static_cast<int>(depth), reward_seen)
+                            : search(state, left, static_cast<int>(depth), reward_seen);
     samples += d.samples;
     d.samples = samples;
     if (d.status != DecisionStatus::NoSensibleAction || !deepen_)
