@@ -13,42 +13,6 @@ namespace nidplan::planning {
 
 using namespace relational;
 
-namespace {
-
-// Calls f(sub) for every injective extension of `sub` over `vars` (distinct from the
-// variables already bound in `sub`).
-void forEachExtension(std::size_t n, const std::vector<int>& vars, Substitution& sub,
-                      std::size_t depth, const std::function<void(const Substitution&)>& f) {
-  if (depth == vars.size()) {
-    f(sub);
-    return;
-  }
-  const int v = vars[depth];
-  for (ObjectIndex o = 0; o < n; ++o) {
-    bool taken = false;
-    for (ObjectIndex b : sub.object)
-      taken = taken || b == o;
-    if (taken)
-      continue;
-    sub.object[v] = o;
-    forEachExtension(n, vars, sub, depth + 1, f);
-  }
-  sub.object[v] = kUnbound;
-}
-
-std::vector<int> bodyVariablesBeyond(const Definition& d, int arity, const std::vector<int>& skip) {
-  std::vector<int> vars;
-  for (const Literal& l : d.body)
-    collectVariables(l, vars);
-  std::vector<int> out;
-  for (int v : vars)
-    if (v >= arity && std::find(skip.begin(), skip.end(), v) == skip.end())
-      out.push_back(v);
-  return out;
-}
-
-}  // namespace
-
 PradaModel::PradaModel(const PlanningTask& task, const State& reference, Settings settings)
     : task_(&task), settings_(settings), n_(task.domain().objects.size()) {
   const Domain& d = task.domain();
@@ -260,7 +224,7 @@ void PradaModel::deriveSymbol(SymbolId s, Marginals& m) const {
     if (rest.empty())
       return bodyProbability(sub);
     double none = 1.0;
-    forEachExtension(n_, rest, sub, 0,
+    forEachExtension(n_, rest, sub,
                      [&](const Substitution& e) { none *= 1.0 - bodyProbability(e); });
     return 1.0 - none;
   };
@@ -280,7 +244,7 @@ void PradaModel::deriveSymbol(SymbolId s, Marginals& m) const {
         double p;
         if (all) {
           p = 1.0;
-          forEachExtension(n_, def.quantified, sub, 0, [&](const Substitution& q) {
+          forEachExtension(n_, def.quantified, sub, [&](const Substitution& q) {
             Substitution qq = q;
             p *= exists(qq, rest);
           });
@@ -296,7 +260,7 @@ void PradaModel::deriveSymbol(SymbolId s, Marginals& m) const {
       forEachTuple(n_, sym.arity, [&](const auto& args) {
         Substitution sub = bind(args);
         double e = 0.0;
-        forEachExtension(n_, def.quantified, sub, 0, [&](const Substitution& q) {
+        forEachExtension(n_, def.quantified, sub, [&](const Substitution& q) {
           Substitution qq = q;
           e += exists(qq, rest);
         });

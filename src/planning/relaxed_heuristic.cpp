@@ -5,18 +5,33 @@
 #include <queue>
 
 #include "nidplan/planning/grounding.h"
+#include "nidplan/relational/derivation.h"
 
 namespace nidplan::planning {
 
 using namespace relational;
 
+std::uint32_t RelaxedHeuristic::freshAtomId() {
+  ops_needing_.emplace_back();
+  return atom_count_++;
+}
+
 std::uint32_t RelaxedHeuristic::atomId(GroundAtom a) {
   auto it = ids_.find(a);
   if (it != ids_.end())
     return it->second;
-  const auto id = static_cast<std::uint32_t>(ids_.size());
+  const std::uint32_t id = freshAtomId();
   ids_.emplace(a, id);
-  ops_needing_.emplace_back();
+  return id;
+}
+
+std::uint32_t RelaxedHeuristic::negatedAtomId(GroundAtom a) {
+  auto it = negated_ids_.find(a);
+  if (it != negated_ids_.end())
+    return it->second;
+  const std::uint32_t id = freshAtomId();
+  negated_ids_.emplace(a, id);
+  negated_.push_back({a, id});
   return id;
 }
 
@@ -28,7 +43,12 @@ std::optional<std::uint32_t> RelaxedHeuristic::atomIndex(GroundAtom a) const {
 }
 
 RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& reference,
-                                   double min_probability, bool prune_dominated) {
+                                   double min_probability, bool prune_dominated)
+    : RelaxedHeuristic(task, reference, Relaxation{min_probability, prune_dominated, false}) {}
+
+RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& reference,
+                                   const Relaxation& relaxation)
+    : negation_(relaxation.negation_and_derived) {
   const Domain& d = task.domain();
   const std::vector<char> statics = staticSymbols(d);
   // one group per ground rule, and one per conditional part (its context adds preconditions)
@@ -44,6 +64,8 @@ RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& refere
       for (const Literal& l : o.changes)
         if (l.relation == Relation::True)
           op.add.push_back(atomId(groundAtom(l, sub)));
+        else if (negation_ && l.relation == Relation::False)
+          op.add.push_back(negatedAtomId(groundAtom(l, sub)));
       if (op.add.empty())
         continue;  // adds nothing: useless in the relaxation
       ops_.push_back(std::move(op));
@@ -52,38 +74,41 @@ RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& refere
     if (last > first)
       groups_.push_back({static_cast<std::uint32_t>(pre.size()), first, last});
   };
-  // the positive context atoms that change; a part's are added to its rule's, once
+  // the context atoms that change (positive ones; with negation_ also negative ones and derived
+  // conjunctions); a part's are added to its rule's, once
   auto relaxedPre = [&](const std::vector<Literal>& context, const Substitution& sub,
                         std::vector<std::uint32_t>& pre, std::size_t distinct_from) {
-    for (const Literal& l : context)
-      if (l.relation == Relation::True && !statics[l.symbol] && !d.symbols[l.symbol].isDerived()) {
-        const std::uint32_t id = atomId(groundAtom(l, sub));
-        if (std::find(pre.begin(), pre.begin() + distinct_from, id) == pre.begin() + distinct_from)
-          pre.push_back(id);
-      }
+    for (const Literal& l : context) {
+      const std::optional<std::uint32_t> id = relaxedAtom(l, sub, d, statics);
+      if (id &&
+          std::find(pre.begin(), pre.begin() + distinct_from, *id) == pre.begin() + distinct_from)
+        pre.push_back(*id);
+    }
   };
-  forEachGroundRule(task, reference, statics,
-                    [&](std::size_t, std::size_t r, const Substitution& sub) {
-                      const Rule& rule = d.rules.rules[r];
-                      std::vector<std::uint32_t> pre;
-                      relaxedPre(rule.context, sub, pre, 0);
-                      addGroup(pre, rule.outcomes, sub, min_probability * rule.probabilityTotal());
-                      for (const ConditionalPart& part : rule.parts) {
-                        std::vector<std::uint32_t> part_pre = pre;
-                        relaxedPre(part.context, sub, part_pre, pre.size());
-                        addGroup(part_pre, part.outcomes, sub, 0.0);  // as the search takes them
-                      }
-                    });
-  if (prune_dominated)
+  forEachGroundRule(
+      task, reference, statics, [&](std::size_t, std::size_t r, const Substitution& sub) {
+        const Rule& rule = d.rules.rules[r];
+        std::vector<std::uint32_t> pre;
+        relaxedPre(rule.context, sub, pre, 0);
+        addGroup(pre, rule.outcomes, sub, relaxation.min_probability * rule.probabilityTotal());
+        for (const ConditionalPart& part : rule.parts) {
+          std::vector<std::uint32_t> part_pre = pre;
+          relaxedPre(part.context, sub, part_pre, pre.size());
+          addGroup(part_pre, part.outcomes, sub, 0.0);  // as the search takes them
+        }
+      });
+  const Substitution none;
+  for (const Literal& l : d.goal.literals)
+    if (const std::optional<std::uint32_t> id = relaxedAtom(l, none, d, statics))
+      goal_.push_back(*id);
+  if (relaxation.prune_dominated)
     pruneDominated();
+  if (negation_)
+    addAxioms(task, reference, statics);
   for (std::size_t g = 0; g < groups_.size(); ++g)
     for (std::uint32_t p : ops_[groups_[g].first].pre)
       ops_needing_[p].push_back(static_cast<std::uint32_t>(g));
-  const Substitution none;
-  for (const Literal& l : d.goal.literals)
-    if (l.relation == Relation::True && !d.symbols[l.symbol].isDerived())
-      goal_.push_back(atomId(groundAtom(l, none)));
-  is_goal_.assign(ids_.size(), 0);
+  is_goal_.assign(atom_count_, 0);
   for (std::uint32_t g : goal_) {
     goal_count_ += is_goal_[g] ? 0 : 1;
     is_goal_[g] = 1;
@@ -93,6 +118,100 @@ RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& refere
     pre_count_[g] = groups_[g].pre_count;
     if (pre_count_[g] == 0)
       no_pre_.push_back(static_cast<std::uint32_t>(g));
+  }
+}
+
+std::optional<std::uint32_t> RelaxedHeuristic::relaxedAtom(const Literal& l,
+                                                           const Substitution& sub, const Domain& d,
+                                                           const std::vector<char>& statics) {
+  if (!l.isBinary() || statics[l.symbol])
+    return std::nullopt;
+  const Symbol& sym = d.symbols[l.symbol];
+  if (!sym.isDerived())
+    return l.relation == Relation::True ? atomId(groundAtom(l, sub))
+           : negation_                  ? std::optional(negatedAtomId(groundAtom(l, sub)))
+                                        : std::nullopt;
+  if (!negation_ || l.relation != Relation::True || sym.kind != SymbolKind::Conjunction)
+    return std::nullopt;
+  const GroundAtom a = groundAtom(l, sub);
+  if (ids_.find(a) == ids_.end())
+    derived_open_.push_back(a);
+  return atomId(a);
+}
+
+void RelaxedHeuristic::addAxioms(const PlanningTask& task, const State& reference,
+                                 const std::vector<char>& statics) {
+  const Domain& d = task.domain();
+  const std::size_t n = reference.objectCount();
+  // the body's atoms under `sub`, false when a static literal of it does not hold in `reference`
+  auto body = [&](const Definition& def, const Substitution& sub, std::vector<std::uint32_t>& pre) {
+    for (const Literal& l : def.body) {
+      if (statics[l.symbol]) {
+        if (!holds(l, sub, reference))
+          return false;
+        continue;
+      }
+      if (const std::optional<std::uint32_t> id = relaxedAtom(l, sub, d, statics))
+        if (std::find(pre.begin(), pre.end(), *id) == pre.end())
+          pre.push_back(*id);
+    }
+    return true;
+  };
+  auto axiom = [&](std::vector<std::uint32_t> pre, std::uint32_t head) {
+    Op op;
+    op.pre = std::move(pre);
+    op.add = {head};
+    op.axiom = true;
+    const auto first = static_cast<std::uint32_t>(ops_.size());
+    groups_.push_back({static_cast<std::uint32_t>(op.pre.size()), first, first + 1, 0.0});
+    ops_.push_back(std::move(op));
+  };
+  while (!derived_open_.empty()) {
+    const GroundAtom a = derived_open_.back();
+    derived_open_.pop_back();
+    const std::uint32_t head = ids_.at(a);
+    const Symbol& sym = d.symbols[atomSymbol(a)];
+    const Definition& def = sym.def();
+    Substitution sub;
+    for (int i = 0; i < sym.arity; ++i)
+      sub.object[i] = atomArg(a, i);
+    if (def.quantifier == Definition::Quantifier::Exists) {
+      // one axiom per binding of the body's other variables
+      forEachExtension(n, bodyVariablesBeyond(def, sym.arity, {}), sub, [&](const Substitution& e) {
+        std::vector<std::uint32_t> pre;
+        if (body(def, e, pre))
+          axiom(std::move(pre), head);
+      });
+      continue;
+    }
+    // All Q: for every binding of Q the body holds for some binding of the rest R: with R
+    // empty the bodies' atoms together; else, per binding of Q, an atom of its own that an
+    // axiom per binding of R reaches
+    const std::vector<int> rest = bodyVariablesBeyond(def, sym.arity, def.quantified);
+    std::vector<std::uint32_t> pre;
+    bool possible = true;
+    forEachExtension(n, def.quantified, sub, [&](const Substitution& q) {
+      if (!possible)
+        return;
+      if (rest.empty()) {
+        possible = body(def, q, pre);
+        return;
+      }
+      const std::uint32_t some = freshAtomId();
+      Substitution qq = q;
+      bool any = false;
+      forEachExtension(n, rest, qq, [&](const Substitution& e) {
+        std::vector<std::uint32_t> inner;
+        if (body(def, e, inner)) {
+          axiom(std::move(inner), some);
+          any = true;
+        }
+      });
+      possible = any;
+      pre.push_back(some);
+    });
+    if (possible)
+      axiom(std::move(pre), head);
   }
 }
 
@@ -106,7 +225,7 @@ bool subset(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t
 
 void RelaxedHeuristic::pruneDominated() {
   std::vector<std::vector<std::uint32_t>> pre(ops_.size()), add(ops_.size());
-  std::vector<std::vector<std::uint32_t>> achievers(ids_.size());
+  std::vector<std::vector<std::uint32_t>> achievers(atom_count_);
   for (std::size_t i = 0; i < ops_.size(); ++i) {
     pre[i] = ops_[i].pre;
     add[i] = ops_[i].add;
@@ -152,7 +271,7 @@ void RelaxedHeuristic::pruneDominated() {
 
 void RelaxedHeuristic::propagate(const State& s, bool max) {
   ++evaluations_;
-  const std::size_t n = ids_.size();
+  const std::size_t n = atom_count_;
   cost_.assign(n, kInfinity);
   supporter_.assign(n, -1);
   remaining_ = pre_count_;
@@ -178,8 +297,13 @@ void RelaxedHeuristic::propagate(const State& s, bool max) {
     cost_[it->second] = 0.0;
     push(0.0, it->second);
   }
+  for (const auto& [a, id] : negated_)
+    if (!s.holds(a)) {
+      cost_[id] = 0.0;
+      push(0.0, id);
+    }
   auto fire = [&](std::size_t g) {
-    const double c = sum_[g] + 1.0;  // unit cost per operator
+    const double c = sum_[g] + groups_[g].cost;  // unit cost per operator, 0 per axiom
     for (std::uint32_t i = groups_[g].first; i < groups_[g].last; ++i)
       for (std::uint32_t a : ops_[i].add)
         if (c < cost_[a]) {
@@ -210,8 +334,9 @@ void RelaxedHeuristic::propagate(const State& s, bool max) {
     std::vector<std::uint32_t>& bucket = buckets_[b];
     std::sort(bucket.begin(), bucket.end());
     bucket.erase(std::unique(bucket.begin(), bucket.end()), bucket.end());
-    for (std::uint32_t a : bucket)
-      if (!settle(static_cast<double>(b), a))
+    // by index: an axiom (cost 0) appends to this bucket, and any push may move the buckets
+    for (std::size_t i = 0; i < buckets_[b].size(); ++i)
+      if (!settle(static_cast<double>(b), buckets_[b][i]))
         return;
   }
   while (!overflow.empty()) {
@@ -255,11 +380,11 @@ double RelaxedHeuristic::hAddMarked(const State& s) {
 }
 
 double RelaxedHeuristic::relaxedPlan() {
-  helpful_.resize(ids_.size(), 0);
+  helpful_.resize(atom_count_, 0);
   for (std::uint32_t a : helpful_atoms_)
     helpful_[a] = 0;
   helpful_atoms_.clear();
-  std::vector<char> used(ops_.size(), 0), seen(ids_.size(), 0);
+  std::vector<char> used(ops_.size(), 0), seen(atom_count_, 0);
   std::vector<std::uint32_t> open;
   for (std::uint32_t g : goal_) {
     if (cost_[g] == kInfinity)
@@ -281,7 +406,7 @@ double RelaxedHeuristic::relaxedPlan() {
     if (op < 0 || used[op])
       continue;
     used[op] = 1;
-    ++count;
+    count += ops_[op].axiom ? 0.0 : 1.0;
     for (std::uint32_t p : ops_[op].pre)
       open.push_back(p);
   }

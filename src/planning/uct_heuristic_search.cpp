@@ -46,9 +46,14 @@ struct Node {
 
 }  // namespace
 
-double UctPlanner::leafValue(const State& s) {
+double UctPlanner::leafValue(const State& s, std::size_t steps_after) {
   if (!relaxed_)
-    relaxed_ = std::make_unique<RelaxedHeuristic>(*task_, s);
+    relaxed_ = std::make_unique<RelaxedHeuristic>(*task_, s,
+                                                  RelaxedHeuristic::Relaxation{0.0, true, true});
+  // h_max bounds every plan's length from below: past the steps the trial has left, the goal
+  // is out of reach from here
+  if (steps_after > 0 && relaxed_->hMax(s) > static_cast<double>(steps_after))
+    return 0.0;
   const double h = relaxed_->hFF(s);
   if (h == RelaxedHeuristic::kInfinity)
     return 0.0;
@@ -83,7 +88,10 @@ Decision UctPlanner::searchWithHeuristic(const State& state, const Budget& budge
       made.reward.assign(k, 0.0);
       made.n.assign(k, 0);
       made.successors.resize(k);
-      made.leaf = k == 0 ? 0.0 : leafValue(s);
+      // the steps the trial has after this state (0: no end known)
+      const auto at = static_cast<std::size_t>(depth);
+      const bool bounded = budget.steps_left > 0, out_of_steps = bounded && budget.steps_left <= at;
+      made.leaf = k == 0 || out_of_steps ? 0.0 : leafValue(s, bounded ? budget.steps_left - at : 0);
     }
     return level.emplace(s, std::move(made)).first->second;
   };

@@ -7,17 +7,8 @@
 
 namespace nidplan::relational {
 
-namespace {
-
-std::vector<int> argumentVariables(int arity) {
-  std::vector<int> v(arity);
-  for (int i = 0; i < arity; ++i)
-    v[i] = i;
-  return v;
-}
-
-/// The body's variables that are neither arguments nor in `exclude`.
-std::vector<int> otherVariables(const Definition& d, int arity, const std::vector<int>& exclude) {
+std::vector<int> bodyVariablesBeyond(const Definition& d, int arity,
+                                     const std::vector<int>& exclude) {
   std::vector<int> vars;
   for (const Literal& l : d.body)
     collectVariables(l, vars);
@@ -26,6 +17,43 @@ std::vector<int> otherVariables(const Definition& d, int arity, const std::vecto
     if (v >= arity && std::find(exclude.begin(), exclude.end(), v) == exclude.end())
       out.push_back(v);
   return out;
+}
+
+namespace {
+
+void extend(std::size_t n, const std::vector<int>& vars, Substitution& sub, std::size_t depth,
+            const std::function<void(const Substitution&)>& f) {
+  if (depth == vars.size()) {
+    f(sub);
+    return;
+  }
+  const int v = vars[depth];
+  for (ObjectIndex o = 0; o < n; ++o) {
+    bool taken = false;
+    for (ObjectIndex b : sub.object)
+      taken = taken || b == o;
+    if (taken)
+      continue;
+    sub.object[v] = o;
+    extend(n, vars, sub, depth + 1, f);
+  }
+  sub.object[v] = kUnbound;
+}
+
+}  // namespace
+
+void forEachExtension(std::size_t n, const std::vector<int>& vars, Substitution& sub,
+                      const std::function<void(const Substitution&)>& f) {
+  extend(n, vars, sub, 0, f);
+}
+
+namespace {
+
+std::vector<int> argumentVariables(int arity) {
+  std::vector<int> v(arity);
+  for (int i = 0; i < arity; ++i)
+    v[i] = i;
+  return v;
 }
 
 Substitution bindArguments(const std::array<ObjectIndex, kMaxArity>& args, int arity) {
@@ -40,7 +68,7 @@ void conjunction(const Symbol& sym, SymbolId id, const State& state,
   const Definition& d = sym.def();
   const std::vector<int> args = argumentVariables(sym.arity);
   if (d.quantifier == Definition::Quantifier::Exists) {
-    const Matcher m(d.body, args, otherVariables(d, sym.arity, {}));
+    const Matcher m(d.body, args, bodyVariablesBeyond(d, sym.arity, {}));
     forEachTuple(state.objectCount(), sym.arity, [&](const auto& a) {
       if (m.count(state, bindArguments(a, sym.arity), 1) > 0)
         atoms.push_back(makeAtom(id, a.data(), sym.arity));
@@ -50,7 +78,7 @@ void conjunction(const Symbol& sym, SymbolId id, const State& state,
   // All Q: body: for every binding of Q, the body holds for some binding of the rest.
   std::vector<int> bound = args;
   bound.insert(bound.end(), d.quantified.begin(), d.quantified.end());
-  const Matcher inner(d.body, bound, otherVariables(d, sym.arity, d.quantified));
+  const Matcher inner(d.body, bound, bodyVariablesBeyond(d, sym.arity, d.quantified));
   const Matcher outer({}, args, d.quantified);
   forEachTuple(state.objectCount(), sym.arity, [&](const auto& a) {
     bool all = true;
@@ -69,7 +97,7 @@ void count(const Symbol& sym, SymbolId id, const State& state,
   const std::vector<int> args = argumentVariables(sym.arity);
   std::vector<int> bound = args;
   bound.insert(bound.end(), d.quantified.begin(), d.quantified.end());
-  const Matcher inner(d.body, bound, otherVariables(d, sym.arity, d.quantified));
+  const Matcher inner(d.body, bound, bodyVariablesBeyond(d, sym.arity, d.quantified));
   const Matcher outer({}, args, d.quantified);
   forEachTuple(state.objectCount(), sym.arity, [&](const auto& a) {
     int n = 0;

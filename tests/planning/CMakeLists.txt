@@ -10,3 +10,5 @@ nidplan_test(test_planning_relaxed_propagation SOURCES relaxed_propagation_test.
 nidplan_test(test_planning_lrtdp SOURCES lrtdp_test.cpp DEPENDS nidplan::planning)
 nidplan_test(test_planning_relaxed_pruning SOURCES relaxed_pruning_test.cpp DEPENDS nidplan::planning)
 nidplan_test(test_planning_replan_search SOURCES replan_search_test.cpp DEPENDS nidplan::planning)
+nidplan_test(test_planning_relaxed_negation SOURCES relaxed_negation_test.cpp DEPENDS nidplan::planning)
+nidplan_test(test_planning_uct_heuristic SOURCES uct_heuristic_test.cpp DEPENDS nidplan::planning)

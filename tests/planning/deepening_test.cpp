@@ -36,8 +36,13 @@ TrialResults trials(const std::string& planner, std::vector<std::string> setting
 TEST(Deepening, TheOldDefaultsRefuseTheCorridorAndTheNewOnesReachIt) {
   for (const std::string planner : {"prada", "aprada", "uct"}) {
     SCOPED_TRACE(planner);
-    // a horizon of 4 sees no goal six steps away: the old defaults stopped at once
-    const TrialResults old = trials(planner, {"deepen=0"}, 3);
+    // a horizon of 4 sees no goal six steps away: the old defaults stopped at once (UCT's also
+    // ran its episodes to the horizon, with no heuristic at their ends)
+    const TrialResults old =
+        trials(planner,
+               planner == "uct" ? std::vector<std::string>{"deepen=0", "heuristic=0"}
+                                : std::vector<std::string>{"deepen=0"},
+               3);
     EXPECT_EQ(old.summary.successes, 0u);
     EXPECT_EQ(old.trials[0].end, "no-sensible-action");
     EXPECT_TRUE(old.trials[0].steps.empty());

@@ -44,10 +44,16 @@ struct Reference {
         cost[*id] = 0.0;
         queue.push({0.0, *id});
       }
+    for (const auto& [a, id] : h.negatedAtoms())
+      if (!s.holds(a)) {
+        cost[id] = 0.0;
+        queue.push({0.0, id});
+      }
     auto fire = [&](std::size_t i) {
+      const double c = sum[i] + (ops[i].axiom ? 0.0 : 1.0);
       for (std::uint32_t a : ops[i].add)
-        if (sum[i] + 1.0 < cost[a]) {
-          cost[a] = sum[i] + 1.0;
+        if (c < cost[a]) {
+          cost[a] = c;
           supporter[a] = static_cast<std::int64_t>(i);
           queue.push({cost[a], a});
         }
@@ -87,7 +93,7 @@ struct Reference {
       if (op < 0 || used[op])
         continue;
       used[op] = 1;
-      ++count;
+      count += h.operators()[op].axiom ? 0.0 : 1.0;
       for (std::uint32_t p : h.operators()[op].pre)
         open.push_back(p);
     }
@@ -98,9 +104,10 @@ struct Reference {
 // The number of states the reference found the goal reachable in (so that a domain where every
 // state is a dead end does not pass for the wrong reason).
 std::size_t expectSameHeuristics(const relational::Domain& d, std::size_t states,
-                                 const std::string& what) {
+                                 const std::string& what,
+                                 const RelaxedHeuristic::Relaxation& relaxation = {}) {
   const PlanningTask task(d);
-  RelaxedHeuristic h(task, d.state);
+  RelaxedHeuristic h(task, d.state, relaxation);
   std::size_t finite = 0;
   for (const relational::State& s : nidplan::testing::walkStates(task, d.state, states, 11)) {
     const Reference add(h, s, false), max(h, s, true);
@@ -124,6 +131,17 @@ TEST(RelaxedPropagation, EqualsTheFullHeapOnTheShippedDomains) {
     const relational::Domain d =
         nidplan::testing::loadProblem(nidplan::testing::domainPath(problem));
     EXPECT_GT(expectSameHeuristics(d, 200, problem), 100u) << problem;
+  }
+}
+
+TEST(RelaxedPropagation, EqualsTheFullHeapWithNegationAndDerivedAxioms) {
+  // the axioms of clear and inhandNil cost 0: they settle in the bucket that reaches them
+  RelaxedHeuristic::Relaxation relaxation;
+  relaxation.negation_and_derived = true;
+  for (const std::string problem : {"desktop/p4", "desktop/p10", "desktop/p20", "robot_table"}) {
+    const relational::Domain d =
+        nidplan::testing::loadProblem(nidplan::testing::domainPath(problem));
+    EXPECT_GT(expectSameHeuristics(d, 200, problem, relaxation), 100u) << problem;
   }
 }
 

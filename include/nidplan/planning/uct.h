@@ -6,11 +6,12 @@
 //
 // With `heuristic=1` (the default) the search is trial-based heuristic tree search's MaxUCT
 // (Keller & Helmert, ICAPS 2013): a state new to the tree ends its episode and is valued by the
-// goal's reward discounted by h_FF steps of the all-outcomes determinization (0 at a dead end),
-// and an action's value is its mean reward plus the discounted values of its successors, each
-// weighed by how often it was sampled and valued by its best action. Random episodes of a
-// tower's rebuilding reach its goal almost never, and averaged returns hide the one good
-// continuation among many bad ones.
+// goal's reward discounted by h_FF steps of the all-outcomes determinization, with negative and
+// derived literals relaxed (RelaxedHeuristic::Relaxation::negation_and_derived; 0 at a dead end
+// or where h_max exceeds the steps left), and an action's value is its mean reward plus the
+// discounted values of its successors, each weighed by how often it was sampled and valued by
+// its best action. Random episodes of a tower's rebuilding reach its goal almost never, and
+// averaged returns hide the one good continuation among many bad ones.
 
 #include <memory>
 
@@ -33,8 +34,9 @@ class UctPlanner : public Planner {
   // The same with heuristic=1: MaxUCT with h_FF at the leaves (uct_heuristic_search.cpp).
   Decision searchWithHeuristic(const State& state, const Budget& budget, int horizon,
                                bool& reward_seen);
-  // The value of a leaf: goal reward x discount^h_FF (0: a dead end).
-  double leafValue(const State& s);
+  // The value of a leaf `steps_after` steps before the trial's end (0: no end known): goal
+  // reward x discount^h_FF, 0 at a dead end or where h_max exceeds the steps.
+  double leafValue(const State& s, std::size_t steps_after);
 
   RuleSimulator sim_;
   std::unique_ptr<RelaxedHeuristic> relaxed_;  // made at the first leaf

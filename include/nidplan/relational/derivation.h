@@ -2,6 +2,7 @@
 // Computing derived symbols (conjunction, transitive closure, count, sum, avg, max) from the
 // atoms of a state (their definitions: docs/formats.md, "Symbols").
 
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -16,6 +17,16 @@ namespace nidplan::relational {
 void evaluateDerived(const SymbolTable& symbols, SymbolId s, const State& state,
                      std::vector<GroundAtom>& atoms,
                      std::vector<std::pair<GroundAtom, double>>& values);
+
+/// The variables of a definition's body that are neither the symbol's arguments (0 .. arity-1)
+/// nor in `exclude`, in order of first appearance.
+std::vector<int> bodyVariablesBeyond(const Definition& d, int arity,
+                                     const std::vector<int>& exclude);
+
+/// Calls f(sub) for every injective extension of `sub` over `vars`: each variable bound to one
+/// of `n` objects, distinct from each other and from the objects already bound in `sub`.
+void forEachExtension(std::size_t n, const std::vector<int>& vars, Substitution& sub,
+                      const std::function<void(const Substitution&)>& f);
 
 /// Calls f(args) for every injective tuple of `arity` objects out of `n`.
 template <class F>
