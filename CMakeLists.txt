@@ -27,8 +27,9 @@ include(NidplanModule)
 
 if(NIDPLAN_SANITIZE)
   # a report stops the test that made it, so that CTest counts it as a failure
+  # -g1: the line tables the reports need, a third cheaper to compile than -g
   add_compile_options(-fsanitize=${NIDPLAN_SANITIZE} -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=${NIDPLAN_SANITIZE})
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # the instrumentation misleads GCC 12's flow analysis: false "may be used uninitialized"

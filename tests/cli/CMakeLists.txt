@@ -23,10 +23,11 @@ if(TARGET nidplan_motion)
   # mpirun -np 2 and 3 on this machine (docs/cluster.md); skips without MPI or mpirun
   set(mpi_properties)
   if(NIDPLAN_SANITIZE MATCHES address)
-    # Open MPI's leaks at MPI_Finalize are suppressed by its libraries' names (fuzz/lsan.supp),
-    # which only the slow unwinder reaches: Open MPI is built without frame pointers
-    set(mpi_properties ENVIRONMENT_MODIFICATION
-                       "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
+    # Open MPI leaks what MPI_Init_thread allocates, and its frames (built without frame
+    # pointers) are reached only by the slow unwinder, which made these tests 30 to 60 times
+    # slower than in Release: the ranks run without leak detection (ASan's other checks stay;
+    # the code the ranks run is leak-checked in the other tests, in one process)
+    set(mpi_properties ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
   endif()
   nidplan_cli_test(test_cli_mpi mpi_test.cpp PROPERTIES ${mpi_properties})
   if(NIDPLAN_MPI AND MPIEXEC_EXECUTABLE)
