@@ -79,7 +79,9 @@ RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& refere
   auto relaxedPre = [&](const std::vector<Literal>& context, const Substitution& sub,
                         std::vector<std::uint32_t>& pre, std::size_t distinct_from) {
     for (const Literal& l : context) {
-      const std::optional<std::uint32_t> id = relaxedAtom(l, sub, d, statics);
+      if (statics[l.symbol])
+        continue;  // forEachGroundRule checked it in the reference state
+      const std::optional<std::uint32_t> id = relaxedAtom(l, sub, d);
       if (id &&
           std::find(pre.begin(), pre.begin() + distinct_from, *id) == pre.begin() + distinct_from)
         pre.push_back(*id);
@@ -99,7 +101,7 @@ RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& refere
       });
   const Substitution none;
   for (const Literal& l : d.goal.literals)
-    if (const std::optional<std::uint32_t> id = relaxedAtom(l, none, d, statics))
+    if (const std::optional<std::uint32_t> id = relaxedAtom(l, none, d))
       goal_.push_back(*id);
   if (relaxation.prune_dominated)
     pruneDominated();
@@ -122,9 +124,9 @@ RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task, const State& refere
 }
 
 std::optional<std::uint32_t> RelaxedHeuristic::relaxedAtom(const Literal& l,
-                                                           const Substitution& sub, const Domain& d,
-                                                           const std::vector<char>& statics) {
-  if (!l.isBinary() || statics[l.symbol])
+                                                           const Substitution& sub,
+                                                           const Domain& d) {
+  if (!l.isBinary())
     return std::nullopt;
   const Symbol& sym = d.symbols[l.symbol];
   if (!sym.isDerived())
@@ -151,7 +153,7 @@ void RelaxedHeuristic::addAxioms(const PlanningTask& task, const State& referenc
           return false;
         continue;
       }
-      if (const std::optional<std::uint32_t> id = relaxedAtom(l, sub, d, statics))
+      if (const std::optional<std::uint32_t> id = relaxedAtom(l, sub, d))
         if (std::find(pre.begin(), pre.end(), *id) == pre.end())
           pre.push_back(*id);
     }

@@ -91,11 +91,11 @@ class RelaxedHeuristic {
   std::uint32_t negatedAtomId(relational::GroundAtom a);
   // an atom of the heuristic's own (a universal definition's inner existential)
   std::uint32_t freshAtomId();
-  // the atom a context or goal literal needs under `sub` (none: the literal is dropped)
+  // the atom a literal of a context, a goal or a definition needs under `sub` (none: the
+  // literal is dropped); static literals are the caller's
   std::optional<std::uint32_t> relaxedAtom(const relational::Literal& l,
                                            const relational::Substitution& sub,
-                                           const relational::Domain& d,
-                                           const std::vector<char>& statics);
+                                           const relational::Domain& d);
   // the axioms of every derived conjunction atom reached from the rules and the goal
   void addAxioms(const PlanningTask& task, const State& reference,
                  const std::vector<char>& statics);
