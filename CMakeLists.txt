@@ -31,6 +31,12 @@ if(NIDPLAN_SANITIZE)
   add_compile_options(-fsanitize=${NIDPLAN_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=${NIDPLAN_SANITIZE})
+  if(NIDPLAN_SANITIZE MATCHES address)
+    # Eigen takes malloc as unaligned under AddressSanitizer and allocates with an offset of its
+    # own, which OMPL's uninstrumented library then hands to free(): a bad free in every OMPL
+    # projection. glibc's and ASan's malloc both align to 16 bytes, Eigen's default alignment.
+    add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  endif()
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # the instrumentation misleads GCC 12's flow analysis: false "may be used uninitialized"
     # inside libstdc++'s <regex>, which -Werror would make fatal
