@@ -117,21 +117,8 @@ Decision UctPlanner::search(const State& state, const Budget& budget, int horizo
       Node& nd = depth == 0 ? root : node(depth, s);
       if (nd.actions.empty())
         break;
-      std::size_t choice;
-      if (nd.tried < nd.actions.size()) {
-        choice = nd.tried++;
-      } else {
-        double best = -INFINITY;
-        choice = 0;
-        const double log_n = std::log(static_cast<double>(nd.visits));
-        for (std::size_t i = 0; i < nd.actions.size(); ++i) {
-          const double u = nd.q[i] + c * std::sqrt(log_n / static_cast<double>(nd.n[i]));
-          if (u > best) {
-            best = u;
-            choice = i;
-          }
-        }
-      }
+      const std::size_t choice =
+          nd.tried < nd.actions.size() ? nd.tried++ : ucb1(nd.q, nd.n, nd.visits, c);
       Transition t = sim_.sample(s, task_->actions()[nd.actions[choice]], rng_);
       const bool goal = task_->isGoal(t.next);
       reward_seen = reward_seen || goal || t.reward > 0.0;
@@ -150,20 +137,45 @@ Decision UctPlanner::search(const State& state, const Budget& budget, int horizo
       nd.q[st.choice] += (g - nd.q[st.choice]) / static_cast<double>(k);
     }
   }
-  d.samples = used;
+  Decision chosen =
+      rootDecision(root.actions, root.q, root.n, reward_seen,
+                   "no episode of " + std::to_string(horizon) + " steps reached the goal (" +
+                       std::to_string(used) + " episodes)");
+  chosen.samples = used;
+  return chosen;
+}
+
+std::size_t UctPlanner::ucb1(const std::vector<double>& q, const std::vector<std::size_t>& n,
+                             std::size_t visits, double c) {
+  const double log_n = std::log(static_cast<double>(visits));
+  std::size_t choice = 0;
+  double best = -INFINITY;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const double u = q[i] + c * std::sqrt(log_n / static_cast<double>(n[i]));
+    if (u > best) {
+      best = u;
+      choice = i;
+    }
+  }
+  return choice;
+}
+
+Decision UctPlanner::rootDecision(const std::vector<std::size_t>& actions,
+                                  const std::vector<double>& q, const std::vector<std::size_t>& n,
+                                  bool reward_seen, const std::string& none) const {
+  Decision d;
   std::size_t best = 0;
-  for (std::size_t i = 1; i < root.actions.size(); ++i)
-    if (root.n[i] > 0 && (root.n[best] == 0 || root.q[i] > root.q[best]))
+  for (std::size_t i = 1; i < actions.size(); ++i)
+    if (n[i] > 0 && (n[best] == 0 || q[i] > q[best]))
       best = i;
-  if (root.n[best] == 0 || !reward_seen) {
+  if (n[best] == 0 || !reward_seen) {
     d.status = DecisionStatus::NoSensibleAction;
-    d.reason = "no episode of " + std::to_string(horizon) + " steps reached the goal (" +
-               std::to_string(used) + " episodes)";
+    d.reason = none;
     return d;
   }
   d.status = DecisionStatus::Chosen;
-  d.action = task_->actions()[root.actions[best]];
-  d.value = root.q[best];
+  d.action = task_->actions()[actions[best]];
+  d.value = q[best];
   return d;
 }
 

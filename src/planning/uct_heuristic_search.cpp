@@ -117,21 +117,8 @@ Decision UctPlanner::searchWithHeuristic(const State& state, const Budget& budge
     Node* nd = &root;
     State s = state;
     for (int depth = 0; depth < horizon && !nd->terminal && !nd->actions.empty(); ++depth) {
-      std::size_t choice;
-      if (nd->tried < nd->actions.size()) {
-        choice = nd->tried++;
-      } else {
-        double best = -INFINITY;
-        choice = 0;
-        const double log_n = std::log(static_cast<double>(nd->visits));
-        for (std::size_t i = 0; i < nd->actions.size(); ++i) {
-          const double u = nd->q[i] + c * std::sqrt(log_n / static_cast<double>(nd->n[i]));
-          if (u > best) {
-            best = u;
-            choice = i;
-          }
-        }
-      }
+      const std::size_t choice =
+          nd->tried < nd->actions.size() ? nd->tried++ : ucb1(nd->q, nd->n, nd->visits, c);
       Transition t = sim_.sample(s, task_->actions()[nd->actions[choice]], rng_);
       const bool goal = task_->isGoal(t.next);
       reward_seen = reward_seen || goal || t.reward > 0.0;
@@ -164,22 +151,14 @@ Decision UctPlanner::searchWithHeuristic(const State& state, const Budget& budge
       at.q[a] = (at.reward[a] + gamma * future) / static_cast<double>(k);
     }
   }
-  d.samples = used;
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < root.actions.size(); ++i)
-    if (root.n[i] > 0 && (root.n[best] == 0 || root.q[i] > root.q[best]))
-      best = i;
-  if (root.n[best] == 0 || !reward_seen) {
-    d.status = DecisionStatus::NoSensibleAction;
-    d.reason = "no episode of " + std::to_string(horizon) +
-               " steps reached the goal or a state from which the determinization reaches it (" +
-               std::to_string(used) + " episodes)";
-    return d;
-  }
-  d.status = DecisionStatus::Chosen;
-  d.action = task_->actions()[root.actions[best]];
-  d.value = root.q[best];
-  return d;
+  Decision chosen =
+      rootDecision(root.actions, root.q, root.n, reward_seen,
+                   "no episode of " + std::to_string(horizon) +
+                       " steps reached the goal or a state from which the determinization "
+                       "reaches it (" +
+                       std::to_string(used) + " episodes)");
+  chosen.samples = used;
+  return chosen;
 }
 
 }  // namespace nidplan::planning

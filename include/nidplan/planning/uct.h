@@ -34,6 +34,15 @@ class UctPlanner : public Planner {
   // The same with heuristic=1: MaxUCT with h_FF at the leaves (uct_heuristic_search.cpp).
   Decision searchWithHeuristic(const State& state, const Budget& budget, int horizon,
                                bool& reward_seen);
+  // Both searches' steps. UCB1 (Kocsis & Szepesvari 2006): the action of highest
+  // Q + c sqrt(ln N(s) / N(s,a)), once every action has been tried.
+  static std::size_t ucb1(const std::vector<double>& q, const std::vector<std::size_t>& n,
+                          std::size_t visits, double c);
+  // The root's most valued tried action; NoSensibleAction with `none` when nothing was tried or
+  // no episode saw a reward.
+  Decision rootDecision(const std::vector<std::size_t>& actions, const std::vector<double>& q,
+                        const std::vector<std::size_t>& n, bool reward_seen,
+                        const std::string& none) const;
   // The value of a leaf `steps_after` steps before the trial's end (0: no end known): goal
   // reward x discount^h_FF, 0 at a dead end or where h_max exceeds the steps.
   double leafValue(const State& s, std::size_t steps_after);
