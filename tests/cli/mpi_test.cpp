@@ -80,6 +80,53 @@ pid_t rankOf(pid_t launcher, int rank) {
   return -1;
 }
 
+// Rank `rank` of `job`, waited for from its start (so that a signal can follow the file the
+// test waits for at once, not after a scan of /proc); -1 if the job ended first.
+pid_t waitForRank(nidplan::testing::BackgroundNidplan& job, int rank) {
+  for (;;) {
+    if (job.ended())
+      return -1;
+    const pid_t found = rankOf(job.pid(), rank);
+    if (found > 0)
+      return found;
+    ::usleep(2000);  // the ranks are starting: leave the cores to them
+  }
+}
+
+// Starts `args` under `launcher`, sends `signal` to rank `rank` (-1: to the launcher) as soon as
+// `checkpoint` exists, and waits for the job to end: its exit code and stderr. On a fast
+// machine a small run can end between the checkpoint and the signal (`finished` exists then);
+// such a try proves nothing about resuming, so it is made again (in `out`, emptied), up to
+// five times in all.
+struct Interrupted {
+  int code = -1;
+  std::string err;
+};
+Interrupted interruptOnceCheckpointed(const std::string& args, const std::string& launcher,
+                                      int rank, int signal, const std::string& checkpoint,
+                                      const std::string& finished, const std::string& out) {
+  const bool folder_given = fs::exists(out);  // made by the caller: made again for each try
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    fs::remove_all(out);
+    if (folder_given)
+      fs::create_directories(out);
+    nidplan::testing::BackgroundNidplan job(args, launcher);
+    const pid_t target = rank < 0 ? job.pid() : waitForRank(job, rank);
+    if (target <= 0 || !job.waitForFile(checkpoint) || ::kill(target, signal) != 0) {
+      if (fs::exists(finished))
+        continue;
+      ADD_FAILURE() << "no checkpoint " << checkpoint << " or rank " << rank << " gone:\n"
+                    << job.err();
+      return {};
+    }
+    Interrupted got{job.waitForExit(), job.err()};
+    if (!fs::exists(finished))
+      return got;
+  }
+  ADD_FAILURE() << "five runs ended before the signal reached them: " << args;
+  return {};
+}
+
 // Skips without MPI or mpirun.
 class Mpi : public ::testing::Test {
  protected:
@@ -120,17 +167,11 @@ class MpiTune : public Mpi {
   // Kills rank `rank` (0: what a scheduler's kill of the job does to the search) once the
   // first checkpoint is there, and checks that the job ends, not finished, with it in place.
   void killMidRun(const std::string& out, int ranks, int rank, const std::string& extra = "") {
-    nidplan::testing::BackgroundNidplan job(kTune + " --threads 1 --out " + out + extra,
-                                            mpirun(ranks));
-    ASSERT_TRUE(job.waitForFile(out + "/checkpoint-cma.json")) << job.err();
-    pid_t victim = -1;
-    while (victim < 0 && job.pid() > 0)
-      victim = rankOf(job.pid(), rank);
-    ASSERT_GT(victim, 0) << "rank " << rank << " not found";
-    ASSERT_EQ(::kill(victim, SIGKILL), 0);
+    const auto job =
+        interruptOnceCheckpointed(kTune + " --threads 1 --out " + out + extra, mpirun(ranks), rank,
+                                  SIGKILL, out + "/checkpoint-cma.json", out + "/summary.md", out);
     // Open MPI aborts the whole job when a rank dies: rank 0 does not wait for it for ever
-    EXPECT_NE(job.waitForExit(), 0) << job.err();
-    EXPECT_FALSE(fs::exists(out + "/summary.md")) << "the run ended before the kill";
+    EXPECT_NE(job.code, 0) << job.err;
     const std::string checkpoint = nidplan::testing::readText(out + "/checkpoint-cma.json");
     EXPECT_NE(checkpoint.find("\"search\""), std::string::npos) << checkpoint;
   }
@@ -208,21 +249,15 @@ TEST_F(MpiTune, RestartsSideBySideWriteTheFilesOfOneAfterAnother) {
 TEST_F(MpiTune, SigusrToMpirunOrSigtermToRankZeroStopsAtTheNextCheckpointWithExitFour) {
   const std::string out = folder("signalled");
   for (const bool to_mpirun : {false, true}) {
-    fs::remove_all(out);
-    nidplan::testing::BackgroundNidplan job(kTune + " --threads 1 --out " + out, mpirun(2));
-    ASSERT_TRUE(job.waitForFile(out + "/checkpoint-cma.json")) << job.err();
-    pid_t target = to_mpirun ? job.pid() : -1;
-    while (target < 0 && job.pid() > 0)
-      target = rankOf(job.pid(), 0);
-    ASSERT_GT(target, 0) << "rank 0 not found";
-    ASSERT_EQ(::kill(target, to_mpirun ? SIGUSR1 : SIGTERM), 0);
-    EXPECT_EQ(job.waitForExit(), 4) << job.err();
-    EXPECT_NE(job.err().find(std::string("stopped by ") + (to_mpirun ? "SIGUSR1" : "SIGTERM") +
-                             ": " + out + "/checkpoint-cma.json holds the run so far: the same " +
-                             "command with --resume continues it"),
+    const auto job = interruptOnceCheckpointed(
+        kTune + " --threads 1 --out " + out, mpirun(2), to_mpirun ? -1 : 0,
+        to_mpirun ? SIGUSR1 : SIGTERM, out + "/checkpoint-cma.json", out + "/summary.md", out);
+    EXPECT_EQ(job.code, 4) << job.err;
+    EXPECT_NE(job.err.find(std::string("stopped by ") + (to_mpirun ? "SIGUSR1" : "SIGTERM") + ": " +
+                           out + "/checkpoint-cma.json holds the run so far: the same " +
+                           "command with --resume continues it"),
               std::string::npos)
-        << job.err();
-    EXPECT_FALSE(fs::exists(out + "/summary.md")) << "the run ended before the signal";
+        << job.err;
   }
   const auto r = nidplan::testing::runCommand(mpirun(3) + NIDPLAN_BINARY + " " + kTune +
                                               " --threads 1 --resume --out " + out);
@@ -300,18 +335,10 @@ TEST_F(Mpi, RunTrialsKilledOnThreeRanksThenResumedOnTwoEndAsTheUninterruptedRun)
   const auto r = nidplan::testing::runNidplan(runTrials(whole, "--threads 1"));
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
   const std::string checkpoint = out + "/checkpoint-run.json";
-  {
-    nidplan::testing::BackgroundNidplan job(
-        runTrials(out, "--threads 1 --checkpoint " + checkpoint), mpirun(3));
-    ASSERT_TRUE(job.waitForFile(checkpoint)) << job.err();
-    pid_t victim = -1;
-    while (victim < 0 && job.pid() > 0)
-      victim = rankOf(job.pid(), 0);
-    ASSERT_GT(victim, 0) << "rank 0 not found";
-    ASSERT_EQ(::kill(victim, SIGKILL), 0);
-    EXPECT_NE(job.waitForExit(), 0) << job.err();
-  }
-  EXPECT_FALSE(fs::exists(out + "/experience.dat")) << "the run ended before the kill";
+  const auto job =
+      interruptOnceCheckpointed(runTrials(out, "--threads 1 --checkpoint " + checkpoint), mpirun(3),
+                                0, SIGKILL, checkpoint, out + "/experience.dat", out);
+  EXPECT_NE(job.code, 0) << job.err;
   const auto kept = nlohmann::json::parse(nidplan::testing::readText(checkpoint));
   EXPECT_GE(kept["trials"].size(), 1u);
   EXPECT_LT(kept["trials"].size(), 6u);
