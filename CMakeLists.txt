@@ -25,6 +25,21 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(NidplanDependencies)
 include(NidplanModule)
 
+if(NIDPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "NIDPLAN_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  # the fuzzers run under both sanitizers; the suite can run in the same tree
+  # (tools/test --sanitize), so one build serves both
+  if(NOT NIDPLAN_SANITIZE)
+    set(NIDPLAN_SANITIZE "address,undefined")
+  elseif(NOT NIDPLAN_SANITIZE MATCHES "address")
+    message(FATAL_ERROR "NIDPLAN_FUZZ runs under AddressSanitizer: NIDPLAN_SANITIZE must hold "
+                        "address (it is ${NIDPLAN_SANITIZE})")
+  endif()
+  # every library the readers use is instrumented, so the fuzzer sees their branches
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(NIDPLAN_SANITIZE)
   # a report stops the test that made it, so that CTest counts it as a failure
   # -g1: the line tables the reports need, a third cheaper to compile than -g
@@ -42,16 +57,6 @@ if(NIDPLAN_SANITIZE)
     # inside libstdc++'s <regex>, which -Werror would make fatal
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
-endif()
-if(NIDPLAN_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "NIDPLAN_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
-  endif()
-  # every library the readers use is instrumented, so the fuzzer sees their branches and the
-  # sanitizers their memory
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
-  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Modules, lowest first (docs/architecture.md): each may use only those before it.

@@ -77,7 +77,8 @@ TEST_F(ArmScene, EveryPairFclFindsCloseIsFound) {
   for (int trial = 0; trial < 200; ++trial) {
     world.setConfiguration(randomConfiguration(*scene.robot, rng, 0.7));
     world.closePairs(margin, close);
-    for (const auto& [pair, p] : world.collisions().closePairs(margin)) {
+    for (const auto& fcl_close : world.collisions().closePairs(margin)) {
+      const BodyPair& pair = fcl_close.first;  // a lambda cannot capture a structured binding
       if (world.body(pair.b).link >= 0)
         continue;  // between links the inner covers may be farther
       const bool listed = std::any_of(close.begin(), close.end(), [&](const auto& c) {
