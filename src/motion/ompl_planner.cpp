@@ -16,6 +16,7 @@
 
 #include "nidplan/util/random.h"
 #include "nidplan/util/stopwatch.h"
+#include "safety_net.h"
 
 namespace nidplan::motion {
 namespace {
@@ -244,7 +245,7 @@ OmplResult planJointPath(KinematicWorld& world, const Eigen::VectorXd& start,
   const int budget = options.checks;
   const ob::PlannerStatus status = planner->solve(ob::plannerOrTerminationCondition(
       ob::PlannerTerminationCondition([&checks, budget] { return checks >= budget; }),
-      ob::timedPlannerTerminationCondition(options.time_limit)));
+      ob::timedPlannerTerminationCondition(options.time_limit * detail::kSafetyNetSlowdown)));
   result.checks = checks;
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
     result.message = checks >= budget ? "RRTConnect found no exact path within " +

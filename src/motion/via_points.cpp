@@ -6,6 +6,7 @@
 
 #include "nidplan/util/random.h"
 #include "nidplan/util/stopwatch.h"
+#include "safety_net.h"
 
 namespace nidplan::motion {
 
@@ -85,7 +86,7 @@ OmplResult planJointPathVia(KinematicWorld& world,
   for (std::size_t k = 1; k < configurations.size(); ++k) {
     OmplOptions o = options;
     o.seed = options.seed + (k - 1);
-    const double left = options.time_limit - clock.seconds();
+    const double left = options.time_limit - clock.seconds() / detail::kSafetyNetSlowdown;
     o.time_limit = std::max(0.0, left - reserve * static_cast<double>(stretches - k));
     o.checks = std::max(0, checks_left - check_reserve * static_cast<int>(stretches - k));
     const OmplResult stretch =
@@ -117,7 +118,7 @@ OmplResult planJointPathThrough(KinematicWorld& world,
   if (via.solved || configurations.size() <= 2)
     return via;
   OmplOptions rest = options;
-  rest.time_limit = std::max(0.01, options.time_limit - via.seconds);
+  rest.time_limit = std::max(0.01, options.time_limit - via.seconds / detail::kSafetyNetSlowdown);
   rest.checks = std::max(0, options.checks - via.checks);
   OmplResult direct = planJointPathVia(world, {configurations.front(), configurations.back()},
                                        {0, times.back()}, rest);
