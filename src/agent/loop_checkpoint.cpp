@@ -9,6 +9,7 @@
 #include "nidplan/tuning/trial_inputs_key.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/json_integer.h"
 #include "nidplan/util/key_difference.h"
 #include "nidplan/util/random.h"
 
@@ -69,8 +70,8 @@ class TrialReader {
 
   CheckpointedTrial read(const json& t, const std::string& at) {
     CheckpointedTrial c;
-    c.trial.seed = t.at("seed").get<std::uint64_t>();
-    const int status = t.at("status").get<int>();
+    c.trial.seed = util::jsonInteger<std::uint64_t>(t.at("seed"));
+    const int status = util::jsonInteger<int>(t.at("status"));
     if (status < 0 || status > static_cast<int>(LoopStatus::PlannerStopped))
       throw checkpointError(path_, at + " has no status " + std::to_string(status));
     LoopResult& r = c.trial.result;
@@ -95,14 +96,14 @@ class TrialReader {
   relational::GroundAction action(const json& a, const std::string& at) const {
     relational::GroundAction g;
     const std::size_t arity = a.size() - 1;
-    g.symbol = a.at(0).get<relational::SymbolId>();
+    g.symbol = util::jsonInteger<relational::SymbolId>(a.at(0));
     if (g.symbol >= domain_.symbols.size() ||
         domain_.symbols[g.symbol].kind != relational::SymbolKind::Action ||
         static_cast<std::size_t>(domain_.symbols[g.symbol].arity) != arity)
       throw checkpointError(path_, at + ": its action is not one of the domain's");
     g.arity = static_cast<std::uint8_t>(arity);
     for (std::size_t i = 0; i < arity; ++i) {
-      g.args[i] = a.at(i + 1).get<relational::ObjectIndex>();
+      g.args[i] = util::jsonInteger<relational::ObjectIndex>(a.at(i + 1));
       if (g.args[i] >= domain_.objects.size())
         throw checkpointError(path_, at + ": its action names no object of the domain");
     }
@@ -116,8 +117,8 @@ class TrialReader {
     out.action_text = s.at("action_text").get<std::string>();
     out.after = state(s.at("after"));
     out.observed_change = s.at("observed_change").get<std::string>();
-    out.observed_outcome = s.at("observed_outcome").get<int>();
-    out.desired_outcome = s.at("desired_outcome").get<int>();
+    out.observed_outcome = util::jsonInteger<int>(s.at("observed_outcome"));
+    out.desired_outcome = util::jsonInteger<int>(s.at("desired_outcome"));
     out.predicted_probability = s.at("predicted_probability").get<double>();
     out.decision_seconds = s.at("decision_seconds").get<double>();
     out.plan.seconds = s.at("motion_seconds").get<double>();

@@ -16,6 +16,7 @@
 #include "nidplan/tuning/trial_inputs_key.h"
 #include "nidplan/util/atomic_file.h"
 #include "nidplan/util/error.h"
+#include "nidplan/util/json_integer.h"
 #include "nidplan/util/key_difference.h"
 #include "nidplan/util/random.h"
 #include "nidplan/util/stop_request.h"
@@ -223,11 +224,12 @@ std::vector<NoiseLevelResult> resumedNoiseLevels(const std::string& out, const s
   json cp;
   try {
     cp = file.read();
-    if (cp["version"].get<int>() == 1)  // its levels lack the physics-unstable counts
+    if (util::jsonInteger<int>(cp["version"]) == 1)  // its levels lack the physics-unstable counts
       throw file.error(
           "a checkpoint of an earlier nidplan (version 1, without the counts of physics-unstable "
           "runs): run the evaluation again without --resume");
-    if (cp["version"].get<int>() != 2 || !cp.contains("levels") || !cp["levels"].is_array())
+    if (util::jsonInteger<int>(cp["version"]) != 2 || !cp.contains("levels") ||
+        !cp["levels"].is_array())
       throw file.error("not a checkpoint of nidplan evaluate");
     const std::string was = cp.value("key", std::string());
     if (was != key) {
@@ -252,8 +254,9 @@ std::vector<NoiseLevelResult> resumedNoiseLevels(const std::string& out, const s
               " in counts");
     std::vector<SuccessCount> counts;
     for (std::size_t k = 0; k < sets; ++k)
-      counts.push_back({level[3 * k].get<std::size_t>(), level[3 * k + 1].get<std::size_t>(),
-                        level[3 * k + 2].get<std::size_t>()});
+      counts.push_back({util::jsonInteger<std::size_t>(level[3 * k]),
+                        util::jsonInteger<std::size_t>(level[3 * k + 1]),
+                        util::jsonInteger<std::size_t>(level[3 * k + 2])});
     for (const SuccessCount& c : counts) {
       if (c.runs != runs_per_level)
         damaged("holds " + std::to_string(c.runs) + " runs of a precision, not the " +

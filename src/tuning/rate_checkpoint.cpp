@@ -5,6 +5,7 @@
 
 #include "checkpoint_file.h"
 #include "nidplan/tuning/trial_inputs_key.h"
+#include "nidplan/util/json_integer.h"
 #include "nidplan/util/key_difference.h"
 
 namespace nidplan::tuning {
@@ -31,7 +32,7 @@ std::vector<SuccessCount> resumedRates(const std::string& path, const std::strin
                                        const std::string& key, std::size_t max) {
   const detail::CheckpointFile file = checkpointFile(path, command);
   const json cp = file.read();
-  if (cp["version"].get<int>() != 1 || !cp.contains("key") || !cp["key"].is_string() ||
+  if (util::jsonInteger<int>(cp["version"]) != 1 || !cp.contains("key") || !cp["key"].is_string() ||
       !cp.contains("measured") || !cp["measured"].is_array())
     throw file.error("not a checkpoint of nidplan " + command);
   const std::string was = cp["key"].get<std::string>();
@@ -48,7 +49,8 @@ std::vector<SuccessCount> resumedRates(const std::string& path, const std::strin
     if (!m.is_array() || m.size() != 3 ||
         !std::all_of(m.begin(), m.end(), [](const json& v) { return v.is_number_unsigned(); }))
       throw file.error(at + " is not [runs, successes, physics unstable] in counts");
-    const SuccessCount c{m[0].get<std::size_t>(), m[1].get<std::size_t>(), m[2].get<std::size_t>()};
+    const SuccessCount c{util::jsonInteger<std::size_t>(m[0]), util::jsonInteger<std::size_t>(m[1]),
+                         util::jsonInteger<std::size_t>(m[2])};
     if (c.successes > c.runs || c.unstable > c.runs)
       throw file.error(at + " holds more successes or physics-unstable runs than runs");
     out.push_back(c);

@@ -6,6 +6,7 @@
 #include "checkpoint_consistency.h"
 #include "nidplan/tuning/elitist_cma_es.h"
 #include "nidplan/tuning/monte_carlo_search.h"
+#include "nidplan/util/json_integer.h"
 #include "nidplan/util/key_difference.h"
 
 namespace nidplan::tuning::detail {
@@ -41,9 +42,9 @@ json toJson(const Pool& p) {
           {"measurements", p.measurements}};
 }
 Pool poolFrom(const json& j) {
-  Pool p{measuresFrom(j.at("sum")), j.at("runs").get<std::size_t>(),
+  Pool p{measuresFrom(j.at("sum")), util::jsonInteger<std::size_t>(j.at("runs")),
          j.at("gamma_sum").get<double>(), j.at("gamma_squares").get<double>(),
-         j.at("measurements").get<std::size_t>()};
+         util::jsonInteger<std::size_t>(j.at("measurements"))};
   if (p.runs == 0 || p.measurements == 0)
     throw std::runtime_error("an incumbent without measurements");
   return p;
@@ -69,8 +70,9 @@ std::vector<LogRow> logFrom(const json& j) {
   for (const auto& row : j) {
     if (!row.is_array() || row.size() != 4)
       throw std::runtime_error("a log row is not [restart, evaluation, gamma, s]");
-    rows.push_back({row.at(0).get<std::size_t>(), row.at(1).get<std::size_t>(),
-                    row.at(2).get<double>(), row.at(3).get<double>()});
+    rows.push_back({util::jsonInteger<std::size_t>(row.at(0)),
+                    util::jsonInteger<std::size_t>(row.at(1)), row.at(2).get<double>(),
+                    row.at(3).get<double>()});
   }
   return rows;
 }
@@ -133,8 +135,8 @@ std::vector<RestartState> restartsOfVersion1(const json& cp, const TuningSetting
   std::vector<BestCandidate> finished;
   for (const auto& b : cp.at("restarts"))
     finished.push_back(bestFrom(b, n));
-  const std::size_t restart = cp.at("restart").get<std::size_t>();
-  const std::size_t evals = cp.at("evaluations").get<std::size_t>();
+  const std::size_t restart = util::jsonInteger<std::size_t>(cp.at("restart"));
+  const std::size_t evals = util::jsonInteger<std::size_t>(cp.at("evaluations"));
   if (restart > s.restarts || evals > s.evaluations || finished.size() != restart)
     throw std::runtime_error("restart or evaluation counts beyond the run's budget");
   if (cp.contains("current") != cp.contains("search"))
@@ -177,7 +179,7 @@ RestartState restartOfVersion2(const json& j, std::size_t r, const TuningSetting
   } else if (phase == "running") {
     state.phase = Phase::Running;
     state.best = bestFrom(j.at("current"), n);
-    state.evaluations = j.at("evaluations").get<std::size_t>();
+    state.evaluations = util::jsonInteger<std::size_t>(j.at("evaluations"));
     if (state.evaluations > s.evaluations)
       throw std::runtime_error("evaluation counts beyond the run's budget");
     const SearchFacts facts = readSearch(j, state, s, box);
@@ -313,7 +315,7 @@ std::vector<RestartState> readCheckpoint(const TuningSettings& s, const SearchBo
   const CheckpointFile file = checkpointFile(s);
   const json cp = file.read();
   const json now = settingsJson(s, box);
-  const int version = cp["version"].get<int>();
+  const int version = util::jsonInteger<int>(cp["version"]);
   if (version != 1 && version != 2)
     throw file.error("a tune checkpoint of version " + std::to_string(version) +
                      ", which this nidplan does not know (1 and 2)");

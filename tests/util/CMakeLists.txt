@@ -7,3 +7,4 @@ nidplan_test(test_util_trial_executor SOURCES trial_executor_test.cpp DEPENDS ni
 nidplan_test(test_util_key_difference SOURCES key_difference_test.cpp DEPENDS nidplan::util)
 nidplan_test(test_util_parameters SOURCES parameters_test.cpp DEPENDS nidplan::util)
 nidplan_test(test_util_nearest_name SOURCES nearest_name_test.cpp DEPENDS nidplan::util)
+nidplan_test(test_util_json_integer SOURCES json_integer_test.cpp DEPENDS nidplan::util)
