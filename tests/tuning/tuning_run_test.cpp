@@ -254,6 +254,39 @@ TEST(TuningRun, RefusesADamagedSearchStateBeforeAnyTrial) {
   std::remove(mc.checkpoint.c_str());
 }
 
+// fuzz/tune_checkpoint's input: a log row whose restart is past 2^64, which the JSON parser
+// keeps as a double. Cast to an integer that was undefined behaviour (UBSan stopped the
+// fuzzer); it is refused as a damaged checkpoint at the file. The run it describes is taken
+// from its own settings, so that the settings match and the reader reaches the log.
+TEST(TuningRun, RefusesAnIntegerPastItsTypeInACheckpoint) {
+  TuningSettings t;
+  t.checkpoint = std::string(NIDPLAN_TEST_DATA) + "/checkpoints/tune_log_restart_past_2_64.json";
+  const nlohmann::json s = nlohmann::json::parse(util::readFile(t.checkpoint))["settings"];
+  t.optimizer = OptimizerKind::MonteCarlo;
+  t.lambda = s["lambda"].get<int>();
+  t.evaluations = s["evaluations"].get<std::size_t>();
+  t.restarts = s["restarts"].get<std::size_t>();
+  t.seed = s["seed"].get<std::uint64_t>();
+  t.scenarios = s["scenarios"].get<std::size_t>();
+  t.sigma0 = s["sigma0"].get<double>();
+  t.evaluation_key = s["evaluation"].get<std::string>();
+  const auto vector = [](const nlohmann::json& v) {
+    const std::vector<double> x = v.get<std::vector<double>>();
+    return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(x.data(), x.size()));
+  };
+  const SearchBox b{vector(s["lower"]), vector(s["upper"])};
+  try {
+    checkResumable(t, b);
+    ADD_FAILURE() << "a restart of 1.8e20 was read";
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.where().file, t.checkpoint);
+    EXPECT_NE(
+        e.message().find("an integer from 0 to 18446744073709551615, but is 1.844674407370955e+20"),
+        std::string::npos)
+        << e.message();
+  }
+}
+
 // A size in the search state is compared with the run's before anything of that size is
 // allocated: under an address-space limit of 256 MB more than in use, a state claiming 20,000 or
 // 400,000 precisions (a 3.2 GB or 1.3 TB covariance) or 10^11 Monte Carlo rows is refused for
