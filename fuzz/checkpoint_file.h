@@ -16,6 +16,15 @@ inline nlohmann::json jsonOrNull(const std::string& text) {
   return nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
 }
 
+/// The input's own "key" (what its run is compared with, so that mutations get past the key
+/// check), or "" when it has none.
+inline std::string ownKey(const std::string& text) {
+  const nlohmann::json cp = jsonOrNull(text);
+  return cp.is_object() && cp.contains("key") && cp["key"].is_string()
+             ? cp["key"].get<std::string>()
+             : std::string();
+}
+
 /// `name` in a folder of this process (libFuzzer's -fork and -jobs run several), holding `text`.
 inline std::string writeInputFile(const std::string& name, const std::string& text) {
   const std::filesystem::path folder =

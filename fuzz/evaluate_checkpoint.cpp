@@ -21,10 +21,7 @@ std::string keyWord(const std::string& key, const std::string& name, const std::
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text = nidplan::fuzz::text(data, size);
   nidplan::fuzz::expectOnlyInputErrors([&] {
-    const nlohmann::json cp = nidplan::fuzz::jsonOrNull(text);
-    std::string key;
-    if (cp.is_object() && cp.contains("key") && cp["key"].is_string())
-      key = cp["key"].get<std::string>();
+    const std::string key = nidplan::fuzz::ownKey(text);
     const std::string range = keyWord(key, "noise", "0:0.2:0.05");
     const std::string samples = keyWord(key, "samples", "1");
     const std::size_t runs = samples.size() < 6 &&

@@ -13,10 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           std::string(NIDPLAN_SOURCE_DIR) + "/domains/robot_table"));
   const std::string text = nidplan::fuzz::text(data, size);
   nidplan::fuzz::expectOnlyInputErrors([&] {
-    const nlohmann::json cp = nidplan::fuzz::jsonOrNull(text);
-    std::string key;
-    if (cp.is_object() && cp.contains("key") && cp["key"].is_string())
-      key = cp["key"].get<std::string>();
+    const std::string key = nidplan::fuzz::ownKey(text);
     nidplan::agent::LoopSettings settings;
     settings.seed = 1;
     const std::string file = nidplan::fuzz::writeInputFile("checkpoint-run.json", text);
