@@ -1,0 +1,10 @@
+<error>-aodi/>io.moVe-car 1
+
+
+
+
+
+
+
+>><!-->
+r"Š</error>
