@@ -68,9 +68,9 @@ class Parser {
       if (text_[pos] != '<')
         fail(pos, "text outside an element");
       if (startsWith("<?")) {
-        skipPast("?>", "processing instruction");
+        skipPast("<?", "?>", "processing instruction");
       } else if (startsWith("<!--")) {
-        skipPast("-->", "comment");
+        skipPast("<!--", "-->", "comment");
       } else if (startsWith("<!")) {
         fail(pos, "DTDs and CDATA sections are not supported");
       } else {
@@ -127,9 +127,9 @@ class Parser {
                        closing + ">");
         return e;
       } else if (startsWith("<!--")) {
-        skipPast("-->", "comment");
+        skipPast("<!--", "-->", "comment");
       } else if (startsWith("<?")) {
-        skipPast("?>", "processing instruction");
+        skipPast("<?", "?>", "processing instruction");
       } else if (startsWith("<!")) {
         fail(pos, "DTDs and CDATA sections are not supported");
       } else {
@@ -173,8 +173,10 @@ class Parser {
       ++pos;
     return pos > start;
   }
-  void skipPast(const char* end, const char* what) {
-    const std::size_t found = text_.find(end, pos);
+  // From past `open` (at pos), which may not overlap `end`: "<!-->" opens a comment, it does
+  // not close one (as the stream reader scans it).
+  void skipPast(const char* open, const char* end, const char* what) {
+    const std::size_t found = text_.find(end, pos + std::strlen(open));
     if (found == std::string::npos) {
       if (stream_)
         throw Incomplete{};

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "nidplan/util/atomic_file.h"
+
 namespace {
 
 using nidplan::ippc::xml::Element;
@@ -92,6 +94,23 @@ TEST(IppcXml, RoundTrips) {
 TEST(IppcXml, CommentsAndDeclarationsAreSkipped) {
   const Element e = parse("<?xml version=\"1.0\"?>\n<!-- hi --><a><!-- x --><b>1</b></a>\n");
   EXPECT_EQ(write(e), "<a><b>1</b></a>");
+}
+
+// "<!-->" opens a comment and "<?>" an instruction; neither closes itself, in parse() as in the
+// stream reader (fuzz_ippc_xml found the two disagreeing on
+// tests/data/ippc_xml/stream_reader_disagrees_on_comment.xml).
+TEST(IppcXml, AnOpeningDoesNotCloseItself) {
+  EXPECT_EQ(write(parse("<a><!--><b>1</b>--><c/></a>")), "<a><c/></a>");
+  EXPECT_EQ(write(parse("<a><?><b>1</b>?><c/></a>")), "<a><c/></a>");
+  // the fuzzer's input: its "<!-->" is never closed, so parse() refuses it and the stream
+  // reader waits for the rest
+  const std::string text = nidplan::util::readFile(
+      std::string(NIDPLAN_TEST_DATA) + "/ippc_xml/stream_reader_disagrees_on_comment.xml");
+  EXPECT_THROW(parse(text), nidplan::util::InputError);
+  StreamReader r("s");
+  r.feed(text);
+  EXPECT_FALSE(r.next().has_value());
+  EXPECT_TRUE(r.hasPartial());
 }
 
 TEST(IppcXml, MalformedTextIsAnErrorWithItsPlace) {
