@@ -77,6 +77,11 @@ bool runOf(const json& cp, TuningSettings& t, SearchBox& box) {
   t.sigma0 = s["sigma0"].get<double>();
   if (s.contains("evaluation") && s["evaluation"].is_string())
     t.evaluation_key = s["evaluation"].get<std::string>();
+  if (s.contains("objective")) {
+    if (!s["objective"].is_string())
+      return false;
+    t.objective = nidplan::tuning::objectiveFromName(s["objective"].get<std::string>());
+  }
   return t.lambda > 0 && vectorOf(s["lower"], box.lower) && vectorOf(s["upper"], box.upper) &&
          box.lower.size() == box.upper.size() && handlingOf(s, t);
 }

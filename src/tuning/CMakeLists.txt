@@ -1,5 +1,5 @@
 set(NIDPLAN_TUNING_SOURCES
-  elitist_cma_es.cpp monte_carlo_search.cpp measures.cpp gamma.cpp tuning_run.cpp restart_search.cpp tuning_checkpoint.cpp
+  elitist_cma_es.cpp monte_carlo_search.cpp measures.cpp gamma.cpp objective.cpp tuning_run.cpp restart_search.cpp tuning_checkpoint.cpp
   checkpoint_consistency.cpp checkpoint_file.cpp success_rate_export.cpp noise_handling.cpp
   noisy_test_functions.cpp)
 set(NIDPLAN_TUNING_DEPENDS nidplan::relational Eigen3::Eigen)

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "nidplan/tuning/elitist_cma_es.h"
-#include "nidplan/tuning/gamma.h"
+#include "nidplan/tuning/objective.h"
 #include "nidplan/tuning/tuning_run.h"
 #include "nidplan/util/random.h"
 #include "nidplan/util/trial_executor.h"
@@ -152,7 +152,8 @@ class CandidateRuns {
         add(sums[c], m);
         ++b.done[c];
         if (b.done[c] < k) {
-          const double bound = gammaLowerBound(sums[c], b.done[c], k, s_.thresholds, s_.constants) +
+          const double bound = objectiveLowerBound(s_.objective, sums[c], b.done[c], k,
+                                                   s_.thresholds, s_.constants) +
                                box_.penaltyOf(b.ys[c].y);
           // the margin covers pow(), which need not be correctly rounded, and the sum's order
           if (bound > cap + 1e-9 * std::fabs(cap)) {
@@ -180,7 +181,8 @@ class CandidateRuns {
         add(out.sums[c], b.runs[c * k + sc]);
       out.means[c] = meanOf(out.sums[c], k);
       const double g =
-          gamma(out.means[c], s_.thresholds, s_.grasp, s_.constants) + box_.penaltyOf(b.ys[c].y);
+          objectiveValue(s_.objective, out.means[c], s_.thresholds, s_.grasp, s_.constants) +
+          box_.penaltyOf(b.ys[c].y);
       out.gammas[c] = std::isfinite(g) ? g : std::numeric_limits<double>::max();
     }
     return out;

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "nidplan/tuning/gamma.h"
+#include "nidplan/tuning/objective.h"
 
 namespace nidplan::tuning::detail {
 
@@ -52,7 +52,7 @@ void checkCandidate(const BestCandidate& b, const std::string& name, const Tunin
     throw std::runtime_error(name + " lies outside the search box");
   if (std::isnan(b.gamma) || b.gamma < 0.0)
     throw std::runtime_error(name + ".gamma " + number(b.gamma) + " is not a gamma (negative)");
-  const double objective = gamma(m, s.thresholds, s.grasp, s.constants);
+  const double objective = objectiveValue(s.objective, m, s.thresholds, s.grasp, s.constants);
   if (!std::isfinite(objective) || b.gamma == std::numeric_limits<double>::max())
     return;  // the run stores an overflow as the largest finite value
   // the margin covers pow(), which need not round alike on another machine
@@ -60,8 +60,9 @@ void checkCandidate(const BestCandidate& b, const std::string& name, const Tunin
   const bool inside =
       ((b.y.array() > box.lower.array()) && (b.y.array() < box.upper.array())).all();
   if (b.gamma < objective - margin || (inside && b.gamma > objective + margin))
-    throw std::runtime_error(name + ".gamma " + number(b.gamma) + " is not the gamma of its " +
-                             "measures (" + number(objective) + ")");
+    throw std::runtime_error(name + ".gamma " + number(b.gamma) + " is not the " +
+                             objectiveName(s.objective) + " of its " + "measures (" +
+                             number(objective) + ")");
 }
 
 }  // namespace

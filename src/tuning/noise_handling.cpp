@@ -4,9 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <numeric>
-#include <optional>
 
-#include "nidplan/util/error.h"
 #include "nidplan/util/nearest_name.h"
 
 namespace nidplan::tuning {
@@ -31,17 +29,9 @@ const std::vector<NoiseHandlingInfo>& noiseHandlings() {
 
 NoiseHandling noiseHandlingFromName(const std::string& name) {
   std::vector<std::string> names;
-  for (const NoiseHandlingInfo& h : noiseHandlings()) {
-    if (name == h.name)
-      return h.kind;
+  for (const NoiseHandlingInfo& h : noiseHandlings())
     names.emplace_back(h.name);
-  }
-  std::string list;
-  for (const std::string& n : names)
-    list += (list.empty() ? "" : ", ") + n;
-  const std::optional<std::string> meant = util::nearestName(name, names);
-  throw util::InputError("--noise-handling is one of " + list + ", got '" + name + "'" +
-                         (meant ? " (did you mean '" + *meant + "'?)" : std::string()));
+  return noiseHandlings()[util::choiceIndex("--noise-handling", name, names)].kind;
 }
 
 const char* noiseHandlingName(NoiseHandling kind) {

@@ -126,8 +126,8 @@ void RestartSearch::measureIncumbentAgain() {
 // A pool's fitness: gamma of its mean measures (eq. 4.11 over all its runs) and the box's
 // penalty, an overflow as the largest finite value.
 double RestartSearch::fitness(const Pool& p, const Eigen::VectorXd& y) const {
-  const double g =
-      gamma(p.mean(), s_.thresholds, s_.grasp, s_.constants) + penalty_box_.penaltyOf(y);
+  const double g = objectiveValue(s_.objective, p.mean(), s_.thresholds, s_.grasp, s_.constants) +
+                   penalty_box_.penaltyOf(y);
   return std::isfinite(g) ? g : std::numeric_limits<double>::max();
 }
 

@@ -85,15 +85,25 @@ std::string contestantName(OptimizerKind kind, int lambda) {
   return kind == OptimizerKind::MonteCarlo ? "MC" : "CMA(1+" + std::to_string(lambda) + ")";
 }
 
-std::string summaryTable(const std::vector<Contestant>& rows, bool grasp) {
-  std::string out = std::string("| | gamma | s | d [m] | c | m | l [rad] | i |") +
-                    (grasp ? " g |\n|---|---|---|---|---|---|---|---|---|\n"
-                           : "\n|---|---|---|---|---|---|---|---|\n");
+// Table 5.2; with another objective than gamma, its value beside gamma.
+std::string summaryTable(const std::vector<Contestant>& rows, bool grasp, Objective objective) {
+  const bool other = objective != Objective::Gamma;
+  std::string out = std::string("| | gamma |") +
+                    (other ? " " + std::string(objectiveName(objective)) + " |" : "") +
+                    " s | d [m] | c | m | l [rad] | i |" + (grasp ? " g |" : "") + "\n|---|---|" +
+                    (other ? "---|" : "") + "---|---|---|---|---|---|" + (grasp ? "---|" : "") +
+                    "\n";
   char line[256];
   for (const Contestant& c : rows) {
     const Measures& b = c.measures;
-    std::snprintf(line, sizeof line, "| %s | %.4g | %.2f | %.4f | %.3f | %.3f | %.3f | %.1f |",
-                  c.name.c_str(), c.gamma, b.s, b.d, b.c, b.m, b.l, b.i);
+    std::snprintf(line, sizeof line, "| %s | %.4g |", c.name.c_str(), c.gamma);
+    out += line;
+    if (other) {
+      std::snprintf(line, sizeof line, " %.6f |", c.objective);
+      out += line;
+    }
+    std::snprintf(line, sizeof line, " %.2f | %.4f | %.3f | %.3f | %.3f | %.1f |", b.s, b.d, b.c,
+                  b.m, b.l, b.i);
     out += line;
     if (grasp) {
       std::snprintf(line, sizeof line, " %.0f |", b.g);
@@ -135,7 +145,7 @@ struct OptimizerRun {
 };
 
 // The tables' line of means over the restarts (the thesis's tables give means; ours the best).
-std::string meansLine(const std::vector<OptimizerRun>& runs, int lambda) {
+std::string meansLine(const std::vector<OptimizerRun>& runs, int lambda, Objective objective) {
   std::string means;
   for (const OptimizerRun& r : runs) {
     const TuningCurve c = meanCurve(r.result);
@@ -144,6 +154,10 @@ std::string meansLine(const std::vector<OptimizerRun>& runs, int lambda) {
     char text[96];
     std::snprintf(text, sizeof text, "%s%s %.3f (s %.2f)", means.empty() ? "" : ", ",
                   contestantName(r.kind, lambda).c_str(), c.gamma.back(), c.success.back());
+    if (objective != Objective::Gamma)  // the log holds the objective's values
+      std::snprintf(text, sizeof text, "%s%s %s %.6f (s %.2f)", means.empty() ? "" : ", ",
+                    contestantName(r.kind, lambda).c_str(), objectiveName(objective),
+                    c.gamma.back(), c.success.back());
     means += text;
   }
   return "\nMeans over the restarts of each one's best, as the thesis's tables give them: " +
@@ -164,13 +178,18 @@ Files curvePlots(const std::vector<OptimizerRun>& runs, const Contestant& expert
     if (!c.evaluations.empty())
       last = std::max(last, c.evaluations.back());
   }
-  gamma_plot.push_back({"expert", {1.0, last}, {expert.gamma, expert.gamma}, true});
+  gamma_plot.push_back({"expert", {1.0, last}, {expert.objective, expert.objective}, true});
   success_plot.push_back({"expert", {1.0, last}, {expert.measures.s, expert.measures.s}, true});
   util::PlotOptions po;
   po.x_label = "evaluations";
-  po.title = action + ": best gamma (mean of " + std::to_string(s.restarts) + " restarts)";
-  po.y_label = "gamma";
-  po.log_y = true;
+  // gamma.svg plots what was minimised: gamma, or the other objective's value
+  const std::string minimised = s.objective == Objective::Gamma
+                                    ? "gamma"
+                                    : objectiveName(s.objective) + std::string(" objective");
+  po.title =
+      action + ": best " + minimised + " (mean of " + std::to_string(s.restarts) + " restarts)";
+  po.y_label = minimised;
+  po.log_y = s.objective == Objective::Gamma;
   Files files;
   files.emplace_back(out + "/gamma.svg", util::renderLinePlot(gamma_plot, po));
   po.title = action + ": success rate of the best candidate";
@@ -276,6 +295,7 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
   ts.noise_handling =
       s.noise_handling.value_or(noisy ? kDefaultNoiseHandling : NoiseHandling::None);
   ts.handling = s.handling;
+  ts.objective = s.objective;
   ts.evaluation_key = trialInputsKey({s.planner, s.primitive_file, s.scenarios, s.domain, {}},
                                      s.trial, base, context);
   if (noisy) {
@@ -287,7 +307,7 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
                          std::to_string(kPerturbationVersion);
   }
   tell.started({base.action(), tunables.size(), context.scenes.size(), ts.grasp, out,
-                result.tuned_file, ts.noise_handling});
+                result.tuned_file, ts.noise_handling, ts.objective});
 
   const SearchBox box = searchBox(tunables);
   // A run that cannot resume is refused before the expert's trials, which take a while.
@@ -315,11 +335,12 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
   const Measures expert_measures =
       noisy ? trials.noisyExpert(*executor, ts.scenarios, s.seed) : mean(expert_runs);
   const Contestant expert{"expert", gamma(expert_measures, ts.thresholds, ts.grasp),
+                          objectiveValue(ts.objective, expert_measures, ts.thresholds, ts.grasp),
                           expert_measures};
   const ScenarioEvaluation evaluate = trials.evaluation(*executor);
   std::vector<OptimizerRun> runs;
   Eigen::VectorXd best_y = currentY(base);
-  double best_gamma = expert.gamma;
+  double best_objective = expert.objective;
   result.best = expert.measures;
   for (OptimizerKind kind : s.optimizers) {
     ts.optimizer = kind;
@@ -329,11 +350,16 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
                           [&](const TuningProgress& p) { tell.progress(kind, p); });
     tell.optimizerDone(kind, r, trials.take());
     // each optimizer's log as soon as it is done: with both, CMA's while MC runs
-    util::writeFileAtomically(out + "/log-" + optimizerName(kind) + ".csv", logCsv(r));
+    util::writeFileAtomically(out + "/log-" + optimizerName(kind) + ".csv",
+                              logCsv(r, ts.objective));
     const BestCandidate& best = r.best();
-    result.contestants.push_back({contestantName(kind, s.lambda), best.gamma, best.measures});
-    if (best.gamma < best_gamma) {
-      best_gamma = best.gamma;
+    const double best_gamma = ts.objective == Objective::Gamma
+                                  ? best.gamma
+                                  : gamma(best.measures, ts.thresholds, ts.grasp, ts.constants);
+    result.contestants.push_back(
+        {contestantName(kind, s.lambda), best_gamma, best.gamma, best.measures});
+    if (best.gamma < best_objective) {
+      best_objective = best.gamma;
       best_y = best.y;
       result.best = best.measures;
     }
@@ -354,8 +380,9 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
       result.tuned_file,
       motion::tunedPrimitiveText(tuned, fs::path(result.tuned_file).parent_path().string()));
   written.insert(written.end(), result.plots.begin(), result.plots.end());
-  result.table = summaryTable(result.contestants, ts.grasp);
-  result.means = meansLine(runs, s.lambda);
+  result.objective = ts.objective;
+  result.table = summaryTable(result.contestants, ts.grasp, ts.objective);
+  result.means = meansLine(runs, s.lambda, ts.objective);
   written.emplace_back(
       out + "/summary.md",
       "# " + base.action() + ": " + std::to_string(context.scenes.size()) + " scenarios, " +
@@ -363,8 +390,11 @@ TuneExperimentResult runTuneExperiment(const TuneExperimentSettings& s, TuneObse
           " restarts, " +
           (!s.trial.physics ? std::string("success from the trajectory alone")
                             : "physics version " + std::to_string(sim::physicsVersion(s.trial))) +
-          changedAicoSettings(s.trial.aico) + noiseText(s, ts.noise_handling) + "\n\n" +
-          result.table + result.means +
+          changedAicoSettings(s.trial.aico) + noiseText(s, ts.noise_handling) +
+          (ts.objective == Objective::Gamma
+               ? ""
+               : ", objective " + std::string(objectiveName(ts.objective))) +
+          "\n\n" + result.table + result.means +
           scenarioTable(result.tuned_scenarios, result.expert_scenarios, ts.grasp));
   for (const TuneExtraOutput& extra : s.extra_outputs)
     written.emplace_back(out + "/" + extra.name, extra.contents(result));

@@ -293,7 +293,9 @@ json settingsJson(const TuningSettings& s, const SearchBox& box) {
   // default trial settings still resumes.
   if (!s.evaluation_key.empty())
     j["evaluation"] = s.evaluation_key;
-  // absent when off, as for checkpoints written before they existed
+  // absent when gamma or off, as for checkpoints written before they existed
+  if (s.objective != Objective::Gamma)
+    j["objective"] = objectiveName(s.objective);
   if (s.noise_handling == NoiseHandling::Reevaluate)
     j["reevaluate"] = true;
   else if (s.noise_handling != NoiseHandling::None) {

@@ -208,8 +208,10 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box, cons
   return run.run();
 }
 
-std::string logCsv(const TuningResult& r) {
-  std::string out = "restart,evaluation,best_gamma,best_success\n";
+std::string logCsv(const TuningResult& r, Objective objective) {
+  std::string column = objectiveName(objective);
+  std::replace(column.begin(), column.end(), '-', '_');
+  std::string out = "restart,evaluation,best_" + column + ",best_success\n";
   char line[128];
   for (const LogRow& row : r.log) {
     std::snprintf(line, sizeof line, "%zu,%zu,%.10g,%.6g\n", row.restart, row.evaluation,

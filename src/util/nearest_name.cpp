@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "nidplan/util/error.h"
+
 namespace nidplan::util {
 
 std::size_t editDistance(const std::string& a, const std::string& b) {
@@ -34,6 +36,19 @@ std::optional<std::string> nearestName(const std::string& name,
   if (!nearest.empty() && best <= 2 && 3 * best <= name.size())
     return nearest;
   return std::nullopt;
+}
+
+std::size_t choiceIndex(const std::string& option, const std::string& name,
+                        const std::vector<std::string>& choices) {
+  std::string list;
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    if (name == choices[i])
+      return i;
+    list += (list.empty() ? "" : ", ") + choices[i];
+  }
+  const std::optional<std::string> meant = nearestName(name, choices);
+  throw InputError(option + " is one of " + list + ", got '" + name + "'" +
+                   (meant ? " (did you mean '" + *meant + "'?)" : std::string()));
 }
 
 }  // namespace nidplan::util

@@ -588,6 +588,33 @@ TEST(TuneCommand, NoiseAndSamplesTuneOnPerturbedScenesAlikeOnAnyThreadCount) {
   std::filesystem::remove_all(base);
 }
 
+// --objective success-first: named in the summary, its value beside gamma in the table and in
+// the progress lines; a checkpoint of it not resumed under gamma; an unknown one refused.
+TEST(TuneCommand, TheObjectiveIsChosenNamedAndKeptWithTheCheckpoint) {
+  const std::string out =
+      ::testing::TempDir() + "nidplan-tune-objective-" + std::to_string(::getpid());
+  std::filesystem::remove_all(out);
+  const std::string args = "tune " + kPrimitives + "homing.yaml --scenarios " + kPrimitives +
+                           "scenarios/home_1.yaml --evaluations 11 --restarts 1 --lambda 5";
+  const auto r = nidplan::testing::runNidplan(args + " --objective success-first --out " + out);
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  const std::string summary = nidplan::testing::readText(out + "/summary.md");
+  EXPECT_NE(summary.find(", objective success-first\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("| | gamma | success-first | s |"), std::string::npos) << summary;
+  EXPECT_NE(r.err.find("evaluations 11/11  best success-first "), std::string::npos) << r.err;
+  const auto under_gamma = nidplan::testing::runNidplan(args + " --resume --out " + out);
+  EXPECT_EQ(under_gamma.code, 2) << under_gamma.err;
+  EXPECT_NE(under_gamma.err.find("objective \"success-first\" in the checkpoint, none now"),
+            std::string::npos)
+      << under_gamma.err;
+  const auto unknown =
+      nidplan::testing::runNidplan(args + " --objective success --out " + out + "-unknown");
+  EXPECT_EQ(unknown.code, 2) << unknown.err;
+  EXPECT_NE(unknown.err.find("--objective"), std::string::npos) << unknown.err;
+  EXPECT_FALSE(std::filesystem::exists(out + "-unknown"));
+  std::filesystem::remove_all(out);
+}
+
 // report.html goes with the run's files unless --no-report; a folder in its way is refused
 // before any trial, with nothing written; without physics it shows the plans.
 TEST(TuneCommand, TheReportIsWrittenWithTheFilesUnlessNoReport) {

@@ -28,3 +28,5 @@ nidplan_test(test_tuning_noisy_fitness SOURCES noisy_fitness_test.cpp DEPENDS ni
 nidplan_test(test_tuning_noise_handling SOURCES noise_handling_test.cpp DEPENDS nidplan::tuning
   LABELS threads)
 nidplan_test(test_tuning_success_interval SOURCES success_interval_test.cpp DEPENDS nidplan::tuning)
+nidplan_test(test_tuning_objective SOURCES objective_test.cpp DEPENDS nidplan::tuning
+  LABELS threads)

@@ -13,6 +13,7 @@
 #include "nidplan/tuning/gamma.h"
 #include "nidplan/tuning/tuning_run.h"
 #include "nidplan/util/random.h"
+#include "synthetic_primitive.h"
 
 using namespace nidplan;
 using namespace nidplan::tuning;
@@ -147,16 +148,7 @@ TEST(AdaptiveCapping, LowerBoundNeverExceedsTheWholeGamma) {
   Thresholds t;
   for (int trial = 0; trial < 500; ++trial) {
     const std::size_t n = 1 + static_cast<std::size_t>(rng.uniform() * 6.0);
-    std::vector<Measures> runs(n);
-    for (Measures& m : runs) {
-      m.d = 0.2 * rng.uniform();
-      m.c = 2.0 * rng.uniform();
-      m.m = 0.2 * rng.uniform();
-      m.l = 20.0 * rng.uniform();
-      m.i = 100.0 * rng.uniform();
-      m.g = std::floor(1000.0 * rng.uniform());
-      m.s = rng.uniform() < 0.5 ? 1.0 : 0.0;
-    }
+    const std::vector<Measures> runs = nidplan::tuning::testing::randomRuns(rng, n);
     // against gamma without the grasp term, so no slack hides a bound above it
     const double whole = gamma(tuning::mean(runs), t, false);
     Measures partial;

@@ -4,7 +4,9 @@
 // success within 0.05. Searched in the box [-3, 9]^3 of log10(alpha).
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "nidplan/tuning/measures.h"
 #include "nidplan/tuning/tuning_run.h"
@@ -24,6 +26,21 @@ inline Measures syntheticRun(const Eigen::VectorXd& y, std::size_t k, std::uint6
   m.i = 10.0;
   m.s = m.d < 0.05 ? 1.0 : 0.0;
   return m;
+}
+
+/// n scenario runs with random measures, each succeeding or not: for the objectives' lower bounds.
+inline std::vector<Measures> randomRuns(util::Rng& rng, std::size_t n) {
+  std::vector<Measures> runs(n);
+  for (Measures& m : runs) {
+    m.d = 0.2 * rng.uniform();
+    m.c = 2.0 * rng.uniform();
+    m.m = 0.2 * rng.uniform();
+    m.l = 20.0 * rng.uniform();
+    m.i = 100.0 * rng.uniform();
+    m.g = std::floor(1000.0 * rng.uniform());
+    m.s = rng.uniform() < 0.5 ? 1.0 : 0.0;
+  }
+  return runs;
 }
 
 inline SearchBox syntheticBox() {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "nidplan/util/error.h"
+
 namespace nidplan::util {
 namespace {
 
@@ -22,6 +24,24 @@ TEST(NearestName, ATypoGetsTheNearestAndAnUnrelatedNameNothing) {
   EXPECT_EQ(nearestName("depth", known), std::nullopt);
   EXPECT_EQ(nearestName("c", {"cc"}), std::nullopt);  // one edit is most of a one-letter word
   EXPECT_EQ(nearestName("x", {}), std::nullopt);
+}
+
+TEST(NearestName, AChoiceIsFoundOrRefusedWithTheListAndTheOneMeant) {
+  const std::vector<std::string> choices = {"gamma", "success-first"};
+  EXPECT_EQ(choiceIndex("--objective", "success-first", choices), 1u);
+  try {
+    choiceIndex("--objective", "gama", choices);
+    FAIL() << "an unknown choice was taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(),
+              "--objective is one of gamma, success-first, got 'gama' (did you mean 'gamma'?)");
+  }
+  try {
+    choiceIndex("--objective", "speed", choices);
+    FAIL() << "an unknown choice was taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "--objective is one of gamma, success-first, got 'speed'");
+  }
 }
 
 }  // namespace

@@ -44,6 +44,7 @@ struct TuneOptions {
   int samples = 1;
   std::string noise_handling;  // "": the default for the scenes (tuning::kDefaultNoiseHandling)
   std::vector<std::string> noise_settings;  // NAME=VALUE of tuning::NoiseHandlingSettings
+  std::string objective = tuning::objectiveName(tuning::Objective::Gamma);
   bool no_report = false;
   MotionSettings motion;  // --aico, --ompl
 };
@@ -65,6 +66,7 @@ class ProgressLines : public tuning::TuneObserver {
 
   void started(const tuning::TuneExperimentPlan& p) override {
     handling_ = p.noise_handling;
+    objective_ = tuning::objectiveName(p.objective);
     std::fprintf(stderr,
                  "nidplan tune %s: %zu precisions, %zu scenarios, %s (lambda %d), %zu evaluations "
                  "x %zu restarts; %s\n",
@@ -98,11 +100,12 @@ class ProgressLines : public tuning::TuneObserver {
     const std::string left =
         done > 0 ? minutes(clock_.seconds() / done * static_cast<double>(total() - now)) : "?";
     std::fprintf(stderr,
-                 "%s%s restart %zu/%zu  generation %zu  evaluations %zu/%zu  best gamma %.4g  "
+                 "%s%s restart %zu/%zu  generation %zu  evaluations %zu/%zu  best %s %.4g  "
                  "best s %.2f  left %s%s",
                  tty_ ? "\r" : "", tuning::optimizerName(kind).c_str(), p.restart + 1, o_.restarts,
-                 p.evaluations / static_cast<std::size_t>(o_.lambda), now, total(), p.best_gamma,
-                 p.best_success, left.c_str(), tty_ ? "   " : "\n");
+                 p.evaluations / static_cast<std::size_t>(o_.lambda), now, total(),
+                 objective_.c_str(), p.best_gamma, p.best_success, left.c_str(),
+                 tty_ ? "   " : "\n");
     if (!tty_)
       std::fflush(stderr);
   }
@@ -151,6 +154,7 @@ class ProgressLines : public tuning::TuneObserver {
   const TuneOptions& o_;
   const bool motion_only_, tty_;
   tuning::NoiseHandling handling_ = tuning::NoiseHandling::None;
+  std::string objective_ = "gamma";  // what the progress lines' "best" value is
   util::Stopwatch clock_;
   std::size_t first_seen_ = 0;
   bool seen_ = false;
@@ -174,6 +178,7 @@ int run(const TuneOptions& o) {
   s.samples = o.samples;
   if (!o.noise_handling.empty())
     s.noise_handling = tuning::noiseHandlingFromName(o.noise_handling);
+  s.objective = tuning::objectiveFromName(o.objective);
   util::ParameterSet handling = s.handling.parameters();
   for (const std::string& assignment : o.noise_settings)
     handling.setFromString(assignment);
@@ -258,6 +263,15 @@ Subcommand addTuneCommand(CLI::App& app) {
                       tuning::noiseHandlingName(tuning::kDefaultNoiseHandling) +
                       " with --noise or --samples, else none): " + handlings)
       ->check(CLI::IsMember(names));
+  std::string objectives;
+  std::vector<std::string> objective_names;
+  for (const tuning::ObjectiveInfo& j : tuning::objectives()) {
+    objectives += std::string(objectives.empty() ? "" : "; ") + j.name + ": " + j.meaning;
+    objective_names.emplace_back(j.name);
+  }
+  sub->add_option("--objective", o->objective, "what the search minimises: " + objectives)
+      ->capture_default_str()
+      ->check(CLI::IsMember(objective_names));
   sub->add_option("--noise-setting", o->noise_settings,
                   "a noise handling's setting, NAME=VALUE, e.g. max_measurements=4 (see "
                   "docs/tuning.md)");

@@ -60,6 +60,7 @@ struct TuneExperimentSettings {
   /// for a randomised planner (aico+ompl).
   std::optional<NoiseHandling> noise_handling;
   NoiseHandlingSettings handling;
+  Objective objective = Objective::Gamma;  // what the search minimises (objective.h)
   std::string planner = "aico";  // the motion planner's name, as its trials' key records it
   sim::TrialSettings trial;      // how one scenario run is made (planner, physics, settings)
   std::string out;               // output folder; "" for tune-PRIMITIVE
@@ -76,6 +77,7 @@ struct TuneExperimentPlan {
   bool grasp = false;  // gamma with the grasp test (eq. 4.23), else eq. 4.24
   std::string out, tuned_file;
   NoiseHandling noise_handling = NoiseHandling::None;  // as resolved from the settings
+  Objective objective = Objective::Gamma;
 };
 
 /// Scenario runs counted by how they ended (tuning::endKind: "success", "physics unstable", or
@@ -96,8 +98,9 @@ class TuneObserver {
 
 /// One row of table 5.2: an optimizer's best candidate, or the expert.
 struct Contestant {
-  std::string name;  // "CMA(1+40)", "MC", "expert"
-  double gamma = 0.0;
+  std::string name;        // "CMA(1+40)", "MC", "expert"
+  double gamma = 0.0;      // of its measures (eqs. 4.23, 4.24)
+  double objective = 0.0;  // what the search minimised: gamma, or success-first's value
   Measures measures;
 };
 
@@ -110,7 +113,8 @@ struct TunedPrecision {
 
 struct TuneExperimentResult {
   std::string action;
-  bool grasp = false;                   // gamma with the grasp test (eq. 4.23), else eq. 4.24
+  bool grasp = false;  // gamma with the grasp test (eq. 4.23), else eq. 4.24
+  Objective objective = Objective::Gamma;
   std::vector<Contestant> contestants;  // the optimizers' best in run order, the expert last
   std::string table;                    // summary.md's table (Markdown)
   std::string means;                    // its line of the means over the restarts

@@ -17,6 +17,7 @@
 #include "nidplan/tuning/gamma.h"
 #include "nidplan/tuning/measures.h"
 #include "nidplan/tuning/noise_handling.h"
+#include "nidplan/tuning/objective.h"
 #include "nidplan/util/trial_executor.h"
 
 namespace nidplan::tuning {
@@ -48,6 +49,8 @@ struct TuningSettings {
   Thresholds thresholds;
   bool grasp = false;
   GammaConstants constants;
+  /// What is minimised (objective.h); the log's and the bests' "gamma" fields hold its value.
+  Objective objective = Objective::Gamma;
   double sigma0 = 0.25;      // initial step size, as a fraction of the box's widest side
   double box_penalty = 1.0;  // gamma penalty per squared decade outside the box
   // File written after every generation (its folder made with the first); empty: none.
@@ -124,7 +127,8 @@ TuningResult tune(const ScenarioEvaluation& evaluate, const SearchBox& box,
                   const TuningSettings& settings, bool resume = false,
                   const std::function<void(const TuningProgress&)>& progress = {});
 
-/// "restart,evaluation,best_gamma,best_success" rows.
-std::string logCsv(const TuningResult& r);
+/// "restart,evaluation,best_gamma,best_success" rows; the third column named for the objective
+/// the run minimised (best_success_first).
+std::string logCsv(const TuningResult& r, Objective objective = Objective::Gamma);
 
 }  // namespace nidplan::tuning

@@ -17,4 +17,9 @@ std::size_t editDistance(const std::string& a, const std::string& b);
 std::optional<std::string> nearestName(const std::string& name,
                                        const std::vector<std::string>& known);
 
+/// The index of `name` in `choices`; otherwise util::InputError "OPTION is one of a, b, got
+/// 'x'", with the choice meant for a typo of one.
+std::size_t choiceIndex(const std::string& option, const std::string& name,
+                        const std::vector<std::string>& choices);
+
 }  // namespace nidplan::util
