@@ -1,5 +1,7 @@
 #include "nidplan/agent/integrated_loop.h"
 
+#include "nidplan/agent/step_scenario.h"
+#include "nidplan/motion/scene_writer.h"
 #include "nidplan/relational/coverage.h"
 #include "nidplan/relational/io/outcome_text.h"
 #include "nidplan/relational/io/prada_files.h"
@@ -149,6 +151,7 @@ LoopResult runIntegratedLoop(planning::Planner& planner, const ActionPrimitives&
     const auto motion_planner =
         trial.motionPlanner(util::Rng::derive(settings.seed, static_cast<std::uint64_t>(s) + 1));
     const motion::Scene scene = sim::sceneOfWorld(world, world_scene);
+    step.scenario = motion::sceneYaml(stepScenario(scene, primitive, step.bindings), "");
     try {
       step.plan = motion_planner->plan(primitive, scene, step.bindings);
     } catch (const util::InputError& e) {

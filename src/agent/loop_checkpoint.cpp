@@ -43,7 +43,8 @@ json stepJson(const LoopStep& s, const relational::Domain& d) {
           {"predicted_probability", s.predicted_probability},
           {"decision_seconds", s.decision_seconds},
           {"motion_seconds", s.plan.seconds},
-          {"physics_seconds", s.physics_seconds}};
+          {"physics_seconds", s.physics_seconds},
+          {"scenario", s.scenario}};
 }
 
 json trialJson(const CheckpointedTrial& c, const relational::Domain& d) {
@@ -123,6 +124,8 @@ class TrialReader {
     out.decision_seconds = s.at("decision_seconds").get<double>();
     out.plan.seconds = s.at("motion_seconds").get<double>();
     out.physics_seconds = s.at("physics_seconds").get<double>();
+    // absent from checkpoints written before the loop kept its scenes
+    out.scenario = s.value("scenario", std::string());
     return out;
   }
 

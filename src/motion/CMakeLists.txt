@@ -1,5 +1,5 @@
 nidplan_module(motion
-  SOURCES robot_model.cpp unclosed_element.cpp triangle_mesh.cpp mesh_file.cpp mesh_cover.cpp kinematics.cpp scene.cpp fcl_geometry.cpp collision_world.cpp
+  SOURCES robot_model.cpp unclosed_element.cpp triangle_mesh.cpp mesh_file.cpp mesh_cover.cpp kinematics.cpp scene.cpp scene_writer.cpp fcl_geometry.cpp collision_world.cpp
     scene_contacts.cpp
     sphere_distance.cpp sphere_cover.cpp sphere_proximity.cpp block_tridiagonal.cpp
     aico_gauss_newton.cpp kinematic_world.cpp position_task.cpp alignment_task.cpp posture_task.cpp proximity_task.cpp

@@ -91,11 +91,16 @@ const char* roleName(ObjectRole role) {
 }
 
 namespace {
-Scene readScene(const std::string& path);
+Scene readScene(const YAML::Node& root, const std::string& path);
 }
 
 Scene Scene::fromFile(const std::string& path) {
-  return withYamlErrors(path, [&] { return readScene(path); });
+  return withYamlErrors(path, [&] { return readScene(loadYamlMap(path, "a scenario"), path); });
+}
+
+Scene Scene::fromText(const std::string& text, const std::string& path) {
+  return withYamlErrors(path,
+                        [&] { return readScene(parseYamlMap(text, path, "a scenario"), path); });
 }
 
 namespace {
@@ -152,10 +157,9 @@ void checkPhysical(const Scene& scene, const std::vector<YAML::Node>& nodes, con
   }
 }
 
-Scene readScene(const std::string& path) {
+Scene readScene(const YAML::Node& root, const std::string& path) {
   SceneReader r;
   r.file = path;
-  const YAML::Node root = loadYamlMap(path, "a scenario");
 
   Scene scene;
   scene.file = path;

@@ -43,7 +43,10 @@ void refuseDuplicateKeys(const YAML::Node& n, const std::string& path, long& vis
 }  // namespace
 
 YAML::Node loadYamlMap(const std::string& path, const std::string& what) {
-  const std::string text = util::readFile(path);
+  return parseYamlMap(util::readFile(path), path, what);
+}
+
+YAML::Node parseYamlMap(const std::string& text, const std::string& path, const std::string& what) {
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -17,6 +17,8 @@ namespace nidplan::motion {
 /// style messages ("a primitive"). util::IoError if unreadable, util::InputError at the place
 /// of a syntax error or of a key given twice in one map (yaml-cpp keeps the first silently).
 YAML::Node loadYamlMap(const std::string& path, const std::string& what);
+/// The same for `text`, reported as the file `path`.
+YAML::Node parseYamlMap(const std::string& text, const std::string& path, const std::string& what);
 
 /// Runs `read` (which reads `path`), turning any yaml-cpp error its checks did not foresee
 /// (a conversion, a subscript of a scalar) into a util::InputError at the place yaml-cpp gives.

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "support/run_nidplan.h"
 
@@ -122,6 +123,51 @@ TEST(RunCommand, WritesEachTrialAsALibpradaTrajectory) {
   std::filesystem::remove_all(dir);
   for (const char* f : {"-experience.dat", "-from-trajectories", "-from-experience"})
     std::remove((base + f).c_str());
+}
+
+// --scenes: each step's scene as a scenario of its primitive, the same files from one thread
+// and two (the scenes come back from a thread in the trial's checkpoint form), which
+// export-rules measures each primitive on: as many runs as the loop took of the action.
+TEST(RunCommand, WritesEachStepsSceneAsAScenarioOfItsPrimitive) {
+  const std::string base =
+      ::testing::TempDir() + "nidplan-run-scenes-" + std::to_string(::getpid());
+  std::filesystem::remove_all(base);
+  const std::string args = "--trials 2 --noise 0.02 --reward " + kSource +
+                           "/domains/robot_table/reward-stack.dat --scenes " + base;
+  const auto one = nidplan::testing::runNidplan(runArgs(args + "/1 --threads 1"));
+  ASSERT_EQ(one.code, 0) << one.err;
+  EXPECT_NE(one.out.find("wrote 4 scenes to " + base + "/1"), std::string::npos) << one.out;
+  const auto two = nidplan::testing::runNidplan(runArgs(args + "/2 --threads 2"));
+  ASSERT_EQ(two.code, 0) << two.err;
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(base + "/1")) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(nidplan::testing::readText(e.path().string()),
+              nidplan::testing::readText(base + "/2/" + name))
+        << name;
+    ++files;
+  }
+  EXPECT_EQ(files, 4u);
+  const std::string place =
+      nidplan::testing::readText(base + "/1/trial-02-step-2-placeCylinder.yaml");
+  EXPECT_EQ(place.rfind("# trial 2, step 2, placeCylinder(a b) of `nidplan run`", 0), 0u) << place;
+  EXPECT_NE(place.find("{name: b, shape: box"), std::string::npos) << place;
+  EXPECT_NE(place.find("role: held, link: grasp_center"), std::string::npos) << place;
+  const auto rates = nidplan::testing::runNidplan(
+      "export-rules " + kSource + "/domains/robot_table --primitives " + kSource +
+      "/primitives --scenarios " + base + "/1 --tuned graspCylinder=" + kSource +
+      "/primitives/grasp_cylinder.tuned-by-hand.yaml -o " + base + "/rules.dat");
+  ASSERT_EQ(rates.code, 0) << rates.err;
+  const std::regex grasp_runs("graspCylinder +inhand\\(X\\)[^\\n]* 2 +[01]\\.");
+  EXPECT_TRUE(std::regex_search(rates.out, grasp_runs)) << rates.out;
+  const std::regex place_runs("placeCylinder +on\\(X Y\\)[^\\n]* 2 +[01]\\.");
+  EXPECT_TRUE(std::regex_search(rates.out, place_runs)) << rates.out;
+  // a folder that cannot be made is refused before the loop runs
+  const auto bad =
+      nidplan::testing::runNidplan(runArgs("--scenes " + kSource + "/README.md/scenes"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.out, "");
+  std::filesystem::remove_all(base);
 }
 
 TEST(RunCommand, OutOfStepsIsNotSolved) {

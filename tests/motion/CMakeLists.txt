@@ -1,6 +1,7 @@
 nidplan_test(test_motion_kinematics SOURCES kinematics_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_robot_errors SOURCES robot_errors_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_scene SOURCES scene_test.cpp DEPENDS nidplan::motion)
+nidplan_test(test_motion_scene_writer SOURCES scene_writer_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_collision SOURCES collision_world_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_scene_contacts SOURCES scene_contacts_test.cpp DEPENDS nidplan::motion)
 nidplan_test(test_motion_task_maps SOURCES task_maps_test.cpp DEPENDS nidplan::motion)

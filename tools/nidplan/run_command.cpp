@@ -17,6 +17,7 @@
 #include "nidplan/agent/loop_trials.h"
 #include "nidplan/agent/parallel_loop_trials.h"
 #include "nidplan/agent/primitive_folder.h"
+#include "nidplan/agent/step_scenario.h"
 #include "nidplan/relational/io/experience_file.h"
 #include "nidplan/relational/io/object_numbers.h"
 #include "nidplan/relational/io/prada_files.h"
@@ -52,6 +53,7 @@ struct RunOptions {
   bool json = false;
   std::string experience;    // write the observed (state, action, next state) triples here
   std::string trajectories;  // a folder: each trial as a libPRADA trajectory
+  std::string scenes;        // a folder: each step's scene as a scenario of its primitive
   std::string html;          // the first trial's page
   std::string checkpoint;    // the trials ended so far, after each
   bool resume = false;       // continue from the checkpoint
@@ -206,6 +208,24 @@ void writeTrajectories(const std::string& dir, const std::vector<agent::LoopTria
   util::writeFilesAtomically(files);
 }
 
+/// Each step's scene as a scenario of its primitive (agent::stepScenarioFiles), all written at
+/// once; the steps left out said on stderr.
+void writeScenes(const std::string& dir, const std::vector<agent::LoopTrial>& trials, bool say) {
+  const agent::StepScenarioFiles scenes = agent::stepScenarioFiles(trials, dir);
+  std::filesystem::create_directories(dir);
+  util::writeFilesAtomically(scenes.files);
+  for (const std::string& r : scenes.refused)
+    std::fprintf(stderr, "nidplan run: --scenes: not kept, the scenario reader refuses it: %s\n",
+                 r.c_str());
+  if (scenes.without_scene > 0)
+    std::fprintf(stderr,
+                 "nidplan run: --scenes: %zu steps of resumed trials have no scene (their "
+                 "checkpoint was written before the loop kept them)\n",
+                 scenes.without_scene);
+  if (say)
+    std::printf("wrote %zu scenes to %s\n", scenes.files.size(), dir.c_str());
+}
+
 /// Per action: the observed rate of its desired outcome with its Wilson 95% interval, beside
 /// the rate the rules predicted, and whether the prediction lies in the interval.
 void printCalibration(const agent::LoopTrialsSummary& summary) {
@@ -279,6 +299,8 @@ int run(const RunOptions& o) {
     }
   if (!o.trajectories.empty())
     util::checkWritable(trajectoryFiles(o.trajectories, o.trials).back(), true);
+  if (!o.scenes.empty())
+    util::checkWritable(o.scenes + "/trial-01-step-1.yaml", true);
   checkCheckpointOptions(o, inputs);
   const std::string key =
       o.checkpoint.empty() ? "" : agent::loopTrialsKey(*planner, settings, o.noise, inputs);
@@ -396,6 +418,8 @@ int run(const RunOptions& o) {
   }
   if (!o.trajectories.empty())
     writeTrajectories(o.trajectories, trials, domain);
+  if (!o.scenes.empty())
+    writeScenes(o.scenes, trials, !o.json);
   if (!o.html.empty()) {
     view::LoopPageInput page;
     page.title = "nidplan run " + o.input.describe() + " in " + o.world +
@@ -457,6 +481,10 @@ Subcommand addRunCommand(CLI::App& app) {
                   "write each trial into folder DIR as a trajectory in libPRADA's form "
                   "(trial-01.dat, ...; objects numbered, objects.dat naming them), for "
                   "libPRADA's learner or nidplan learn");
+  sub->add_option("--scenes", o->scenes,
+                  "write each step's scene, as the primitive met it, into folder DIR as a "
+                  "scenario of that primitive (trial-01-step-1-ACTION.yaml, ...), for tune and "
+                  "export-rules --scenarios");
   sub->add_option("--html", o->html,
                   "write FILE: a page that shows the first trial's actions in 3D, one after "
                   "another, each with its observed change and rule outcome (docs/viewer.md)");

@@ -58,6 +58,9 @@ struct LoopStep {
   /// the default rule covers the action or the rule lacks that outcome).
   double predicted_probability = 0.0;
   std::vector<std::string> notes;  // what went wrong: knocked over objects, failed grasps
+  /// The scene the primitive was planned in, as a scenario for it (stepScenario; the robot's
+  /// path absolute): what `run --scenes` writes.
+  std::string scenario;
   double decision_seconds = 0.0, physics_seconds = 0.0;  // the motion plan: plan.seconds
 
   bool succeeded() const { return observed_outcome >= 0 && observed_outcome == desired_outcome; }

@@ -59,6 +59,9 @@ struct Scene {
   /// overlapping each other or the robot at its start, or (with a support) a free object not
   /// resting on what is beneath it, each by more than 2 mm.
   static Scene fromFile(const std::string& path);
+  /// The same for the text of a scenario that is, or is to be, the file `path` (its paths are
+  /// relative to that file's folder, its errors name it).
+  static Scene fromText(const std::string& text, const std::string& path);
 
   bool hasObject(const std::string& name) const;
   /// util::InputError if there is no such object.
