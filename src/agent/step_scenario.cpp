@@ -12,6 +12,7 @@ namespace nidplan::agent {
 motion::Scene stepScenario(const motion::Scene& met, const motion::MotionPrimitive& primitive,
                            const std::map<std::string, std::string>& bindings) {
   motion::Scene out = met;
+  out.overlap_tolerance = motion::kRecordedOverlapTolerance;
   std::vector<std::string> targets;  // the bound objects, in the arguments' order
   for (const std::string& a : primitive.arguments()) {
     const auto b = bindings.find(a);

@@ -109,20 +109,21 @@ namespace {
 // floating above what they stand on. A
 // cylinder sunk into the table would otherwise be planned for, and the user would learn it only
 // from the physics. Touching is fine (objects stand on the table); deeper than this is not.
-constexpr double kOverlapTolerance = 0.002;  // m
-
 void checkPhysical(const Scene& scene, const std::vector<YAML::Node>& nodes, const SceneReader& r) {
+  const double tolerance = scene.overlap_tolerance;
+  char within[48];
+  std::snprintf(within, sizeof within, " (tolerance %g mm)", tolerance * 1000.0);
   for (std::size_t j = 0; j < scene.objects.size(); ++j)
     for (std::size_t i = 0; i < j; ++i) {
       const SceneObject &a = scene.objects[i], &b = scene.objects[j];
       if (a.role == ObjectRole::Held || b.role == ObjectRole::Held)
         continue;  // held in the hand: part of the robot
       const double depth = objectOverlap(a, b);
-      if (depth > kOverlapTolerance) {
+      if (depth > tolerance) {
         char m[160];
         std::snprintf(m, sizeof m, "%.3f m deep in ", depth);
         r.fail(nodes[j], "object '" + b.name + "' is " + m + "'" + a.name +
-                             "': objects may touch, not overlap (tolerance 2 mm)");
+                             "': objects may touch, not overlap" + within);
       }
     }
   // Objects rest on what is beneath them (a scene with a support has a "down"; without one, as
@@ -139,21 +140,22 @@ void checkPhysical(const Scene& scene, const std::vector<YAML::Node>& nodes, con
     if (rest.below < 0)
       r.fail(nodes[k], "object '" + o.name +
                            "' has nothing beneath it to rest on: free objects stand on a "
-                           "support or another object (tolerance 2 mm)");
-    if (rest.gap > kOverlapTolerance) {
+                           "support or another object" +
+                           within);
+    if (rest.gap > tolerance) {
       char m[64];
       std::snprintf(m, sizeof m, "%.3f m", rest.gap);
       r.fail(nodes[k], "object '" + o.name + "' floats " + m + " above '" +
                            scene.objects[rest.below].name +
-                           "': free objects rest on what is beneath them (tolerance 2 mm)");
+                           "': free objects rest on what is beneath them" + within);
     }
   }
   const auto [o, depth] = deepestRobotOverlap(scene);
-  if (o >= 0 && depth > kOverlapTolerance) {
+  if (o >= 0 && depth > tolerance) {
     char m[64];
     std::snprintf(m, sizeof m, "%.3f m", depth);
     r.fail(nodes[o], "object '" + scene.objects[o].name + "' overlaps the robot at its start by " +
-                         m + " (tolerance 2 mm)");
+                         m + within);
   }
 }
 
@@ -163,7 +165,12 @@ Scene readScene(const YAML::Node& root, const std::string& path) {
 
   Scene scene;
   scene.file = path;
-  r.onlyKeys(root, {"robot", "table", "objects"}, "a scenario");
+  r.onlyKeys(root, {"robot", "table", "objects", "overlap_tolerance"}, "a scenario");
+  if (const YAML::Node t = root["overlap_tolerance"]) {
+    scene.overlap_tolerance = r.number(t, "overlap_tolerance");
+    if (!(scene.overlap_tolerance >= 0.0 && scene.overlap_tolerance <= kMaxOverlapTolerance))
+      r.fail(t, "overlap_tolerance is from 0 to 0.01 m");
+  }
   const YAML::Node robot = root["robot"];
   if (!robot || !robot.IsMap() || !robot["file"])
     r.fail(root, "missing robot: {file: ...}");

@@ -103,6 +103,8 @@ std::string sceneYaml(const Scene& scene, const std::string& file) {
       objects += "  - {name: " + o.name + ", " + objectFields(scene, o) + "}\n";
   if (!objects.empty())
     out += "objects:\n" + objects;
+  if (scene.overlap_tolerance != kDefaultOverlapTolerance)
+    out += "overlap_tolerance: " + number(scene.overlap_tolerance) + "\n";
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "nidplan/util/atomic_file.h"
+#include "nidplan/util/error.h"
 #include "nidplan/util/random.h"
 
 namespace nidplan::motion {
@@ -104,6 +105,39 @@ TEST(SceneWriter, AHeldObjectStaysInItsLinkAndTurnedObjectsKeepTheirPose) {
   lying.shape.origin.translation() = Eigen::Vector3d(0.8, 0.35, 0.33);
   scene.objects.push_back(lying);
   expectSameScene(scene, writtenAndRead(scene, "lying"));
+}
+
+TEST(SceneWriter, AnOverlapToleranceIsWrittenAndTakenWhenReadBack) {
+  Scene scene = Scene::fromFile(kSource + "primitives/scenarios/grasp_1.yaml");
+  const std::string file = ::testing::TempDir() + "scene-writer-tolerance.yaml";
+  EXPECT_EQ(sceneYaml(scene, file).find("overlap_tolerance"), std::string::npos);  // the default
+  // the target sunk 4 mm into the table: refused at the default, taken at 5 mm
+  for (SceneObject& o : scene.objects)
+    if (o.role == ObjectRole::Target)
+      o.shape.origin.translation().z() -= 0.004;
+  try {
+    Scene::fromText(sceneYaml(scene, file), file);
+    FAIL() << "a target 4 mm deep in the table was taken at 2 mm";
+  } catch (const util::InputError& e) {
+    EXPECT_NE(e.message().find("(tolerance 2 mm)"), std::string::npos) << e.message();
+  }
+  scene.overlap_tolerance = kRecordedOverlapTolerance;
+  EXPECT_EQ(Scene::fromText(sceneYaml(scene, file), file).overlap_tolerance, 0.005);
+  try {
+    Scene::fromText(sceneYaml(scene, file) + "overlap_tolerance: 0.02\n", file);
+    FAIL() << "a second key was taken";
+  } catch (const util::InputError&) {
+  }
+  std::string text = sceneYaml(scene, file);
+  text.replace(text.find("overlap_tolerance: 0.005"), 24, "overlap_tolerance: 0.02");
+  try {
+    Scene::fromText(text, file);
+    FAIL() << "a tolerance past 1 cm was taken";
+  } catch (const util::InputError& e) {
+    EXPECT_NE(e.message().find("overlap_tolerance is from 0 to 0.01 m"), std::string::npos)
+        << e.message();
+    EXPECT_NE(std::string(e.what()).find(file + ":"), std::string::npos) << e.what();  // its line
+  }
 }
 
 TEST(SceneWriter, AJointPastItsLimitByRoundingIsPutOnIt) {

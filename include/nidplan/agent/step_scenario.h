@@ -17,7 +17,8 @@ namespace nidplan::agent {
 /// `met` with the roles a scenario of `primitive` gives them: the objects bound to its
 /// arguments other than the held one become targets, first and in the arguments' order (a
 /// scenario's targets bind them in that order: MotionPrimitive::defaultBindings); the object
-/// in the hand stays held; every other target becomes an obstacle; supports stay.
+/// in the hand stays held; every other target becomes an obstacle; supports stay. Its
+/// overlap_tolerance is motion::kRecordedOverlapTolerance.
 motion::Scene stepScenario(const motion::Scene& met, const motion::MotionPrimitive& primitive,
                            const std::map<std::string, std::string>& bindings);
 

@@ -44,6 +44,14 @@ struct SceneObject {
 ///        role: target}                     # box size: [x, y, z]; sphere size: [r]
 ///     - {name: cyl0, shape: cylinder, size: [0.03, 0.15], role: held, link: grasp_center,
 ///        position: [0, 0, 0]}              # held: pose in the link's frame at the start
+///   overlap_tolerance: 0.005   # optional, m (2 mm, at most 10 mm): the checks below
+/// How deep objects may sink into each other or into the robot at its start, or float above
+/// what they rest on, before a scenario is refused (m); and the most a scenario may allow.
+inline constexpr double kDefaultOverlapTolerance = 0.002, kMaxOverlapTolerance = 0.01;
+/// What a scene recorded from the physics allows (`run --scenes`): resting contacts there sink
+/// a few millimetres.
+inline constexpr double kRecordedOverlapTolerance = 0.005;
+
 struct Scene {
   std::string file;
   std::string robot_file;
@@ -52,12 +60,13 @@ struct Scene {
   Eigen::VectorXd start;
   Eigen::VectorXd home;  // empty when the scenario names none
   std::vector<SceneObject> objects;
+  double overlap_tolerance = kDefaultOverlapTolerance;  // `overlap_tolerance:`, m
 
   /// Reads a scenario and its robot. util::IoError if a file cannot be read; util::InputError
   /// with FILE:LINE:COL for a bad entry (unknown shape or role, wrong sizes, unknown joint,
   /// start outside the joint limits, duplicate names) and for a scene that cannot be: objects
   /// overlapping each other or the robot at its start, or (with a support) a free object not
-  /// resting on what is beneath it, each by more than 2 mm.
+  /// resting on what is beneath it, each by more than overlap_tolerance.
   static Scene fromFile(const std::string& path);
   /// The same for the text of a scenario that is, or is to be, the file `path` (its paths are
   /// relative to that file's folder, its errors name it).
