@@ -151,13 +151,12 @@ std::string meansLine(const std::vector<OptimizerRun>& runs, int lambda, Objecti
     const TuningCurve c = meanCurve(r.result);
     if (c.evaluations.empty())
       continue;
-    char text[96];
-    std::snprintf(text, sizeof text, "%s%s %.3f (s %.2f)", means.empty() ? "" : ", ",
-                  contestantName(r.kind, lambda).c_str(), c.gamma.back(), c.success.back());
-    if (objective != Objective::Gamma)  // the log holds the objective's values
-      std::snprintf(text, sizeof text, "%s%s %s %.6f (s %.2f)", means.empty() ? "" : ", ",
-                    contestantName(r.kind, lambda).c_str(), objectiveName(objective),
-                    c.gamma.back(), c.success.back());
+    // the log holds the objective's values: gamma's, or the other's named, to more digits
+    const bool other = objective != Objective::Gamma;
+    char text[128];
+    std::snprintf(text, sizeof text, "%s%s %s%s%.*f (s %.2f)", means.empty() ? "" : ", ",
+                  contestantName(r.kind, lambda).c_str(), other ? objectiveName(objective) : "",
+                  other ? " " : "", other ? 6 : 3, c.gamma.back(), c.success.back());
     means += text;
   }
   return "\nMeans over the restarts of each one's best, as the thesis's tables give them: " +
