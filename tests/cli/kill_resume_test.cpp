@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -53,28 +54,57 @@ void waitForProgress(nidplan::testing::BackgroundNidplan& run, const std::string
     ::usleep(1000);
 }
 
+// Runs `command(out)` whole in the background, counting the checkpoints it writes (each new
+// text of `checkpoint`, in out): its files, its exit code, its seconds.
+struct WholeRun {
+  int code = -1;
+  std::string err;
+  std::map<std::string, std::string> files;
+  int checkpoints = 0;
+  double seconds = 0;
+};
+WholeRun runWhole(const std::string& command, const std::string& out,
+                  const std::string& checkpoint) {
+  fs::remove_all(out);
+  fs::create_directories(out);
+  WholeRun whole;
+  const auto started = std::chrono::steady_clock::now();
+  nidplan::testing::BackgroundNidplan run(command);
+  std::string last;
+  while (!run.endedReading()) {
+    const std::string text = nidplan::testing::readText(out + "/" + checkpoint);
+    whole.checkpoints += !text.empty() && text != last;
+    last = text;
+    ::usleep(1000);
+  }
+  whole.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  whole.code = run.waitForExit();
+  whole.err = run.err();
+  whole.files = outputFiles(out);
+  return whole;
+}
+
 // Runs `command(out)` whole, then again ten times, each killed at a moment drawn from `seed`
 // after its first new checkpoint (so that every start makes progress, and a kill lands anywhere
 // in the steps after it: a trial, a checkpoint's write, the outputs' writes), started with
-// --resume once `checkpoint`, in out, exists; expects the same files in out. The whole run's
-// wall-clock time only spreads the kill moments (each below a tenth of it after the progress).
+// --resume once `checkpoint`, in out, exists; expects the same files in out. The kill moment is
+// drawn within a tenth of the whole run, or within its mean checkpoint interval where that is
+// shorter: a wider window lets a start pass several checkpoints, and ten starts could then use
+// the run up before ten kills, on a machine of any speed.
 void expectKilledRunsEndAsTheWholeOne(const std::function<std::string(const std::string&)>& command,
                                       const std::string& out, const std::string& checkpoint,
                                       unsigned seed, int min_kills) {
-  fs::remove_all(out);
-  fs::create_directories(out);
-  const auto started = std::chrono::steady_clock::now();
-  const auto whole = nidplan::testing::runNidplan(command(out));
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const WholeRun whole = runWhole(command(out), out, checkpoint);
   ASSERT_TRUE(whole.code == 0 || whole.code == 1) << whole.err;
-  const auto expected = outputFiles(out);
+  const auto& expected = whole.files;
   ASSERT_FALSE(expected.empty()) << out;
+  ASSERT_GE(whole.checkpoints, 1) << "checkpoints the whole run wrote";
   fs::remove_all(out);
   fs::create_directories(out);
 
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> moment(0.0, seconds / 10);
+  std::uniform_real_distribution<double> moment(0.0,
+                                                whole.seconds / std::max(10, whole.checkpoints));
   const std::string path = out + "/" + checkpoint;
   int killed = 0, resumed = 0;
   for (int k = 0; k < 10; ++k) {
@@ -89,7 +119,8 @@ void expectKilledRunsEndAsTheWholeOne(const std::function<std::string(const std:
   const auto last =
       nidplan::testing::runNidplan(command(out) + (fs::exists(path) ? " --resume" : ""));
   EXPECT_EQ(last.code, whole.code) << last.err;
-  EXPECT_GE(killed, min_kills) << "kills that landed while the run ran";
+  EXPECT_GE(killed, min_kills) << "kills that landed while the run ran, of a run of "
+                               << whole.checkpoints << " checkpoints";
   EXPECT_GE(resumed, min_kills - 1) << "starts that resumed a checkpoint";
   const auto got = outputFiles(out);
   EXPECT_TRUE(got == expected) << "files that differ:" << differences(expected, got);

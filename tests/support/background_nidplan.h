@@ -75,17 +75,18 @@ class BackgroundNidplan {
   }
 
   /// Waits for the program to end (reading stderr meanwhile): its exit code, or 128 + the
-  /// signal that ended it; -1 if it is not running.
+  /// signal that ended it; if it has ended before, the code it ended with (-1 if killed by
+  /// kill() or never started).
   int waitForExit() {
     if (pid_ <= 0)
-      return -1;
+      return code_;
     ::fcntl(err_fd_, F_SETFL, ::fcntl(err_fd_, F_GETFL) & ~O_NONBLOCK);
     while (readSome(true)) {
     }
     int status = 0;
     ::waitpid(pid_, &status, 0);
     pid_ = -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return code_ = codeOf(status);
   }
 
   /// The process id (of the launcher, with one); -1 once it has ended.
@@ -115,12 +116,29 @@ class BackgroundNidplan {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 
-  /// Whether it has ended by itself (it is reaped then, and kill() returns false).
+  /// Whether it has ended by itself (it is reaped then, kill() returns false and
+  /// waitForExit() its code).
   bool ended() {
     int status = 0;
-    if (pid_ > 0 && ::waitpid(pid_, &status, WNOHANG) == pid_)
+    if (pid_ > 0 && ::waitpid(pid_, &status, WNOHANG) == pid_) {
       pid_ = -1;
+      code_ = codeOf(status);
+    }
     return pid_ <= 0;
+  }
+
+  /// ended(), reading what stderr holds meanwhile (so that a program that writes much is never
+  /// blocked on it while a test polls).
+  bool endedReading() {
+    const int flags = ::fcntl(err_fd_, F_GETFL);
+    ::fcntl(err_fd_, F_SETFL, flags | O_NONBLOCK);
+    // readSome(false) is true on EAGAIN as on data: the size tells them apart.
+    for (std::size_t before = err_.size() + 1; err_.size() != before;) {
+      before = err_.size();
+      readSome(false);
+    }
+    ::fcntl(err_fd_, F_SETFL, flags);
+    return ended();
   }
 
   /// What it wrote to stderr so far.
@@ -141,7 +159,13 @@ class BackgroundNidplan {
     }
   }
 
+  // Exit code, or 128 + the signal that ended the program.
+  static int codeOf(int status) {
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+
   pid_t pid_ = -1;
+  int code_ = -1;
   int err_fd_ = -1;
   std::string err_;
 };
