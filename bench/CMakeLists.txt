@@ -70,7 +70,16 @@ if(TARGET nidplan_agent AND NIDPLAN_MPI)
   add_dependencies(loop_trials_scaling nidplan)
 endif()
 if(TARGET nidplan_agent)
-  nidplan_bench(integrated_loop nidplan::agent BAD_VALUE "--noise|0,x")
+  nidplan_bench(integrated_loop nidplan::agent BAD_VALUE "--variant|robust=no/such/file.yaml")
+  if(NIDPLAN_BUILD_TESTS)
+    # a --variant is run beside the three built in, under its name (one trial of each)
+    add_test(NAME bench.integrated_loop.variant
+             COMMAND integrated_loop --trials 1 --noise 0 --variant
+                     "second hand=${PROJECT_SOURCE_DIR}/primitives/grasp_cylinder.tuned-by-hand.yaml"
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/variant-integrated_loop)
+    set_tests_properties(bench.integrated_loop.variant PROPERTIES
+                         PASS_REGULAR_EXPRESSION "second hand +noise 0.00: goal 1/1")
+  endif()
 endif()
 # the readers on very large inputs it generates: time and peak memory (docs/benchmarks.md)
 nidplan_bench(limits nidplan::planning BAD_VALUE "--rules|0")

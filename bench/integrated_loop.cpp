@@ -111,8 +111,12 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false)
       ->check(CLI::Validator(
           [](std::string& text) {
-            return text.find('=') == std::string::npos ? "not NAME=PRECISIONS: " + text
-                                                       : std::string();
+            const std::size_t eq = text.find('=');
+            if (eq == std::string::npos || eq == 0)
+              return "not NAME=PRECISIONS: " + text;
+            // checked before any trial runs: a missing file would otherwise end a long run
+            std::string file = text.substr(eq + 1);
+            return CLI::ExistingFile(file);
           },
           "NAME=PRECISIONS"));
   app.add_option("--goal", goal_option, "stack: on(a b); full: the domain's own goal")
@@ -155,6 +159,8 @@ int main(int argc, char** argv) {
         {"expert", ""},
         {"hand-tuned grasp", kSource + "/primitives/grasp_cylinder.tuned-by-hand.yaml"},
         {"CMA grasp", kSource + "/docs/chapter5/grasp_cylinder/tune/precisions.yaml"}};
+    for (const auto& [name, precisions] : o.variants)
+      variants.push_back({name, precisions});
     std::vector<Row> rows;
     for (const Variant& v : variants) {
       motion::MotionPrimitive grasp =
