@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "nidplan/tuning/objective.h"
 #include "nidplan/tuning/primitive_trials.h"
 #include "nidplan/util/thread_pool.h"
 #include "nidplan/view/trajectory_page.h"
@@ -48,6 +49,7 @@ json contestantsJson(const tuning::TuneExperimentResult& r) {
     const tuning::Measures& m = c.measures;
     rows.push_back({{"name", c.name},
                     {"gamma", c.gamma},
+                    {"objective", c.objective},
                     {"s", m.s},
                     {"d", m.d},
                     {"c", m.c},
@@ -79,7 +81,10 @@ std::string reportTitle(const tuning::TuneExperimentSettings& s,
                         const tuning::TuneExperimentResult& r) {
   return "nidplan tune " + r.action + ": " + std::to_string(r.expert_scenarios.size()) +
          " scenarios, " + std::to_string(s.evaluations) + " evaluations x " +
-         std::to_string(s.restarts) + " restarts";
+         std::to_string(s.restarts) + " restarts" +
+         (s.objective == tuning::Objective::Gamma
+              ? ""
+              : ", objective " + std::string(tuning::objectiveName(s.objective)));
 }
 
 }  // namespace
@@ -116,6 +121,7 @@ std::string tuneReportData(const tuning::TuneExperimentSettings& s,
   data["action"] = r.action;
   data["physics"] = s.trial.physics;
   data["grasp"] = r.grasp;
+  data["objective"] = tuning::objectiveName(s.objective);  // what the contestants' "objective" is
   data["plots"] = plotsJson(r);
   data["contestants"] = contestantsJson(r);
   data["precisions"] = precisionsJson(r);

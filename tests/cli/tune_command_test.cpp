@@ -27,6 +27,18 @@ std::map<std::string, std::string> folderFiles(const std::string& dir) {
     out[e.path().filename().string()] = nidplan::testing::readText(e.path().string());
   return out;
 }
+
+// The data of a report page (docs/viewer.md); null if the page holds none.
+nlohmann::json reportData(const std::string& file) {
+  const std::string page = nidplan::testing::readText(file);
+  const std::string open = "<script type=\"application/json\" id=\"nidplan-data\">";
+  const std::size_t from = page.find(open);
+  if (from == std::string::npos)
+    return nullptr;
+  return nlohmann::json::parse(
+      page.substr(from + open.size(), page.find("</script>", from) - from - open.size()));
+}
+
 }  // namespace
 
 TEST(TuneCommand, SmallRunWritesItsFilesAndResumesToTheSameResult) {
@@ -602,6 +614,17 @@ TEST(TuneCommand, TheObjectiveIsChosenNamedAndKeptWithTheCheckpoint) {
   EXPECT_NE(summary.find(", objective success-first\n"), std::string::npos) << summary;
   EXPECT_NE(summary.find("| | gamma | success-first | s |"), std::string::npos) << summary;
   EXPECT_NE(r.err.find("evaluations 11/11  best success-first "), std::string::npos) << r.err;
+  // the report names it and gives each contestant's value, the summary's
+  const nlohmann::json report = reportData(out + "/report.html");
+  ASSERT_FALSE(report.is_null());
+  EXPECT_EQ(report.at("objective"), "success-first");
+  EXPECT_NE(report.at("title").get<std::string>().find(", objective success-first"),
+            std::string::npos);
+  for (const nlohmann::json& c : report.at("contestants")) {
+    char value[32];
+    std::snprintf(value, sizeof value, " %.6f |", c.at("objective").get<double>());
+    EXPECT_NE(summary.find(value), std::string::npos) << c.at("name") << value << summary;
+  }
   const auto under_gamma = nidplan::testing::runNidplan(args + " --resume --out " + out);
   EXPECT_EQ(under_gamma.code, 2) << under_gamma.err;
   EXPECT_NE(under_gamma.err.find("objective \"success-first\" in the checkpoint, none now"),
@@ -628,13 +651,11 @@ TEST(TuneCommand, TheReportIsWrittenWithTheFilesUnlessNoReport) {
   const auto with = nidplan::testing::runNidplan(call + dir + "/with");
   ASSERT_TRUE(with.code == 0 || with.code == 1) << with.err;
   EXPECT_NE(with.out.find(",report.html}"), std::string::npos) << with.out;
-  const std::string page = nidplan::testing::readText(dir + "/with/report.html");
-  const std::string open = "<script type=\"application/json\" id=\"nidplan-data\">";
-  const std::size_t from = page.find(open);
-  ASSERT_NE(from, std::string::npos);
-  const nlohmann::json data = nlohmann::json::parse(
-      page.substr(from + open.size(), page.find("</script>", from) - from - open.size()));
+  const nlohmann::json data = reportData(dir + "/with/report.html");
+  ASSERT_FALSE(data.is_null());
   EXPECT_FALSE(data.at("physics").get<bool>());
+  EXPECT_EQ(data.at("objective"), "gamma");
+  EXPECT_EQ(data.at("title").get<std::string>().find("objective"), std::string::npos);
   ASSERT_EQ(data.at("scenarios").size(), 2u);
   EXPECT_EQ(data.at("scenarios")[1].at("name"), "home_2.yaml");
   for (const char* who : {"best", "expert"}) {

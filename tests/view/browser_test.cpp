@@ -374,7 +374,8 @@ TEST(Browser, RunPageShowsTheActionsOneAfterAnotherWithTheirCaptions) {
 }
 
 // The report of `nidplan tune` (OUT/report.html): a small physics run of the grasp on two
-// scenarios, the page opened on the second scenario at a frame of the best candidate's view.
+// scenarios under --objective success-first, the page opened on the second scenario at a frame
+// of the best candidate's view.
 TEST(Browser, TuneReportShowsBestAndExpertSideBySide) {
   if (!haveChromium())
     GTEST_SKIP() << "no Chromium at " << NIDPLAN_CHROMIUM
@@ -387,7 +388,9 @@ TEST(Browser, TuneReportShowsBestAndExpertSideBySide) {
   const auto tune = runCommand(
       "cd " + source + " && " + NIDPLAN_BINARY + " tune " + kPrimitive + " --scenarios " +
       scenarios[0] + " " + scenarios[1] +
-      " --evaluations 5 --restarts 1 --lambda 4 --motion-planner aico --out " + dir + "/out");
+      " --evaluations 5 --restarts 1 --lambda 4 --motion-planner aico --objective success-first "
+      "--out " +
+      dir + "/out");
   ASSERT_TRUE(tune.code == 0 || tune.code == 1) << tune.out << tune.err;
   ASSERT_TRUE(fs::exists(dir + "/out/report.html")) << tune.out;
   // the best candidate's plan in the second scenario, as motion plans it with its precisions
@@ -407,6 +410,12 @@ TEST(Browser, TuneReportShowsBestAndExpertSideBySide) {
   EXPECT_TRUE(report.at("ready").get<bool>());
   EXPECT_EQ(report.at("error").get<std::string>(), "");
   EXPECT_EQ(report.at("plots").get<int>(), 2);  // gamma.svg and success.svg
+  // table 5.2 with the objective minimised beside gamma, a row for CMA and for the expert
+  const json& contestants = report.at("contestants");
+  ASSERT_EQ(contestants.size(), 3u);
+  EXPECT_EQ(contestants[0], json::array({"", "gamma", "success-first", "s", "d [m]", "c", "m",
+                                         "l [rad]", "i", "g"}));
+  EXPECT_EQ(contestants[2][0], "expert");
   // one entry per scenario, in the order given
   EXPECT_EQ(report.at("scenarios"), json::array({"grasp_1.yaml", "grasp_2.yaml"}));
   EXPECT_EQ(report.at("scenario").get<int>(), 1);
