@@ -389,4 +389,31 @@ TEST_F(Mpi, ACommandThatRunsInOneProcessIsRefusedUnderMpirun) {
   EXPECT_EQ(r.err.rfind(said), at) << "said by rank 0 alone: " << r.err;
 }
 
+// Every rank reads the same command line and inputs: their errors are said once, by rank 0,
+// with its exit code.
+TEST_F(Mpi, ABadInputOrOptionIsSaidOnceUnderMpirun) {
+  const std::string primitives = std::string(NIDPLAN_SOURCE_DIR) + "/primitives/";
+  struct Case {
+    std::string args, said;
+  };
+  const Case cases[] = {
+      {"tune " + primitives + "homing.yaml --scenarios " + primitives +
+           "scenarios/no_such_scenario.yaml --evaluations 6 --out " + folder("bad-input"),
+       "no_such_scenario.yaml"},
+      {"evaluate " + primitives + "homing.yaml --scenarios " + primitives +
+           "scenarios/home_1.yaml --noise 0:x --out " + folder("bad-option"),
+       "--noise"},
+      {"tune " + primitives + "homing.yaml --evaluatoins 6", "--evaluatoins"}};
+  for (const Case& c : cases) {
+    const auto r = nidplan::testing::runCommand(mpirun(3) + NIDPLAN_BINARY + " " + c.args);
+    EXPECT_NE(r.code, 0) << c.args;
+    const auto at = r.err.find(c.said);
+    ASSERT_NE(at, std::string::npos) << c.args << "\n" << r.err;
+    // the message's first line, once: rank 0's
+    const std::string line =
+        r.err.substr(r.err.rfind('\n', at) + 1, r.err.find('\n', at) - r.err.rfind('\n', at) - 1);
+    EXPECT_EQ(r.err.find(line), r.err.rfind(line)) << "said by rank 0 alone: " << r.err;
+  }
+}
+
 }  // namespace

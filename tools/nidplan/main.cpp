@@ -15,6 +15,33 @@
 #include "nidplan/util/stop_request.h"
 #include "nidplan/util/trial_executor.h"
 
+namespace {
+
+// Under mpirun every rank parses the same command line and reads the same inputs (from the file
+// system all nodes share, docs/cluster.md), so their errors are rank 0's: a worker keeps them to
+// itself and rank 0 says them once. What a rank meets alone (an internal error) each says, with
+// its rank.
+// (Both are asked while an error is reported: a build without MPI started by mpirun refuses
+// to name a rank, and is then one process.)
+bool saysInputErrors() {
+  try {
+    return !nidplan::util::isClusterWorker();
+  } catch (const std::exception&) {
+    return true;
+  }
+}
+
+std::string rankPrefix() {
+  try {
+    if (nidplan::util::clusterSize() > 1)
+      return "rank " + std::to_string(nidplan::util::clusterRank()) + ": ";
+  } catch (const std::exception&) {
+  }
+  return std::string();
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace nidplan::cli;
   CLI::App app{"nidplan: plan with NID rules, execute with motion primitives"};
@@ -28,8 +55,10 @@ int main(int argc, char** argv) {
       addExportRulesCommand(app), addEvaluateCommand(app), addRunCommand(app),
       addLearnCommand(app),       addViewCommand(app),     addHelpCommand(app)};
   if (const auto misspelt = misspeltOption(app, argc, argv)) {
-    std::cerr << "nidplan: " << *misspelt << "\n";
-    std::cerr << "Run with --help for more information.\n";
+    if (saysInputErrors()) {
+      std::cerr << "nidplan: " << *misspelt << "\n";
+      std::cerr << "Run with --help for more information.\n";
+    }
     return kInputError;
   }
   try {
@@ -41,8 +70,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "nidplan: " << e.what() << "\n";
-    std::cerr << "Run with --help for more information.\n";
+    if (saysInputErrors()) {
+      std::cerr << "nidplan: " << e.what() << "\n";
+      std::cerr << "Run with --help for more information.\n";
+    }
     return kInputError;
   }
   try {
@@ -67,16 +98,19 @@ int main(int argc, char** argv) {
     std::cerr << "nidplan: " << e.what() << "\n";
     return kInterrupted;
   } catch (const nidplan::util::InputError& e) {
-    std::cerr << e.what() << "\n";
+    if (saysInputErrors())
+      std::cerr << e.what() << "\n";
     return kInputError;
   } catch (const nidplan::util::IoError& e) {
-    std::cerr << "nidplan: " << e.what() << "\n";
+    if (saysInputErrors())
+      std::cerr << "nidplan: " << e.what() << "\n";
     return kInputError;
   } catch (const std::filesystem::filesystem_error& e) {  // a path the user gave
-    std::cerr << "nidplan: " << e.what() << "\n";
+    if (saysInputErrors())
+      std::cerr << "nidplan: " << e.what() << "\n";
     return kInputError;
   } catch (const std::exception& e) {
-    std::cerr << "nidplan: internal error: " << e.what() << "\n";
+    std::cerr << "nidplan: " << rankPrefix() << "internal error: " << e.what() << "\n";
     return kInternalError;
   }
 }
