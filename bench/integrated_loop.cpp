@@ -184,15 +184,23 @@ int main(int argc, char** argv) {
     }
 
     std::string csv = "variant,noise,trials,goals,mean_actions,grasps_taken,grasps_held,seconds\n";
-    std::string md =
-        "Integrated loop, goal " + goal + " in primitives/worlds/robot_table.yaml, " +
-        std::to_string(o.trials) +
-        " trials per cell (PRADA, AICO with the OMPL fallback, at most 8 actions; "
-        "`build/bench/integrated_loop" +
-        std::string(o.full_goal ? " --goal full" : "") +
-        std::string(o.fast_layer ? " --layer fast" : "") +
-        "`). CMA grasp: the precisions of "
-        "docs/chapter5/grasp_cylinder (10 restarts of 2000 evaluations).\n\n"
+    std::string md = "Integrated loop, goal " + goal + " in primitives/worlds/robot_table.yaml, " +
+                     std::to_string(o.trials) +
+                     " trials per cell (PRADA, AICO with the OMPL fallback, at most 8 actions; "
+                     "`build/bench/integrated_loop" +
+                     std::string(o.full_goal ? " --goal full" : "") +
+                     std::string(o.fast_layer ? " --layer fast" : "") +
+                     "`). CMA grasp: the precisions of "
+                     "docs/chapter5/grasp_cylinder (10 restarts of 2000 evaluations).";
+    // each --variant's file, relative to the source tree when inside it
+    for (const auto& [name, precisions] : o.variants) {
+      std::string file = precisions;
+      if (file.rfind(kSource + "/", 0) == 0)
+        file = file.substr(kSource.size() + 1);
+      md += " " + name + ": " + file + ".";
+    }
+    md +=
+        "\n\n"
         "| grasp precisions | noise (m) | goal reached | mean actions | grasps held / tried |\n"
         "|---|---|---|---|---|\n";
     std::vector<util::PlotSeries> actions_plot, rate_plot;
