@@ -600,8 +600,9 @@ TEST(TuneCommand, NoiseAndSamplesTuneOnPerturbedScenesAlikeOnAnyThreadCount) {
   std::filesystem::remove_all(base);
 }
 
-// --objective success-first: named in the summary, its value beside gamma in the table and in
-// the progress lines; a checkpoint of it not resumed under gamma; an unknown one refused.
+// --objective success-first: named in the summary and the report, its value beside gamma in
+// their tables and in the progress lines; a checkpoint of it not resumed under gamma; an unknown
+// one refused.
 TEST(TuneCommand, TheObjectiveIsChosenNamedAndKeptWithTheCheckpoint) {
   const std::string out =
       ::testing::TempDir() + "nidplan-tune-objective-" + std::to_string(::getpid());
