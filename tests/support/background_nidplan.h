@@ -78,8 +78,10 @@ class BackgroundNidplan {
   /// signal that ended it; if it has ended before, the code it ended with (-1 if killed by
   /// kill() or never started).
   int waitForExit() {
-    if (pid_ <= 0)
+    if (pid_ <= 0) {
+      readWaiting();  // what it wrote before ended() reaped it; nothing waits on a child
       return code_;
+    }
     ::fcntl(err_fd_, F_SETFL, ::fcntl(err_fd_, F_GETFL) & ~O_NONBLOCK);
     while (readSome(true)) {
     }
@@ -130,14 +132,7 @@ class BackgroundNidplan {
   /// ended(), reading what stderr holds meanwhile (so that a program that writes much is never
   /// blocked on it while a test polls).
   bool endedReading() {
-    const int flags = ::fcntl(err_fd_, F_GETFL);
-    ::fcntl(err_fd_, F_SETFL, flags | O_NONBLOCK);
-    // readSome(false) is true on EAGAIN as on data: the size tells them apart.
-    for (std::size_t before = err_.size() + 1; err_.size() != before;) {
-      before = err_.size();
-      readSome(false);
-    }
-    ::fcntl(err_fd_, F_SETFL, flags);
+    readWaiting();
     return ended();
   }
 
@@ -157,6 +152,20 @@ class BackgroundNidplan {
         continue;
       return got < 0 && !blocking && errno == EAGAIN;
     }
+  }
+
+  // Reads what stderr holds now, without waiting for more.
+  void readWaiting() {
+    if (err_fd_ < 0)
+      return;
+    const int flags = ::fcntl(err_fd_, F_GETFL);
+    ::fcntl(err_fd_, F_SETFL, flags | O_NONBLOCK);
+    // readSome(false) is true on EAGAIN as on data: the size tells them apart.
+    for (std::size_t before = err_.size() + 1; err_.size() != before;) {
+      before = err_.size();
+      readSome(false);
+    }
+    ::fcntl(err_fd_, F_SETFL, flags);
   }
 
   // Exit code, or 128 + the signal that ended the program.
